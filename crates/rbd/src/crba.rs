@@ -1,0 +1,126 @@
+//! Composite-rigid-body algorithm, the Coriolis matrix and M(q)⁻¹.
+
+use crate::data::Data;
+use crate::kinematics::{body_velocities, forward_kinematics};
+use crate::linalg::{cholesky_in_place, cholesky_inverse_in_place, NotPositiveDefinite};
+use crate::model::Model;
+use crate::spatial::{Force, Motion, SpatialInertia};
+use nalgebra::{DMatrix, DVector, Matrix6, Vector6};
+
+/// The joint-space inertia matrix M(q) by the composite-rigid-body algorithm (Featherstone,
+/// Table 6.2): Iᶜᵢ = Iᵢ + Σ_children Iᶜ, then Mᵢⱼ = Mⱼᵢ = Sⱼᵀ Iᶜᵢ Sᵢ for every j that supports i.
+/// In base coordinates no transform is needed between bodies. Result (both triangles) in
+/// `data.mass_matrix`.
+pub fn crba<'d>(model: &Model, data: &'d mut Data, q: &DVector<f64>) -> &'d DMatrix<f64> {
+    forward_kinematics(model, data, q);
+    composite_inertias(model, data);
+    let m = &mut data.mass_matrix;
+    for i in 0..model.nv() {
+        let f = data.composite[i].apply(&data.motion_subspace[i]);
+        m[(i, i)] = data.motion_subspace[i].dot(&f);
+        let mut k = model.joints[i].parent;
+        while let Some(j) = k {
+            let mij = data.motion_subspace[j].dot(&f);
+            m[(i, j)] = mij;
+            m[(j, i)] = mij;
+            k = model.joints[j].parent;
+        }
+    }
+    &data.mass_matrix
+}
+
+fn composite_inertias(model: &Model, data: &mut Data) {
+    for i in 0..model.nv() {
+        data.inertia[i] = SpatialInertia::from_body(&model.inertias[i], &data.body_poses[i]);
+        data.composite[i] = data.inertia[i];
+    }
+    for i in (0..model.nv()).rev() {
+        if let Some(p) = model.joints[i].parent {
+            let ci = data.composite[i];
+            data.composite[p].add_assign(&ci);
+        }
+    }
+}
+
+/// M(q)⁻¹ by CRBA and a Cholesky factorisation M = L Lᵀ (kept in `data.mass_cholesky`):
+/// M⁻¹ = L⁻ᵀ L⁻¹. Result in `data.mass_inverse`. Fails only for a model with a massless chain.
+pub fn minv<'d>(
+    model: &Model,
+    data: &'d mut Data,
+    q: &DVector<f64>,
+) -> Result<&'d DMatrix<f64>, NotPositiveDefinite> {
+    crba(model, data, q);
+    factor_mass_matrix(data)?;
+    data.mass_inverse.copy_from(&data.mass_cholesky);
+    cholesky_inverse_in_place(&mut data.mass_inverse, model.nv());
+    Ok(&data.mass_inverse)
+}
+
+/// Factors `data.mass_matrix` (as left by [`crba`]) into `data.mass_cholesky`.
+pub fn factor_mass_matrix(data: &mut Data) -> Result<(), NotPositiveDefinite> {
+    let n = data.mass_matrix.nrows();
+    data.mass_cholesky.copy_from(&data.mass_matrix);
+    cholesky_in_place(&mut data.mass_cholesky, n)
+}
+
+/// ×* as a 6 × 6 matrix on (f, n): v ×* = [[ω×, 0], [v×, ω×]].
+fn cross_force_matrix(v: &Motion) -> Matrix6<f64> {
+    let mut out = Matrix6::zeros();
+    let w = crate::spatial::skew(&v.ang);
+    out.fixed_view_mut::<3, 3>(0, 0).copy_from(&w);
+    out.fixed_view_mut::<3, 3>(3, 3).copy_from(&w);
+    out.fixed_view_mut::<3, 3>(3, 0)
+        .copy_from(&crate::spatial::skew(&v.lin));
+    out
+}
+
+/// The Coriolis matrix C(q, q̇) with C q̇ the Coriolis and centrifugal torque and Ṁ − 2C
+/// skew-symmetric: C = Σᵢ Jᵢᵀ (Iᵢ J̇ᵢ + (vᵢ ×* Iᵢ) Jᵢ), with body Jacobian columns Sⱼ and their
+/// rates Ṡⱼ = vⱼ × Sⱼ. Summed over subtrees, Cⱼₖ = Sⱼᵀ (Iᶜₘ Ṡₖ + Bᶜₘ Sₖ) where m is the deeper of j
+/// and k and Bᶜₘ = Σ_{i ∈ subtree(m)} vᵢ ×* Iᵢ (zero when neither supports the other).
+/// Result in `data.coriolis`.
+pub fn coriolis_matrix<'d>(
+    model: &Model,
+    data: &'d mut Data,
+    q: &DVector<f64>,
+    qd: &DVector<f64>,
+) -> &'d DMatrix<f64> {
+    let n = model.nv();
+    forward_kinematics(model, data, q);
+    body_velocities(model, data, qd);
+    composite_inertias(model, data);
+    // Bᶜ in `articulated` (the ABA workspace), as 6 × 6 matrices acting on (v, ω).
+    for i in 0..n {
+        data.articulated[i] = cross_force_matrix(&data.v[i]) * data.inertia[i].to_matrix();
+    }
+    for i in (0..n).rev() {
+        if let Some(p) = model.joints[i].parent {
+            let bi = data.articulated[i];
+            data.articulated[p] += bi;
+        }
+    }
+    data.coriolis.fill(0.0);
+    for m in 0..n {
+        // Pairs (j, k) with one of them m and the other m or an ancestor of m.
+        let ic = data.composite[m];
+        let bc = data.articulated[m];
+        let sm = data.motion_subspace[m];
+        let fm: Vector6<f64> = ic.apply(&data.v[m].cross(&sm)).to_vector() + bc * sm.to_vector();
+        let mut k = Some(m);
+        while let Some(kk) = k {
+            let s = data.motion_subspace[kk];
+            let sdot = data.v[kk].cross(&s);
+            let fk = ic
+                .apply(&sdot)
+                .add(&Force::from_vector(&(bc * s.to_vector())));
+            // C[m, kk] = S_mᵀ F_k
+            data.coriolis[(m, kk)] = data.motion_subspace[m].dot(&fk);
+            if kk != m {
+                // C[kk, m] = S_kᵀ (Iᶜₘ Ṡₘ + Bᶜₘ Sₘ)
+                data.coriolis[(kk, m)] = s.to_vector().dot(&fm);
+            }
+            k = model.joints[kk].parent;
+        }
+    }
+    &data.coriolis
+}

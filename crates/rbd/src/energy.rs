@@ -1,0 +1,113 @@
+//! Kinetic and potential energy, and the task-space inertia.
+
+use crate::data::Data;
+use crate::kinematics::{body_velocities, forward_kinematics};
+use crate::linalg::{
+    cholesky_in_place, cholesky_inverse_in_place, cholesky_solve_column, NotPositiveDefinite,
+};
+use crate::model::Model;
+use crate::spatial::SpatialInertia;
+use nalgebra::{DMatrix, DMatrixView, DVector};
+
+/// Kinetic energy T = ½ Σᵢ vᵢᵀ Iᵢ vᵢ = ½ q̇ᵀ M(q) q̇.
+pub fn kinetic_energy(model: &Model, data: &mut Data, q: &DVector<f64>, qd: &DVector<f64>) -> f64 {
+    forward_kinematics(model, data, q);
+    body_velocities(model, data, qd);
+    (0..model.nv())
+        .map(|i| {
+            let inertia = SpatialInertia::from_body(&model.inertias[i], &data.body_poses[i]);
+            0.5 * data.v[i].dot(&inertia.apply(&data.v[i]))
+        })
+        .sum()
+}
+
+/// Potential energy of gravity V = −Σᵢ mᵢ gᵀ cᵢ(q), zero at the base origin.
+pub fn potential_energy(model: &Model, data: &mut Data, q: &DVector<f64>) -> f64 {
+    forward_kinematics(model, data, q);
+    (0..model.nv())
+        .map(|i| {
+            let inertia = &model.inertias[i];
+            -inertia.mass * model.gravity.dot(&data.body_poses[i].act(&inertia.com))
+        })
+        .sum()
+}
+
+/// A set of rows of a 6-row frame Jacobian (v_x, v_y, v_z, ω_x, ω_y, ω_z), as a bit mask.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Directions(u8);
+
+impl Directions {
+    /// All six directions.
+    pub const ALL: Directions = Directions(0b11_1111);
+    /// The three translations.
+    pub const TRANSLATION: Directions = Directions(0b00_0111);
+    /// The three rotations.
+    pub const ROTATION: Directions = Directions(0b11_1000);
+
+    /// From row indices 0..6; `None` for an index out of range or an empty set.
+    pub fn from_rows(rows: &[usize]) -> Option<Self> {
+        let mut bits = 0u8;
+        for &r in rows {
+            if r >= 6 {
+                return None;
+            }
+            bits |= 1 << r;
+        }
+        (bits != 0).then_some(Directions(bits))
+    }
+
+    /// The number of directions m.
+    pub fn len(&self) -> usize {
+        self.0.count_ones() as usize
+    }
+
+    /// Never true for a valid set; provided for clippy's sake.
+    pub fn is_empty(&self) -> bool {
+        self.0 == 0
+    }
+
+    /// Whether row `r` is in the set.
+    pub fn contains(&self, r: usize) -> bool {
+        r < 6 && self.0 & (1 << r) != 0
+    }
+
+    /// The rows, ascending.
+    pub fn rows(&self) -> impl Iterator<Item = usize> + '_ {
+        (0..6).filter(|&r| self.contains(r))
+    }
+}
+
+/// The task-space inertia Λ = (J M⁻¹ Jᵀ)⁻¹ of the rows `dirs` of `jacobian` (6 × n, e.g.
+/// `data.jacobian` after [`frame_jacobian`](crate::frame_jacobian)), from the Cholesky factor of
+/// M in `data.mass_cholesky` (after [`crba`](crate::crba) and
+/// [`factor_mass_matrix`](crate::factor_mass_matrix)). Result: the top-left m × m block of
+/// `data.task_inertia`. Fails when J M⁻¹ Jᵀ is singular (J loses rank in those directions).
+pub fn task_inertia<'d>(
+    data: &'d mut Data,
+    jacobian: &DMatrix<f64>,
+    dirs: Directions,
+) -> Result<DMatrixView<'d, f64>, NotPositiveDefinite> {
+    let n = data.mass_cholesky.nrows();
+    let m = dirs.len();
+    for (c, r) in dirs.rows().enumerate() {
+        for j in 0..n {
+            data.minv_jt[(j, c)] = jacobian[(r, j)];
+        }
+        cholesky_solve_column(&data.mass_cholesky, n, &mut data.minv_jt, c);
+    }
+    // A = J (M⁻¹ Jᵀ), factored and inverted in the 6 × 6 buffer.
+    let mut a = nalgebra::Matrix6::<f64>::zeros();
+    for (ci, ri) in dirs.rows().enumerate() {
+        for cj in 0..m {
+            let mut s = 0.0;
+            for j in 0..n {
+                s += jacobian[(ri, j)] * data.minv_jt[(j, cj)];
+            }
+            a[(ci, cj)] = s;
+        }
+    }
+    data.task_inertia.copy_from(&a);
+    cholesky_in_place(&mut data.task_inertia, m)?;
+    cholesky_inverse_in_place(&mut data.task_inertia, m);
+    Ok(data.task_inertia.view((0, 0), (m, m)))
+}

@@ -1,0 +1,93 @@
+//! Errors of model loading and of model queries. Each names the file, the element and the value.
+
+use thiserror::Error;
+
+/// Where in a URDF file a problem is: the file, the element (e.g. `joint "A3"`) and its line.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Location {
+    /// The file path, or `<built-in NAME>` / `<string>`.
+    pub file: String,
+    /// The element, e.g. `joint "A3"` or `link "link_2"`.
+    pub element: String,
+    /// The 1-based line where the element starts, when it could be found.
+    pub line: Option<usize>,
+}
+
+impl std::fmt::Display for Location {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.line {
+            Some(l) => write!(f, "{}:{}: {}", self.file, l, self.element),
+            None => write!(f, "{}: {}", self.file, self.element),
+        }
+    }
+}
+
+/// An error building or querying a [`Model`](crate::Model).
+#[derive(Debug, Error)]
+pub enum ModelError {
+    /// The file could not be read.
+    #[error("cannot read URDF file {path}: {message}")]
+    Io { path: String, message: String },
+    /// The XML is malformed or does not have URDF's structure.
+    #[error("{file}: malformed URDF: {message}")]
+    Malformed { file: String, message: String },
+    /// A joint names a link that does not exist.
+    #[error("{at}: {field} link \"{link}\" does not exist")]
+    UnknownLink {
+        at: Location,
+        field: &'static str,
+        link: String,
+    },
+    /// Two links or two joints share a name.
+    #[error("{at}: the name \"{name}\" is used twice")]
+    DuplicateName { at: Location, name: String },
+    /// A link is the child of two joints: the joints close a loop.
+    #[error("{at}: link \"{link}\" is the child of both joints \"{first}\" and \"{second}\": kinematic loops are not supported")]
+    MultipleParents {
+        at: Location,
+        link: String,
+        first: String,
+        second: String,
+    },
+    /// More than one link has no parent joint.
+    #[error("{file}: more than one root link: {roots:?} (a model must be one tree)")]
+    MultipleRoots { file: String, roots: Vec<String> },
+    /// Every link has a parent: the joints form a loop.
+    #[error("{file}: no root link: every link is a child, so the joints form a loop")]
+    NoRoot { file: String },
+    /// Links that the root cannot reach: they sit on a loop.
+    #[error("{file}: links {links:?} are not reachable from the root \"{root}\": their joints form a loop")]
+    Loop {
+        file: String,
+        root: String,
+        links: Vec<String>,
+    },
+    /// A joint type this crate does not model.
+    #[error("{at}: joint type \"{joint_type}\" is not supported (supported: revolute, continuous, prismatic, fixed)")]
+    UnsupportedJoint { at: Location, joint_type: String },
+    /// A number is NaN or infinite.
+    #[error("{at}: {field} = {value} is not a finite number")]
+    NonFinite {
+        at: Location,
+        field: String,
+        value: f64,
+    },
+    /// A link has a negative mass.
+    #[error("{at}: mass = {value} is negative")]
+    NegativeMass { at: Location, value: f64 },
+    /// An inertia tensor is not positive semi-definite.
+    #[error("{at}: inertia tensor is not positive semi-definite (eigenvalues {eigenvalues:?})")]
+    InertiaNotPsd { at: Location, eigenvalues: [f64; 3] },
+    /// A joint axis of zero length.
+    #[error("{at}: axis xyz = {axis:?} has zero length")]
+    ZeroAxis { at: Location, axis: [f64; 3] },
+    /// Joint limits that are inverted or negative.
+    #[error("{at}: invalid limit: {message}")]
+    BadLimit { at: Location, message: String },
+    /// A frame name the model does not have.
+    #[error("unknown frame \"{name}\"; the model has: {available}")]
+    UnknownFrame { name: String, available: String },
+    /// A model with no moving joint.
+    #[error("{file}: the model has no revolute, continuous or prismatic joint")]
+    NoJoints { file: String },
+}

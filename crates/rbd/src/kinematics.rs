@@ -1,0 +1,177 @@
+//! Forward kinematics, frame Jacobians and J̇ q̇.
+
+use crate::data::Data;
+use crate::model::{Joint, JointType, Model};
+use crate::spatial::{axis_angle_to_matrix, Motion, Pose};
+use nalgebra::{DVector, Vector3, Vector6};
+
+/// The frame in which a frame Jacobian is expressed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Reference {
+    /// Velocity of the frame origin and angular velocity, in base coordinates
+    /// (Pinocchio's `LOCAL_WORLD_ALIGNED`).
+    Base,
+    /// The same two vectors in the frame's own coordinates (Pinocchio's `LOCAL`).
+    Local,
+}
+
+/// The joint's transform λXᵢ(q) = X_T · X_J(q): placement, then the joint motion.
+#[inline]
+pub fn joint_transform(joint: &Joint, q: f64) -> Pose {
+    let p = &joint.placement;
+    match joint.joint_type {
+        JointType::Revolute => {
+            let (s, c) = q.sin_cos();
+            let r = &p.rotation;
+            let rotation = match joint.aligned {
+                // R_T · R_k(q) only mixes two columns of R_T.
+                Some(k) => {
+                    let (a, b) = ((k + 1) % 3, (k + 2) % 3);
+                    let mut out = *r;
+                    let ca = r.column(a);
+                    let cb = r.column(b);
+                    out.set_column(a, &(ca * c + cb * s));
+                    out.set_column(b, &(cb * c - ca * s));
+                    out
+                }
+                None => r * axis_angle_to_matrix(&joint.axis, q),
+            };
+            Pose {
+                rotation,
+                translation: p.translation,
+            }
+        }
+        JointType::Prismatic => Pose {
+            rotation: p.rotation,
+            translation: p.translation + p.rotation * (joint.axis * q),
+        },
+    }
+}
+
+/// Forward kinematics: body poses ⁰Xᵢ = ⁰X_λ(i) · λXᵢ(qᵢ) and the joint motion subspaces in base
+/// coordinates, Sᵢ = (pᵢ × zᵢ, zᵢ) for a revolute joint with world axis zᵢ through pᵢ, (zᵢ, 0)
+/// for a prismatic one. Writes `data.body_poses` and `data.motion_subspace`.
+pub fn forward_kinematics(model: &Model, data: &mut Data, q: &DVector<f64>) {
+    assert_eq!(q.len(), model.nv(), "q has the wrong length");
+    for (i, joint) in model.joints.iter().enumerate() {
+        let local = joint_transform(joint, q[i]);
+        let pose = match joint.parent {
+            Some(p) => data.body_poses[p].compose(&local),
+            None => local,
+        };
+        let z = match joint.aligned {
+            Some(k) => pose.rotation.column(k).into_owned(),
+            None => pose.rotation * joint.axis,
+        };
+        data.motion_subspace[i] = match joint.joint_type {
+            JointType::Revolute => Motion {
+                lin: pose.translation.cross(&z),
+                ang: z,
+            },
+            JointType::Prismatic => Motion {
+                lin: z,
+                ang: Vector3::zeros(),
+            },
+        };
+        data.body_poses[i] = pose;
+    }
+}
+
+/// The pose ⁰X_f = ⁰X_body · X_placement of frame `frame` (after [`forward_kinematics`]).
+#[inline]
+pub fn frame_pose(model: &Model, data: &Data, frame: usize) -> Pose {
+    let f = &model.frames[frame];
+    match f.body {
+        Some(b) => data.body_poses[b].compose(&f.placement),
+        None => f.placement,
+    }
+}
+
+/// Writes the pose of every frame into `data.frame_poses` (after [`forward_kinematics`]).
+pub fn update_frame_poses(model: &Model, data: &mut Data) {
+    for k in 0..model.frames.len() {
+        data.frame_poses[k] = frame_pose(model, data, k);
+    }
+}
+
+/// The geometric Jacobian of frame `frame`, 6 × n, into `data.jacobian` (after
+/// [`forward_kinematics`]): column j is (zⱼ × (p_f − pⱼ), zⱼ) for a revolute joint that supports
+/// the frame, (zⱼ, 0) for a prismatic one, zero otherwise; rows (v, ω) of the frame origin.
+/// With [`Reference::Local`] both halves are rotated into the frame: (Rᵀ v, Rᵀ ω).
+/// Returns the frame's pose.
+pub fn frame_jacobian(model: &Model, data: &mut Data, frame: usize, reference: Reference) -> Pose {
+    let pose = frame_pose(model, data, frame);
+    let p = pose.translation;
+    data.jacobian.fill(0.0);
+    let mut k = model.frames[frame].body;
+    while let Some(j) = k {
+        let s = &data.motion_subspace[j];
+        let v = s.velocity_at(&p);
+        let (v, w) = match reference {
+            Reference::Base => (v, s.ang),
+            Reference::Local => (pose.rotation.tr_mul(&v), pose.rotation.tr_mul(&s.ang)),
+        };
+        let mut col = data.jacobian.column_mut(j);
+        col[0] = v.x;
+        col[1] = v.y;
+        col[2] = v.z;
+        col[3] = w.x;
+        col[4] = w.y;
+        col[5] = w.z;
+        k = model.joints[j].parent;
+    }
+    pose
+}
+
+/// Forward kinematics followed by [`frame_jacobian`].
+pub fn compute_frame_jacobian(
+    model: &Model,
+    data: &mut Data,
+    q: &DVector<f64>,
+    frame: usize,
+    reference: Reference,
+) -> Pose {
+    forward_kinematics(model, data, q);
+    frame_jacobian(model, data, frame, reference)
+}
+
+/// Body velocities vᵢ = v_λ(i) + Sᵢ q̇ᵢ (after [`forward_kinematics`]).
+pub fn body_velocities(model: &Model, data: &mut Data, qd: &DVector<f64>) {
+    assert_eq!(qd.len(), model.nv(), "q̇ has the wrong length");
+    for (i, joint) in model.joints.iter().enumerate() {
+        let vj = data.motion_subspace[i].scale(qd[i]);
+        data.v[i] = match joint.parent {
+            Some(p) => data.v[p].add(&vj),
+            None => vj,
+        };
+    }
+}
+
+/// J̇(q, q̇) q̇ of frame `frame` in base coordinates: the classical acceleration (linear, then
+/// angular) of the frame origin when q̈ = 0 and gravity is ignored. With spatial accelerations
+/// aᵢ = a_λ + vᵢ × Sᵢ q̇ᵢ, the origin point p accelerates at a_lin + a_ang × p + ω × ṗ.
+pub fn frame_jdot_qdot(
+    model: &Model,
+    data: &mut Data,
+    q: &DVector<f64>,
+    qd: &DVector<f64>,
+    frame: usize,
+) -> Vector6<f64> {
+    forward_kinematics(model, data, q);
+    body_velocities(model, data, qd);
+    for (i, joint) in model.joints.iter().enumerate() {
+        let c = data.v[i].cross(&data.motion_subspace[i].scale(qd[i]));
+        data.a[i] = match joint.parent {
+            Some(p) => data.a[p].add(&c),
+            None => c,
+        };
+    }
+    let Some(b) = model.frames[frame].body else {
+        return Vector6::zeros();
+    };
+    let p = frame_pose(model, data, frame).translation;
+    let (a, v) = (&data.a[b], &data.v[b]);
+    let pd = v.velocity_at(&p);
+    let lin = a.velocity_at(&p) + v.ang.cross(&pd);
+    Vector6::new(lin.x, lin.y, lin.z, a.ang.x, a.ang.y, a.ang.z)
+}

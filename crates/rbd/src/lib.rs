@@ -1,0 +1,39 @@
+//! # rbd — rigid-body kinematics and dynamics of fixed-base arms
+//!
+//! A constant [`Model`] (from URDF, or built in: the KUKA LBR iiwa 7 R800 and the planar 3R arm
+//! of Hermus et al. 2021) and a preallocated [`Data`] workspace; the algorithms are plain
+//! functions `algorithm(&model, &mut data, q, ...)` named as in Featherstone's *Rigid Body
+//! Dynamics Algorithms*: [`forward_kinematics`], [`frame_jacobian`], [`rnea`], [`gravity`],
+//! [`crba`], [`coriolis_matrix`], [`aba`], [`minv`], [`task_inertia`]. After [`Data::new`] none
+//! of them allocates.
+//!
+//! Conventions: spatial vectors in base coordinates at the base origin, motion (v, ω), force
+//! (f, n); Jacobian rows (v, ω) of the frame origin, as Pinocchio's `LOCAL_WORLD_ALIGNED`.
+
+mod aba;
+pub mod builtin;
+mod crba;
+mod data;
+mod energy;
+mod error;
+mod kinematics;
+pub mod linalg;
+mod model;
+mod rnea;
+pub mod spatial;
+mod urdf;
+
+pub use aba::aba;
+pub use crba::{coriolis_matrix, crba, factor_mass_matrix, minv};
+pub use data::Data;
+pub use energy::{kinetic_energy, potential_energy, task_inertia, Directions};
+pub use error::{Location, ModelError};
+pub use kinematics::{
+    body_velocities, compute_frame_jacobian, forward_kinematics, frame_jacobian, frame_jdot_qdot,
+    frame_pose, joint_transform, update_frame_poses, Reference,
+};
+pub use linalg::NotPositiveDefinite;
+pub use model::{Frame, Joint, JointLimits, JointType, Model};
+pub use rnea::{coriolis_torque, gravity, nonlinear_effects, rnea};
+pub use spatial::{Force, Inertia, Motion, Pose, SpatialInertia};
+pub use urdf::{load_urdf_file, load_urdf_str};

@@ -1,0 +1,176 @@
+//! The constant robot [`Model`]: joints, body inertias, frames and limits.
+
+use crate::error::ModelError;
+use crate::spatial::{Inertia, Pose};
+use nalgebra::{DVector, Vector3};
+
+/// The kind of a one-degree-of-freedom joint.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum JointType {
+    /// Rotation about the axis (URDF `revolute` and `continuous`).
+    Revolute,
+    /// Translation along the axis (URDF `prismatic`).
+    Prismatic,
+}
+
+/// Position, velocity and effort limits of one joint (±∞ where the URDF gives none).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointLimits {
+    /// Lower position limit [rad or m].
+    pub lower: f64,
+    /// Upper position limit [rad or m].
+    pub upper: f64,
+    /// Velocity limit [rad/s or m/s].
+    pub velocity: f64,
+    /// Effort limit [N·m or N].
+    pub effort: f64,
+}
+
+impl JointLimits {
+    /// No limits at all.
+    pub fn unlimited() -> Self {
+        Self {
+            lower: f64::NEG_INFINITY,
+            upper: f64::INFINITY,
+            velocity: f64::INFINITY,
+            effort: f64::INFINITY,
+        }
+    }
+}
+
+/// One moving joint; joint `i` moves body `i`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Joint {
+    /// The URDF joint name.
+    pub name: String,
+    /// Revolute or prismatic.
+    pub joint_type: JointType,
+    /// Unit axis in the joint frame.
+    pub axis: Vector3<f64>,
+    /// `Some(k)` when the axis is exactly +e_k: the rotation is then built from one sine/cosine pair.
+    pub aligned: Option<usize>,
+    /// The parent body, `None` for the fixed base.
+    pub parent: Option<usize>,
+    /// Placement of the joint frame in the parent body frame at q = 0 (Featherstone's X_T).
+    pub placement: Pose,
+    /// Limits.
+    pub limits: JointLimits,
+    /// Viscous damping coefficient from URDF `<dynamics damping>` [N·m·s/rad].
+    pub damping: f64,
+    /// Coulomb friction from URDF `<dynamics friction>` [N·m].
+    pub friction: f64,
+}
+
+/// A named frame rigidly attached to a body (or to the base).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Frame {
+    /// The frame name (a URDF link name, or one added with [`Model::add_frame`]).
+    pub name: String,
+    /// The body it is attached to; `None` for the base.
+    pub body: Option<usize>,
+    /// Its placement in that body's frame.
+    pub placement: Pose,
+}
+
+/// A fixed-base kinematic tree with one-degree-of-freedom joints. Constant after loading;
+/// every algorithm reads it and writes only to a [`Data`](crate::Data).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Model {
+    /// Robot name.
+    pub name: String,
+    /// Where the model came from (a path or `<built-in NAME>`), used in messages.
+    pub source: String,
+    /// Moving joints in topological order: `joints[i].parent < Some(i)`.
+    pub joints: Vec<Joint>,
+    /// Body inertias in body frames (links merged across fixed joints).
+    pub inertias: Vec<Inertia>,
+    /// Named frames.
+    pub frames: Vec<Frame>,
+    /// Gravity in the base frame [m/s²].
+    pub gravity: Vector3<f64>,
+}
+
+impl Model {
+    /// Number of degrees of freedom n (= dim q = dim q̇).
+    #[inline]
+    pub fn nv(&self) -> usize {
+        self.joints.len()
+    }
+
+    /// The index of the frame called `name`.
+    pub fn frame_id(&self, name: &str) -> Result<usize, ModelError> {
+        self.frames
+            .iter()
+            .position(|f| f.name == name)
+            .ok_or_else(|| ModelError::UnknownFrame {
+                name: name.to_string(),
+                available: self
+                    .frames
+                    .iter()
+                    .map(|f| f.name.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", "),
+            })
+    }
+
+    /// Adds (or, if the name exists, moves) a frame at `placement` in the frame `parent`.
+    pub fn add_frame(
+        &mut self,
+        name: &str,
+        parent: &str,
+        placement: Pose,
+    ) -> Result<usize, ModelError> {
+        let p = &self.frames[self.frame_id(parent)?];
+        let frame = Frame {
+            name: name.to_string(),
+            body: p.body,
+            placement: p.placement.compose(&placement),
+        };
+        match self.frames.iter().position(|f| f.name == name) {
+            Some(i) => {
+                self.frames[i] = frame;
+                Ok(i)
+            }
+            None => {
+                self.frames.push(frame);
+                Ok(self.frames.len() - 1)
+            }
+        }
+    }
+
+    /// Whether body `j` is body `i` or one of its ancestors (joint j moves body i).
+    #[inline]
+    pub fn supports(&self, j: usize, i: usize) -> bool {
+        let mut k = Some(i);
+        while let Some(b) = k {
+            if b == j {
+                return true;
+            }
+            if b < j {
+                return false;
+            }
+            k = self.joints[b].parent;
+        }
+        false
+    }
+
+    /// Effort limits as a vector [N·m or N].
+    pub fn effort_limits(&self) -> DVector<f64> {
+        DVector::from_iterator(self.nv(), self.joints.iter().map(|j| j.limits.effort))
+    }
+
+    /// Lower position limits.
+    pub fn lower_limits(&self) -> DVector<f64> {
+        DVector::from_iterator(self.nv(), self.joints.iter().map(|j| j.limits.lower))
+    }
+
+    /// Upper position limits.
+    pub fn upper_limits(&self) -> DVector<f64> {
+        DVector::from_iterator(self.nv(), self.joints.iter().map(|j| j.limits.upper))
+    }
+
+    /// Total mass of the moving bodies.
+    pub fn mass(&self) -> f64 {
+        self.inertias.iter().map(|i| i.mass).sum()
+    }
+}

@@ -1,0 +1,402 @@
+//! Spatial algebra (Featherstone, *Rigid Body Dynamics Algorithms*, ch. 2), with Pinocchio's
+//! ordering: a motion is (linear v, angular ω), a force is (linear f, angular n).
+//!
+//! All algorithms of this crate work in the base (world) frame, with spatial vectors expressed
+//! at the base origin. That choice makes composite and articulated inertias plain sums: no
+//! coordinate transform is needed between a body and its parent.
+
+use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+
+/// A rigid transform: `x ↦ R x + p`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pose {
+    /// Rotation matrix R ∈ SO(3).
+    pub rotation: Matrix3<f64>,
+    /// Translation p.
+    pub translation: Vector3<f64>,
+}
+
+impl Pose {
+    /// The identity transform.
+    pub fn identity() -> Self {
+        Self {
+            rotation: Matrix3::identity(),
+            translation: Vector3::zeros(),
+        }
+    }
+
+    /// The URDF pose: translation `xyz` and rotation R = Rz(yaw) Ry(pitch) Rx(roll).
+    pub fn from_xyz_rpy(xyz: [f64; 3], rpy: [f64; 3]) -> Self {
+        Self {
+            rotation: rpy_to_matrix(rpy),
+            translation: Vector3::from(xyz),
+        }
+    }
+
+    /// Composition `self ∘ other`: (R₁R₂, R₁p₂ + p₁).
+    #[inline]
+    pub fn compose(&self, other: &Pose) -> Pose {
+        Pose {
+            rotation: self.rotation * other.rotation,
+            translation: self.rotation * other.translation + self.translation,
+        }
+    }
+
+    /// The inverse transform (Rᵀ, −Rᵀp).
+    pub fn inverse(&self) -> Pose {
+        let rt = self.rotation.transpose();
+        Pose {
+            rotation: rt,
+            translation: -(rt * self.translation),
+        }
+    }
+
+    /// Applies the transform to a point: R x + p.
+    #[inline]
+    pub fn act(&self, x: &Vector3<f64>) -> Vector3<f64> {
+        self.rotation * x + self.translation
+    }
+}
+
+/// R = Rz(y) Ry(p) Rx(r), the URDF convention for `rpy`.
+pub fn rpy_to_matrix([r, p, y]: [f64; 3]) -> Matrix3<f64> {
+    let (sr, cr) = r.sin_cos();
+    let (sp, cp) = p.sin_cos();
+    let (sy, cy) = y.sin_cos();
+    Matrix3::new(
+        cy * cp,
+        cy * sp * sr - sy * cr,
+        cy * sp * cr + sy * sr,
+        sy * cp,
+        sy * sp * sr + cy * cr,
+        sy * sp * cr - cy * sr,
+        -sp,
+        cp * sr,
+        cp * cr,
+    )
+}
+
+/// Rodrigues' formula: the rotation by `angle` about the unit axis `a`,
+/// R = I + sin θ [a]× + (1 − cos θ) [a]×².
+pub fn axis_angle_to_matrix(a: &Vector3<f64>, angle: f64) -> Matrix3<f64> {
+    let (s, c) = angle.sin_cos();
+    let t = 1.0 - c;
+    Matrix3::new(
+        c + t * a.x * a.x,
+        t * a.x * a.y - s * a.z,
+        t * a.x * a.z + s * a.y,
+        t * a.x * a.y + s * a.z,
+        c + t * a.y * a.y,
+        t * a.y * a.z - s * a.x,
+        t * a.x * a.z - s * a.y,
+        t * a.y * a.z + s * a.x,
+        c + t * a.z * a.z,
+    )
+}
+
+/// The skew-symmetric matrix [v]× with [v]× w = v × w.
+#[inline]
+pub fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
+    Matrix3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
+}
+
+/// A spatial motion vector (twist) at the base origin: (v, ω).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Motion {
+    /// Linear part: the velocity of the body point at the base origin.
+    pub lin: Vector3<f64>,
+    /// Angular part ω.
+    pub ang: Vector3<f64>,
+}
+
+/// A spatial force vector (wrench) at the base origin: (f, n).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Force {
+    /// Linear part f.
+    pub lin: Vector3<f64>,
+    /// Moment n about the base origin.
+    pub ang: Vector3<f64>,
+}
+
+impl Motion {
+    /// The zero motion.
+    pub fn zeros() -> Self {
+        Self::default()
+    }
+
+    /// Motion cross product m₁ × m₂ = (ω₁ × v₂ + v₁ × ω₂, ω₁ × ω₂) (Featherstone 2.31).
+    #[inline]
+    pub fn cross(&self, m: &Motion) -> Motion {
+        Motion {
+            lin: self.ang.cross(&m.lin) + self.lin.cross(&m.ang),
+            ang: self.ang.cross(&m.ang),
+        }
+    }
+
+    /// Force cross product m ×* f = (ω × f, ω × n + v × f) (Featherstone 2.32).
+    #[inline]
+    pub fn cross_force(&self, f: &Force) -> Force {
+        Force {
+            lin: self.ang.cross(&f.lin),
+            ang: self.ang.cross(&f.ang) + self.lin.cross(&f.lin),
+        }
+    }
+
+    /// Power of a force on this motion: f·v + n·ω.
+    #[inline]
+    pub fn dot(&self, f: &Force) -> f64 {
+        self.lin.dot(&f.lin) + self.ang.dot(&f.ang)
+    }
+
+    /// Scales the motion.
+    #[inline]
+    pub fn scale(&self, s: f64) -> Motion {
+        Motion {
+            lin: self.lin * s,
+            ang: self.ang * s,
+        }
+    }
+
+    /// `self + m`.
+    #[inline]
+    pub fn add(&self, m: &Motion) -> Motion {
+        Motion {
+            lin: self.lin + m.lin,
+            ang: self.ang + m.ang,
+        }
+    }
+
+    /// The 6-vector (v, ω).
+    #[inline]
+    pub fn to_vector(&self) -> Vector6<f64> {
+        Vector6::new(
+            self.lin.x, self.lin.y, self.lin.z, self.ang.x, self.ang.y, self.ang.z,
+        )
+    }
+
+    /// From the 6-vector (v, ω).
+    #[inline]
+    pub fn from_vector(x: &Vector6<f64>) -> Self {
+        Self {
+            lin: Vector3::new(x[0], x[1], x[2]),
+            ang: Vector3::new(x[3], x[4], x[5]),
+        }
+    }
+
+    /// The velocity of the body point at `p`: v + ω × p.
+    #[inline]
+    pub fn velocity_at(&self, p: &Vector3<f64>) -> Vector3<f64> {
+        self.lin + self.ang.cross(p)
+    }
+}
+
+impl Force {
+    /// The zero force.
+    pub fn zeros() -> Self {
+        Self::default()
+    }
+
+    /// `self + f`.
+    #[inline]
+    pub fn add(&self, f: &Force) -> Force {
+        Force {
+            lin: self.lin + f.lin,
+            ang: self.ang + f.ang,
+        }
+    }
+
+    /// `self − f`.
+    #[inline]
+    pub fn sub(&self, f: &Force) -> Force {
+        Force {
+            lin: self.lin - f.lin,
+            ang: self.ang - f.ang,
+        }
+    }
+
+    /// The 6-vector (f, n).
+    #[inline]
+    pub fn to_vector(&self) -> Vector6<f64> {
+        Vector6::new(
+            self.lin.x, self.lin.y, self.lin.z, self.ang.x, self.ang.y, self.ang.z,
+        )
+    }
+
+    /// From the 6-vector (f, n).
+    #[inline]
+    pub fn from_vector(x: &Vector6<f64>) -> Self {
+        Self {
+            lin: Vector3::new(x[0], x[1], x[2]),
+            ang: Vector3::new(x[3], x[4], x[5]),
+        }
+    }
+
+    /// The pure force `f` applied at the point `p`: (f, p × f).
+    #[inline]
+    pub fn at_point(f: &Vector3<f64>, p: &Vector3<f64>) -> Self {
+        Self {
+            lin: *f,
+            ang: p.cross(f),
+        }
+    }
+}
+
+/// The inertial parameters of a body in its own frame: mass m, centre of mass c and the
+/// rotational inertia I_c about the centre of mass.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inertia {
+    /// Mass m [kg].
+    pub mass: f64,
+    /// Centre of mass c [m], in the body frame.
+    pub com: Vector3<f64>,
+    /// Rotational inertia about the centre of mass [kg·m²], in the body frame.
+    pub inertia_com: Matrix3<f64>,
+}
+
+impl Inertia {
+    /// A massless body.
+    pub fn zero() -> Self {
+        Self {
+            mass: 0.0,
+            com: Vector3::zeros(),
+            inertia_com: Matrix3::zeros(),
+        }
+    }
+
+    /// This inertia seen in the frame `X` maps from: mass, X c, R I_c Rᵀ.
+    pub fn transformed(&self, x: &Pose) -> Inertia {
+        Inertia {
+            mass: self.mass,
+            com: x.act(&self.com),
+            inertia_com: x.rotation * self.inertia_com * x.rotation.transpose(),
+        }
+    }
+
+    /// The sum of two inertias (parallel-axis theorem), the inertia of the rigid union.
+    pub fn merged(&self, other: &Inertia) -> Inertia {
+        let m = self.mass + other.mass;
+        if m <= 0.0 {
+            return Inertia {
+                mass: 0.0,
+                com: Vector3::zeros(),
+                inertia_com: self.inertia_com + other.inertia_com,
+            };
+        }
+        let c = (self.com * self.mass + other.com * other.mass) / m;
+        let shift = |i: &Inertia| {
+            let d = i.com - c;
+            i.inertia_com + (Matrix3::identity() * d.dot(&d) - d * d.transpose()) * i.mass
+        };
+        Inertia {
+            mass: m,
+            com: c,
+            inertia_com: shift(self) + shift(other),
+        }
+    }
+}
+
+/// A spatial inertia at the base origin, in base coordinates: mass m, first moment h = m c and
+/// rotational inertia about the origin I_O = I_c + m([c]ᵀ[c]). Sums of these are composite inertias.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpatialInertia {
+    /// Mass m.
+    pub mass: f64,
+    /// First moment of mass h = m c.
+    pub h: Vector3<f64>,
+    /// Rotational inertia about the origin.
+    pub inertia_o: Matrix3<f64>,
+}
+
+impl SpatialInertia {
+    /// The zero inertia.
+    pub fn zeros() -> Self {
+        Self {
+            mass: 0.0,
+            h: Vector3::zeros(),
+            inertia_o: Matrix3::zeros(),
+        }
+    }
+
+    /// The body inertia `i` of a body at pose `x`, expressed at the base origin.
+    #[inline]
+    pub fn from_body(i: &Inertia, x: &Pose) -> Self {
+        let c = x.act(&i.com);
+        let r = &x.rotation;
+        let ic = r * i.inertia_com * r.transpose();
+        let h = c * i.mass;
+        // m [c]ᵀ[c] = m (cᵀc I − c cᵀ)
+        let cc = c.dot(&h);
+        let mut io = ic - h * c.transpose();
+        io[(0, 0)] += cc;
+        io[(1, 1)] += cc;
+        io[(2, 2)] += cc;
+        Self {
+            mass: i.mass,
+            h,
+            inertia_o: io,
+        }
+    }
+
+    /// The momentum I v = (m v + ω × h, I_O ω + h × v).
+    #[inline]
+    pub fn apply(&self, m: &Motion) -> Force {
+        Force {
+            lin: m.lin * self.mass + m.ang.cross(&self.h),
+            ang: self.inertia_o * m.ang + self.h.cross(&m.lin),
+        }
+    }
+
+    /// `self += other`.
+    #[inline]
+    pub fn add_assign(&mut self, other: &SpatialInertia) {
+        self.mass += other.mass;
+        self.h += other.h;
+        self.inertia_o += other.inertia_o;
+    }
+
+    /// The 6×6 matrix [[m I, −[h]×], [[h]×, I_O]] acting on (v, ω).
+    pub fn to_matrix(&self) -> Matrix6<f64> {
+        let hx = skew(&self.h);
+        let mut out = Matrix6::zeros();
+        out.fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&(Matrix3::identity() * self.mass));
+        out.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-hx));
+        out.fixed_view_mut::<3, 3>(3, 0).copy_from(&hx);
+        out.fixed_view_mut::<3, 3>(3, 3).copy_from(&self.inertia_o);
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rpy_matches_rodrigues_composition() {
+        let rpy = [0.3, -0.7, 1.9];
+        let r = axis_angle_to_matrix(&Vector3::z(), rpy[2])
+            * axis_angle_to_matrix(&Vector3::y(), rpy[1])
+            * axis_angle_to_matrix(&Vector3::x(), rpy[0]);
+        assert!((rpy_to_matrix(rpy) - r).norm() < 1e-14);
+    }
+
+    #[test]
+    fn spatial_inertia_matches_its_matrix() {
+        let i = Inertia {
+            mass: 2.5,
+            com: Vector3::new(0.1, -0.2, 0.3),
+            inertia_com: Matrix3::new(0.3, 0.01, 0.02, 0.01, 0.2, -0.03, 0.02, -0.03, 0.25),
+        };
+        let x = Pose::from_xyz_rpy([0.4, 0.5, -0.6], [0.2, 0.3, -0.4]);
+        let si = SpatialInertia::from_body(&i, &x);
+        let m = Motion {
+            lin: Vector3::new(0.3, -1.0, 2.0),
+            ang: Vector3::new(-0.5, 0.7, 0.1),
+        };
+        let f = si.apply(&m).to_vector();
+        let f2 = si.to_matrix() * m.to_vector();
+        assert!((f - f2).norm() < 1e-13);
+        let mat = si.to_matrix();
+        assert!((mat - mat.transpose()).norm() < 1e-14);
+    }
+}

@@ -1,0 +1,184 @@
+//! Agreement with Pinocchio 4.1 on ≥ 20 random states of the iiwa7 and of an awkward arm
+//! (fixtures made by `scripts/make_rbd_fixtures.py`).
+
+use nalgebra::{DMatrix, DVector};
+use rbd::*;
+use serde_json::Value;
+
+const TOL: f64 = 1e-9;
+
+fn fixture(name: &str) -> Value {
+    let path = format!(
+        "{}/../../fixtures/rbd/{name}.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    serde_json::from_str(&std::fs::read_to_string(&path).expect("fixture exists")).unwrap()
+}
+
+fn vector(v: &Value) -> DVector<f64> {
+    DVector::from_iterator(
+        v.as_array().unwrap().len(),
+        v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()),
+    )
+}
+
+fn matrix(v: &Value) -> DMatrix<f64> {
+    let rows: Vec<DVector<f64>> = v.as_array().unwrap().iter().map(vector).collect();
+    DMatrix::from_fn(rows.len(), rows[0].len(), |i, j| rows[i][j])
+}
+
+/// |a − b| ≤ TOL · max(1, |b|) elementwise: relative, absolute near zero.
+fn close(what: &str, state: usize, got: &[f64], want: &[f64]) {
+    assert_eq!(got.len(), want.len(), "{what}: length");
+    for (k, (g, w)) in got.iter().zip(want).enumerate() {
+        assert!(
+            (g - w).abs() <= TOL * w.abs().max(1.0),
+            "state {state}: {what}[{k}] = {g}, Pinocchio says {w} (diff {:e})",
+            g - w
+        );
+    }
+}
+
+fn close_m(what: &str, state: usize, got: &DMatrix<f64>, want: &DMatrix<f64>) {
+    assert_eq!(got.shape(), want.shape(), "{what}: shape");
+    close(what, state, got.as_slice(), want.as_slice());
+}
+
+fn check(model: &Model, name: &str) {
+    let fx = fixture(name);
+    let mut data = Data::new(model);
+    let names: Vec<&str> = fx["joint_names"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|n| n.as_str().unwrap())
+        .collect();
+    let ours: Vec<&str> = model.joints.iter().map(|j| j.name.as_str()).collect();
+    assert_eq!(names, ours, "joint order");
+    let tool = model.frame_id("tool").unwrap();
+    let states = fx["states"].as_array().unwrap();
+    assert!(states.len() >= 20);
+    for (s, st) in states.iter().enumerate() {
+        let (q, v, a, tau) = (
+            vector(&st["q"]),
+            vector(&st["v"]),
+            vector(&st["a"]),
+            vector(&st["tau"]),
+        );
+        forward_kinematics(model, &mut data, &q);
+        update_frame_poses(model, &mut data);
+        for (fname, pose) in st["frames"].as_object().unwrap() {
+            let f = model.frame_id(fname).unwrap();
+            let p = &data.frame_poses[f];
+            close(
+                &format!("{fname} position"),
+                s,
+                p.translation.as_slice(),
+                vector(&pose["position"]).as_slice(),
+            );
+            close_m(
+                &format!("{fname} rotation"),
+                s,
+                &DMatrix::from_column_slice(3, 3, p.rotation.as_slice()),
+                &matrix(&pose["rotation"]),
+            );
+        }
+        frame_jacobian(model, &mut data, tool, Reference::Base);
+        close_m(
+            "jacobian (base)",
+            s,
+            &data.jacobian,
+            &matrix(&st["jacobian_base"]),
+        );
+        let j_base = data.jacobian.clone();
+        frame_jacobian(model, &mut data, tool, Reference::Local);
+        close_m(
+            "jacobian (local)",
+            s,
+            &data.jacobian,
+            &matrix(&st["jacobian_local"]),
+        );
+        let jdqd = frame_jdot_qdot(model, &mut data, &q, &v, tool);
+        close(
+            "J̇q̇",
+            s,
+            jdqd.as_slice(),
+            vector(&st["jdot_qdot"]).as_slice(),
+        );
+        crba(model, &mut data, &q);
+        close_m("M", s, &data.mass_matrix, &matrix(&st["mass_matrix"]));
+        minv(model, &mut data, &q).unwrap();
+        close_m("M⁻¹", s, &data.mass_inverse, &matrix(&st["mass_inverse"]));
+        for (dirs, key) in [
+            (Directions::ALL, "task_inertia_6d"),
+            (Directions::TRANSLATION, "task_inertia_translation"),
+        ] {
+            // Λ inverts J M⁻¹ Jᵀ: both sides lose digits in proportion to its condition number.
+            let lam = task_inertia(&mut data, &j_base, dirs)
+                .unwrap()
+                .clone_owned();
+            let want = matrix(&st[key]);
+            let sv = want.singular_values();
+            let kappa = sv.max() / sv.min();
+            let scale = want.abs().max();
+            let err = (&lam - &want).abs().max();
+            assert!(
+                err <= TOL * kappa * scale,
+                "state {s}: {key} off by {err:e} (κ = {kappa:e})"
+            );
+        }
+        gravity(model, &mut data, &q);
+        close(
+            "g",
+            s,
+            data.gravity_torque.as_slice(),
+            vector(&st["gravity"]).as_slice(),
+        );
+        rnea(model, &mut data, &q, &v, &a);
+        close(
+            "RNEA",
+            s,
+            data.tau.as_slice(),
+            vector(&st["rnea"]).as_slice(),
+        );
+        nonlinear_effects(model, &mut data, &q, &v);
+        close(
+            "C q̇ + g",
+            s,
+            data.tau.as_slice(),
+            vector(&st["nonlinear_effects"]).as_slice(),
+        );
+        aba(model, &mut data, &q, &v, &tau);
+        close("ABA", s, data.ddq.as_slice(), vector(&st["aba"]).as_slice());
+        let t = kinetic_energy(model, &mut data, &q, &v);
+        close(
+            "kinetic energy",
+            s,
+            &[t],
+            &[st["kinetic_energy"].as_f64().unwrap()],
+        );
+        let u = potential_energy(model, &mut data, &q);
+        close(
+            "potential energy",
+            s,
+            &[u],
+            &[st["potential_energy"].as_f64().unwrap()],
+        );
+        // The Coriolis matrix is not unique, but C q̇ is.
+        coriolis_matrix(model, &mut data, &q, &v);
+        let cqd = &data.coriolis * &v;
+        let want = vector(&st["nonlinear_effects"]) - vector(&st["gravity"]);
+        close("C(q, q̇) q̇", s, cqd.as_slice(), want.as_slice());
+    }
+}
+
+#[test]
+fn iiwa7_agrees_with_pinocchio() {
+    check(&builtin::iiwa7(builtin::DEFAULT_TOOL_LENGTH), "iiwa7");
+}
+
+#[test]
+fn awkward_arm_agrees_with_pinocchio() {
+    let path = format!("{}/tests/models/awkward.urdf", env!("CARGO_MANIFEST_DIR"));
+    check(&load_urdf_file(path).unwrap(), "awkward");
+}

@@ -34,17 +34,17 @@ pub enum ModelError {
     /// A joint names a link that does not exist.
     #[error("{at}: {field} link \"{link}\" does not exist")]
     UnknownLink {
-        at: Location,
+        at: Box<Location>,
         field: &'static str,
         link: String,
     },
     /// Two links or two joints share a name.
     #[error("{at}: the name \"{name}\" is used twice")]
-    DuplicateName { at: Location, name: String },
+    DuplicateName { at: Box<Location>, name: String },
     /// A link is the child of two joints: the joints close a loop.
     #[error("{at}: link \"{link}\" is the child of both joints \"{first}\" and \"{second}\": kinematic loops are not supported")]
     MultipleParents {
-        at: Location,
+        at: Box<Location>,
         link: String,
         first: String,
         second: String,
@@ -64,26 +64,32 @@ pub enum ModelError {
     },
     /// A joint type this crate does not model.
     #[error("{at}: joint type \"{joint_type}\" is not supported (supported: revolute, continuous, prismatic, fixed)")]
-    UnsupportedJoint { at: Location, joint_type: String },
+    UnsupportedJoint {
+        at: Box<Location>,
+        joint_type: String,
+    },
     /// A number is NaN or infinite.
     #[error("{at}: {field} = {value} is not a finite number")]
     NonFinite {
-        at: Location,
+        at: Box<Location>,
         field: String,
         value: f64,
     },
     /// A link has a negative mass.
     #[error("{at}: mass = {value} is negative")]
-    NegativeMass { at: Location, value: f64 },
+    NegativeMass { at: Box<Location>, value: f64 },
     /// An inertia tensor is not positive semi-definite.
     #[error("{at}: inertia tensor is not positive semi-definite (eigenvalues {eigenvalues:?})")]
-    InertiaNotPsd { at: Location, eigenvalues: [f64; 3] },
+    InertiaNotPsd {
+        at: Box<Location>,
+        eigenvalues: [f64; 3],
+    },
     /// A joint axis of zero length.
     #[error("{at}: axis xyz = {axis:?} has zero length")]
-    ZeroAxis { at: Location, axis: [f64; 3] },
+    ZeroAxis { at: Box<Location>, axis: [f64; 3] },
     /// Joint limits that are inverted or negative.
     #[error("{at}: invalid limit: {message}")]
-    BadLimit { at: Location, message: String },
+    BadLimit { at: Box<Location>, message: String },
     /// A frame name the model does not have.
     #[error("unknown frame \"{name}\"; the model has: {available}")]
     UnknownFrame { name: String, available: String },

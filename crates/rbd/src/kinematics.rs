@@ -2,7 +2,7 @@
 
 use crate::data::Data;
 use crate::model::{Joint, JointType, Model};
-use crate::spatial::{axis_angle_to_matrix, Motion, Pose};
+use crate::spatial::{axis_angle_to_matrix, axis_angle_to_matrix_sc, Motion, Pose};
 use nalgebra::{DVector, Vector3, Vector6};
 
 /// The frame in which a frame Jacobian is expressed.
@@ -48,24 +48,73 @@ pub fn joint_transform(joint: &Joint, q: f64) -> Pose {
     }
 }
 
-/// Forward kinematics: body poses ⁰Xᵢ = ⁰X_λ(i) · λXᵢ(qᵢ) and the joint motion subspaces in base
-/// coordinates, Sᵢ = (pᵢ × zᵢ, zᵢ) for a revolute joint with world axis zᵢ through pᵢ, (zᵢ, 0)
-/// for a prismatic one. Writes `data.body_poses` and `data.motion_subspace`.
+/// sin and cos of one angle with one range reduction (glibc's `sincos`, where available).
+#[inline]
+fn sin_cos(x: f64) -> (f64, f64) {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    {
+        extern "C" {
+            fn sincos(x: f64, s: *mut f64, c: *mut f64);
+        }
+        let (mut s, mut c) = (0.0, 0.0);
+        // SAFETY: glibc's sincos writes exactly one f64 through each pointer.
+        unsafe { sincos(x, &mut s, &mut c) };
+        (s, c)
+    }
+    #[cfg(not(all(target_os = "linux", target_env = "gnu")))]
+    {
+        x.sin_cos()
+    }
+}
+
+/// Forward kinematics: body poses ⁰Xᵢ = ⁰X_λ(i) · X_T · X_J(qᵢ) and the joint motion subspaces
+/// in base coordinates, Sᵢ = (pᵢ × zᵢ, zᵢ) for a revolute joint with world axis zᵢ through pᵢ,
+/// (zᵢ, 0) for a prismatic one. Writes `data.body_poses` and `data.motion_subspace`.
 pub fn forward_kinematics(model: &Model, data: &mut Data, q: &DVector<f64>) {
     assert_eq!(q.len(), model.nv(), "q has the wrong length");
+    let identity = Pose::identity();
     for (i, joint) in model.joints.iter().enumerate() {
-        let local = joint_transform(joint, q[i]);
-        let pose = match joint.parent {
-            Some(p) => data.body_poses[p].compose(&local),
-            None => local,
+        let parent = match joint.parent {
+            Some(p) => &data.body_poses[p],
+            None => &identity,
         };
-        let z = match joint.aligned {
-            Some(k) => pose.rotation.column(k).into_owned(),
-            None => pose.rotation * joint.axis,
+        let xt = &joint.placement;
+        let mut p = parent.rotation * xt.translation + parent.translation;
+        // (R_λ R_T) R_J(q), skipping R_T when it is the identity (the common case).
+        let r_base = if joint.placement_is_translation {
+            parent.rotation
+        } else {
+            parent.rotation * xt.rotation
+        };
+        let (rotation, z) = match joint.joint_type {
+            JointType::Revolute => {
+                let (s, c) = sin_cos(q[i]);
+                match joint.aligned {
+                    Some(k) => {
+                        // R_k(q) only mixes the two other columns.
+                        let (a, b) = ((k + 1) % 3, (k + 2) % 3);
+                        let mut r = r_base;
+                        let ca = r_base.column(a);
+                        let cb = r_base.column(b);
+                        r.set_column(a, &(ca * c + cb * s));
+                        r.set_column(b, &(cb * c - ca * s));
+                        (r, r_base.column(k).into_owned())
+                    }
+                    None => (
+                        r_base * axis_angle_to_matrix_sc(&joint.axis, s, c),
+                        r_base * joint.axis,
+                    ),
+                }
+            }
+            JointType::Prismatic => {
+                let z = r_base * joint.axis;
+                p += z * q[i];
+                (r_base, z)
+            }
         };
         data.motion_subspace[i] = match joint.joint_type {
             JointType::Revolute => Motion {
-                lin: pose.translation.cross(&z),
+                lin: p.cross(&z),
                 ang: z,
             },
             JointType::Prismatic => Motion {
@@ -73,7 +122,10 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, q: &DVector<f64>) {
                 ang: Vector3::zeros(),
             },
         };
-        data.body_poses[i] = pose;
+        data.body_poses[i] = Pose {
+            rotation,
+            translation: p,
+        };
     }
 }
 
@@ -102,7 +154,9 @@ pub fn update_frame_poses(model: &Model, data: &mut Data) {
 pub fn frame_jacobian(model: &Model, data: &mut Data, frame: usize, reference: Reference) -> Pose {
     let pose = frame_pose(model, data, frame);
     let p = pose.translation;
-    data.jacobian.fill(0.0);
+    // Column-major 6 × n: column j is the slice [6j, 6j + 6).
+    let jac = data.jacobian.as_mut_slice();
+    jac.fill(0.0);
     let mut k = model.frames[frame].body;
     while let Some(j) = k {
         let s = &data.motion_subspace[j];
@@ -111,13 +165,9 @@ pub fn frame_jacobian(model: &Model, data: &mut Data, frame: usize, reference: R
             Reference::Base => (v, s.ang),
             Reference::Local => (pose.rotation.tr_mul(&v), pose.rotation.tr_mul(&s.ang)),
         };
-        let mut col = data.jacobian.column_mut(j);
-        col[0] = v.x;
-        col[1] = v.y;
-        col[2] = v.z;
-        col[3] = w.x;
-        col[4] = w.y;
-        col[5] = w.z;
+        let col = &mut jac[6 * j..6 * j + 6];
+        col[..3].copy_from_slice(v.as_slice());
+        col[3..].copy_from_slice(w.as_slice());
         k = model.joints[j].parent;
     }
     pose

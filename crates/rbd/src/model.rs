@@ -53,6 +53,8 @@ pub struct Joint {
     pub parent: Option<usize>,
     /// Placement of the joint frame in the parent body frame at q = 0 (Featherstone's X_T).
     pub placement: Pose,
+    /// Whether `placement` has the identity rotation (lets kinematics skip a product).
+    pub placement_is_translation: bool,
     /// Limits.
     pub limits: JointLimits,
     /// Viscous damping coefficient from URDF `<dynamics damping>` [N·m·s/rad].

@@ -80,6 +80,12 @@ pub fn rpy_to_matrix([r, p, y]: [f64; 3]) -> Matrix3<f64> {
 /// R = I + sin θ [a]× + (1 − cos θ) [a]×².
 pub fn axis_angle_to_matrix(a: &Vector3<f64>, angle: f64) -> Matrix3<f64> {
     let (s, c) = angle.sin_cos();
+    axis_angle_to_matrix_sc(a, s, c)
+}
+
+/// Rodrigues' formula from s = sin θ and c = cos θ.
+#[inline]
+pub fn axis_angle_to_matrix_sc(a: &Vector3<f64>, s: f64, c: f64) -> Matrix3<f64> {
     let t = 1.0 - c;
     Matrix3::new(
         c + t * a.x * a.x,

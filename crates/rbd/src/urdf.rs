@@ -33,12 +33,12 @@ struct Builder<'a> {
 }
 
 impl Builder<'_> {
-    fn at(&self, tag: &str, name: &str) -> Location {
-        Location {
+    fn at(&self, tag: &str, name: &str) -> Box<Location> {
+        Box::new(Location {
             file: self.source.to_string(),
             element: format!("{tag} \"{name}\""),
             line: line_of(self.text, tag, name),
-        }
+        })
     }
 
     fn finite(&self, tag: &str, name: &str, field: &str, v: &[f64]) -> Result<(), ModelError> {
@@ -309,6 +309,7 @@ impl Builder<'_> {
             aligned: (0..3).find(|&k| axis[k] == 1.0),
             parent,
             placement,
+            placement_is_translation: placement.rotation == nalgebra::Matrix3::identity(),
             limits: self.limits(j, &j.joint_type)?,
             damping: dynamics.map_or(0.0, |d| d.damping),
             friction: dynamics.map_or(0.0, |d| d.friction),

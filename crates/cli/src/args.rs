@@ -1,0 +1,103 @@
+//! Argument helpers shared by the subcommands: robot selection and joint-vector parsing.
+
+use anyhow::{bail, Context, Result};
+use nalgebra::DVector;
+use rbd::{builtin, JointType, Model};
+
+/// `iiwa7`, `planar3r` or a path to a URDF file.
+pub fn load_model(spec: &str, tool_length: f64) -> Result<Model> {
+    match spec {
+        "iiwa7" => Ok(builtin::iiwa7(tool_length)),
+        "planar3r" => Ok(builtin::planar3r()),
+        path => {
+            if !std::path::Path::new(path).exists() {
+                bail!("--model: \"{path}\" is neither a built-in robot (iiwa7, planar3r) nor an existing URDF file");
+            }
+            Ok(rbd::load_urdf_file(path)?)
+        }
+    }
+}
+
+/// The default frame: `tool` if the model has one, else its last frame.
+pub fn default_frame(model: &Model) -> String {
+    model
+        .frame_id("tool")
+        .map(|_| "tool".to_string())
+        .unwrap_or_else(|_| {
+            model
+                .frames
+                .last()
+                .expect("a model has frames")
+                .name
+                .clone()
+        })
+}
+
+/// The default configuration: the paper's q0 for the iiwa7, zeros otherwise.
+pub fn default_q(model: &Model) -> DVector<f64> {
+    if model.name == "iiwa7" && model.nv() == 7 {
+        builtin::iiwa7_q0()
+    } else {
+        DVector::zeros(model.nv())
+    }
+}
+
+/// Parses `V,V,...` with one value per joint; degrees (deg/s) for revolute joints unless `rad`,
+/// metres (m/s) for prismatic ones. `flag` names the option in errors.
+pub fn joint_vector(flag: &str, text: &str, model: &Model, rad: bool) -> Result<DVector<f64>> {
+    let values: Vec<f64> = text
+        .split(',')
+        .map(|s| {
+            let s = s.trim();
+            let v: f64 = s
+                .parse()
+                .with_context(|| format!("{flag}: \"{s}\" is not a number"))?;
+            if !v.is_finite() {
+                bail!("{flag}: value \"{s}\" is not finite");
+            }
+            Ok(v)
+        })
+        .collect::<Result<_>>()?;
+    if values.len() != model.nv() {
+        bail!(
+            "{flag}: expected {} values (one per joint of {}: {}), got {}",
+            model.nv(),
+            model.name,
+            model
+                .joints
+                .iter()
+                .map(|j| j.name.as_str())
+                .collect::<Vec<_>>()
+                .join(", "),
+            values.len()
+        );
+    }
+    Ok(DVector::from_iterator(
+        values.len(),
+        values.iter().zip(&model.joints).map(|(v, j)| {
+            if rad || j.joint_type == JointType::Prismatic {
+                *v
+            } else {
+                v.to_radians()
+            }
+        }),
+    ))
+}
+
+/// A comma-separated list of `n` finite numbers (gains).
+pub fn numbers(flag: &str, text: &str, n: usize) -> Result<Vec<f64>> {
+    let v: Vec<f64> = text
+        .split(',')
+        .map(|s| {
+            s.trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .with_context(|| format!("{flag}: \"{}\" is not a finite number", s.trim()))
+        })
+        .collect::<Result<_>>()?;
+    if v.len() != n {
+        bail!("{flag}: expected {n} values, got {}", v.len());
+    }
+    Ok(v)
+}

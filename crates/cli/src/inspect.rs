@@ -1,0 +1,163 @@
+//! `redundancy inspect`: a frame's pose and Jacobian, M(q), g(q), C(q, q̇) q̇ and the natural
+//! frequencies of the joint stiffness.
+
+use crate::args::{default_frame, default_q, joint_vector, load_model, numbers};
+use anyhow::{bail, Result};
+use clap::Args;
+use nalgebra::{DMatrix, DVector};
+use rbd::{Data, Model, Reference};
+use serde_json::json;
+
+/// Options of `inspect`.
+#[derive(Args, Debug)]
+pub struct InspectArgs {
+    /// Robot: iiwa7, planar3r or a URDF file.
+    #[arg(long, default_value = "iiwa7")]
+    model: String,
+    /// Frame to report (default: `tool`, or the model's last frame).
+    #[arg(long)]
+    frame: Option<String>,
+    /// Joint positions, comma-separated, degrees (metres for prismatic joints). Default: the
+    /// paper's q0 for the iiwa7, zeros otherwise.
+    #[arg(long, allow_hyphen_values = true)]
+    q: Option<String>,
+    /// Joint velocities, comma-separated, deg/s (m/s for prismatic joints). Default: zeros.
+    #[arg(long, allow_hyphen_values = true)]
+    qd: Option<String>,
+    /// Read --q and --qd in radians and rad/s.
+    #[arg(long)]
+    rad: bool,
+    /// Joint stiffness diagonal Kq [N·m/rad] for the natural frequencies. Default: the paper's
+    /// Table II Kq for a 7-joint arm, Table IV's for the planar 3R, 10 otherwise.
+    #[arg(long, allow_hyphen_values = true)]
+    kq: Option<String>,
+    /// Distance from the iiwa7 flange to the tool frame [m].
+    #[arg(long, default_value_t = rbd::builtin::DEFAULT_TOOL_LENGTH)]
+    tool_length: f64,
+    /// Print one JSON object instead of text.
+    #[arg(long)]
+    json: bool,
+}
+
+/// The paper's joint stiffness for this model (Table II for 7 joints, Table IV for 3).
+pub fn default_kq(model: &Model) -> Vec<f64> {
+    match model.nv() {
+        7 => vec![10.0, 10.0, 10.0, 10.0, 5.0, 5.0, 1.0],
+        3 => vec![5.0; 3],
+        n => vec![10.0; n],
+    }
+}
+
+/// Natural frequencies [Hz], ascending, of M⁻¹ K: the generalized eigenproblem K a = ω² M a,
+/// solved as the symmetric L⁻¹ K L⁻ᵀ with M = L Lᵀ (paper, Appendix A, eq. 22).
+pub fn natural_frequencies(mass: &DMatrix<f64>, k: &DMatrix<f64>) -> Result<Vec<f64>> {
+    let Some(chol) = mass.clone().cholesky() else {
+        bail!("the mass matrix is not positive definite");
+    };
+    let l_inv = chol
+        .l()
+        .try_inverse()
+        .ok_or_else(|| anyhow::anyhow!("singular mass matrix"))?;
+    let a = &l_inv * k * l_inv.transpose();
+    let a = (&a + a.transpose()) * 0.5;
+    let mut f: Vec<f64> = a
+        .symmetric_eigenvalues()
+        .iter()
+        .map(|l| l.max(0.0).sqrt() / (2.0 * std::f64::consts::PI))
+        .collect();
+    f.sort_by(f64::total_cmp);
+    Ok(f)
+}
+
+fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
+    (0..m.nrows())
+        .map(|i| m.row(i).iter().copied().collect())
+        .collect()
+}
+
+fn fmt_matrix(m: &DMatrix<f64>) -> String {
+    (0..m.nrows())
+        .map(|i| {
+            let r: Vec<String> = m.row(i).iter().map(|x| format!("{x:>11.5}")).collect();
+            format!("  [{}]", r.join(" "))
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+fn fmt_vector(v: &DVector<f64>) -> String {
+    let r: Vec<String> = v.iter().map(|x| format!("{x:.5}")).collect();
+    format!("[{}]", r.join(", "))
+}
+
+/// Runs `inspect`.
+pub fn run(a: &InspectArgs) -> Result<()> {
+    let model = load_model(&a.model, a.tool_length)?;
+    let frame_name = a.frame.clone().unwrap_or_else(|| default_frame(&model));
+    let frame = model.frame_id(&frame_name)?;
+    let q = match &a.q {
+        Some(t) => joint_vector("--q", t, &model, a.rad)?,
+        None => default_q(&model),
+    };
+    let qd = match &a.qd {
+        Some(t) => joint_vector("--qd", t, &model, a.rad)?,
+        None => DVector::zeros(model.nv()),
+    };
+    let kq = match &a.kq {
+        Some(t) => numbers("--kq", t, model.nv())?,
+        None => default_kq(&model),
+    };
+    if let Some(k) = kq.iter().find(|k| **k <= 0.0) {
+        bail!("--kq: stiffness {k} must be positive");
+    }
+    let mut data = Data::new(&model);
+    let pose = rbd::compute_frame_jacobian(&model, &mut data, &q, frame, Reference::Base);
+    let jacobian = data.jacobian.clone();
+    let mass = rbd::crba(&model, &mut data, &q).clone();
+    let gravity = rbd::gravity(&model, &mut data, &q).clone();
+    let coriolis = rbd::coriolis_torque(&model, &mut data, &q, &qd).clone();
+    let freqs = natural_frequencies(&mass, &DMatrix::from_diagonal(&DVector::from_vec(kq)))?;
+    let rot = DMatrix::from_column_slice(3, 3, pose.rotation.as_slice());
+    if a.json {
+        let out = json!({
+            "model": model.name,
+            "q": q.as_slice(),
+            "qd": qd.as_slice(),
+            "frame": frame_name,
+            "position": pose.translation.as_slice(),
+            "rotation": rows(&rot),
+            "jacobian": rows(&jacobian),
+            "mass_matrix": rows(&mass),
+            "gravity": gravity.as_slice(),
+            "coriolis": coriolis.as_slice(),
+            "natural_frequencies_hz": freqs,
+        });
+        println!("{}", serde_json::to_string_pretty(&out)?);
+        return Ok(());
+    }
+    println!(
+        "model {} ({} joints), frame \"{}\"",
+        model.name,
+        model.nv(),
+        frame_name
+    );
+    println!("q [rad] = {}", fmt_vector(&q));
+    println!("q̇ [rad/s] = {}", fmt_vector(&qd));
+    println!(
+        "position [m] = {}",
+        fmt_vector(&DVector::from_column_slice(pose.translation.as_slice()))
+    );
+    println!("rotation =\n{}", fmt_matrix(&rot));
+    println!(
+        "Jacobian (rows v, ω; base frame) =\n{}",
+        fmt_matrix(&jacobian)
+    );
+    println!("M(q) [kg·m²] =\n{}", fmt_matrix(&mass));
+    println!("g(q) [N·m] = {}", fmt_vector(&gravity));
+    println!("C(q,q̇)q̇ [N·m] = {}", fmt_vector(&coriolis));
+    println!(
+        "natural frequencies of M⁻¹Kq [Hz] = {}",
+        fmt_vector(&DVector::from_vec(freqs))
+    );
+    Ok(())
+}

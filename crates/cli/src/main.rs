@@ -1,0 +1,35 @@
+//! `redundancy`: inspect robots, compute impedance torques, run and reproduce the crank
+//! experiment of Hermus et al. 2021.
+
+mod args;
+mod inspect;
+
+use clap::{Parser, Subcommand};
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "redundancy",
+    version,
+    about = "Impedance control of redundant arms: the system of Hermus et al., T-RO 2021"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Pose, Jacobian, M(q), g(q), C(q,q̇)q̇ and natural frequencies of a robot at one state.
+    Inspect(inspect::InspectArgs),
+}
+
+fn main() {
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        Command::Inspect(a) => inspect::run(a),
+    };
+    if let Err(e) = result {
+        eprintln!("error: {e:#}");
+        std::process::exit(2);
+    }
+}

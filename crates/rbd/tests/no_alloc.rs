@@ -1,0 +1,64 @@
+//! After `Data::new`, the algorithms allocate nothing (counting global allocator).
+
+use nalgebra::DVector;
+use rbd::*;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+struct Counting;
+static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
+        ALLOCS.fetch_add(1, Ordering::SeqCst);
+        unsafe { System.alloc(l) }
+    }
+    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
+        unsafe { System.dealloc(p, l) }
+    }
+    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
+        ALLOCS.fetch_add(1, Ordering::SeqCst);
+        unsafe { System.realloc(p, l, n) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+#[test]
+fn algorithms_do_not_allocate() {
+    let model = builtin::iiwa7(0.06);
+    let mut data = Data::new(&model);
+    let tool = model.frame_id("tool").unwrap();
+    let q = builtin::iiwa7_q0();
+    let v = DVector::from_element(7, 0.3);
+    let a = DVector::from_element(7, -0.2);
+    compute_frame_jacobian(&model, &mut data, &q, tool, Reference::Base);
+    let jac = data.jacobian.clone();
+    let before = ALLOCS.load(Ordering::SeqCst);
+    for _ in 0..3 {
+        forward_kinematics(&model, &mut data, &q);
+        update_frame_poses(&model, &mut data);
+        frame_jacobian(&model, &mut data, tool, Reference::Base);
+        frame_jacobian(&model, &mut data, tool, Reference::Local);
+        frame_jdot_qdot(&model, &mut data, &q, &v, tool);
+        rnea(&model, &mut data, &q, &v, &a);
+        gravity(&model, &mut data, &q);
+        nonlinear_effects(&model, &mut data, &q, &v);
+        coriolis_torque(&model, &mut data, &q, &v);
+        crba(&model, &mut data, &q);
+        coriolis_matrix(&model, &mut data, &q, &v);
+        minv(&model, &mut data, &q).unwrap();
+        task_inertia(&mut data, &jac, Directions::TRANSLATION).unwrap();
+        aba(&model, &mut data, &q, &v, &a);
+        kinetic_energy(&model, &mut data, &q, &v);
+        potential_energy(&model, &mut data, &q);
+    }
+    let after = ALLOCS.load(Ordering::SeqCst);
+    assert_eq!(
+        after - before,
+        0,
+        "the algorithms allocated {} times",
+        after - before
+    );
+}

@@ -1,0 +1,167 @@
+//! Bad URDF files get a clear error naming the file, the element and the value, never a panic.
+
+use rbd::{load_urdf_file, load_urdf_str, ModelError};
+
+fn arm(joint_type: &str, extra_link: &str, mass: &str, inertia: &str, origin: &str) -> String {
+    format!(
+        r#"<robot name="t">
+  <link name="base"/>
+  <link name="a">
+    <inertial><mass value="{mass}"/><inertia {inertia}/></inertial>
+  </link>
+  {extra_link}
+  <joint name="j1" type="{joint_type}">
+    <parent link="base"/>
+    <child link="a"/>
+    <origin xyz="{origin}"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="10" velocity="1"/>
+  </joint>
+</robot>"#
+    )
+}
+
+const INERTIA: &str = r#"ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1""#;
+
+fn err(text: &str) -> String {
+    load_urdf_str(text, "bad.urdf").unwrap_err().to_string()
+}
+
+#[test]
+fn a_valid_arm_loads() {
+    let m = load_urdf_str(&arm("revolute", "", "1", INERTIA, "0 0 0.1"), "ok.urdf").unwrap();
+    assert_eq!(m.nv(), 1);
+    assert_eq!(m.joints[0].limits.effort, 10.0);
+}
+
+#[test]
+fn malformed_xml() {
+    let e = err("<robot name=\"t\"><link name=\"a\"></robot>");
+    assert!(e.contains("bad.urdf") && e.contains("malformed"), "{e}");
+}
+
+#[test]
+fn unknown_parent_or_child() {
+    let text = arm("revolute", "", "1", INERTIA, "0 0 0")
+        .replace("<child link=\"a\"/>", "<child link=\"nope\"/>");
+    let e = err(&text);
+    assert!(
+        e.contains("joint \"j1\"") && e.contains("child link \"nope\"") && e.contains("bad.urdf:7"),
+        "{e}"
+    );
+    let text = arm("revolute", "", "1", INERTIA, "0 0 0")
+        .replace("<parent link=\"base\"/>", "<parent link=\"ghost\"/>");
+    assert!(err(&text).contains("parent link \"ghost\""));
+}
+
+#[test]
+fn loops_and_roots() {
+    // b is a second root
+    let e = err(&arm(
+        "revolute",
+        "<link name=\"b\"/>",
+        "1",
+        INERTIA,
+        "0 0 0",
+    ));
+    assert!(
+        e.contains("more than one root") && e.contains("\"b\""),
+        "{e}"
+    );
+    // a closes a loop back to base: base has a parent, no root remains
+    let text = arm("revolute", "", "1", INERTIA, "0 0 0").replace(
+        "</robot>",
+        r#"<joint name="back" type="fixed"><parent link="a"/><child link="base"/></joint></robot>"#,
+    );
+    assert!(err(&text).contains("no root link"), "{}", err(&text));
+    // a link with two parent joints
+    let text = arm("revolute", "<link name=\"b\"/>", "1", INERTIA, "0 0 0").replace(
+        "</robot>",
+        r#"<joint name="j2" type="fixed"><parent link="base"/><child link="b"/></joint>
+           <joint name="j3" type="fixed"><parent link="a"/><child link="b"/></joint></robot>"#,
+    );
+    let e = err(&text);
+    assert!(
+        e.contains("\"j2\"") && e.contains("\"j3\"") && e.contains("loop"),
+        "{e}"
+    );
+}
+
+#[test]
+fn unsupported_joint_types_are_named() {
+    for ty in ["floating", "planar"] {
+        let e = err(&arm(ty, "", "1", INERTIA, "0 0 0"));
+        assert!(
+            e.contains(&format!("\"{ty}\" is not supported")) && e.contains("joint \"j1\""),
+            "{e}"
+        );
+    }
+}
+
+#[test]
+fn bad_numbers() {
+    let e = err(&arm("revolute", "", "-2", INERTIA, "0 0 0"));
+    assert!(e.contains("link \"a\"") && e.contains("mass = -2"), "{e}");
+    let e = err(&arm("revolute", "", "NaN", INERTIA, "0 0 0"));
+    assert!(
+        e.contains("mass = NaN") && e.contains("not a finite"),
+        "{e}"
+    );
+    let e = err(&arm("revolute", "", "1", INERTIA, "0 inf 0"));
+    assert!(
+        e.contains("joint \"j1\"") && e.contains("origin xyz = inf"),
+        "{e}"
+    );
+    let e = err(&arm(
+        "revolute",
+        "",
+        "1",
+        r#"ixx="1" ixy="0" ixz="0" iyy="-1" iyz="0" izz="1""#,
+        "0 0 0",
+    ));
+    assert!(
+        e.contains("link \"a\"") && e.contains("not positive semi-definite"),
+        "{e}"
+    );
+    let e = err(&arm(
+        "revolute",
+        "",
+        "1",
+        r#"ixx="1" ixy="5" ixz="0" iyy="1" iyz="0" izz="1""#,
+        "0 0 0",
+    ));
+    assert!(e.contains("not positive semi-definite"), "{e}");
+    let e = err(&arm("revolute", "", "1", INERTIA, "0 0 0")
+        .replace("axis xyz=\"0 0 1\"", "axis xyz=\"0 0 0\""));
+    assert!(e.contains("zero length"), "{e}");
+    let e = err(&arm("revolute", "", "1", INERTIA, "0 0 0")
+        .replace("lower=\"-1\" upper=\"1\"", "lower=\"1\" upper=\"-1\""));
+    assert!(e.contains("lower = 1 is above upper = -1"), "{e}");
+}
+
+#[test]
+fn missing_file_and_unknown_frame() {
+    let e = load_urdf_file("/no/such/robot.urdf").unwrap_err();
+    assert!(matches!(e, ModelError::Io { .. }) && e.to_string().contains("/no/such/robot.urdf"));
+    let m = rbd::builtin::iiwa7(0.06);
+    let e = m.frame_id("hand").unwrap_err().to_string();
+    assert!(
+        e.contains("unknown frame \"hand\"") && e.contains("tool"),
+        "{e}"
+    );
+}
+
+#[test]
+fn fixed_links_merge_into_their_parent() {
+    let m = rbd::builtin::iiwa7(0.06);
+    assert_eq!(m.nv(), 7);
+    // flange and tool are massless frames on body 6; the 23.9 kg datasheet mass minus the base.
+    assert!(
+        (m.mass() - (23.9 - 4.855658)).abs() < 0.01,
+        "mass {}",
+        m.mass()
+    );
+    let f = &m.frames[m.frame_id("tool").unwrap()];
+    assert_eq!(f.body, Some(6));
+    assert!((f.placement.translation.z - 0.095).abs() < 1e-15);
+}

@@ -13,6 +13,11 @@ use nalgebra::{DMatrix, DVector, Matrix6, Vector6};
 /// `data.mass_matrix`.
 pub fn crba<'d>(model: &Model, data: &'d mut Data, q: &DVector<f64>) -> &'d DMatrix<f64> {
     forward_kinematics(model, data, q);
+    crba_from_kinematics(model, data)
+}
+
+/// [`crba`] reusing the kinematics already in `data` (after [`forward_kinematics`] at this q).
+pub fn crba_from_kinematics<'d>(model: &Model, data: &'d mut Data) -> &'d DMatrix<f64> {
     composite_inertias(model, data);
     let m = &mut data.mass_matrix;
     for i in 0..model.nv() {

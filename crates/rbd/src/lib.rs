@@ -24,7 +24,7 @@ pub mod spatial;
 mod urdf;
 
 pub use aba::aba;
-pub use crba::{coriolis_matrix, crba, factor_mass_matrix, minv};
+pub use crba::{coriolis_matrix, crba, crba_from_kinematics, factor_mass_matrix, minv};
 pub use data::Data;
 pub use energy::{kinetic_energy, potential_energy, task_inertia, Directions};
 pub use error::{Location, ModelError};
@@ -34,6 +34,6 @@ pub use kinematics::{
 };
 pub use linalg::NotPositiveDefinite;
 pub use model::{Frame, Joint, JointLimits, JointType, Model};
-pub use rnea::{coriolis_torque, gravity, nonlinear_effects, rnea};
+pub use rnea::{coriolis_torque, gravity, gravity_from_kinematics, nonlinear_effects, rnea};
 pub use spatial::{Force, Inertia, Motion, Pose, SpatialInertia};
 pub use urdf::{load_urdf_file, load_urdf_str};

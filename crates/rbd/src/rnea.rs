@@ -91,6 +91,11 @@ fn newton_euler(
 /// mass and first moment of the subtree that joint i carries. Result in `data.gravity_torque`.
 pub fn gravity<'d>(model: &Model, data: &'d mut Data, q: &DVector<f64>) -> &'d DVector<f64> {
     forward_kinematics(model, data, q);
+    gravity_from_kinematics(model, data)
+}
+
+/// [`gravity`] reusing the kinematics already in `data` (after [`forward_kinematics`] at this q).
+pub fn gravity_from_kinematics<'d>(model: &Model, data: &'d mut Data) -> &'d DVector<f64> {
     let g = model.gravity;
     // Reuse `f` as the subtree's gravity wrench (m g, h × g).
     for i in 0..model.nv() {

@@ -1,0 +1,314 @@
+//! The [`Controller`]: measured (q, q̇, t) → commanded torque, Task 1 + N · Task 2 (15a/b),
+//! plus gravity and friction compensation from the controller's own model, saturated.
+
+use crate::impedance::{JointImpedance, Target, TaskImpedance};
+use crate::projector::{Projector, ProjectorStatus};
+use crate::trajectory::CrankTrajectory;
+use nalgebra::{DMatrix, DVector, Vector6};
+use rbd::{Data, Model, Pose, Reference};
+
+/// Friction compensation τ_f = f_c tanh(q̇ / v_s) + f_v q̇ per joint.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FrictionCompensation {
+    /// Coulomb friction f_c [N·m].
+    pub coulomb: DVector<f64>,
+    /// Viscous friction f_v [N·m·s/rad].
+    pub viscous: DVector<f64>,
+    /// Smoothing velocity v_s [rad/s].
+    pub velocity_scale: f64,
+}
+
+impl FrictionCompensation {
+    /// τ_f into `out`.
+    pub fn torque(&self, qd: &DVector<f64>, out: &mut DVector<f64>) {
+        for j in 0..qd.len() {
+            out[j] =
+                self.coulomb[j] * (qd[j] / self.velocity_scale).tanh() + self.viscous[j] * qd[j];
+        }
+    }
+}
+
+/// Where the task's target comes from.
+#[derive(Clone, Debug, PartialEq)]
+pub enum TargetSource {
+    /// A constant target.
+    Fixed(Target),
+    /// The crank trajectory.
+    Crank(CrankTrajectory),
+}
+
+impl TargetSource {
+    /// The target at time t.
+    pub fn at(&self, t: f64) -> Target {
+        match self {
+            Self::Fixed(x) => *x,
+            Self::Crank(c) => c.target(t),
+        }
+    }
+}
+
+/// A controller fault: a non-finite input or result. The command is then the safe torque.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ControlError {
+    /// An input is NaN or infinite.
+    #[error("non-finite input: {what}[{index}] = {value}")]
+    NonFiniteInput {
+        what: &'static str,
+        index: usize,
+        value: f64,
+    },
+    /// A computed torque was not finite.
+    #[error("non-finite torque in {what}[{index}]")]
+    NonFiniteResult { what: &'static str, index: usize },
+}
+
+/// The command and its parts from the last step [N·m].
+#[derive(Clone, Debug)]
+pub struct Command {
+    /// Commanded torque after saturation.
+    pub tau: DVector<f64>,
+    /// Task 1: Jᵀ f.
+    pub tau_task: DVector<f64>,
+    /// Task 2 before projection: τ_q.
+    pub tau_joint: DVector<f64>,
+    /// Task 2 projected: N τ_q.
+    pub tau_joint_projected: DVector<f64>,
+    /// Gravity compensation g(q) of the controller's model (zero if off).
+    pub tau_gravity: DVector<f64>,
+    /// Friction compensation (zero if off).
+    pub tau_friction: DVector<f64>,
+    /// The task wrench (f, m) in the controlled directions.
+    pub wrench: Vector6<f64>,
+    /// The frame's pose.
+    pub pose: Pose,
+    /// The target used.
+    pub target: Target,
+    /// The projector's status.
+    pub projector: ProjectorStatus,
+    /// Whether any joint hit its torque (or torque-rate) limit.
+    pub saturated: bool,
+}
+
+/// Task 1 (a task impedance) + N · Task 2 (a joint impedance), with compensation and limits.
+/// Owns its robot model, which may differ from the plant's. `step` allocates nothing.
+#[derive(Clone, Debug)]
+pub struct Controller {
+    model: Model,
+    data: Data,
+    /// Task 1.
+    pub task: TaskImpedance,
+    /// Task 2.
+    pub joint: JointImpedance,
+    /// The target of Task 1.
+    pub target: TargetSource,
+    /// The nullspace projector of Task 1's Jacobian.
+    pub projector: Projector,
+    /// Add g(q) of the controller's model.
+    pub gravity_compensation: bool,
+    /// Optional friction compensation.
+    pub friction: Option<FrictionCompensation>,
+    /// Per-joint torque limits [N·m] (the model's effort limits by default).
+    pub torque_limit: DVector<f64>,
+    /// Optional torque-rate limit [N·m/s], applied between steps.
+    pub torque_rate_limit: Option<f64>,
+    command: Command,
+    jt: DMatrix<f64>,
+    last_t: Option<f64>,
+    last_tau: DVector<f64>,
+    safe_gravity: DVector<f64>,
+}
+
+impl Controller {
+    /// A controller on `model` (its own model of the robot).
+    pub fn new(
+        model: Model,
+        task: TaskImpedance,
+        joint: JointImpedance,
+        target: TargetSource,
+        projector: Projector,
+    ) -> Self {
+        let n = model.nv();
+        let data = Data::new(&model);
+        let z = || DVector::zeros(n);
+        Self {
+            torque_limit: model.effort_limits(),
+            data,
+            task,
+            joint,
+            target,
+            projector,
+            gravity_compensation: true,
+            friction: None,
+            torque_rate_limit: None,
+            command: Command {
+                tau: z(),
+                tau_task: z(),
+                tau_joint: z(),
+                tau_joint_projected: z(),
+                tau_gravity: z(),
+                tau_friction: z(),
+                wrench: Vector6::zeros(),
+                pose: Pose::identity(),
+                target: Target::fixed(Default::default(), nalgebra::Matrix3::identity()),
+                projector: ProjectorStatus::default(),
+                saturated: false,
+            },
+            jt: DMatrix::zeros(6, n),
+            last_t: None,
+            last_tau: z(),
+            safe_gravity: z(),
+            model,
+        }
+    }
+
+    /// The controller's robot model.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// The last command (the safe torque after an error).
+    pub fn command(&self) -> &Command {
+        &self.command
+    }
+
+    /// The nullspace projector N of the last step.
+    pub fn nullspace_projector(&self) -> &DMatrix<f64> {
+        self.projector.matrix()
+    }
+
+    /// Forgets the previous command (for the torque-rate limit), e.g. before a new motion.
+    pub fn reset(&mut self) {
+        self.last_t = None;
+    }
+
+    /// One control step at measured (q, q̇) and time t: τ = Jᵀf + N τ_q + g(q) + τ_f, each joint
+    /// saturated at its limit. On a non-finite input or result returns the error and leaves the
+    /// safe torque in [`command`](Self::command): gravity compensation at the last valid q,
+    /// nothing else.
+    pub fn step(
+        &mut self,
+        q: &DVector<f64>,
+        qd: &DVector<f64>,
+        t: f64,
+    ) -> Result<(), ControlError> {
+        if let Err(e) = check_finite("q", q)
+            .and(check_finite("qd", qd))
+            .and(if t.is_finite() {
+                Ok(())
+            } else {
+                Err(ControlError::NonFiniteInput {
+                    what: "t",
+                    index: 0,
+                    value: t,
+                })
+            })
+        {
+            self.fail();
+            return Err(e);
+        }
+        let n = self.model.nv();
+        let model = &self.model;
+        let data = &mut self.data;
+        let cmd = &mut self.command;
+        rbd::forward_kinematics(model, data, q);
+        let pose = rbd::frame_jacobian(model, data, self.task.frame, Reference::Base);
+        let target = self.target.at(t);
+        cmd.wrench = self
+            .task
+            .torque(&data.jacobian, &pose, qd, &target, &mut cmd.tau_task);
+        cmd.pose = pose;
+        cmd.target = target;
+        self.joint.torque(q, qd, &mut cmd.tau_joint);
+        if self.projector.weighting != crate::WeightingMatrix::Superposition {
+            if self.projector.weighting == crate::WeightingMatrix::MassMatrix {
+                rbd::crba_from_kinematics(model, data);
+                if rbd::factor_mass_matrix(data).is_err() {
+                    self.fail();
+                    return Err(ControlError::NonFiniteResult {
+                        what: "mass matrix",
+                        index: 0,
+                    });
+                }
+            }
+            let m = self.task.directions.len();
+            for (k, r) in self.task.directions.rows().enumerate() {
+                for j in 0..n {
+                    self.jt[(k, j)] = data.jacobian[(r, j)];
+                }
+            }
+            cmd.projector = self.projector.update(
+                &self.jt,
+                m,
+                &data.mass_cholesky,
+                &self.joint.stiffness,
+                &self.joint.damping,
+            );
+        }
+        self.projector
+            .project(&cmd.tau_joint, &mut cmd.tau_joint_projected);
+        if self.gravity_compensation {
+            cmd.tau_gravity
+                .copy_from(rbd::gravity_from_kinematics(model, data));
+        }
+        match &self.friction {
+            Some(f) => f.torque(qd, &mut cmd.tau_friction),
+            None => cmd.tau_friction.fill(0.0),
+        }
+        let mut saturated = false;
+        for j in 0..n {
+            let mut tau = cmd.tau_task[j]
+                + cmd.tau_joint_projected[j]
+                + cmd.tau_gravity[j]
+                + cmd.tau_friction[j];
+            if let (Some(rate), Some(t_prev)) = (self.torque_rate_limit, self.last_t) {
+                let d = rate * (t - t_prev).max(0.0);
+                let prev = self.last_tau[j];
+                let clamped = tau.clamp(prev - d, prev + d);
+                saturated |= clamped != tau;
+                tau = clamped;
+            }
+            let lim = self.torque_limit[j];
+            let clamped = tau.clamp(-lim, lim);
+            saturated |= clamped != tau;
+            cmd.tau[j] = clamped;
+        }
+        cmd.saturated = saturated;
+        if let Some(index) = cmd.tau.iter().position(|x| !x.is_finite()) {
+            self.fail();
+            return Err(ControlError::NonFiniteResult { what: "tau", index });
+        }
+        self.safe_gravity.copy_from(&cmd.tau_gravity);
+        self.last_t = Some(t);
+        self.last_tau.copy_from(&cmd.tau);
+        Ok(())
+    }
+
+    fn fail(&mut self) {
+        let cmd = &mut self.command;
+        for v in [
+            &mut cmd.tau_task,
+            &mut cmd.tau_joint,
+            &mut cmd.tau_joint_projected,
+            &mut cmd.tau_friction,
+        ] {
+            v.fill(0.0);
+        }
+        cmd.tau_gravity.copy_from(&self.safe_gravity);
+        for j in 0..cmd.tau.len() {
+            let lim = self.torque_limit[j];
+            cmd.tau[j] = self.safe_gravity[j].clamp(-lim, lim);
+        }
+        cmd.saturated = false;
+    }
+}
+
+fn check_finite(what: &'static str, v: &DVector<f64>) -> Result<(), ControlError> {
+    match v.iter().position(|x| !x.is_finite()) {
+        Some(index) => Err(ControlError::NonFiniteInput {
+            what,
+            index,
+            value: v[index],
+        }),
+        None => Ok(()),
+    }
+}

@@ -1,0 +1,213 @@
+//! Impedance elements: task-space spring-dampers on a frame (9), (10) and the joint-space
+//! spring-damper (14), with damping from a damping ratio (12), (13).
+
+use nalgebra::{DMatrix, DVector, Matrix3, Vector3, Vector6};
+use rbd::{Directions, Pose};
+
+/// Where Task 1 wants the frame: position x₀, orientation R₀ and, optionally used, their rates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Target {
+    /// Zero-force position x₀ in the base frame [m].
+    pub position: Vector3<f64>,
+    /// Zero-force orientation R₀ (base ← Σ₀).
+    pub orientation: Matrix3<f64>,
+    /// ẋ₀ [m/s].
+    pub velocity: Vector3<f64>,
+    /// ω₀ [rad/s].
+    pub angular_velocity: Vector3<f64>,
+}
+
+impl Target {
+    /// A target at rest.
+    pub fn fixed(position: Vector3<f64>, orientation: Matrix3<f64>) -> Self {
+        Self {
+            position,
+            orientation,
+            velocity: Vector3::zeros(),
+            angular_velocity: Vector3::zeros(),
+        }
+    }
+}
+
+/// The rotation vector û θ of a rotation matrix (its logarithm), θ ∈ [0, π]. Exact and finite
+/// everywhere: the sine form near θ = 0 (û θ → vee(R − Rᵀ)/2), the cosine form near π where
+/// sin θ vanishes (û ûᵀ = ((R + Rᵀ)/2 − cos θ I)/(1 − cos θ), sign from vee(R − Rᵀ)).
+pub fn rotation_vector(r: &Matrix3<f64>) -> Vector3<f64> {
+    let w = Vector3::new(
+        r[(2, 1)] - r[(1, 2)],
+        r[(0, 2)] - r[(2, 0)],
+        r[(1, 0)] - r[(0, 1)],
+    ) * 0.5;
+    let s = w.norm();
+    let c = ((r.trace() - 1.0) * 0.5).clamp(-1.0, 1.0);
+    let theta = s.atan2(c);
+    if c > -0.9 {
+        // θ < ~154°: θ / sin θ is well conditioned; its series for tiny s.
+        let k = if s < 1e-8 {
+            1.0 + theta * theta / 6.0
+        } else {
+            theta / s
+        };
+        return w * k;
+    }
+    // Near π: the axis from the symmetric part, largest diagonal entry first.
+    let b = (r + r.transpose()) * 0.5 - Matrix3::identity() * c;
+    let d = 1.0 - c;
+    let i = (0..3)
+        .max_by(|&a, &b2| b[(a, a)].total_cmp(&b[(b2, b2)]))
+        .unwrap_or(0);
+    let mut u = b.column(i) / (b[(i, i)].max(0.0) * d).sqrt();
+    if u.dot(&w) < 0.0 {
+        u = -u;
+    }
+    u.normalize() * theta
+}
+
+/// A spring-damper between a frame Σₑ and its target Σ₀ in any subset of the six directions:
+/// translation (9), f = Kₓ(x₀ − x) − Bₓ(ẋ − ẋ₀), and rotation by axis-angle (10),
+/// m = K_θ û θ − B_θ(ω − ω₀), with (û, θ) the rotation taking Σₑ to Σ₀, R₀Rₑᵀ, in base
+/// coordinates. Stiffness and damping are diagonal in the base frame, as in the paper; the
+/// velocity terms use the target's rates only if `track_target_velocity` (the paper damps
+/// absolute velocity).
+#[derive(Clone, Debug, PartialEq)]
+pub struct TaskImpedance {
+    /// Index of the controlled frame.
+    pub frame: usize,
+    /// The directions it controls (rows of the 6-row Jacobian).
+    pub directions: Directions,
+    /// Diagonal stiffness (Kₓ; K_θ) [N/m; N·m/rad], one entry per row, unused rows ignored.
+    pub stiffness: Vector6<f64>,
+    /// Diagonal damping (Bₓ; B_θ) [N·s/m; N·m·s/rad].
+    pub damping: Vector6<f64>,
+    /// Damp the velocity relative to the target instead of the absolute velocity.
+    pub track_target_velocity: bool,
+}
+
+impl TaskImpedance {
+    /// The pose error (x₀ − x, û θ) in base coordinates.
+    pub fn error(pose: &Pose, target: &Target) -> Vector6<f64> {
+        let dx = target.position - pose.translation;
+        let dr = rotation_vector(&(target.orientation * pose.rotation.transpose()));
+        Vector6::new(dx.x, dx.y, dx.z, dr.x, dr.y, dr.z)
+    }
+
+    /// The wrench (f, m) on the frame, zero in directions not controlled. `twist` = J q̇.
+    pub fn wrench(&self, pose: &Pose, twist: &Vector6<f64>, target: &Target) -> Vector6<f64> {
+        let e = Self::error(pose, target);
+        let mut rate = *twist;
+        if self.track_target_velocity {
+            rate -= Vector6::new(
+                target.velocity.x,
+                target.velocity.y,
+                target.velocity.z,
+                target.angular_velocity.x,
+                target.angular_velocity.y,
+                target.angular_velocity.z,
+            );
+        }
+        let mut f = Vector6::zeros();
+        for r in self.directions.rows() {
+            f[r] = self.stiffness[r] * e[r] - self.damping[r] * rate[r];
+        }
+        f
+    }
+
+    /// τ = Jᵀ f over the controlled rows (9)+(10)=(11), into `tau`; `jacobian` is the frame's
+    /// 6 × n Jacobian in base coordinates. Returns the wrench.
+    pub fn torque(
+        &self,
+        jacobian: &DMatrix<f64>,
+        pose: &Pose,
+        qd: &DVector<f64>,
+        target: &Target,
+        tau: &mut DVector<f64>,
+    ) -> Vector6<f64> {
+        let n = qd.len();
+        let mut twist = Vector6::zeros();
+        for r in self.directions.rows() {
+            twist[r] = (0..n).map(|j| jacobian[(r, j)] * qd[j]).sum();
+        }
+        let f = self.wrench(pose, &twist, target);
+        for j in 0..n {
+            tau[j] = self
+                .directions
+                .rows()
+                .map(|r| jacobian[(r, j)] * f[r])
+                .sum();
+        }
+        f
+    }
+
+    /// The spring's potential energy ½ Σ kᵢ eᵢ² over the controlled rows. Its negative
+    /// gradient is the stiffness torque exactly for translations and for an isotropic
+    /// rotational stiffness, and to second order in θ otherwise.
+    pub fn potential(&self, pose: &Pose, target: &Target) -> f64 {
+        let e = Self::error(pose, target);
+        self.directions
+            .rows()
+            .map(|r| 0.5 * self.stiffness[r] * e[r] * e[r])
+            .sum()
+    }
+}
+
+/// The joint-space spring-damper (14): τ_q = K_q (q₀ − q) − B_q q̇, diagonal gains.
+#[derive(Clone, Debug, PartialEq)]
+pub struct JointImpedance {
+    /// Diagonal of K_q [N·m/rad].
+    pub stiffness: DVector<f64>,
+    /// Diagonal of B_q [N·m·s/rad].
+    pub damping: DVector<f64>,
+    /// Rest configuration q₀ [rad].
+    pub rest: DVector<f64>,
+}
+
+impl JointImpedance {
+    /// τ_q into `tau`.
+    pub fn torque(&self, q: &DVector<f64>, qd: &DVector<f64>, tau: &mut DVector<f64>) {
+        for j in 0..q.len() {
+            tau[j] = self.stiffness[j] * (self.rest[j] - q[j]) - self.damping[j] * qd[j];
+        }
+    }
+
+    /// ½ (q₀ − q)ᵀ K_q (q₀ − q).
+    pub fn potential(&self, q: &DVector<f64>) -> f64 {
+        (0..q.len())
+            .map(|j| 0.5 * self.stiffness[j] * (self.rest[j] - q[j]).powi(2))
+            .sum()
+    }
+}
+
+/// Damping for damping ratio ζ (12): b = 2 ζ √(k m).
+pub fn damping_from_ratio(stiffness: f64, mass: f64, zeta: f64) -> f64 {
+    2.0 * zeta * (stiffness * mass).sqrt()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rbd::spatial::axis_angle_to_matrix;
+
+    #[test]
+    fn rotation_vector_inverts_rodrigues_from_zero_to_pi() {
+        let axis = Vector3::new(0.3, -0.5, 0.81).normalize();
+        for theta in [
+            0.0,
+            1e-12,
+            1e-6,
+            0.3,
+            2.0,
+            2.7,
+            3.0,
+            3.14,
+            std::f64::consts::PI - 1e-9,
+        ] {
+            let r = axis_angle_to_matrix(&axis, theta);
+            let v = rotation_vector(&r);
+            assert!(v.iter().all(|x| x.is_finite()));
+            assert!((v - axis * theta).norm() < 1e-7, "θ = {theta}: {v}");
+        }
+        let v = rotation_vector(&axis_angle_to_matrix(&axis, std::f64::consts::PI));
+        assert!((v.norm() - std::f64::consts::PI).abs() < 1e-12);
+        assert!(v.normalize().dot(&axis).abs() > 1.0 - 1e-12);
+    }
+}

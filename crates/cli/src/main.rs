@@ -3,6 +3,7 @@
 
 mod args;
 mod inspect;
+mod torque;
 
 use clap::{Parser, Subcommand};
 
@@ -21,12 +22,15 @@ struct Cli {
 enum Command {
     /// Pose, Jacobian, M(q), g(q), C(q,q̇)q̇ and natural frequencies of a robot at one state.
     Inspect(inspect::InspectArgs),
+    /// The commanded torque and its parts at one state (Task 1 + N·Task 2 + gravity).
+    Torque(torque::TorqueArgs),
 }
 
 fn main() {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Inspect(a) => inspect::run(a),
+        Command::Torque(a) => torque::run(a),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

@@ -1,1 +1,41 @@
-fn main() {}
+//! One controller step (FK, Jacobian, M(q) and its Cholesky where needed, projection, all
+//! impedances, gravity) on the iiwa7, for each W and both nullspace dimensions.
+//! Run: cargo bench -p control --bench step
+
+use control::{ControllerConfig, WeightingSpec};
+use criterion::{criterion_group, criterion_main, Criterion};
+use nalgebra::DVector;
+use std::hint::black_box;
+
+fn bench(c: &mut Criterion) {
+    let model = rbd::builtin::iiwa7(0.06);
+    let q0 = rbd::builtin::iiwa7_q0();
+    let qs: Vec<DVector<f64>> = (0..32)
+        .map(|k| q0.map(|x| x + 0.01 * (k as f64).sin()))
+        .collect();
+    let qd = DVector::from_element(7, 0.05);
+    let mut g = c.benchmark_group("controller_step");
+    for (preset, dim) in [("paper-1d", "1d"), ("paper-4d", "4d")] {
+        for w in ["0", "I", "M", "B", "K"] {
+            let mut cfg = ControllerConfig::preset(preset).unwrap();
+            cfg.projector.weighting = WeightingSpec::Name(w.into());
+            let mut ctl = cfg.build(&model).unwrap();
+            let mut k = 0;
+            g.bench_function(format!("{dim}_W={w}"), |b| {
+                b.iter(|| {
+                    k = (k + 1) % 32;
+                    ctl.step(black_box(&qs[k]), &qd, k as f64 * 0.005).unwrap();
+                    black_box(ctl.command().tau[0]);
+                })
+            });
+        }
+    }
+    g.finish();
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().warm_up_time(std::time::Duration::from_millis(300)).measurement_time(std::time::Duration::from_secs(1));
+    targets = bench
+}
+criterion_main!(benches);

@@ -459,7 +459,7 @@ impl ControllerConfig {
             c.torque_limit = DVector::from_vec(positive("limits.torque", t, n)?);
         }
         if let Some(r) = self.limits.torque_rate {
-            if !(r > 0.0) {
+            if r.is_nan() || r <= 0.0 {
                 return Err(bad("limits.torque_rate", r, "must be positive"));
             }
             c.torque_rate_limit = Some(r);

@@ -172,7 +172,7 @@ impl Controller {
     }
 
     /// The nullspace projector N of the last step.
-    pub fn nullspace_projector(&self) -> &DMatrix<f64> {
+    pub fn nullspace_projector(&mut self) -> &DMatrix<f64> {
         self.projector.matrix()
     }
 

@@ -106,8 +106,10 @@ impl TaskImpedance {
             );
         }
         let mut f = Vector6::zeros();
-        for r in self.directions.rows() {
-            f[r] = self.stiffness[r] * e[r] - self.damping[r] * rate[r];
+        for r in 0..6 {
+            if self.directions.contains(r) {
+                f[r] = self.stiffness[r] * e[r] - self.damping[r] * rate[r];
+            }
         }
         f
     }
@@ -122,18 +124,18 @@ impl TaskImpedance {
         target: &Target,
         tau: &mut DVector<f64>,
     ) -> Vector6<f64> {
-        let n = qd.len();
+        // Column j of the 6 × n Jacobian is the slice [6j, 6j + 6).
+        let cols = jacobian.as_slice().chunks_exact(6);
         let mut twist = Vector6::zeros();
-        for r in self.directions.rows() {
-            twist[r] = (0..n).map(|j| jacobian[(r, j)] * qd[j]).sum();
+        for (col, v) in cols.clone().zip(qd.iter()) {
+            for r in 0..6 {
+                twist[r] += col[r] * v;
+            }
         }
+        // Unselected rows of f are zero, so Jᵀ f sums the controlled rows only.
         let f = self.wrench(pose, &twist, target);
-        for j in 0..n {
-            tau[j] = self
-                .directions
-                .rows()
-                .map(|r| jacobian[(r, j)] * f[r])
-                .sum();
+        for (col, t) in cols.zip(tau.iter_mut()) {
+            *t = (0..6).map(|r| col[r] * f[r]).sum();
         }
         f
     }
@@ -198,7 +200,7 @@ mod tests {
             2.0,
             2.7,
             3.0,
-            3.14,
+            3.1,
             std::f64::consts::PI - 1e-9,
         ] {
             let r = axis_angle_to_matrix(&axis, theta);

@@ -90,7 +90,7 @@ impl Stack {
     }
 
     /// The projector above level i + 1 (after [`torque`](Self::torque)).
-    pub fn projector(&self, i: usize) -> &DMatrix<f64> {
+    pub fn projector(&mut self, i: usize) -> &DMatrix<f64> {
         self.projectors[i].matrix()
     }
 

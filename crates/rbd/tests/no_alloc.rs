@@ -3,21 +3,28 @@
 use nalgebra::DVector;
 use rbd::*;
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
+/// Counts this thread's allocations (tests run in parallel threads).
 struct Counting;
-static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+thread_local! {
+    static ALLOCS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn allocations() -> usize {
+    ALLOCS.with(|c| c.get())
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::SeqCst);
+        let _ = ALLOCS.try_with(|c| c.set(c.get() + 1));
         unsafe { System.alloc(l) }
     }
     unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
         unsafe { System.dealloc(p, l) }
     }
     unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::SeqCst);
+        let _ = ALLOCS.try_with(|c| c.set(c.get() + 1));
         unsafe { System.realloc(p, l, n) }
     }
 }
@@ -35,7 +42,7 @@ fn algorithms_do_not_allocate() {
     let a = DVector::from_element(7, -0.2);
     compute_frame_jacobian(&model, &mut data, &q, tool, Reference::Base);
     let jac = data.jacobian.clone();
-    let before = ALLOCS.load(Ordering::SeqCst);
+    let before = allocations();
     for _ in 0..3 {
         forward_kinematics(&model, &mut data, &q);
         update_frame_poses(&model, &mut data);
@@ -54,7 +61,7 @@ fn algorithms_do_not_allocate() {
         kinetic_energy(&model, &mut data, &q, &v);
         potential_energy(&model, &mut data, &q);
     }
-    let after = ALLOCS.load(Ordering::SeqCst);
+    let after = allocations();
     assert_eq!(
         after - before,
         0,

@@ -1,0 +1,146 @@
+//! `redundancy torque`: the commanded torque and its parts at one state.
+
+use crate::args::{default_q, joint_vector, load_model};
+use anyhow::{Context, Result};
+use clap::Args;
+use control::{ControllerConfig, WeightingSpec};
+use nalgebra::{DMatrix, DVector};
+use serde_json::json;
+
+/// Options of `torque`.
+#[derive(Args, Debug)]
+pub struct TorqueArgs {
+    /// Robot: iiwa7 or a URDF file.
+    #[arg(long, default_value = "iiwa7")]
+    model: String,
+    /// Controlled frame (overrides the config's task.frame).
+    #[arg(long)]
+    frame: Option<String>,
+    /// Controller config file (TOML); see `--preset` for the built-in ones.
+    #[arg(long, conflicts_with = "preset")]
+    config: Option<String>,
+    /// Built-in controller: paper-1d, paper-4d, paper-1d-low, paper-4d-low.
+    #[arg(long, default_value = "paper-1d")]
+    preset: String,
+    /// Weighting matrix: 0 (superposition), I, M, B or K (overrides the config).
+    #[arg(long)]
+    weighting: Option<String>,
+    /// Joint positions, comma-separated, degrees (default: q0).
+    #[arg(long, allow_hyphen_values = true)]
+    q: Option<String>,
+    /// Joint velocities, comma-separated, deg/s (default: zeros).
+    #[arg(long, allow_hyphen_values = true)]
+    qd: Option<String>,
+    /// Read --q and --qd in radians and rad/s.
+    #[arg(long)]
+    rad: bool,
+    /// Time on the crank trajectory [s].
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    t: f64,
+    /// Distance from the iiwa7 flange to the tool frame [m].
+    #[arg(long, default_value_t = rbd::builtin::DEFAULT_TOOL_LENGTH)]
+    tool_length: f64,
+    /// Print one JSON object.
+    #[arg(long)]
+    json: bool,
+}
+
+/// The controller config of `--config` or `--preset`.
+pub fn load_config(config: Option<&str>, preset: &str) -> Result<ControllerConfig> {
+    Ok(match config {
+        Some(path) => {
+            let text = std::fs::read_to_string(path)
+                .with_context(|| format!("--config: cannot read \"{path}\""))?;
+            ControllerConfig::from_toml(&text).with_context(|| format!("in {path}"))?
+        }
+        None => ControllerConfig::preset(preset).context("--preset")?,
+    })
+}
+
+fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
+    (0..m.nrows())
+        .map(|i| m.row(i).iter().copied().collect())
+        .collect()
+}
+
+fn fmt(v: &DVector<f64>) -> String {
+    let r: Vec<String> = v.iter().map(|x| format!("{x:9.4}")).collect();
+    format!("[{}]", r.join(" "))
+}
+
+/// Runs `torque`.
+pub fn run(a: &TorqueArgs) -> Result<()> {
+    let model = load_model(&a.model, a.tool_length)?;
+    let mut cfg = load_config(a.config.as_deref(), &a.preset)?;
+    if let Some(f) = &a.frame {
+        cfg.task.frame = f.clone();
+    }
+    if let Some(w) = &a.weighting {
+        cfg.projector.weighting = WeightingSpec::Name(w.clone());
+    }
+    if !a.t.is_finite() {
+        anyhow::bail!("--t: {} is not a finite time", a.t);
+    }
+    let mut controller = cfg.build(&model)?;
+    let q = match &a.q {
+        Some(t) => joint_vector("--q", t, &model, a.rad)?,
+        None => default_q(&model),
+    };
+    let qd = match &a.qd {
+        Some(t) => joint_vector("--qd", t, &model, a.rad)?,
+        None => DVector::zeros(model.nv()),
+    };
+    controller.step(&q, &qd, a.t)?;
+    let c = controller.command().clone();
+    let n = controller.nullspace_projector().clone();
+    let weighting = controller.projector.weighting.symbol();
+    if a.json {
+        let out = json!({
+            "q": q.as_slice(),
+            "qd": qd.as_slice(),
+            "t": a.t,
+            "weighting": weighting,
+            "tau": c.tau.as_slice(),
+            "tau_task": c.tau_task.as_slice(),
+            "tau_joint": c.tau_joint.as_slice(),
+            "tau_joint_projected": c.tau_joint_projected.as_slice(),
+            "tau_gravity": c.tau_gravity.as_slice(),
+            "nullspace_projector": rows(&n),
+            "target_position": c.target.position.as_slice(),
+            "frame_position": c.pose.translation.as_slice(),
+            "wrench": c.wrench.as_slice(),
+            "saturated": c.saturated,
+            "projector_reciprocal_condition": c.projector.reciprocal_condition,
+            "projector_damping": c.projector.damping,
+        });
+        println!("{}", serde_json::to_string_pretty(&out)?);
+        return Ok(());
+    }
+    println!(
+        "W = {weighting}, t = {} s, target x0 = {:?} m",
+        a.t,
+        c.target.position.as_slice()
+    );
+    println!(
+        "tau (saturated)      = {}{}",
+        fmt(&c.tau),
+        if c.saturated { "  (saturated)" } else { "" }
+    );
+    println!("tau_task  Jᵀf        = {}", fmt(&c.tau_task));
+    println!("tau_joint τq         = {}", fmt(&c.tau_joint));
+    println!("N τq                 = {}", fmt(&c.tau_joint_projected));
+    println!("tau_gravity g(q)     = {}", fmt(&c.tau_gravity));
+    println!(
+        "projector: ρ = {:.3e}{}",
+        c.projector.reciprocal_condition,
+        if c.projector.is_damped() {
+            format!(
+                ", DAMPED (δ = {:.3e}): near a singularity",
+                c.projector.damping
+            )
+        } else {
+            String::new()
+        }
+    );
+    Ok(())
+}

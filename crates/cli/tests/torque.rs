@@ -1,0 +1,101 @@
+//! `redundancy torque` as a user runs it.
+
+use serde_json::Value;
+use std::process::Command;
+
+fn run(args: &[&str]) -> (bool, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_redundancy"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stdout).into(),
+        String::from_utf8_lossy(&out.stderr).into(),
+    )
+}
+
+fn vec(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
+#[test]
+fn json_has_the_parts_and_they_add_up() {
+    for w in ["0", "I", "M", "B", "K"] {
+        let (ok, out, err) = run(&[
+            "torque",
+            "--json",
+            "--weighting",
+            w,
+            "--q",
+            "-50,-40,80,80,-40,-70,30",
+            "--qd",
+            "1,2,3,4,5,6,7",
+            "--t",
+            "0.5",
+        ]);
+        assert!(ok, "{err}");
+        let v: Value = serde_json::from_str(&out).unwrap();
+        let (tau, task, proj, g) = (
+            vec(&v["tau"]),
+            vec(&v["tau_task"]),
+            vec(&v["tau_joint_projected"]),
+            vec(&v["tau_gravity"]),
+        );
+        let limits = [176.0, 176.0, 110.0, 110.0, 110.0, 40.0, 40.0];
+        for j in 0..7 {
+            let sum: f64 = task[j] + proj[j] + g[j];
+            assert!(
+                (tau[j] - sum.clamp(-limits[j], limits[j])).abs() < 1e-9,
+                "τ = clamp(Jᵀf + Nτq + g)"
+            );
+        }
+        let n = v["nullspace_projector"].as_array().unwrap();
+        assert_eq!(n.len(), 7);
+        let tq = vec(&v["tau_joint"]);
+        for i in 0..7 {
+            let row = vec(&n[i]);
+            let ni: f64 = row.iter().zip(&tq).map(|(a, b)| a * b).sum();
+            assert!((ni - proj[i]).abs() < 1e-9, "N τq = tau_joint_projected");
+        }
+        if w == "0" {
+            assert_eq!(proj, tq);
+        }
+    }
+}
+
+#[test]
+fn presets_configs_and_errors() {
+    let dir = std::env::temp_dir().join(format!("redundancy-torque-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let good = dir.join("good.toml");
+    std::fs::write(&good, "[task]\ndirections = [\"x\", \"y\", \"z\"]\nstiffness = [1800, 1800, 2000]\ndamping = [43.3, 31.68, 37.19]\n[joint]\nstiffness = [3, 3, 3, 3, 1.5, 1.5, 0.3]\ndamping_ratio = 0.4\n[projector]\nweighting = \"M\"\n").unwrap();
+    let (ok, _, err) = run(&["torque", "--config", good.to_str().unwrap()]);
+    assert!(ok, "{err}");
+    let bad = dir.join("bad.toml");
+    std::fs::write(&bad, "[task]\ndirections = [\"x\"]\nstiffness = [0]\ndamping = [1]\n[joint]\nstiffness = [1,1,1,1,1,1,1]\ndamping = [1,1,1,1,1,1,1]\n").unwrap();
+    let (ok, _, err) = run(&["torque", "--config", bad.to_str().unwrap()]);
+    assert!(
+        !ok && err.contains("task.stiffness[0] = 0: must be positive"),
+        "{err}"
+    );
+    for p in ["paper-1d", "paper-4d", "paper-1d-low", "paper-4d-low"] {
+        assert!(run(&["torque", "--preset", p]).0);
+    }
+    let (ok, _, err) = run(&["torque", "--preset", "paper-9d"]);
+    assert!(!ok && err.contains("unknown preset"), "{err}");
+    let (ok, _, err) = run(&["torque", "--weighting", "X"]);
+    assert!(!ok && err.contains("unknown weighting"), "{err}");
+    let (ok, _, err) = run(&["torque", "--q", "0,0"]);
+    assert!(!ok && err.contains("expected 7 values"), "{err}");
+    // at the singular stretched pose the fallback is reported
+    let (ok, out, _) = run(&["torque", "--json", "--q", "0,0,0,0,0,0,0"]);
+    assert!(ok);
+    let v: Value = serde_json::from_str(&out).unwrap();
+    assert!(v["projector_damping"].as_f64().unwrap() > 0.0);
+    assert!(vec(&v["tau"]).iter().all(|x| x.is_finite()));
+}

@@ -1,0 +1,106 @@
+//! One controller step, and one stack evaluation, allocate nothing.
+
+use control::*;
+use nalgebra::DVector;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+/// Counts this thread's allocations (tests run in parallel threads).
+struct Counting;
+thread_local! {
+    static ALLOCS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn allocations() -> usize {
+    ALLOCS.with(|c| c.get())
+}
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
+        let _ = ALLOCS.try_with(|c| c.set(c.get() + 1));
+        unsafe { System.alloc(l) }
+    }
+    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
+        unsafe { System.dealloc(p, l) }
+    }
+    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
+        let _ = ALLOCS.try_with(|c| c.set(c.get() + 1));
+        unsafe { System.realloc(p, l, n) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+#[test]
+fn controller_step_does_not_allocate() {
+    let model = rbd::builtin::iiwa7(0.06);
+    let q = rbd::builtin::iiwa7_q0();
+    let qd = DVector::from_element(7, 0.1);
+    for preset in PRESETS {
+        for w in ["0", "I", "M", "B", "K"] {
+            let mut cfg = ControllerConfig::preset(preset).unwrap();
+            cfg.projector.weighting = WeightingSpec::Name(w.into());
+            cfg.limits.torque_rate = Some(1e4);
+            cfg.compensation.friction = Some(FrictionConfig {
+                coulomb: vec![0.5; 7],
+                viscous: vec![0.1; 7],
+                velocity_scale: 0.01,
+            });
+            let mut c = cfg.build(&model).unwrap();
+            let mut bad = q.clone();
+            bad[0] = f64::NAN;
+            let singular = DVector::zeros(7);
+            let before = allocations();
+            for k in 0..5 {
+                c.step(&q, &qd, k as f64 * 0.005).unwrap();
+            }
+            c.step(&bad, &qd, 1.0).unwrap_err();
+            c.step(&singular, &qd, 1.1).unwrap(); // damped fallback
+            let n = allocations() - before;
+            assert_eq!(n, 0, "{preset} W={w}: {n} allocations");
+        }
+    }
+}
+
+#[test]
+fn stack_does_not_allocate() {
+    let model = rbd::builtin::iiwa7(0.06);
+    let mut data = rbd::Data::new(&model);
+    let tool = model.frame_id("tool").unwrap();
+    let task = |dirs| TaskImpedance {
+        frame: tool,
+        directions: dirs,
+        stiffness: nalgebra::Vector6::from_element(100.0),
+        damping: nalgebra::Vector6::from_element(1.0),
+        track_target_velocity: false,
+    };
+    let target = TargetSource::Fixed(Target::fixed(
+        Default::default(),
+        nalgebra::Matrix3::identity(),
+    ));
+    let levels = vec![
+        Level::Task(task(rbd::Directions::TRANSLATION), target.clone()),
+        Level::Task(task(rbd::Directions::from_rows(&[5]).unwrap()), target),
+        Level::Joint(JointImpedance {
+            stiffness: DVector::from_element(7, 1.0),
+            damping: DVector::from_element(7, 0.1),
+            rest: DVector::zeros(7),
+        }),
+    ];
+    let mut stack = Stack::new(
+        levels,
+        StackMethod::Augmented,
+        WeightingMatrix::MassMatrix,
+        7,
+    )
+    .unwrap();
+    let q = rbd::builtin::iiwa7_q0();
+    let qd = DVector::zeros(7);
+    let mut tau = DVector::zeros(7);
+    let before = allocations();
+    for _ in 0..3 {
+        stack.torque(&model, &mut data, &q, &qd, 0.0, &mut tau);
+    }
+    assert_eq!(allocations() - before, 0);
+}

@@ -8,7 +8,7 @@ use nalgebra::DVector;
 
 /// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − g(q)) by the articulated-body algorithm
 /// (Featherstone, Table 7.1, in base coordinates). Pass 1: vᵢ, cᵢ = vᵢ × Sᵢq̇ᵢ, Iᴬᵢ = Iᵢ,
-/// pᴬᵢ = vᵢ ×* Iᵢvᵢ. Pass 2 (leaves to root): Uᵢ = IᴬᵢSᵢ, Dᵢ = SᵢᵀUᵢ, uᵢ = τᵢ − Sᵢᵀpᴬᵢ, and the
+/// pᴬᵢ = vᵢ ×* Iᵢvᵢ. Pass 2 (leaves to root): Uᵢ = IᴬᵢSᵢ, Dᵢ = SᵢᵀUᵢ + Iₐᵢ (armature), uᵢ = τᵢ − Sᵢᵀpᴬᵢ, and the
 /// parent gets Iᴬᵢ − UᵢUᵢᵀ/Dᵢ and pᴬᵢ + Iᵃᵢcᵢ + Uᵢuᵢ/Dᵢ. Pass 3: a′ = a_λ + cᵢ (a₀ = −g),
 /// q̈ᵢ = (uᵢ − Uᵢᵀa′)/Dᵢ, aᵢ = a′ + Sᵢq̈ᵢ. Result in `data.ddq`.
 pub fn aba<'d>(
@@ -18,9 +18,19 @@ pub fn aba<'d>(
     qd: &DVector<f64>,
     tau: &DVector<f64>,
 ) -> &'d DVector<f64> {
+    forward_kinematics(model, data, q);
+    aba_from_kinematics(model, data, qd, tau)
+}
+
+/// [`aba`] reusing the kinematics already in `data` (after [`forward_kinematics`] at this q).
+pub fn aba_from_kinematics<'d>(
+    model: &Model,
+    data: &'d mut Data,
+    qd: &DVector<f64>,
+    tau: &DVector<f64>,
+) -> &'d DVector<f64> {
     assert_eq!(qd.len(), model.nv(), "q̇ has the wrong length");
     assert_eq!(tau.len(), model.nv(), "τ has the wrong length");
-    forward_kinematics(model, data, q);
     for (i, joint) in model.joints.iter().enumerate() {
         let vj = data.motion_subspace[i].scale(qd[i]);
         let v = match joint.parent {
@@ -37,7 +47,7 @@ pub fn aba<'d>(
         let s = data.motion_subspace[i].to_vector();
         let ia = data.articulated[i];
         let u_vec = ia * s;
-        let d = s.dot(&u_vec);
+        let d = s.dot(&u_vec) + model.armature[i];
         let u = tau[i] - data.motion_subspace[i].dot(&data.bias[i]);
         data.u_force[i] = Force::from_vector(&u_vec);
         data.d[i] = d;

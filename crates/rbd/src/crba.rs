@@ -9,7 +9,8 @@ use nalgebra::{DMatrix, DVector, Matrix6, Vector6};
 
 /// The joint-space inertia matrix M(q) by the composite-rigid-body algorithm (Featherstone,
 /// Table 6.2): Iᶜᵢ = Iᵢ + Σ_children Iᶜ, then Mᵢⱼ = Mⱼᵢ = Sⱼᵀ Iᶜᵢ Sᵢ for every j that supports i.
-/// In base coordinates no transform is needed between bodies. Result (both triangles) in
+/// In base coordinates no transform is needed between bodies; the armature adds to Mᵢᵢ.
+/// Result (both triangles) in
 /// `data.mass_matrix`.
 pub fn crba<'d>(model: &Model, data: &'d mut Data, q: &DVector<f64>) -> &'d DMatrix<f64> {
     forward_kinematics(model, data, q);
@@ -22,7 +23,7 @@ pub fn crba_from_kinematics<'d>(model: &Model, data: &'d mut Data) -> &'d DMatri
     let m = &mut data.mass_matrix;
     for i in 0..model.nv() {
         let f = data.composite[i].apply(&data.motion_subspace[i]);
-        m[(i, i)] = data.motion_subspace[i].dot(&f);
+        m[(i, i)] = data.motion_subspace[i].dot(&f) + model.armature[i];
         let mut k = model.joints[i].parent;
         while let Some(j) = k {
             let mij = data.motion_subspace[j].dot(&f);

@@ -9,7 +9,7 @@ use crate::model::Model;
 use crate::spatial::SpatialInertia;
 use nalgebra::{DMatrix, DMatrixView, DVector};
 
-/// Kinetic energy T = ½ Σᵢ vᵢᵀ Iᵢ vᵢ = ½ q̇ᵀ M(q) q̇.
+/// Kinetic energy T = ½ Σᵢ vᵢᵀ Iᵢ vᵢ + ½ Σᵢ Iₐᵢ q̇ᵢ² = ½ q̇ᵀ M(q) q̇.
 pub fn kinetic_energy(model: &Model, data: &mut Data, q: &DVector<f64>, qd: &DVector<f64>) -> f64 {
     forward_kinematics(model, data, q);
     body_velocities(model, data, qd);
@@ -17,6 +17,7 @@ pub fn kinetic_energy(model: &Model, data: &mut Data, q: &DVector<f64>, qd: &DVe
         .map(|i| {
             let inertia = SpatialInertia::from_body(&model.inertias[i], &data.body_poses[i]);
             0.5 * data.v[i].dot(&inertia.apply(&data.v[i]))
+                + 0.5 * model.armature[i] * qd[i] * qd[i]
         })
         .sum()
 }

@@ -139,6 +139,14 @@ pub fn frame_pose(model: &Model, data: &Data, frame: usize) -> Pose {
     }
 }
 
+/// The pose of frame `frame` at configuration q, on a throw-away workspace (allocates; for
+/// recording and set-up, not hot paths).
+pub fn frame_pose_at(model: &Model, frame: usize, q: &DVector<f64>) -> Pose {
+    let mut data = Data::new(model);
+    forward_kinematics(model, &mut data, q);
+    frame_pose(model, &data, frame)
+}
+
 /// Writes the pose of every frame into `data.frame_poses` (after [`forward_kinematics`]).
 pub fn update_frame_poses(model: &Model, data: &mut Data) {
     for k in 0..model.frames.len() {

@@ -23,14 +23,14 @@ mod rnea;
 pub mod spatial;
 mod urdf;
 
-pub use aba::aba;
+pub use aba::{aba, aba_from_kinematics};
 pub use crba::{coriolis_matrix, crba, crba_from_kinematics, factor_mass_matrix, minv};
 pub use data::Data;
 pub use energy::{kinetic_energy, potential_energy, task_inertia, Directions};
 pub use error::{Location, ModelError};
 pub use kinematics::{
     body_velocities, compute_frame_jacobian, forward_kinematics, frame_jacobian, frame_jdot_qdot,
-    frame_pose, joint_transform, update_frame_poses, Reference,
+    frame_pose, frame_pose_at, joint_transform, update_frame_poses, Reference,
 };
 pub use linalg::NotPositiveDefinite;
 pub use model::{Frame, Joint, JointLimits, JointType, Model};

@@ -90,6 +90,9 @@ pub struct Model {
     pub frames: Vec<Frame>,
     /// Gravity in the base frame [m/s²].
     pub gravity: Vector3<f64>,
+    /// Joint armature Iₐ [kg·m² or kg] (reflected rotor inertia), added to the diagonal of M as
+    /// Pinocchio's `armature`; zero when loaded from URDF.
+    pub armature: Vec<f64>,
 }
 
 impl Model {

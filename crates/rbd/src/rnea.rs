@@ -6,7 +6,8 @@ use crate::model::Model;
 use crate::spatial::{Force, Motion, SpatialInertia};
 use nalgebra::DVector;
 
-/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + g(q) (Featherstone's RNEA, Table 5.1, in base
+/// Inverse dynamics τ = M(q) q̈ + C(q, q̇) q̇ + g(q), armature included in M (Featherstone's
+/// RNEA, Table 5.1, in base
 /// coordinates): forward, vᵢ = v_λ + Sᵢq̇ᵢ and aᵢ = a_λ + Sᵢq̈ᵢ + vᵢ × Sᵢq̇ᵢ with a₀ = −g;
 /// fᵢ = Iᵢaᵢ + vᵢ ×* Iᵢvᵢ; backward, τᵢ = Sᵢᵀfᵢ and f_λ += fᵢ. Result in `data.tau`.
 pub fn rnea<'d>(
@@ -80,6 +81,9 @@ fn newton_euler(
     }
     for i in (0..model.nv()).rev() {
         data.tau[i] = data.motion_subspace[i].dot(&data.f[i]);
+        if let Some(qdd) = qdd {
+            data.tau[i] += model.armature[i] * qdd[i];
+        }
         if let Some(p) = model.joints[i].parent {
             let fi = data.f[i];
             data.f[p] = data.f[p].add(&fi);

@@ -211,6 +211,7 @@ impl Builder<'_> {
             inertias: Vec::new(),
             frames: Vec::new(),
             gravity: Vector3::new(0.0, 0.0, -9.81),
+            armature: Vec::new(),
         };
         let mut visited = vec![false; robot.links.len()];
         // Depth-first, children in file order, bodies numbered when reached: parents come first.
@@ -261,6 +262,7 @@ impl Builder<'_> {
                 links: unreached,
             });
         }
+        model.armature = vec![0.0; model.joints.len()];
         if model.joints.is_empty() {
             return Err(ModelError::NoJoints { file });
         }

@@ -6,12 +6,19 @@ use rbd::*;
 
 fn models() -> Vec<Model> {
     let awkward = format!("{}/tests/models/awkward.urdf", env!("CARGO_MANIFEST_DIR"));
-    vec![builtin::iiwa7(0.06), load_urdf_file(awkward).unwrap()]
+    // the third: the iiwa7 with the reflected rotor inertias as armature
+    let mut geared = builtin::iiwa7(0.06);
+    geared.armature = vec![0.0459, 0.1112, 0.0810, 0.0454, 0.0348, 0.0350, 0.0348];
+    vec![
+        builtin::iiwa7(0.06),
+        load_urdf_file(awkward).unwrap(),
+        geared,
+    ]
 }
 
 /// A model index and (q, q̇, x) with x an acceleration or torque, all of the model's size.
 fn state() -> impl Strategy<Value = (usize, DVector<f64>, DVector<f64>, DVector<f64>)> {
-    (0usize..2).prop_flat_map(|m| {
+    (0usize..3).prop_flat_map(|m| {
         let n = models()[m].nv();
         let v = |lim: f64| proptest::collection::vec(-lim..lim, n).prop_map(DVector::from_vec);
         (Just(m), v(2.0), v(1.5), v(3.0))

@@ -1,0 +1,286 @@
+//! What the end-effector touches: the [`Environment`] interface, free space, and the InMotion2
+//! handle of SPEC §4.
+
+use nalgebra::{Vector2, Vector3};
+use serde::{Deserialize, Serialize};
+
+/// The end-effector point's state in the base frame, as the environment sees it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EndEffector {
+    /// Position [m].
+    pub position: Vector3<f64>,
+    /// Linear velocity [m/s].
+    pub velocity: Vector3<f64>,
+    /// Angular velocity [rad/s].
+    pub angular_velocity: Vector3<f64>,
+}
+
+/// The wrench an environment applies to the arm at the end-effector point, base frame.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Wrench {
+    /// Force [N].
+    pub force: Vector3<f64>,
+    /// Moment [N·m].
+    pub moment: Vector3<f64>,
+}
+
+/// An environment with its own continuous state s. Given the end-effector's state it returns
+/// the wrench on the arm and ṡ; the simulator advances s with the arm in one integrator, which
+/// keeps stiff couplings accurate. Implement it to add your own.
+pub trait Environment: Send {
+    /// dim s.
+    fn state_len(&self) -> usize;
+    /// The initial state for an arm at rest at `ee`.
+    fn initial_state(&self, ee: &EndEffector, state: &mut [f64]);
+    /// The wrench on the arm and ṡ, at end-effector state `ee` and environment state `s`.
+    fn evaluate(&self, ee: &EndEffector, s: &[f64], ds: &mut [f64]) -> Wrench;
+    /// What the environment's sensors would read (handle position and force), if it has any.
+    fn measure(&self, _ee: &EndEffector, _s: &[f64]) -> Option<HandleReading> {
+        None
+    }
+    /// The environment's mechanical energy in state s (for energy checks) [J].
+    fn energy(&self, _ee: &EndEffector, _s: &[f64]) -> f64 {
+        0.0
+    }
+}
+
+/// Nothing to touch.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct FreeSpace;
+
+impl Environment for FreeSpace {
+    fn state_len(&self) -> usize {
+        0
+    }
+    fn initial_state(&self, _: &EndEffector, _: &mut [f64]) {}
+    fn evaluate(&self, _: &EndEffector, _: &[f64], _: &mut [f64]) -> Wrench {
+        Wrench::default()
+    }
+}
+
+/// The InMotion2's readings: handle position relative to the constraint centre and the force
+/// the end-effector exerts on the handle, with f_n its outward normal component.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HandleReading {
+    /// Handle position relative to the centre [m].
+    pub position: Vector2<f64>,
+    /// Force of the end-effector on the handle [N].
+    pub force: Vector2<f64>,
+    /// Normal force f_n, positive outward [N].
+    pub normal_force: f64,
+}
+
+/// Parameters of the InMotion2 handle and its coupling to the end-effector (SPEC §4).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HandleParams {
+    /// Planar mass of the handle [kg].
+    pub mass: f64,
+    /// Viscous damping of the handle to ground [N·s/m].
+    pub damping: f64,
+    /// Coupling stiffness, acting outside the free play [N/m].
+    pub coupling_stiffness: f64,
+    /// Coupling damping, acting outside the free play [N·s/m].
+    pub coupling_damping: f64,
+    /// Radius of the circular free play in x–y [m].
+    pub free_play: f64,
+    /// Render the circular constraint.
+    pub constrained: bool,
+    /// Constraint radius [m].
+    pub constraint_radius: f64,
+    /// Constraint normal stiffness [N/m].
+    pub constraint_stiffness: f64,
+    /// Constraint normal damping [N·s/m].
+    pub constraint_damping: f64,
+}
+
+impl HandleParams {
+    /// The ideal coupling: no free play, 1e6 N/m.
+    pub fn ideal() -> Self {
+        Self {
+            mass: 2.0,
+            damping: 2.0,
+            coupling_stiffness: 1e6,
+            coupling_damping: 200.0,
+            free_play: 0.0,
+            constrained: false,
+            constraint_radius: 0.08,
+            constraint_stiffness: 2500.0,
+            constraint_damping: 40.0,
+        }
+    }
+
+    /// The hardware-like coupling: ±1.5 mm free play, 1e5 N/m, 200 N·s/m.
+    pub fn hardware() -> Self {
+        Self {
+            coupling_stiffness: 1e5,
+            free_play: 0.0015,
+            ..Self::ideal()
+        }
+    }
+}
+
+/// The InMotion2 handle: a planar mass at the constraint centre's height, coupled in x–y to
+/// the end-effector (z and rotations free), optionally held on a two-sided circle. State
+/// s = (x_h, y_h, ẋ_h, ẏ_h) relative to the centre.
+#[derive(Clone, Debug, PartialEq)]
+pub struct InMotionHandle {
+    /// Parameters.
+    pub params: HandleParams,
+    /// The constraint centre (origin of Σ_b) in the base frame; only x, y are used.
+    pub center: Vector3<f64>,
+}
+
+impl InMotionHandle {
+    /// The coupling force on the handle from the end-effector: a spring-damper on the x–y
+    /// offset d = p_e − p_h beyond the free play, along d̂ and never pulling (no force passes
+    /// through the play); without play, the linear spring-damper k d + b ḋ.
+    pub fn coupling_force(&self, ee: &EndEffector, s: &[f64]) -> Vector2<f64> {
+        let p = &self.params;
+        let d = Vector2::new(
+            ee.position.x - self.center.x - s[0],
+            ee.position.y - self.center.y - s[1],
+        );
+        let dd = Vector2::new(ee.velocity.x - s[2], ee.velocity.y - s[3]);
+        if p.free_play <= 0.0 {
+            return d * p.coupling_stiffness + dd * p.coupling_damping;
+        }
+        let r = d.norm();
+        if r <= p.free_play {
+            return Vector2::zeros();
+        }
+        let n = d / r;
+        let mag = p.coupling_stiffness * (r - p.free_play) + p.coupling_damping * n.dot(&dd);
+        n * mag.max(0.0)
+    }
+
+    /// The constraint's force on the handle: −(k (r − R) + b ṙ) ρ̂, two-sided.
+    pub fn constraint_force(&self, s: &[f64]) -> Vector2<f64> {
+        let p = &self.params;
+        if !p.constrained {
+            return Vector2::zeros();
+        }
+        let x = Vector2::new(s[0], s[1]);
+        let r = x.norm();
+        if r < 1e-12 {
+            return Vector2::zeros();
+        }
+        let n = x / r;
+        let rdot = n.dot(&Vector2::new(s[2], s[3]));
+        -n * (p.constraint_stiffness * (r - p.constraint_radius) + p.constraint_damping * rdot)
+    }
+}
+
+impl Environment for InMotionHandle {
+    fn state_len(&self) -> usize {
+        4
+    }
+
+    fn initial_state(&self, ee: &EndEffector, s: &mut [f64]) {
+        s[0] = ee.position.x - self.center.x;
+        s[1] = ee.position.y - self.center.y;
+        s[2] = 0.0;
+        s[3] = 0.0;
+    }
+
+    fn evaluate(&self, ee: &EndEffector, s: &[f64], ds: &mut [f64]) -> Wrench {
+        let f = self.coupling_force(ee, s);
+        let total = f + self.constraint_force(s) - Vector2::new(s[2], s[3]) * self.params.damping;
+        ds[0] = s[2];
+        ds[1] = s[3];
+        ds[2] = total.x / self.params.mass;
+        ds[3] = total.y / self.params.mass;
+        Wrench {
+            force: Vector3::new(-f.x, -f.y, 0.0),
+            moment: Vector3::zeros(),
+        }
+    }
+
+    fn measure(&self, ee: &EndEffector, s: &[f64]) -> Option<HandleReading> {
+        let position = Vector2::new(s[0], s[1]);
+        let force = self.coupling_force(ee, s);
+        let r = position.norm();
+        let normal_force = if r > 1e-12 {
+            force.dot(&(position / r))
+        } else {
+            0.0
+        };
+        Some(HandleReading {
+            position,
+            force,
+            normal_force,
+        })
+    }
+
+    fn energy(&self, ee: &EndEffector, s: &[f64]) -> f64 {
+        let p = &self.params;
+        let kinetic = 0.5 * p.mass * (s[2] * s[2] + s[3] * s[3]);
+        let d = Vector2::new(
+            ee.position.x - self.center.x - s[0],
+            ee.position.y - self.center.y - s[1],
+        );
+        let stretch = (d.norm() - p.free_play).max(0.0);
+        let mut v = kinetic + 0.5 * p.coupling_stiffness * stretch * stretch;
+        if p.constrained {
+            let e = Vector2::new(s[0], s[1]).norm() - p.constraint_radius;
+            v += 0.5 * p.constraint_stiffness * e * e;
+        }
+        v
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ee(x: f64, y: f64) -> EndEffector {
+        EndEffector {
+            position: Vector3::new(x, y, 0.3),
+            velocity: Vector3::zeros(),
+            angular_velocity: Vector3::zeros(),
+        }
+    }
+
+    #[test]
+    fn dead_band_passes_no_force_inside_the_play() {
+        let h = InMotionHandle {
+            params: HandleParams::hardware(),
+            center: Vector3::zeros(),
+        };
+        let s = [0.05, 0.0, 0.0, 0.0];
+        for (dx, dy) in [
+            (0.0014, 0.0),
+            (0.0, -0.0014),
+            (0.001, 0.001),
+            (-0.00105, 0.00105),
+        ] {
+            assert_eq!(h.coupling_force(&ee(0.05 + dx, dy), &s), Vector2::zeros());
+        }
+        let f = h.coupling_force(&ee(0.05 + 0.0025, 0.0), &s);
+        assert!((f.x - 1e5 * 0.001).abs() < 1e-9 && f.y == 0.0, "{f}");
+        let f = h.coupling_force(&ee(0.05, -0.0025), &s);
+        assert!((f.y + 100.0).abs() < 1e-9, "{f}");
+    }
+
+    #[test]
+    fn constraint_pushes_back_from_both_sides() {
+        let mut p = HandleParams::ideal();
+        p.constrained = true;
+        let h = InMotionHandle {
+            params: p,
+            center: Vector3::new(0.3, -0.2, 0.5),
+        };
+        let outside = h.constraint_force(&[0.09, 0.0, 0.0, 0.0]);
+        let inside = h.constraint_force(&[0.0, -0.07, 0.0, 0.0]);
+        assert!(
+            (outside.x + 2500.0 * 0.01).abs() < 1e-9,
+            "pushed inward: {outside}"
+        );
+        assert!(
+            (inside.y + 2500.0 * 0.01).abs() < 1e-9,
+            "pushed outward (−y side): {inside}"
+        );
+        let on = h.constraint_force(&[0.0, 0.08, 0.0, 0.0]);
+        assert!(on.norm() < 1e-12);
+    }
+}

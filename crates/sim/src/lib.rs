@@ -1,0 +1,20 @@
+//! # sim — physics of the crank-turning experiment
+//!
+//! The arm's true model integrated with its environment (RK4 at 1 ms, controller sampled at
+//! 200 Hz with zero-order hold), an ideal and a hardware-like [`Plant`], the InMotion2 handle
+//! with its free play and circular constraint, and one trial of the protocol of SPEC §6.
+
+mod environment;
+mod plant;
+mod simulator;
+mod trial;
+
+pub use environment::{
+    EndEffector, Environment, FreeSpace, HandleParams, HandleReading, InMotionHandle, Wrench,
+};
+pub use plant::{Plant, PlantKind, PlantParams, IIWA7_REFLECTED_ROTOR_INERTIA};
+pub use simulator::{end_effector, Divergence, Simulator};
+pub use trial::{
+    natural_frequencies, run_trial, Condition, ControllerKind, Measure, Nullspace, Protocol,
+    Sample, SensorNoise, TrialConfig, TrialError, TrialResult, TrialSummary,
+};

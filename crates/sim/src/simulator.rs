@@ -1,0 +1,300 @@
+//! The coupled arm–environment dynamics and their integrator.
+//!
+//! Classic RK4 on the joint state and the environment state together, the commanded torque held
+//! over the step. Why RK4: the couplings are stiff (1e5–1e6 N/m on a 2 kg handle, ω ≈ 700 rad/s,
+//! ωh ≈ 0.7 at 1 ms, inside RK4's stability interval of 2.8) and undamped modes must not gain
+//! energy; semi-implicit Euler at 1 ms diverges on the free-falling arm (SPEC §5) and an implicit
+//! scheme would need Jacobians of the non-smooth free play. RK4's energy error is O(h⁴) and
+//! measured in the tests.
+
+use crate::environment::{EndEffector, Environment, HandleReading, Wrench};
+use crate::plant::Plant;
+use nalgebra::{DVector, Vector3};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, StandardNormal};
+use rbd::{Data, Reference};
+
+/// Why a simulation stopped.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum Divergence {
+    /// The state became NaN or infinite.
+    #[error("non-finite state at t = {t:.4} s")]
+    NonFinite { t: f64 },
+    /// The arm's kinetic energy exceeded the bound.
+    #[error("energy blow-up at t = {t:.4} s: kinetic energy {energy:.3e} J exceeds {limit:.3e} J")]
+    Energy { t: f64, energy: f64, limit: f64 },
+    /// A joint left its position range.
+    #[error("joint {joint} ({name}) at {value_deg:.2}° left its range [{lower_deg:.1}°, {upper_deg:.1}°] at t = {t:.4} s")]
+    JointLimit {
+        t: f64,
+        joint: usize,
+        name: String,
+        value_deg: f64,
+        lower_deg: f64,
+        upper_deg: f64,
+    },
+}
+
+/// The plant, its environment and their state. Owns every buffer it needs: [`step`](Self::step)
+/// allocates nothing.
+pub struct Simulator {
+    /// The plant.
+    pub plant: Plant,
+    /// The environment.
+    pub env: Box<dyn Environment>,
+    /// The end-effector frame of the true model.
+    pub frame: usize,
+    /// Physics time step [s].
+    pub dt: f64,
+    /// Bound on the arm's kinetic energy before the run is declared diverged [J].
+    pub max_kinetic_energy: f64,
+    /// Time [s].
+    pub t: f64,
+    /// True joint positions.
+    pub q: DVector<f64>,
+    /// True joint velocities.
+    pub qd: DVector<f64>,
+    /// Environment state.
+    pub s: Vec<f64>,
+    /// Commanded torque, held (zero-order hold) until changed.
+    pub tau_command: DVector<f64>,
+    data: Data,
+    rng: ChaCha8Rng,
+    tau_noise: DVector<f64>,
+    tau: DVector<f64>,
+    friction: DVector<f64>,
+    kq: [DVector<f64>; 4],
+    kv: [DVector<f64>; 4],
+    ks: [Vec<f64>; 4],
+    q_tmp: DVector<f64>,
+    v_tmp: DVector<f64>,
+    s_tmp: Vec<f64>,
+}
+
+impl Simulator {
+    /// A simulator at q, at rest, with the environment in its initial state for that pose.
+    /// `seed` drives the torque and sensor noise.
+    pub fn new(
+        plant: Plant,
+        env: Box<dyn Environment>,
+        frame: usize,
+        dt: f64,
+        q: &DVector<f64>,
+        seed: u64,
+    ) -> Self {
+        let n = plant.model.nv();
+        let k = env.state_len();
+        let data = Data::new(&plant.model);
+        let z = || DVector::zeros(n);
+        let mut sim = Self {
+            env,
+            frame,
+            dt,
+            max_kinetic_energy: 1e3,
+            t: 0.0,
+            q: q.clone(),
+            qd: z(),
+            s: vec![0.0; k],
+            tau_command: z(),
+            data,
+            rng: ChaCha8Rng::seed_from_u64(seed),
+            tau_noise: z(),
+            tau: z(),
+            friction: z(),
+            kq: [z(), z(), z(), z()],
+            kv: [z(), z(), z(), z()],
+            ks: [vec![0.0; k], vec![0.0; k], vec![0.0; k], vec![0.0; k]],
+            q_tmp: z(),
+            v_tmp: z(),
+            s_tmp: vec![0.0; k],
+            plant,
+        };
+        let ee = sim.end_effector();
+        sim.env.initial_state(&ee, &mut sim.s);
+        sim
+    }
+
+    /// The end-effector's state at the current true state.
+    pub fn end_effector(&mut self) -> EndEffector {
+        end_effector(
+            &self.plant.model,
+            &mut self.data,
+            self.frame,
+            &self.q,
+            &self.qd,
+        )
+    }
+
+    /// The environment's sensor readings now, without noise.
+    pub fn reading(&mut self) -> Option<HandleReading> {
+        let ee = self.end_effector();
+        self.env.measure(&ee, &self.s)
+    }
+
+    /// The arm's total mechanical energy T + V (true model, armature included) plus the
+    /// environment's [J].
+    pub fn energy(&mut self) -> f64 {
+        let m = &self.plant.model;
+        let t = rbd::kinetic_energy(m, &mut self.data, &self.q, &self.qd);
+        let v = rbd::potential_energy(m, &mut self.data, &self.q);
+        let ee = self.end_effector();
+        t + v + self.env.energy(&ee, &self.s)
+    }
+
+    /// Joint readings as the controller gets them: q + offset + noise, q̇ + noise.
+    pub fn measure_joints(&mut self, q: &mut DVector<f64>, qd: &mut DVector<f64>) {
+        let p = &self.plant.params;
+        for j in 0..self.q.len() {
+            q[j] =
+                self.q[j] + self.plant.joint_offset[j] + noise(&mut self.rng, p.position_noise_std);
+            qd[j] = self.qd[j] + noise(&mut self.rng, p.velocity_noise_std);
+        }
+    }
+
+    /// A zero-mean Gaussian sample from the simulator's noise stream (zero if `std` is 0).
+    pub fn noise(&mut self, std: f64) -> f64 {
+        noise(&mut self.rng, std)
+    }
+
+    /// The accelerations (q̈, ṡ) at (q, q̇, s) under the held command.
+    fn derivative(&mut self, stage: usize, use_tmp: bool) {
+        let (q, v, s) = if use_tmp {
+            (&self.q_tmp, &self.v_tmp, &self.s_tmp)
+        } else {
+            (&self.q, &self.qd, &self.s)
+        };
+        let model = &self.plant.model;
+        rbd::forward_kinematics(model, &mut self.data, q);
+        let pose = rbd::frame_jacobian(model, &mut self.data, self.frame, Reference::Base);
+        let ee = ee_from_jacobian(&self.data, &pose, v);
+        let w: Wrench = self.env.evaluate(&ee, s, &mut self.ks[stage]);
+        self.plant.friction(v, &mut self.friction);
+        let jac = self.data.jacobian.as_slice();
+        for j in 0..q.len() {
+            let col = &jac[6 * j..6 * j + 6];
+            let ext = col[0] * w.force.x
+                + col[1] * w.force.y
+                + col[2] * w.force.z
+                + col[3] * w.moment.x
+                + col[4] * w.moment.y
+                + col[5] * w.moment.z;
+            self.tau[j] = self.tau_command[j] + self.tau_noise[j] + self.friction[j] + ext;
+        }
+        rbd::aba_from_kinematics(model, &mut self.data, v, &self.tau);
+        self.kq[stage].copy_from(v);
+        self.kv[stage].copy_from(&self.data.ddq);
+    }
+
+    /// One physics step of length dt (RK4), then the divergence checks.
+    pub fn step(&mut self) -> Result<(), Divergence> {
+        let std = self.plant.params.torque_noise_std;
+        for j in 0..self.tau_noise.len() {
+            self.tau_noise[j] = noise(&mut self.rng, std);
+        }
+        let h = self.dt;
+        self.derivative(0, false);
+        for (stage, c) in [(1, 0.5 * h), (2, 0.5 * h), (3, h)] {
+            let prev = stage - 1;
+            for j in 0..self.q.len() {
+                self.q_tmp[j] = self.q[j] + c * self.kq[prev][j];
+                self.v_tmp[j] = self.qd[j] + c * self.kv[prev][j];
+            }
+            for i in 0..self.s.len() {
+                self.s_tmp[i] = self.s[i] + c * self.ks[prev][i];
+            }
+            self.derivative(stage, true);
+        }
+        let w = h / 6.0;
+        for j in 0..self.q.len() {
+            self.q[j] +=
+                w * (self.kq[0][j] + 2.0 * self.kq[1][j] + 2.0 * self.kq[2][j] + self.kq[3][j]);
+            self.qd[j] +=
+                w * (self.kv[0][j] + 2.0 * self.kv[1][j] + 2.0 * self.kv[2][j] + self.kv[3][j]);
+        }
+        for i in 0..self.s.len() {
+            self.s[i] +=
+                w * (self.ks[0][i] + 2.0 * self.ks[1][i] + 2.0 * self.ks[2][i] + self.ks[3][i]);
+        }
+        self.t += h;
+        self.check()
+    }
+
+    fn check(&mut self) -> Result<(), Divergence> {
+        let t = self.t;
+        if self
+            .q
+            .iter()
+            .chain(self.qd.iter())
+            .chain(self.s.iter())
+            .any(|x| !x.is_finite())
+        {
+            return Err(Divergence::NonFinite { t });
+        }
+        for (j, joint) in self.plant.model.joints.iter().enumerate() {
+            let (lo, hi) = (joint.limits.lower, joint.limits.upper);
+            if self.q[j] < lo || self.q[j] > hi {
+                return Err(Divergence::JointLimit {
+                    t,
+                    joint: j + 1,
+                    name: joint.name.clone(),
+                    value_deg: self.q[j].to_degrees(),
+                    lower_deg: lo.to_degrees(),
+                    upper_deg: hi.to_degrees(),
+                });
+            }
+        }
+        // ½ q̇ᵀ M q̇ bounded by ½ λ_max |q̇|²: a cheap test first, the exact energy only if needed.
+        let v2 = self.qd.norm_squared();
+        if v2 * 10.0 > self.max_kinetic_energy {
+            let m = &self.plant.model;
+            let energy = rbd::kinetic_energy(m, &mut self.data, &self.q, &self.qd);
+            if energy > self.max_kinetic_energy {
+                return Err(Divergence::Energy {
+                    t,
+                    energy,
+                    limit: self.max_kinetic_energy,
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+fn noise(rng: &mut ChaCha8Rng, std: f64) -> f64 {
+    if std > 0.0 {
+        let z: f64 = StandardNormal.sample(rng);
+        std * z
+    } else {
+        0.0
+    }
+}
+
+fn ee_from_jacobian(data: &Data, pose: &rbd::Pose, v: &DVector<f64>) -> EndEffector {
+    let jac = data.jacobian.as_slice();
+    let mut lin = Vector3::zeros();
+    let mut ang = Vector3::zeros();
+    for (j, vj) in v.iter().enumerate() {
+        let col = &jac[6 * j..6 * j + 6];
+        lin += Vector3::new(col[0], col[1], col[2]) * *vj;
+        ang += Vector3::new(col[3], col[4], col[5]) * *vj;
+    }
+    EndEffector {
+        position: pose.translation,
+        velocity: lin,
+        angular_velocity: ang,
+    }
+}
+
+/// The end-effector state of `frame` at (q, q̇).
+pub fn end_effector(
+    model: &rbd::Model,
+    data: &mut Data,
+    frame: usize,
+    q: &DVector<f64>,
+    qd: &DVector<f64>,
+) -> EndEffector {
+    rbd::forward_kinematics(model, data, q);
+    let pose = rbd::frame_jacobian(model, data, frame, Reference::Base);
+    ee_from_jacobian(data, &pose, qd)
+}

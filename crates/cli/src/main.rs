@@ -3,6 +3,7 @@
 
 mod args;
 mod inspect;
+mod run;
 mod torque;
 
 use clap::{Parser, Subcommand};
@@ -24,6 +25,8 @@ enum Command {
     Inspect(inspect::InspectArgs),
     /// The commanded torque and its parts at one state (Task 1 + N·Task 2 + gravity).
     Torque(torque::TorqueArgs),
+    /// One trial of the crank experiment; writes series.csv and summary.json.
+    Run(run::RunArgs),
 }
 
 fn main() {
@@ -31,6 +34,7 @@ fn main() {
     let result = match &cli.command {
         Command::Inspect(a) => inspect::run(a),
         Command::Torque(a) => torque::run(a),
+        Command::Run(a) => run::run(a),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

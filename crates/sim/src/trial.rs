@@ -156,8 +156,8 @@ pub struct TrialConfig {
     pub handle_noise: SensorNoise,
     /// Timing.
     pub protocol: Protocol,
-    /// The controller; default: the condition's preset. Its weighting and period are the
-    /// condition's.
+    /// The controller; default: the condition's preset. Its `projector.weighting` and
+    /// `trajectory.period` always follow the condition.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub controller: Option<ControllerConfig>,
 }
@@ -180,7 +180,7 @@ impl TrialConfig {
                 force_std: if hardware { 0.1 } else { 0.0 },
             },
             protocol: Protocol::default(),
-            controller: None,
+            controller: Some(condition.controller_config()),
             condition,
         }
     }
@@ -324,6 +324,12 @@ pub fn run_trial(
             p.control_dt, p.physics_dt
         )));
     }
+    if cfg.plant.kind != cfg.condition.plant {
+        return Err(TrialError::Config(format!(
+            "plant.kind = {:?} but condition.plant = {:?}: they must agree",
+            cfg.plant.kind, cfg.condition.plant
+        )));
+    }
     if p.discard >= p.revolutions {
         return Err(TrialError::Config(format!(
             "protocol.discard = {} leaves no revolution of {}",
@@ -377,11 +383,11 @@ pub fn run_trial(
     let radius = ccfg.trajectory.radius;
     let steps = (p.revolutions as f64 * period / p.control_dt).round() as usize;
     let mut acc = vec![(0.0f64, 0usize); p.revolutions * p.motions];
-    let mut samples = Vec::with_capacity(if p.record_every > 0 {
-        p.motions * steps / p.record_every + 1
-    } else {
-        0
-    });
+    let mut samples = Vec::with_capacity(
+        (p.motions * steps)
+            .checked_div(p.record_every)
+            .map_or(0, |c| c + 1),
+    );
     let (mut fn_sum, mut fn_min, mut r_sum, mut kept) = (0.0, f64::INFINITY, 0.0, 0usize);
     let (mut damped_steps, mut saturated_steps) = (0, 0);
     let mut freq = Frequencies::new(&controller);

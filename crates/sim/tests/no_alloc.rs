@@ -1,0 +1,59 @@
+//! One physics step, and one controller-plus-physics sample, allocate nothing.
+
+use nalgebra::DVector;
+use sim::*;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+struct Counting;
+thread_local! {
+    static ALLOCS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn allocations() -> usize {
+    ALLOCS.with(|c| c.get())
+}
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
+        let _ = ALLOCS.try_with(|c| c.set(c.get() + 1));
+        unsafe { System.alloc(l) }
+    }
+    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
+        unsafe { System.dealloc(p, l) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+#[test]
+fn physics_step_does_not_allocate() {
+    let nominal = rbd::builtin::iiwa7(0.06);
+    let mut params = HandleParams::hardware();
+    params.constrained = true;
+    let plant = Plant::new(&nominal, &PlantParams::hardware(), 1);
+    let frame = plant.model.frame_id("tool").unwrap();
+    let q0 = rbd::builtin::iiwa7_q0();
+    let mut data = rbd::Data::new(&nominal);
+    rbd::forward_kinematics(&nominal, &mut data, &q0);
+    let center = rbd::frame_pose(&nominal, &data, frame).translation;
+    let env = InMotionHandle { params, center };
+    let mut controller = control::ControllerConfig::preset("paper-1d")
+        .unwrap()
+        .build(&plant.nominal)
+        .unwrap();
+    let mut s = Simulator::new(plant, Box::new(env), frame, 0.001, &q0, 1);
+    let (mut qm, mut qdm) = (DVector::zeros(7), DVector::zeros(7));
+    let before = allocations();
+    for k in 0..10 {
+        s.measure_joints(&mut qm, &mut qdm);
+        let _ = controller.step(&qm, &qdm, k as f64 * 0.005);
+        s.tau_command.copy_from(&controller.command().tau);
+        for _ in 0..5 {
+            s.step().unwrap();
+        }
+        let _ = s.reading();
+    }
+    assert_eq!(allocations() - before, 0);
+}

@@ -1,0 +1,208 @@
+//! The integrator and the physics: energy conservation, agreement with MuJoCo, static forces,
+//! the paper's basic effects in the ideal plant, determinism.
+
+use nalgebra::DVector;
+use serde_json::Value;
+use sim::*;
+
+fn free_arm(q: &DVector<f64>, qd: &DVector<f64>) -> Simulator {
+    let nominal = rbd::builtin::iiwa7(0.06);
+    let plant = Plant::new(&nominal, &PlantParams::ideal(), 0);
+    let frame = plant.model.frame_id("tool").unwrap();
+    let mut s = Simulator::new(plant, Box::new(FreeSpace), frame, 0.001, q, 0);
+    s.qd.copy_from(qd);
+    // No joint limits: a free swing passes through them.
+    for j in s.plant.model.joints.iter_mut() {
+        j.limits.lower = f64::NEG_INFINITY;
+        j.limits.upper = f64::INFINITY;
+    }
+    s
+}
+
+#[test]
+fn unforced_undamped_arm_conserves_energy_over_80_s() {
+    let q = rbd::builtin::iiwa7_q0();
+    let qd = DVector::from_vec(vec![0.3, -0.2, 0.4, 0.1, -0.5, 0.6, -0.8]);
+    let mut s = free_arm(&q, &qd);
+    let e0 = s.energy();
+    let mut worst: f64 = 0.0;
+    for k in 0..80_000 {
+        s.step().unwrap();
+        if k % 100 == 0 {
+            worst = worst.max((s.energy() - e0).abs());
+        }
+    }
+    worst = worst.max((s.energy() - e0).abs());
+    // RK4 at 1 ms: measured 1.05e-5 J over 80 s; the bound leaves a margin of 3.
+    assert!(worst < 3e-5, "|ΔE| = {worst:e} J");
+}
+
+#[test]
+fn free_swing_matches_mujoco() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../fixtures/sim/mujoco_free_swing.json"
+    );
+    let fx: Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let v = |x: &Value| {
+        DVector::from_iterator(7, x.as_array().unwrap().iter().map(|a| a.as_f64().unwrap()))
+    };
+    let mut s = free_arm(&v(&fx["q0"]), &v(&fx["qd0"]));
+    assert_eq!(s.plant.model.armature, v(&fx["armature"]).as_slice());
+    let mut worst: f64 = 0.0;
+    for (k, sample) in fx["samples"].as_array().unwrap().iter().enumerate() {
+        let err = (&s.q - v(&sample["q"])).abs().max();
+        worst = worst.max(err);
+        // Same model, same integrator and step: the two agree to round-off growing along the
+        // chaotic swing; measured 2e-10 rad after 3 s.
+        assert!(err < 1e-7, "t = {} s: |Δq| = {err:e} rad", sample["t"]);
+        if k + 1 < fx["samples"].as_array().unwrap().len() {
+            for _ in 0..10 {
+                s.step().unwrap();
+            }
+        }
+    }
+    eprintln!("worst |Δq| vs MuJoCo over 3 s: {worst:e} rad");
+}
+
+fn condition(
+    w: &str,
+    nullspace: Nullspace,
+    constrained: bool,
+    plant: PlantKind,
+    seed: u64,
+) -> Condition {
+    Condition {
+        weighting: w.into(),
+        nullspace,
+        controller: ControllerKind::Standard,
+        constrained,
+        plant,
+        seed,
+    }
+}
+
+fn run(c: Condition) -> TrialResult {
+    let mut cfg = TrialConfig::new(c);
+    cfg.protocol.record_every = 20;
+    run_trial(&cfg, &mut |_| {}).unwrap()
+}
+
+#[test]
+fn projection_removes_the_task_conflict_that_superposition_shows() {
+    // Ideal plant, 13 s/rev, unconstrained, 1D nullspace.
+    let proj = run(condition("I", Nullspace::OneD, false, PlantKind::Ideal, 1)).summary;
+    let sup = run(condition("0", Nullspace::OneD, false, PlantKind::Ideal, 1)).summary;
+    assert_eq!(proj.rmse.len(), 4);
+    // Projection: the residual comes from the handle's 2 kg and 2 N·s/m dragged around the
+    // circle (measured 0.21 mm); superposition: the joint spring's quasi-static conflict
+    // (SPEC §8.1: about 11.5 mm).
+    assert!(
+        proj.rmse_mean < 0.5e-3,
+        "projection RMSE {} m",
+        proj.rmse_mean
+    );
+    assert!(
+        sup.rmse_mean > 10e-3 && sup.rmse_mean < 13e-3,
+        "superposition RMSE {} m",
+        sup.rmse_mean
+    );
+    for w in ["M", "B", "K"] {
+        let s = run(condition(w, Nullspace::OneD, false, PlantKind::Ideal, 1)).summary;
+        assert!(s.rmse_mean < 0.5e-3, "W={w}: {} m", s.rmse_mean);
+    }
+}
+
+#[test]
+fn held_target_gives_the_expected_normal_force() {
+    // The trial's start is the static equilibrium with the target held at φ = 0 (radius 0.1 m):
+    // its first sample is that steady state.
+    for w in ["I", "M"] {
+        let r = run(condition(w, Nullspace::OneD, true, PlantKind::Ideal, 1));
+        let first = &r.samples[0];
+        let fe = r.summary.f_expected_n;
+        assert!((fe - 20.930232558139537).abs() < 1e-9);
+        // f_expected is the rigid-coupling value; the ideal coupling's 1e6 N/m adds a third
+        // spring in series: 0.02 / (1/1800 + 1/2500 + 1/1e6) = 20.908 N, 0.1 % below it.
+        let series = 0.02 / (1.0 / 1800.0 + 1.0 / 2500.0 + 1.0 / 1e6);
+        assert!(
+            (first.normal_force - series).abs() < 1e-4 * series,
+            "W={w}: f_n = {} vs {series}",
+            first.normal_force
+        );
+        assert!((first.normal_force - fe).abs() < 0.002 * fe);
+        assert!(first.qd.iter().all(|v| v.abs() < 1e-12), "starts at rest");
+    }
+}
+
+#[test]
+fn same_seed_same_result_other_seed_other_robot() {
+    let a = run(condition(
+        "I",
+        Nullspace::OneD,
+        true,
+        PlantKind::Hardware,
+        7,
+    ));
+    let b = run(condition(
+        "I",
+        Nullspace::OneD,
+        true,
+        PlantKind::Hardware,
+        7,
+    ));
+    assert_eq!(a, b, "bit-identical");
+    let nominal = rbd::builtin::iiwa7(0.06);
+    let p7 = Plant::new(&nominal, &PlantParams::hardware(), 7);
+    let p8 = Plant::new(&nominal, &PlantParams::hardware(), 8);
+    assert_ne!(p7.joint_offset, p8.joint_offset);
+    assert_ne!(p7.model.inertias, p8.model.inertias);
+    assert_ne!(p7.model.joints[2].placement, p8.model.joints[2].placement);
+    let c = run(condition(
+        "I",
+        Nullspace::OneD,
+        true,
+        PlantKind::Hardware,
+        8,
+    ));
+    assert_ne!(a.summary.rmse, c.summary.rmse);
+}
+
+#[test]
+fn every_imperfection_switches_off_alone() {
+    let nominal = rbd::builtin::iiwa7(0.06);
+    let mut p = PlantParams::hardware();
+    p.joint_offset_std = 0.0;
+    let plant = Plant::new(&nominal, &p, 3);
+    assert!(plant.joint_offset.iter().all(|x| *x == 0.0));
+    assert_ne!(plant.model.inertias, nominal.inertias);
+    let mut p = PlantParams::hardware();
+    p.mass_rel_std = 0.0;
+    p.com_std = 0.0;
+    let plant = Plant::new(&nominal, &p, 3);
+    assert_eq!(plant.model.inertias, nominal.inertias);
+    assert!(
+        plant.nominal.armature.iter().all(|a| *a == 0.0),
+        "the hardware controller does not know the rotor"
+    );
+    let ideal = Plant::new(&nominal, &PlantParams::ideal(), 3);
+    assert_eq!(ideal.model.inertias, nominal.inertias);
+    assert_eq!(ideal.nominal.armature, ideal.model.armature);
+}
+
+#[test]
+fn a_diverging_trial_says_when_and_why_and_keeps_its_record() {
+    let mut cfg = TrialConfig::new(condition("I", Nullspace::OneD, false, PlantKind::Ideal, 1));
+    // A physics step far beyond RK4's stability for the 1e6 N/m coupling.
+    cfg.protocol.physics_dt = 0.005;
+    match run_trial(&cfg, &mut |_| {}) {
+        Err(TrialError::Diverged {
+            reason, partial, ..
+        }) => {
+            let msg = reason.to_string();
+            assert!(msg.contains("t = "), "{msg}");
+            assert!(!partial.samples.is_empty());
+        }
+        other => panic!("expected a divergence, got {other:?}"),
+    }
+}

@@ -3,6 +3,7 @@
 
 mod args;
 mod inspect;
+mod reproduce;
 mod run;
 mod torque;
 
@@ -27,6 +28,9 @@ enum Command {
     Torque(torque::TorqueArgs),
     /// One trial of the crank experiment; writes series.csv and summary.json.
     Run(run::RunArgs),
+    /// The main job: every condition of Table III for each plant, the paper's statistics,
+    /// figures and a report with computed verdicts.
+    Reproduce(reproduce::ReproduceArgs),
 }
 
 fn main() {
@@ -35,6 +39,7 @@ fn main() {
         Command::Inspect(a) => inspect::run(a),
         Command::Torque(a) => torque::run(a),
         Command::Run(a) => run::run(a),
+        Command::Reproduce(a) => reproduce::run(a),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

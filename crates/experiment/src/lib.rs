@@ -4,4 +4,9 @@
 //! §II-E and Appendices A and B, the figures, and a report whose verdicts are computed from the
 //! data by stated rules.
 
+pub mod analysis;
+pub mod appendix_b;
+pub mod figures;
+pub mod reproduce;
 pub mod stats;
+pub mod sweep;

@@ -53,7 +53,13 @@ fn f_test(ss: f64, df: usize, ms_error: f64, df_error: usize) -> FTest {
     } else {
         0.0
     };
-    FTest { ss, df, df_error, f, p }
+    FTest {
+        ss,
+        df,
+        df_error,
+        f,
+        p,
+    }
 }
 
 /// Balanced two-way ANOVA with replication: `cells[i][j]` holds the n observations at level i
@@ -65,16 +71,28 @@ pub fn two_way_anova(cells: &[Vec<Vec<f64>>]) -> Result<TwoWayAnova, StatsError>
     let b = cells.first().map_or(0, |r| r.len());
     let n = cells.first().and_then(|r| r.first()).map_or(0, |c| c.len());
     if a < 2 || b < 2 || n < 2 {
-        return Err(StatsError::Shape(format!("need ≥ 2 levels per factor and ≥ 2 replicates, got {a}×{b}×{n}")));
+        return Err(StatsError::Shape(format!(
+            "need ≥ 2 levels per factor and ≥ 2 replicates, got {a}×{b}×{n}"
+        )));
     }
-    if cells.iter().any(|r| r.len() != b || r.iter().any(|c| c.len() != n)) {
-        return Err(StatsError::Shape("unbalanced design: every cell needs the same number of observations".into()));
+    if cells
+        .iter()
+        .any(|r| r.len() != b || r.iter().any(|c| c.len() != n))
+    {
+        return Err(StatsError::Shape(
+            "unbalanced design: every cell needs the same number of observations".into(),
+        ));
     }
     let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
-    let cell_mean: Vec<Vec<f64>> = cells.iter().map(|r| r.iter().map(|c| mean(c)).collect()).collect();
+    let cell_mean: Vec<Vec<f64>> = cells
+        .iter()
+        .map(|r| r.iter().map(|c| mean(c)).collect())
+        .collect();
     let grand = cell_mean.iter().flatten().sum::<f64>() / (a * b) as f64;
     let row: Vec<f64> = cell_mean.iter().map(|r| mean(r)).collect();
-    let col: Vec<f64> = (0..b).map(|j| cell_mean.iter().map(|r| r[j]).sum::<f64>() / a as f64).collect();
+    let col: Vec<f64> = (0..b)
+        .map(|j| cell_mean.iter().map(|r| r[j]).sum::<f64>() / a as f64)
+        .collect();
     let nf = n as f64;
     let ss_a = b as f64 * nf * row.iter().map(|m| (m - grand).powi(2)).sum::<f64>();
     let ss_b = a as f64 * nf * col.iter().map(|m| (m - grand).powi(2)).sum::<f64>();
@@ -83,7 +101,10 @@ pub fn two_way_anova(cells: &[Vec<Vec<f64>>]) -> Result<TwoWayAnova, StatsError>
     for i in 0..a {
         for j in 0..b {
             ss_ab += nf * (cell_mean[i][j] - row[i] - col[j] + grand).powi(2);
-            ss_e += cells[i][j].iter().map(|y| (y - cell_mean[i][j]).powi(2)).sum::<f64>();
+            ss_e += cells[i][j]
+                .iter()
+                .map(|y| (y - cell_mean[i][j]).powi(2))
+                .sum::<f64>();
         }
     }
     let df_e = a * b * (n - 1);
@@ -132,19 +153,31 @@ fn mean_var(x: &[f64]) -> (f64, f64) {
 /// One-sample t test of mean(x) = μ₀: t = (x̄ − μ₀) / (s/√n), n − 1 degrees of freedom.
 pub fn one_sample_t(x: &[f64], mu0: f64) -> Result<TTest, StatsError> {
     if x.len() < 2 {
-        return Err(StatsError::Shape(format!("one-sample t test needs ≥ 2 observations, got {}", x.len())));
+        return Err(StatsError::Shape(format!(
+            "one-sample t test needs ≥ 2 observations, got {}",
+            x.len()
+        )));
     }
     let (m, v) = mean_var(x);
     let n = x.len() as f64;
     let t = (m - mu0) / (v / n).sqrt();
-    Ok(TTest { t, df: n - 1.0, p: two_sided(t, n - 1.0), mean: m - mu0 })
+    Ok(TTest {
+        t,
+        df: n - 1.0,
+        p: two_sided(t, n - 1.0),
+        mean: m - mu0,
+    })
 }
 
 /// Two-sample t test of mean(x) = mean(y). Student (pooled variance, n₁ + n₂ − 2 degrees of
 /// freedom) or Welch (separate variances, Welch–Satterthwaite degrees of freedom).
 pub fn two_sample_t(x: &[f64], y: &[f64], welch: bool) -> Result<TTest, StatsError> {
     if x.len() < 2 || y.len() < 2 {
-        return Err(StatsError::Shape(format!("two-sample t test needs ≥ 2 observations per group, got {} and {}", x.len(), y.len())));
+        return Err(StatsError::Shape(format!(
+            "two-sample t test needs ≥ 2 observations per group, got {} and {}",
+            x.len(),
+            y.len()
+        )));
     }
     let (mx, vx) = mean_var(x);
     let (my, vy) = mean_var(y);
@@ -159,7 +192,12 @@ pub fn two_sample_t(x: &[f64], y: &[f64], welch: bool) -> Result<TTest, StatsErr
         let sp = ((nx - 1.0) * vx + (ny - 1.0) * vy) / df;
         ((mx - my) / (sp * (1.0 / nx + 1.0 / ny)).sqrt(), df)
     };
-    Ok(TTest { t, df, p: two_sided(t, df), mean: mx - my })
+    Ok(TTest {
+        t,
+        df,
+        p: two_sided(t, df),
+        mean: mx - my,
+    })
 }
 
 /// The significance mark of a p value: `***` < 0.001, `**` < 0.01, `*` < 0.05, `n.s.` else.

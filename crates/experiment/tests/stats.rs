@@ -8,12 +8,18 @@ fn f(v: &Value) -> f64 {
 }
 
 fn close(what: &str, got: f64, want: f64) {
-    assert!((got - want).abs() <= 1e-9 * want.abs().max(1e-3), "{what}: {got} vs {want}");
+    assert!(
+        (got - want).abs() <= 1e-9 * want.abs().max(1e-3),
+        "{what}: {got} vs {want}"
+    );
 }
 
 #[test]
 fn anova_and_t_tests_agree_with_statsmodels_and_scipy() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../fixtures/stats/reference.json");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../fixtures/stats/reference.json"
+    );
     let fx: Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
     for (k, case) in fx["anova"].as_array().unwrap().iter().enumerate() {
         let cells: Vec<Vec<Vec<f64>>> = serde_json::from_value(case["cells"].clone()).unwrap();
@@ -49,10 +55,20 @@ fn the_papers_designs_give_the_papers_degrees_of_freedom() {
     // RMSE 0 − I: nullspace (2) × controller (3), n = 4 revolutions: F(1,18), F(2,18), F(2,18).
     let cells = vec![vec![vec![1.0, 2.0, 3.0, 4.5]; 3]; 2];
     let t = two_way_anova(&cells).unwrap();
-    assert_eq!((t.a.df, t.b.df, t.interaction.df, t.df_error), (1, 2, 2, 18));
+    assert_eq!(
+        (t.a.df, t.b.df, t.interaction.df, t.df_error),
+        (1, 2, 2, 18)
+    );
     // RMSE I − W: weighting (3) × controller (3): F(2,27), F(2,27), F(4,27).
     let cells = vec![vec![vec![1.0, 2.0, 3.0, 4.5]; 3]; 3];
     let t = two_way_anova(&cells).unwrap();
-    assert_eq!((t.a.df, t.b.df, t.interaction.df, t.df_error), (2, 2, 4, 27));
-    assert!(two_way_anova(&[vec![vec![1.0, 2.0], vec![1.0]], vec![vec![1.0, 2.0], vec![3.0, 4.0]]]).is_err());
+    assert_eq!(
+        (t.a.df, t.b.df, t.interaction.df, t.df_error),
+        (2, 2, 4, 27)
+    );
+    assert!(two_way_anova(&[
+        vec![vec![1.0, 2.0], vec![1.0]],
+        vec![vec![1.0, 2.0], vec![3.0, 4.0]]
+    ])
+    .is_err());
 }

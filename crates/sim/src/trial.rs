@@ -568,18 +568,17 @@ fn sample(
 /// The start: (q, s) at rest where the controller's torque, the coupling and gravity balance
 /// with the target at φ = 0 (and, constrained, the handle is in equilibrium on the circle).
 ///
-/// Found by continuation from q₀: the target moves from the frame's pose at q₀ to its pose at
-/// φ = 0 (and the constraint stiffness ramps up) in small steps, each solved by damped Newton on
-/// the static residual with a finite-difference Jacobian. Going straight to φ = 0 would start
-/// 0.1 m and 22° away, where the torques saturate and Newton has no useful Jacobian.
+/// Found by continuation from q₀, each step solved by damped Newton on the static residual with
+/// a finite-difference Jacobian: first the target moves from the frame's pose at q₀ to its pose
+/// at φ = 0 with the constraint off (the handle follows the end-effector), then the constraint
+/// stiffness ramps up from zero. Going straight to the end would start 0.1 m and 22° away,
+/// where the torques saturate, and could settle the handle on the wrong side of the circle.
 fn equilibrium(
     sim: &mut Simulator,
     controller: &mut Controller,
     env: &InMotionHandle,
 ) -> Result<(DVector<f64>, Vec<f64>), String> {
     let n = sim.q.len();
-    let with_handle = env.params.constrained;
-    let dim = n + if with_handle { 2 } else { 0 };
     let model = sim.plant.model.clone();
     let mut data = rbd::Data::new(&model);
     let offset = sim.plant.joint_offset.clone();
@@ -592,32 +591,35 @@ fn equilibrium(
         &(&sim.q + &offset),
     );
     let turn = control::rotation_vector(&(goal.orientation * start.rotation.transpose()));
-    let mut z = DVector::zeros(dim);
-    z.rows_mut(0, n).copy_from(&sim.q);
-    let mut env_l = env.clone();
+    let axis = turn.try_normalize(0.0).unwrap_or(nalgebra::Vector3::z());
+    // (target fraction, constraint fraction) per continuation step.
     let steps = 40;
-    let mut r = DVector::zeros(dim);
-    for step in 1..=steps {
-        let l = step as f64 / steps as f64;
-        let rot = rbd::spatial::axis_angle_to_matrix(
-            &turn.try_normalize(0.0).unwrap_or(nalgebra::Vector3::z()),
-            turn.norm() * l,
-        ) * start.rotation;
+    let mut stages: Vec<(f64, f64)> = (1..=steps)
+        .map(|k| (k as f64 / steps as f64, 0.0))
+        .collect();
+    if env.params.constrained {
+        stages.extend((1..=steps).map(|k| (1.0, k as f64 / steps as f64)));
+    }
+    let mut q = sim.q.clone();
+    let mut handle = nalgebra::Vector2::zeros();
+    let mut norm = f64::INFINITY;
+    for &(l, mu) in &stages {
+        let with_handle = mu > 0.0;
+        let dim = n + if with_handle { 2 } else { 0 };
+        let rot = rbd::spatial::axis_angle_to_matrix(&axis, turn.norm() * l) * start.rotation;
         controller.target = control::TargetSource::Fixed(control::Target::fixed(
             start.translation * (1.0 - l) + goal.position * l,
             rot,
         ));
-        env_l.params.constraint_stiffness = env.params.constraint_stiffness * l;
-        env_l.params.constraint_damping = env.params.constraint_damping * l;
-        if with_handle && step == 1 {
-            // The handle starts at the end-effector, nudged outward along the target's direction.
-            let ee = end_effector(&model, &mut data, frame, &sim.q, &DVector::zeros(n));
-            let dir = (goal.position - env.center)
-                .xy()
-                .try_normalize(0.0)
-                .unwrap_or(nalgebra::Vector2::x());
-            z[n] = ee.position.x - env.center.x + 1e-4 * dir.x;
-            z[n + 1] = ee.position.y - env.center.y + 1e-4 * dir.y;
+        let mut env_l = env.clone();
+        env_l.params.constrained = with_handle;
+        env_l.params.constraint_stiffness = env.params.constraint_stiffness * mu;
+        env_l.params.constraint_damping = env.params.constraint_damping * mu;
+        if with_handle && mu == stages.iter().find(|s| s.1 > 0.0).map_or(0.0, |s| s.1) {
+            // The constraint switches on with the handle where the end-effector left it.
+            let ee = end_effector(&model, &mut data, frame, &q, &DVector::zeros(n));
+            handle =
+                nalgebra::Vector2::new(ee.position.x - env.center.x, ee.position.y - env.center.y);
         }
         let mut residual = |z: &DVector<f64>, controller: &mut Controller| -> DVector<f64> {
             let q = z.rows(0, n).clone_owned();
@@ -647,10 +649,17 @@ fn equilibrium(
             }
             r
         };
-        r = residual(&z, controller);
-        let tol = if step == steps { 1e-10 } else { 1e-6 };
+        let mut z = DVector::zeros(dim);
+        z.rows_mut(0, n).copy_from(&q);
+        if with_handle {
+            z[n] = handle.x;
+            z[n + 1] = handle.y;
+        }
+        let mut r = residual(&z, controller);
+        let last = l == 1.0 && (mu == 1.0 || !env.params.constrained);
+        let tol = if last { 1e-10 } else { 1e-6 };
         for _ in 0..50 {
-            let norm = r.norm();
+            norm = r.norm();
             if norm < tol {
                 break;
             }
@@ -680,21 +689,25 @@ fn equilibrium(
                 alpha *= 0.5;
             }
         }
+        norm = r.norm();
+        q = z.rows(0, n).clone_owned();
+        if with_handle {
+            handle = nalgebra::Vector2::new(z[n], z[n + 1]);
+        }
     }
     controller.target = original;
     controller.reset();
-    if r.norm() > 1e-7 {
-        return Err(format!("Newton stalled with residual {:.3e}", r.norm()));
+    if norm > 1e-7 {
+        return Err(format!("Newton stalled with residual {norm:.3e}"));
     }
-    let q = z.rows(0, n).clone_owned();
     sim.q.copy_from(&q);
     sim.qd.fill(0.0);
     let ee = sim.end_effector();
     let mut s = vec![0.0; sim.s.len()];
     env.initial_state(&ee, &mut s);
-    if with_handle {
-        s[0] = z[n];
-        s[1] = z[n + 1];
+    if env.params.constrained {
+        s[0] = handle.x;
+        s[1] = handle.y;
     }
     Ok((q, s))
 }

@@ -1,0 +1,312 @@
+//! The figures of the paper's Figs. 3–9, as SVG and PNG (plotters, with an embedded DejaVu Sans
+//! so the PNGs need no system fonts).
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use std::path::Path;
+
+const FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
+const F: &str = "sans-serif";
+
+/// Registers the embedded font (idempotent).
+pub fn register_font() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        // An invalid embedded font would be a build defect; fall back to none silently is worse.
+        plotters::style::register_font(F, FontStyle::Normal, FONT)
+            .unwrap_or_else(|_| panic!("embedded DejaVu Sans is a valid TTF"));
+    });
+}
+
+/// The palette: one colour per series, readable in print.
+pub const COLORS: [RGBColor; 6] = [
+    RGBColor(0, 0, 0),
+    RGBColor(0, 114, 178),
+    RGBColor(213, 94, 0),
+    RGBColor(0, 158, 115),
+    RGBColor(204, 121, 167),
+    RGBColor(230, 159, 0),
+];
+
+/// A line of a line plot.
+pub struct Line {
+    /// Legend label.
+    pub label: String,
+    /// Points.
+    pub points: Vec<(f64, f64)>,
+    /// Colour index.
+    pub color: usize,
+    /// Dashed (reference curves).
+    pub dashed: bool,
+}
+
+/// A line-plot panel.
+pub struct LinePanel {
+    /// Title.
+    pub title: String,
+    /// Axis labels with units.
+    pub x_label: String,
+    /// Y label.
+    pub y_label: String,
+    /// Lines.
+    pub lines: Vec<Line>,
+    /// Equal axis scales (trajectories).
+    pub equal: bool,
+}
+
+/// One bar.
+pub struct Bar {
+    /// Legend label (the same label, the same colour).
+    pub label: String,
+    /// Height.
+    pub value: f64,
+    /// Error bar half-height (standard deviation), 0 for none.
+    pub err: f64,
+    /// Significance mark drawn above it.
+    pub mark: Option<String>,
+    /// Colour index.
+    pub color: usize,
+}
+
+/// Bars sharing an x label.
+pub struct Group {
+    /// Label under the group.
+    pub label: String,
+    /// Bars.
+    pub bars: Vec<Bar>,
+}
+
+/// A bar-chart panel.
+pub struct BarPanel {
+    /// Title.
+    pub title: String,
+    /// Y label with units.
+    pub y_label: String,
+    /// Groups.
+    pub groups: Vec<Group>,
+}
+
+/// A panel of either kind.
+pub enum Panel {
+    /// Lines.
+    Lines(LinePanel),
+    /// Bars.
+    Bars(BarPanel),
+}
+
+/// Writes `stem.svg` and `stem.png` with the panels side by side (`cols` per row).
+pub fn save(
+    dir: &Path,
+    stem: &str,
+    title: &str,
+    panels: &[Panel],
+    cols: usize,
+) -> Result<(), String> {
+    register_font();
+    let rows = panels.len().div_ceil(cols);
+    let size = (560 * cols as u32, 60 + 440 * rows as u32);
+    let svg = dir.join(format!("{stem}.svg"));
+    let png = dir.join(format!("{stem}.png"));
+    draw(
+        SVGBackend::new(&svg, size).into_drawing_area(),
+        title,
+        panels,
+        cols,
+    )
+    .map_err(|e| format!("{}: {e}", svg.display()))?;
+    draw(
+        BitMapBackend::new(&png, size).into_drawing_area(),
+        title,
+        panels,
+        cols,
+    )
+    .map_err(|e| format!("{}: {e}", png.display()))?;
+    Ok(())
+}
+
+fn draw<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    title: &str,
+    panels: &[Panel],
+    cols: usize,
+) -> Result<(), String> {
+    let e = |x: DrawingAreaErrorKind<DB::ErrorType>| format!("{x:?}");
+    root.fill(&WHITE).map_err(e)?;
+    let root = root.titled(title, (F, 26)).map_err(e)?;
+    let rows = panels.len().div_ceil(cols);
+    let areas = root.split_evenly((rows, cols));
+    for (area, panel) in areas.iter().zip(panels) {
+        match panel {
+            Panel::Lines(p) => lines(area, p).map_err(e)?,
+            Panel::Bars(p) => bars(area, p).map_err(e)?,
+        }
+    }
+    root.present().map_err(e)?;
+    Ok(())
+}
+
+fn range(v: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (lo, hi) = v
+        .filter(|x| x.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+            (a.min(x), b.max(x))
+        });
+    if !lo.is_finite() {
+        return (0.0, 1.0);
+    }
+    let pad = ((hi - lo) * 0.06).max(1e-9);
+    (lo - pad, hi + pad)
+}
+
+fn lines<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    p: &LinePanel,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let (mut x0, mut x1) = range(p.lines.iter().flat_map(|l| l.points.iter().map(|q| q.0)));
+    let (mut y0, mut y1) = range(p.lines.iter().flat_map(|l| l.points.iter().map(|q| q.1)));
+    if p.equal {
+        let half = ((x1 - x0).max(y1 - y0)) / 2.0;
+        let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
+        (x0, x1, y0, y1) = (cx - half, cx + half, cy - half, cy + half);
+    }
+    let mut chart = ChartBuilder::on(area)
+        .caption(&p.title, (F, 20))
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(70)
+        .build_cartesian_2d(x0..x1, y0..y1)?;
+    chart
+        .configure_mesh()
+        .x_desc(&p.x_label)
+        .y_desc(&p.y_label)
+        .label_style((F, 15))
+        .axis_desc_style((F, 16))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()?;
+    for l in &p.lines {
+        let c = COLORS[l.color % COLORS.len()];
+        let style = ShapeStyle::from(&c).stroke_width(2);
+        if l.dashed {
+            let pts: Vec<(f64, f64)> = l.points.clone();
+            // Dashes: every other short segment.
+            chart.draw_series(
+                pts.windows(2)
+                    .enumerate()
+                    .filter(|(i, _)| i % 2 == 0)
+                    .map(|(_, w)| PathElement::new(vec![w[0], w[1]], style)),
+            )?;
+            chart
+                .draw_series(std::iter::empty::<PathElement<(f64, f64)>>())?
+                .label(&l.label)
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 8, y)], style));
+        } else {
+            chart
+                .draw_series(LineSeries::new(l.points.iter().copied(), style))?
+                .label(&l.label)
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+        }
+    }
+    chart
+        .configure_series_labels()
+        .label_font((F, 14))
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()?;
+    Ok(())
+}
+
+fn bars<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    p: &BarPanel,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let per = p.groups.iter().map(|g| g.bars.len()).max().unwrap_or(1) as f64;
+    let n = p.groups.len() as f64;
+    let values = p.groups.iter().flat_map(|g| {
+        g.bars
+            .iter()
+            .flat_map(|b| [b.value + b.err, b.value - b.err, 0.0])
+    });
+    let (y0, y1) = range(values);
+    let y1 = y1 + (y1 - y0) * 0.12; // room for the marks
+    let mut chart = ChartBuilder::on(area)
+        .caption(&p.title, (F, 20))
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(70)
+        .build_cartesian_2d(0.0..n, y0..y1)?;
+    let labels: Vec<String> = p.groups.iter().map(|g| g.label.clone()).collect();
+    chart
+        .configure_mesh()
+        .disable_x_mesh()
+        .x_labels(p.groups.len() * 2 + 1)
+        .x_label_formatter(&|x| {
+            let i = x.floor() as usize;
+            if (x - i as f64 - 0.5).abs() < 0.01 && i < labels.len() {
+                labels[i].clone()
+            } else {
+                String::new()
+            }
+        })
+        .y_desc(&p.y_label)
+        .label_style((F, 15))
+        .axis_desc_style((F, 16))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()?;
+    let width = 0.8 / per;
+    let mut legend: Vec<(String, usize)> = Vec::new();
+    for (gi, g) in p.groups.iter().enumerate() {
+        for (bi, b) in g.bars.iter().enumerate() {
+            let x = gi as f64 + 0.1 + bi as f64 * width;
+            let c = COLORS[b.color % COLORS.len()];
+            let v = if b.value.is_finite() { b.value } else { 0.0 };
+            chart.draw_series(std::iter::once(Rectangle::new(
+                [(x, 0.0), (x + width * 0.9, v)],
+                c.filled(),
+            )))?;
+            if b.err > 0.0 && b.err.is_finite() {
+                let xm = x + width * 0.45;
+                chart.draw_series(std::iter::once(PathElement::new(
+                    vec![(xm, v - b.err), (xm, v + b.err)],
+                    BLACK.stroke_width(1),
+                )))?;
+            }
+            if let Some(m) = &b.mark {
+                let top = if v >= 0.0 { v + b.err.max(0.0) } else { 0.0 };
+                chart.draw_series(std::iter::once(Text::new(
+                    m.clone(),
+                    (x, top + (y1 - y0) * 0.02),
+                    (F, 13).into_font(),
+                )))?;
+            }
+            if !legend.iter().any(|(l, _)| *l == b.label) {
+                legend.push((b.label.clone(), b.color));
+            }
+        }
+    }
+    for (label, color) in legend {
+        let c = COLORS[color % COLORS.len()];
+        chart
+            .draw_series(std::iter::empty::<Rectangle<(f64, f64)>>())?
+            .label(label)
+            .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 14, y + 5)], c.filled()));
+    }
+    chart
+        .configure_series_labels()
+        .label_font((F, 14))
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()?;
+    Ok(())
+}
+
+/// A circle of radius r about the origin as a polyline.
+pub fn circle(r: f64) -> Vec<(f64, f64)> {
+    (0..=180)
+        .map(|k| {
+            let a = k as f64 * std::f64::consts::PI / 90.0;
+            (r * a.cos(), r * a.sin())
+        })
+        .collect()
+}

@@ -89,3 +89,25 @@ fn lower_levels_do_not_disturb_higher_ones() {
         }
     }
 }
+
+#[test]
+fn superposition_of_any_number_of_levels_is_their_sum() {
+    let model = rbd::builtin::iiwa7(0.06);
+    let mut data = Data::new(&model);
+    let q = rbd::builtin::iiwa7_q0();
+    let qd = DVector::from_element(7, 0.1);
+    let mut stack = Stack::new(
+        levels(&model),
+        StackMethod::Successive,
+        WeightingMatrix::Superposition,
+        7,
+    )
+    .unwrap();
+    let mut tau = DVector::zeros(7);
+    stack.torque(&model, &mut data, &q, &qd, 0.0, &mut tau);
+    let sum = stack.level_torque(0) + stack.level_torque(1) + stack.level_torque(2);
+    assert!(
+        (tau - sum).abs().max() < 1e-12,
+        "eq. (7): τ = Σ Jᵢᵀ Z{{x}}ᵢ + Σ Z{{q}}ⱼ"
+    );
+}

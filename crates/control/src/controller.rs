@@ -231,9 +231,11 @@ impl Controller {
                 }
             }
             let m = self.task.directions.len();
-            for (k, r) in self.task.directions.rows().enumerate() {
-                for j in 0..n {
-                    self.jt[(k, j)] = data.jacobian[(r, j)];
+            // The controlled rows of the 6 × n Jacobian, as the first m rows of `jt`.
+            let (src, dst) = (data.jacobian.as_slice(), self.jt.as_mut_slice());
+            for j in 0..n {
+                for (k, r) in self.task.directions.rows().enumerate() {
+                    dst[j * 6 + k] = src[j * 6 + r];
                 }
             }
             cmd.projector = self.projector.update(

@@ -2,7 +2,7 @@
 //! weighting matrix of Table I, with a damped inverse that fades in near singularities.
 
 use nalgebra::{DMatrix, DVector};
-use rbd::linalg::cholesky_in_place;
+use rbd::linalg::{cholesky_in_place, cholesky_inverse, forward_substitute};
 
 /// The weighting matrix W of the nullspace projector (Table I).
 #[derive(Clone, Debug, PartialEq)]
@@ -69,13 +69,14 @@ pub struct Projector {
     mass_l: DMatrix<f64>,
     x: DMatrix<f64>,
     a: DMatrix<f64>,
+    a_inv: DMatrix<f64>,
     a_ok: bool,
     n: DMatrix<f64>,
     jt: DMatrix<f64>,
     m: usize,
     n_valid: bool,
     inv_sqrt: DVector<f64>,
-    w: DVector<f64>,
+    w: DMatrix<f64>,
     s: DVector<f64>,
     t: DVector<f64>,
     e: DVector<f64>,
@@ -137,13 +138,14 @@ impl Projector {
             mass_l: DMatrix::zeros(n, n),
             x: DMatrix::zeros(n, max_rows),
             a: DMatrix::zeros(max_rows, max_rows),
+            a_inv: DMatrix::zeros(max_rows, max_rows),
             a_ok: true,
             n: DMatrix::identity(n, n),
             jt: DMatrix::zeros(max_rows, n),
             m: 0,
             n_valid: true,
             inv_sqrt: DVector::from_element(n, 1.0),
-            w: DVector::zeros(n),
+            w: DMatrix::zeros(n, 1),
             s: DVector::zeros(max_rows),
             t: DVector::zeros(max_rows),
             e: DVector::zeros(n),
@@ -215,22 +217,30 @@ impl Projector {
         if self.weighting == WeightingMatrix::MassMatrix {
             self.mass_l.copy_from(mass_cholesky);
         }
-        let ld = self.x.nrows();
-        for c in 0..m {
-            for j in 0..n {
-                self.jt[(c, j)] = jt[(c, j)];
+        // Copy J (rows of a column-major buffer) into self.jt, and Jᵀ into the columns of X.
+        let (ld_in, ld_jt, ld_x) = (jt.nrows(), self.jt.nrows(), self.x.nrows());
+        let (src, dst, x) = (jt.as_slice(), self.jt.as_mut_slice(), self.x.as_mut_slice());
+        for j in 0..n {
+            dst[j * ld_jt..j * ld_jt + m].copy_from_slice(&src[j * ld_in..j * ld_in + m]);
+            for c in 0..m {
+                x[c * ld_x + j] = src[j * ld_in + c];
             }
-            let col = &mut self.x.as_mut_slice()[c * ld..c * ld + n];
-            for (j, x) in col.iter_mut().enumerate() {
-                *x = jt[(c, j)];
+        }
+        if matches!(
+            self.weighting,
+            WeightingMatrix::JointDamping | WeightingMatrix::JointStiffness
+        ) {
+            for c in 0..m {
+                let col = &mut x[c * ld_x..c * ld_x + n];
+                col.iter_mut()
+                    .zip(self.inv_sqrt.iter())
+                    .for_each(|(v, s)| *v *= s);
             }
-            apply_l_inverse(
-                &self.weighting,
-                mass_cholesky,
-                &self.w_chol,
-                &self.inv_sqrt,
-                col,
-            );
+        }
+        match &self.weighting {
+            WeightingMatrix::MassMatrix => forward_substitute(mass_cholesky, n, &mut self.x, m),
+            WeightingMatrix::Custom(_) => forward_substitute(&self.w_chol, n, &mut self.x, m),
+            _ => {}
         }
         let trace = self.factor_a(m, n, 0.0);
         let rho = self.reciprocal_condition(m, trace, 0.0);
@@ -248,45 +258,37 @@ impl Projector {
         self.status
     }
 
-    /// A = Xᵀ X + δ I, Cholesky-factored, then L_A⁻¹ in place (lower triangle of `a`).
-    /// Returns tr(Xᵀ X); `a_ok` tells whether the factorisation succeeded.
+    /// A = Xᵀ X + δ I, Cholesky-factored in `a` and inverted into `a_inv`. Returns tr(Xᵀ X);
+    /// `a_ok` tells whether the factorisation succeeded.
     fn factor_a(&mut self, m: usize, n: usize, damping: f64) -> f64 {
-        let ld = self.x.nrows();
+        let (ld, lda) = (self.x.nrows(), self.a.nrows());
         let x = self.x.as_slice();
+        let a = self.a.as_mut_slice();
         let mut trace = 0.0;
         for r in 0..m {
             let xr = &x[r * ld..r * ld + n];
             for c in 0..=r {
                 let xc = &x[c * ld..c * ld + n];
-                let s: f64 = xr.iter().zip(xc).map(|(a, b)| a * b).sum();
-                self.a[(r, c)] = s;
+                let s: f64 = xr.iter().zip(xc).map(|(p, q)| p * q).sum();
+                a[c * lda + r] = s;
+                a[r * lda + c] = s;
             }
-            trace += self.a[(r, r)];
-            self.a[(r, r)] += damping;
-        }
-        for r in 0..m {
-            for c in (r + 1)..m {
-                self.a[(r, c)] = self.a[(c, r)];
-            }
+            trace += a[r * lda + r];
+            a[r * lda + r] += damping;
         }
         self.a_ok = cholesky_in_place(&mut self.a, m).is_ok();
         if self.a_ok {
-            lower_inverse_in_place(&mut self.a, m);
+            cholesky_inverse(&self.a, m, &mut self.a_inv);
         }
         trace
     }
 
-    /// ρ = 1 / (tr A · tr A⁻¹), with tr A⁻¹ = ‖L_A⁻¹‖²_F; 0 if A is singular.
+    /// ρ = 1 / (tr A · tr A⁻¹); 0 if A is singular.
     fn reciprocal_condition(&self, m: usize, trace: f64, damping: f64) -> f64 {
         if !self.a_ok {
             return 0.0;
         }
-        let mut trace_inv = 0.0;
-        for c in 0..m {
-            for r in c..m {
-                trace_inv += self.a[(r, c)] * self.a[(r, c)];
-            }
-        }
+        let trace_inv: f64 = (0..m).map(|r| self.a_inv[(r, r)]).sum();
         let rho = 1.0 / ((trace + m as f64 * damping) * trace_inv);
         if rho.is_finite() {
             rho
@@ -303,17 +305,18 @@ impl Projector {
             return;
         }
         let (n, m) = (tau.len(), self.m);
-        self.w.copy_from(tau);
-        apply_l_inverse(
-            &self.weighting,
-            &self.mass_l,
-            &self.w_chol,
-            &self.inv_sqrt,
-            self.w.as_mut_slice(),
-        );
+        self.w.column_mut(0).copy_from(tau);
+        match &self.weighting {
+            WeightingMatrix::JointDamping | WeightingMatrix::JointStiffness => {
+                self.w.column_mut(0).component_mul_assign(&self.inv_sqrt)
+            }
+            WeightingMatrix::MassMatrix => forward_substitute(&self.mass_l, n, &mut self.w, 1),
+            WeightingMatrix::Custom(_) => forward_substitute(&self.w_chol, n, &mut self.w, 1),
+            _ => {}
+        }
         let ld = self.x.nrows();
         let x = self.x.as_slice();
-        // s = Xᵀ w, then u = A⁻¹ s = W_Aᵀ (W_A s) with W_A = L_A⁻¹ lower triangular.
+        // s = Xᵀ w, then t = A⁻¹ s, then N τ = τ − Jᵀ t.
         for c in 0..m {
             self.s[c] = x[c * ld..c * ld + n]
                 .iter()
@@ -322,60 +325,10 @@ impl Projector {
                 .sum();
         }
         for r in 0..m {
-            self.t[r] = (0..=r).map(|k| self.a[(r, k)] * self.s[k]).sum();
-        }
-        for r in 0..m {
-            self.s[r] = (r..m).map(|k| self.a[(k, r)] * self.t[k]).sum();
+            self.t[r] = (0..m).map(|k| self.a_inv[(r, k)] * self.s[k]).sum();
         }
         for (j, o) in out.iter_mut().enumerate() {
-            *o -= (0..m).map(|r| self.jt[(r, j)] * self.s[r]).sum::<f64>();
-        }
-    }
-}
-
-/// x ← L⁻¹ x for W = L Lᵀ: identity, a diagonal (1/√d given), or a Cholesky factor.
-fn apply_l_inverse(
-    weighting: &WeightingMatrix,
-    mass_l: &DMatrix<f64>,
-    w_l: &DMatrix<f64>,
-    inv_sqrt: &DVector<f64>,
-    x: &mut [f64],
-) {
-    match weighting {
-        WeightingMatrix::Identity | WeightingMatrix::Superposition => {}
-        WeightingMatrix::JointDamping | WeightingMatrix::JointStiffness => {
-            x.iter_mut().zip(inv_sqrt.iter()).for_each(|(v, s)| *v *= s)
-        }
-        WeightingMatrix::MassMatrix => forward_substitute(mass_l, x),
-        WeightingMatrix::Custom(_) => forward_substitute(w_l, x),
-    }
-}
-
-/// x ← L⁻¹ x (L in the lower triangle of `l`, column-major).
-fn forward_substitute(l: &DMatrix<f64>, x: &mut [f64]) {
-    let n = x.len();
-    let ld = l.nrows();
-    let ls = l.as_slice();
-    for j in 0..n {
-        let col = &ls[j * ld..j * ld + n];
-        let v = x[j] / col[j];
-        x[j] = v;
-        for i in (j + 1)..n {
-            x[i] -= col[i] * v;
-        }
-    }
-}
-
-/// L ← L⁻¹ in place for the lower-triangular top-left `m × m` block (upper part untouched).
-fn lower_inverse_in_place(a: &mut DMatrix<f64>, m: usize) {
-    for j in 0..m {
-        a[(j, j)] = 1.0 / a[(j, j)];
-        for i in (j + 1)..m {
-            let mut s = 0.0;
-            for k in j..i {
-                s -= a[(i, k)] * a[(k, j)];
-            }
-            a[(i, j)] = s / a[(i, i)];
+            *o -= (0..m).map(|r| self.jt[(r, j)] * self.t[r]).sum::<f64>();
         }
     }
 }

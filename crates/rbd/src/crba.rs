@@ -2,7 +2,7 @@
 
 use crate::data::Data;
 use crate::kinematics::{body_velocities, forward_kinematics};
-use crate::linalg::{cholesky_in_place, cholesky_inverse_in_place, NotPositiveDefinite};
+use crate::linalg::{cholesky_in_place, cholesky_inverse, NotPositiveDefinite};
 use crate::model::Model;
 use crate::spatial::{Force, Motion, SpatialInertia};
 use nalgebra::{DMatrix, DVector, Matrix6, Vector6};
@@ -20,15 +20,16 @@ pub fn crba<'d>(model: &Model, data: &'d mut Data, q: &DVector<f64>) -> &'d DMat
 /// [`crba`] reusing the kinematics already in `data` (after [`forward_kinematics`] at this q).
 pub fn crba_from_kinematics<'d>(model: &Model, data: &'d mut Data) -> &'d DMatrix<f64> {
     composite_inertias(model, data);
-    let m = &mut data.mass_matrix;
-    for i in 0..model.nv() {
+    let n = model.nv();
+    let m = data.mass_matrix.as_mut_slice();
+    for i in 0..n {
         let f = data.composite[i].apply(&data.motion_subspace[i]);
-        m[(i, i)] = data.motion_subspace[i].dot(&f) + model.armature[i];
+        m[i * n + i] = data.motion_subspace[i].dot(&f) + model.armature[i];
         let mut k = model.joints[i].parent;
         while let Some(j) = k {
             let mij = data.motion_subspace[j].dot(&f);
-            m[(i, j)] = mij;
-            m[(j, i)] = mij;
+            m[j * n + i] = mij;
+            m[i * n + j] = mij;
             k = model.joints[j].parent;
         }
     }
@@ -57,15 +58,16 @@ pub fn minv<'d>(
 ) -> Result<&'d DMatrix<f64>, NotPositiveDefinite> {
     crba(model, data, q);
     factor_mass_matrix(data)?;
-    data.mass_inverse.copy_from(&data.mass_cholesky);
-    cholesky_inverse_in_place(&mut data.mass_inverse, model.nv());
+    cholesky_inverse(&data.mass_cholesky, model.nv(), &mut data.mass_inverse);
     Ok(&data.mass_inverse)
 }
 
 /// Factors `data.mass_matrix` (as left by [`crba`]) into `data.mass_cholesky`.
 pub fn factor_mass_matrix(data: &mut Data) -> Result<(), NotPositiveDefinite> {
     let n = data.mass_matrix.nrows();
-    data.mass_cholesky.copy_from(&data.mass_matrix);
+    data.mass_cholesky
+        .as_mut_slice()
+        .copy_from_slice(data.mass_matrix.as_slice());
     cholesky_in_place(&mut data.mass_cholesky, n)
 }
 

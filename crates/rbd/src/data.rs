@@ -54,6 +54,8 @@ pub struct Data {
     pub jacobian: DMatrix<f64>,
     /// Task-space inertia Λ (top-left m × m block).
     pub task_inertia: DMatrix<f64>,
+    /// Workspace: the Cholesky factor of J M⁻¹ Jᵀ.
+    pub(crate) task_cholesky: DMatrix<f64>,
     /// Workspace n × 6 (M⁻¹ Jᵀ).
     pub(crate) minv_jt: DMatrix<f64>,
 }
@@ -87,6 +89,7 @@ impl Data {
             coriolis: DMatrix::zeros(n, n),
             jacobian: DMatrix::zeros(6, n),
             task_inertia: DMatrix::zeros(6, 6),
+            task_cholesky: DMatrix::zeros(6, 6),
             minv_jt: DMatrix::zeros(n, 6),
         }
     }

@@ -3,7 +3,7 @@
 use crate::data::Data;
 use crate::kinematics::{body_velocities, forward_kinematics};
 use crate::linalg::{
-    cholesky_in_place, cholesky_inverse_in_place, cholesky_solve_column, NotPositiveDefinite,
+    cholesky_in_place, cholesky_inverse, cholesky_solve_column, NotPositiveDefinite,
 };
 use crate::model::Model;
 use crate::spatial::SpatialInertia;
@@ -107,8 +107,8 @@ pub fn task_inertia<'d>(
             a[(ci, cj)] = s;
         }
     }
-    data.task_inertia.copy_from(&a);
-    cholesky_in_place(&mut data.task_inertia, m)?;
-    cholesky_inverse_in_place(&mut data.task_inertia, m);
+    data.task_cholesky.copy_from(&a);
+    cholesky_in_place(&mut data.task_cholesky, m)?;
+    cholesky_inverse(&data.task_cholesky, m, &mut data.task_inertia);
     Ok(data.task_inertia.view((0, 0), (m, m)))
 }

@@ -14,26 +14,183 @@ pub struct NotPositiveDefinite {
 }
 
 /// Cholesky factorisation A = L Lᵀ of the top-left `n × n` block of `a`, in place: L is left in
-/// the lower triangle, the strict upper triangle is zeroed.
+/// the lower triangle, the strict upper triangle is zeroed. Sizes up to 8 run on stack arrays
+/// with constant loop bounds (robot-sized systems: the loops unroll); larger ones on the matrix.
 pub fn cholesky_in_place(a: &mut DMatrix<f64>, n: usize) -> Result<(), NotPositiveDefinite> {
-    for j in 0..n {
-        let mut d = a[(j, j)];
+    macro_rules! fixed {
+        ($($k:literal)*) => {
+            match n {
+                $($k => cholesky_fixed::<$k>(a),)*
+                _ => cholesky_dynamic(a, n),
+            }
+        };
+    }
+    fixed!(1 2 3 4 5 6 7 8)
+}
+
+/// A⁻¹ = L⁻ᵀ L⁻¹ into the top-left `n × n` block of `out` (both triangles), from the factor L
+/// of A (from [`cholesky_in_place`]); `l` and `out` are different matrices.
+pub fn cholesky_inverse(l: &DMatrix<f64>, n: usize, out: &mut DMatrix<f64>) {
+    macro_rules! fixed {
+        ($($k:literal)*) => {
+            match n {
+                $($k => inverse_fixed::<$k>(l, out),)*
+                _ => inverse_dynamic(l, n, out),
+            }
+        };
+    }
+    fixed!(1 2 3 4 5 6 7 8)
+}
+
+/// X ← L⁻¹ X for the first `cols` columns of `x` (n rows each, column-major), L the Cholesky
+/// factor in the lower triangle of `l`: forward substitution, fixed-size for n ≤ 8.
+pub fn forward_substitute(l: &DMatrix<f64>, n: usize, x: &mut DMatrix<f64>, cols: usize) {
+    macro_rules! fixed {
+        ($($k:literal)*) => {
+            match n {
+                $($k => forward_fixed::<$k>(l, x, cols),)*
+                _ => forward_dynamic(l, n, x, cols),
+            }
+        };
+    }
+    fixed!(1 2 3 4 5 6 7 8)
+}
+
+fn forward_fixed<const N: usize>(l: &DMatrix<f64>, x: &mut DMatrix<f64>, cols: usize) {
+    let c = load::<N>(l);
+    let ld = x.nrows();
+    let s = x.as_mut_slice();
+    for col in 0..cols {
+        let b = &mut s[col * ld..col * ld + N];
+        for j in 0..N {
+            let v = b[j] / c[j][j];
+            b[j] = v;
+            for i in (j + 1)..N {
+                b[i] -= c[j][i] * v;
+            }
+        }
+    }
+}
+
+fn forward_dynamic(l: &DMatrix<f64>, n: usize, x: &mut DMatrix<f64>, cols: usize) {
+    let (ldl, ld) = (l.nrows(), x.nrows());
+    let ls = l.as_slice();
+    let s = x.as_mut_slice();
+    for col in 0..cols {
+        let b = &mut s[col * ld..col * ld + n];
+        for j in 0..n {
+            let lj = &ls[j * ldl..j * ldl + n];
+            let v = b[j] / lj[j];
+            b[j] = v;
+            for (bi, li) in b[j + 1..].iter_mut().zip(&lj[j + 1..]) {
+                *bi -= li * v;
+            }
+        }
+    }
+}
+
+fn load<const N: usize>(a: &DMatrix<f64>) -> [[f64; N]; N] {
+    // c[j][i] = A(i, j): column-major, like the storage.
+    let ld = a.nrows();
+    let s = a.as_slice();
+    let mut c = [[0.0; N]; N];
+    for (j, col) in c.iter_mut().enumerate() {
+        col.copy_from_slice(&s[j * ld..j * ld + N]);
+    }
+    c
+}
+
+fn store<const N: usize>(c: &[[f64; N]; N], a: &mut DMatrix<f64>) {
+    let ld = a.nrows();
+    let s = a.as_mut_slice();
+    for (j, col) in c.iter().enumerate() {
+        s[j * ld..j * ld + N].copy_from_slice(col);
+    }
+}
+
+fn cholesky_fixed<const N: usize>(a: &mut DMatrix<f64>) -> Result<(), NotPositiveDefinite> {
+    let mut c = load::<N>(a);
+    for j in 0..N {
+        let mut d = c[j][j];
         for k in 0..j {
-            d -= a[(j, k)] * a[(j, k)];
+            d -= c[k][j] * c[k][j];
         }
         if !(d > 0.0 && d.is_finite()) {
             return Err(NotPositiveDefinite { index: j, pivot: d });
         }
         let d = d.sqrt();
-        a[(j, j)] = d;
         let inv = 1.0 / d;
-        for i in (j + 1)..n {
-            let mut s = a[(i, j)];
+        c[j][j] = d;
+        for i in (j + 1)..N {
+            let mut s = c[j][i];
             for k in 0..j {
-                s -= a[(i, k)] * a[(j, k)];
+                s -= c[k][i] * c[k][j];
             }
-            a[(i, j)] = s * inv;
-            a[(j, i)] = 0.0;
+            c[j][i] = s * inv;
+            c[i][j] = 0.0;
+        }
+    }
+    store(&c, a);
+    Ok(())
+}
+
+fn inverse_fixed<const N: usize>(l: &DMatrix<f64>, out: &mut DMatrix<f64>) {
+    let c = load::<N>(l);
+    // W = L⁻¹ (w[j][i] = W(i, j)), then A⁻¹ = Wᵀ W.
+    let mut w = [[0.0; N]; N];
+    for j in 0..N {
+        w[j][j] = 1.0 / c[j][j];
+        for i in (j + 1)..N {
+            let mut s = 0.0;
+            for k in j..i {
+                s -= c[k][i] * w[j][k];
+            }
+            w[j][i] = s / c[i][i];
+        }
+    }
+    let mut r = [[0.0; N]; N];
+    for j in 0..N {
+        for i in 0..=j {
+            let mut s = 0.0;
+            for k in j..N {
+                s += w[i][k] * w[j][k];
+            }
+            r[j][i] = s;
+            r[i][j] = s;
+        }
+    }
+    store(&r, out);
+}
+
+/// Right-looking Cholesky on contiguous column slices, for sizes beyond the fixed ones.
+fn cholesky_dynamic(a: &mut DMatrix<f64>, n: usize) -> Result<(), NotPositiveDefinite> {
+    let ld = a.nrows();
+    let s = a.as_mut_slice();
+    for j in 0..n {
+        let (head, tail) = s.split_at_mut((j + 1) * ld);
+        let col = &mut head[j * ld..j * ld + n];
+        let d = col[j];
+        if !(d > 0.0 && d.is_finite()) {
+            return Err(NotPositiveDefinite { index: j, pivot: d });
+        }
+        let d = d.sqrt();
+        col[j] = d;
+        let inv = 1.0 / d;
+        for x in col[j + 1..n].iter_mut() {
+            *x *= inv;
+        }
+        // Trailing update of the lower triangle: A[k.., k] −= L[k.., j] L[k, j].
+        for k in (j + 1)..n {
+            let lkj = col[k];
+            let ck = &mut tail[(k - j - 1) * ld..(k - j - 1) * ld + n];
+            for (x, l) in ck[k..n].iter_mut().zip(&col[k..n]) {
+                *x -= l * lkj;
+            }
+        }
+    }
+    for j in 1..n {
+        for i in 0..j {
+            s[j * ld + i] = 0.0;
         }
     }
     Ok(())
@@ -76,35 +233,40 @@ pub fn cholesky_solve_vector(l: &DMatrix<f64>, b: &mut DVector<f64>) {
     }
 }
 
-/// A⁻¹ = L⁻ᵀ L⁻¹ in place: `a` holds L (from [`cholesky_in_place`]) in its top-left `n × n`
-/// block on entry and A⁻¹ (both triangles) on return.
-pub fn cholesky_inverse_in_place(a: &mut DMatrix<f64>, n: usize) {
-    // W = L⁻¹ column by column: W(i, j) = −Σ_{k=j}^{i−1} L(i, k) W(k, j) / L(i, i). Column j of
-    // L is read only at (i, j) just before it is overwritten, later columns are still L.
+/// [`cholesky_inverse`] on the matrices, for sizes beyond the fixed ones.
+fn inverse_dynamic(l: &DMatrix<f64>, n: usize, out: &mut DMatrix<f64>) {
+    let (ldl, ldo) = (l.nrows(), out.nrows());
+    let ls = l.as_slice();
+    let o = out.as_mut_slice();
+    // W = L⁻¹, lower triangular, column j = L⁻¹ eⱼ by forward substitution (axpy form).
     for j in 0..n {
-        a[(j, j)] = 1.0 / a[(j, j)];
+        let w = &mut o[j * ldo..j * ldo + n];
+        w.fill(0.0);
+        w[j] = 1.0;
+        for k in j..n {
+            let lk = &ls[k * ldl..k * ldl + n];
+            let wk = w[k] / lk[k];
+            w[k] = wk;
+            for (x, lik) in w[k + 1..n].iter_mut().zip(&lk[k + 1..n]) {
+                *x -= lik * wk;
+            }
+        }
+    }
+    // A⁻¹ = Wᵀ W: (i, j) = Σ_{k ≥ j} W[k, i] W[k, j] for i ≤ j, written to the upper triangle
+    // (W lives in the lower one and on the diagonal; (i, i) is written last in its column).
+    for j in 0..n {
+        for i in 0..=j {
+            let s: f64 = (j..n).map(|k| o[i * ldo + k] * o[j * ldo + k]).sum();
+            if i < j {
+                o[j * ldo + i] = s;
+            } else {
+                o[j * ldo + j] = s;
+            }
+        }
+    }
+    for j in 0..n {
         for i in (j + 1)..n {
-            let mut s = 0.0;
-            for k in j..i {
-                s -= a[(i, k)] * a[(k, j)];
-            }
-            a[(i, j)] = s / a[(i, i)];
-        }
-    }
-    // A⁻¹ = Wᵀ W: entry (i, j), i ≤ j, reads W only at rows k ≥ j of columns i and j (lower
-    // triangle and diagonal entries not yet overwritten), and writes the upper triangle.
-    for i in 0..n {
-        for j in i..n {
-            let mut s = 0.0;
-            for k in j..n {
-                s += a[(k, i)] * a[(k, j)];
-            }
-            a[(i, j)] = s;
-        }
-    }
-    for i in 0..n {
-        for j in (i + 1)..n {
-            a[(j, i)] = a[(i, j)];
+            o[j * ldo + i] = o[i * ldo + j];
         }
     }
 }
@@ -122,13 +284,39 @@ mod tests {
         let mut l = a.clone();
         cholesky_in_place(&mut l, 5).unwrap();
         assert!((&l * l.transpose() - &a).norm() < 1e-12);
-        let mut inv = l.clone();
-        cholesky_inverse_in_place(&mut inv, 5);
+        let mut inv = DMatrix::zeros(5, 5);
+        cholesky_inverse(&l, 5, &mut inv);
         assert!((&inv * &a - DMatrix::identity(5, 5)).norm() < 1e-10);
         let mut x = DVector::from_fn(5, |i, _| i as f64);
         let rhs = x.clone();
         cholesky_solve_vector(&l, &mut x);
         assert!((&a * x - rhs).norm() < 1e-10);
+    }
+
+    #[test]
+    fn fixed_and_dynamic_paths_agree_for_every_size() {
+        for n in 1..=10 {
+            let b = DMatrix::from_fn(n, n, |i, j| ((i * 7 + j * 3) % 5) as f64 * 0.3 - 0.4);
+            let a = &b * b.transpose() + DMatrix::identity(n, n) * 0.5;
+            let mut l = a.clone();
+            cholesky_in_place(&mut l, n).unwrap();
+            let mut l2 = a.clone();
+            cholesky_dynamic(&mut l2, n).unwrap();
+            assert!((&l - &l2).abs().max() < 1e-13, "n = {n}");
+            assert!((&l * l.transpose() - &a).abs().max() < 1e-12);
+            let (mut i1, mut i2) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n));
+            cholesky_inverse(&l, n, &mut i1);
+            inverse_dynamic(&l, n, &mut i2);
+            assert!((&i1 - &i2).abs().max() < 1e-12, "n = {n}");
+            assert!((&i1 * &a - DMatrix::identity(n, n)).abs().max() < 1e-10);
+        }
+        // a block of a larger buffer
+        let mut big = DMatrix::from_element(6, 6, 7.0);
+        big.view_mut((0, 0), (2, 2))
+            .copy_from(&DMatrix::from_row_slice(2, 2, &[4.0, 2.0, 2.0, 3.0]));
+        cholesky_in_place(&mut big, 2).unwrap();
+        assert_eq!(big[(0, 0)], 2.0);
+        assert_eq!(big[(3, 3)], 7.0, "outside the block untouched");
     }
 
     #[test]

@@ -56,6 +56,8 @@ pub fn forward_substitute(l: &DMatrix<f64>, n: usize, x: &mut DMatrix<f64>, cols
     fixed!(1 2 3 4 5 6 7 8)
 }
 
+// Index loops with constant bounds: the textbook recurrences, unrolled by the compiler.
+#[allow(clippy::needless_range_loop)]
 fn forward_fixed<const N: usize>(l: &DMatrix<f64>, x: &mut DMatrix<f64>, cols: usize) {
     let c = load::<N>(l);
     let ld = x.nrows();
@@ -108,6 +110,8 @@ fn store<const N: usize>(c: &[[f64; N]; N], a: &mut DMatrix<f64>) {
     }
 }
 
+// Index loops with constant bounds: the textbook recurrences, unrolled by the compiler.
+#[allow(clippy::needless_range_loop)]
 fn cholesky_fixed<const N: usize>(a: &mut DMatrix<f64>) -> Result<(), NotPositiveDefinite> {
     let mut c = load::<N>(a);
     for j in 0..N {
@@ -134,6 +138,8 @@ fn cholesky_fixed<const N: usize>(a: &mut DMatrix<f64>) -> Result<(), NotPositiv
     Ok(())
 }
 
+// Index loops with constant bounds: the textbook recurrences, unrolled by the compiler.
+#[allow(clippy::needless_range_loop)]
 fn inverse_fixed<const N: usize>(l: &DMatrix<f64>, out: &mut DMatrix<f64>) {
     let c = load::<N>(l);
     // W = L⁻¹ (w[j][i] = W(i, j)), then A⁻¹ = Wᵀ W.

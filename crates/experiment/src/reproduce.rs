@@ -58,8 +58,11 @@ pub fn reproduce(opts: &Options, tick: &(dyn Fn() + Sync)) -> Result<Outcome, St
     let start = std::time::Instant::now();
     std::fs::create_dir_all(&opts.out)
         .map_err(|e| format!("cannot create {}: {e}", opts.out.display()))?;
-    let runs = run_sweep(&opts.sweep, tick);
-    let planar = appendix_b::run(opts.planar_q0_deg);
+    // The planar simulation runs beside the sweep.
+    let (runs, planar) = rayon::join(
+        || run_sweep(&opts.sweep, tick),
+        || appendix_b::run(opts.planar_q0_deg),
+    );
     let b = analysis::appendix_b_finding(planar[0].rmse_x, planar[1].rmse_x);
     let practice = if opts.sweep.plants.len() == 2 {
         analysis::practice_finding(&runs)

@@ -40,13 +40,15 @@ pub fn aba_from_kinematics<'d>(
         data.c[i] = v.cross(&vj);
         let inertia = SpatialInertia::from_body(&model.inertias[i], &data.body_poses[i]);
         data.bias[i] = v.cross_force(&inertia.apply(&v));
-        data.articulated[i] = inertia.to_matrix();
+        inertia.write_matrix(&mut data.articulated[i]);
         data.v[i] = v;
     }
     for i in (0..model.nv()).rev() {
         let s = data.motion_subspace[i].to_vector();
-        let ia = data.articulated[i];
-        let u_vec = ia * s;
+        // The parent's articulated inertia is updated in place: no 6 × 6 copies.
+        let (head, tail) = data.articulated.split_at_mut(i);
+        let ia = tail[0].as_slice();
+        let u_vec = mat6_vec(ia, s.as_slice());
         let d = s.dot(&u_vec) + model.armature[i];
         let u = tau[i] - data.motion_subspace[i].dot(&data.bias[i]);
         data.u_force[i] = Force::from_vector(&u_vec);
@@ -54,10 +56,12 @@ pub fn aba_from_kinematics<'d>(
         data.u[i] = u;
         if let Some(p) = model.joints[i].parent {
             let inv_d = 1.0 / d;
-            let ia_child = ia - u_vec * (u_vec.transpose() * inv_d);
-            let pa =
-                data.bias[i].to_vector() + ia_child * data.c[i].to_vector() + u_vec * (u * inv_d);
-            data.articulated[p] += ia_child;
+            let c = data.c[i].to_vector();
+            // Iᵃ = Iᴬ − U Uᵀ/D; pᵃ = pᴬ + Iᵃ c + U u/D = pᴬ + Iᴬ c + U (u − Uᵀc)/D.
+            let pa = data.bias[i].to_vector()
+                + mat6_vec(ia, c.as_slice())
+                + u_vec * ((u - u_vec.dot(&c)) * inv_d);
+            add_articulated(head[p].as_mut_slice(), ia, u_vec.as_slice(), inv_d);
             data.bias[p] = data.bias[p].add(&Force::from_vector(&pa));
         }
     }
@@ -76,4 +80,28 @@ pub fn aba_from_kinematics<'d>(
         data.a[i] = a.add(&data.motion_subspace[i].scale(qdd));
     }
     &data.ddq
+}
+
+/// A x for a column-major 6 × 6 matrix.
+#[inline]
+fn mat6_vec(a: &[f64], x: &[f64]) -> nalgebra::Vector6<f64> {
+    let mut y = [0.0; 6];
+    for (col, xj) in a.chunks_exact(6).zip(x) {
+        for (yi, aij) in y.iter_mut().zip(col) {
+            *yi += aij * xj;
+        }
+    }
+    nalgebra::Vector6::from(y)
+}
+
+/// P += A − s u uᵀ (column-major 6 × 6).
+#[inline]
+fn add_articulated(p: &mut [f64], a: &[f64], u: &[f64], s: f64) {
+    for j in 0..6 {
+        let uj = u[j] * s;
+        let (pc, ac) = (&mut p[6 * j..6 * j + 6], &a[6 * j..6 * j + 6]);
+        for i in 0..6 {
+            pc[i] += ac[i] - u[i] * uj;
+        }
+    }
 }

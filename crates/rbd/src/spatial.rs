@@ -360,6 +360,24 @@ impl SpatialInertia {
         self.inertia_o += other.inertia_o;
     }
 
+    /// Writes [`to_matrix`](Self::to_matrix) into `out` without a temporary.
+    #[inline]
+    pub fn write_matrix(&self, out: &mut Matrix6<f64>) {
+        let (m, h, io) = (self.mass, &self.h, &self.inertia_o);
+        // Column-major rows (v, ω): columns 0–2 act on v, 3–5 on ω.
+        let cols: [[f64; 6]; 6] = [
+            [m, 0.0, 0.0, 0.0, h.z, -h.y],
+            [0.0, m, 0.0, -h.z, 0.0, h.x],
+            [0.0, 0.0, m, h.y, -h.x, 0.0],
+            [0.0, -h.z, h.y, io[(0, 0)], io[(1, 0)], io[(2, 0)]],
+            [h.z, 0.0, -h.x, io[(0, 1)], io[(1, 1)], io[(2, 1)]],
+            [-h.y, h.x, 0.0, io[(0, 2)], io[(1, 2)], io[(2, 2)]],
+        ];
+        for (dst, src) in out.as_mut_slice().chunks_exact_mut(6).zip(cols.iter()) {
+            dst.copy_from_slice(src);
+        }
+    }
+
     /// The 6×6 matrix [[m I, −[h]×], [[h]×, I_O]] acting on (v, ω).
     pub fn to_matrix(&self) -> Matrix6<f64> {
         let hx = skew(&self.h);
@@ -402,6 +420,9 @@ mod tests {
         let f = si.apply(&m).to_vector();
         let f2 = si.to_matrix() * m.to_vector();
         assert!((f - f2).norm() < 1e-13);
+        let mut w = Matrix6::zeros();
+        si.write_matrix(&mut w);
+        assert_eq!(w, si.to_matrix());
         let mat = si.to_matrix();
         assert!((mat - mat.transpose()).norm() < 1e-14);
     }

@@ -67,9 +67,7 @@ fn sin_cos(x: f64) -> (f64, f64) {
     }
 }
 
-/// Forward kinematics: body poses ⁰Xᵢ = ⁰X_λ(i) · X_T · X_J(qᵢ) and the joint motion subspaces
-/// in base coordinates, Sᵢ = (pᵢ × zᵢ, zᵢ) for a revolute joint with world axis zᵢ through pᵢ,
-/// (zᵢ, 0) for a prismatic one. Writes `data.body_poses` and `data.motion_subspace`.
+/// Forward kinematics: body poses ⁰Xᵢ = ⁰X_λ(i) · X_T · X_J(qᵢ), into `data.body_poses`.
 pub fn forward_kinematics(model: &Model, data: &mut Data, q: &DVector<f64>) {
     assert_eq!(q.len(), model.nv(), "q has the wrong length");
     let identity = Pose::identity();
@@ -86,7 +84,7 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, q: &DVector<f64>) {
         } else {
             parent.rotation * xt.rotation
         };
-        let (rotation, z) = match joint.joint_type {
+        let rotation = match joint.joint_type {
             JointType::Revolute => {
                 let (s, c) = sin_cos(q[i]);
                 match joint.aligned {
@@ -98,33 +96,48 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, q: &DVector<f64>) {
                         let cb = r_base.column(b);
                         r.set_column(a, &(ca * c + cb * s));
                         r.set_column(b, &(cb * c - ca * s));
-                        (r, r_base.column(k).into_owned())
+                        r
                     }
-                    None => (
-                        r_base * axis_angle_to_matrix_sc(&joint.axis, s, c),
-                        r_base * joint.axis,
-                    ),
+                    None => r_base * axis_angle_to_matrix_sc(&joint.axis, s, c),
                 }
             }
             JointType::Prismatic => {
-                let z = r_base * joint.axis;
-                p += z * q[i];
-                (r_base, z)
+                p += r_base * (joint.axis * q[i]);
+                r_base
             }
         };
+        data.body_poses[i] = Pose {
+            rotation,
+            translation: p,
+        };
+    }
+}
+
+/// The world axis zᵢ of joint i at the poses in `data`.
+#[inline]
+fn world_axis(joint: &Joint, pose: &Pose) -> Vector3<f64> {
+    match joint.aligned {
+        Some(k) => pose.rotation.column(k).into_owned(),
+        None => pose.rotation * joint.axis,
+    }
+}
+
+/// The joint motion subspaces in base coordinates from the body poses in `data` (after
+/// [`forward_kinematics`]): Sᵢ = (pᵢ × zᵢ, zᵢ) for a revolute joint with world axis zᵢ through
+/// pᵢ, (zᵢ, 0) for a prismatic one. Into `data.motion_subspace`.
+pub fn update_motion_subspaces(model: &Model, data: &mut Data) {
+    for (i, joint) in model.joints.iter().enumerate() {
+        let pose = &data.body_poses[i];
+        let z = world_axis(joint, pose);
         data.motion_subspace[i] = match joint.joint_type {
             JointType::Revolute => Motion {
-                lin: p.cross(&z),
+                lin: pose.translation.cross(&z),
                 ang: z,
             },
             JointType::Prismatic => Motion {
                 lin: z,
                 ang: Vector3::zeros(),
             },
-        };
-        data.body_poses[i] = Pose {
-            rotation,
-            translation: p,
         };
     }
 }
@@ -154,8 +167,8 @@ pub fn update_frame_poses(model: &Model, data: &mut Data) {
     }
 }
 
-/// The geometric Jacobian of frame `frame`, 6 × n, into `data.jacobian` (after
-/// [`forward_kinematics`]): column j is (zⱼ × (p_f − pⱼ), zⱼ) for a revolute joint that supports
+/// The geometric Jacobian of frame `frame`, 6 × n, into `data.jacobian` (from the body poses
+/// of [`forward_kinematics`]): column j is (zⱼ × (p_f − pⱼ), zⱼ) for a revolute joint that supports
 /// the frame, (zⱼ, 0) for a prismatic one, zero otherwise; rows (v, ω) of the frame origin.
 /// With [`Reference::Local`] both halves are rotated into the frame: (Rᵀ v, Rᵀ ω).
 /// Returns the frame's pose.
@@ -167,11 +180,16 @@ pub fn frame_jacobian(model: &Model, data: &mut Data, frame: usize, reference: R
     jac.fill(0.0);
     let mut k = model.frames[frame].body;
     while let Some(j) = k {
-        let s = &data.motion_subspace[j];
-        let v = s.velocity_at(&p);
+        let joint = &model.joints[j];
+        let body = &data.body_poses[j];
+        let z = world_axis(joint, body);
+        let (v, w) = match joint.joint_type {
+            JointType::Revolute => (z.cross(&(p - body.translation)), z),
+            JointType::Prismatic => (z, Vector3::zeros()),
+        };
         let (v, w) = match reference {
-            Reference::Base => (v, s.ang),
-            Reference::Local => (pose.rotation.tr_mul(&v), pose.rotation.tr_mul(&s.ang)),
+            Reference::Base => (v, w),
+            Reference::Local => (pose.rotation.tr_mul(&v), pose.rotation.tr_mul(&w)),
         };
         let col = &mut jac[6 * j..6 * j + 6];
         col[..3].copy_from_slice(v.as_slice());
@@ -193,9 +211,10 @@ pub fn compute_frame_jacobian(
     frame_jacobian(model, data, frame, reference)
 }
 
-/// Body velocities vᵢ = v_λ(i) + Sᵢ q̇ᵢ (after [`forward_kinematics`]).
+/// Body velocities vᵢ = v_λ(i) + Sᵢ q̇ᵢ (after [`forward_kinematics`]; updates the Sᵢ).
 pub fn body_velocities(model: &Model, data: &mut Data, qd: &DVector<f64>) {
     assert_eq!(qd.len(), model.nv(), "q̇ has the wrong length");
+    update_motion_subspaces(model, data);
     for (i, joint) in model.joints.iter().enumerate() {
         let vj = data.motion_subspace[i].scale(qd[i]);
         data.v[i] = match joint.parent {

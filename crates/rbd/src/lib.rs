@@ -30,7 +30,8 @@ pub use energy::{kinetic_energy, potential_energy, task_inertia, Directions};
 pub use error::{Location, ModelError};
 pub use kinematics::{
     body_velocities, compute_frame_jacobian, forward_kinematics, frame_jacobian, frame_jdot_qdot,
-    frame_pose, frame_pose_at, joint_transform, update_frame_poses, Reference,
+    frame_pose, frame_pose_at, joint_transform, update_frame_poses, update_motion_subspaces,
+    Reference,
 };
 pub use linalg::NotPositiveDefinite;
 pub use model::{Frame, Joint, JointLimits, JointType, Model};

@@ -48,27 +48,6 @@ pub fn default_kq(model: &Model) -> Vec<f64> {
     }
 }
 
-/// Natural frequencies [Hz], ascending, of M⁻¹ K: the generalized eigenproblem K a = ω² M a,
-/// solved as the symmetric L⁻¹ K L⁻ᵀ with M = L Lᵀ (paper, Appendix A, eq. 22).
-pub fn natural_frequencies(mass: &DMatrix<f64>, k: &DMatrix<f64>) -> Result<Vec<f64>> {
-    let Some(chol) = mass.clone().cholesky() else {
-        bail!("the mass matrix is not positive definite");
-    };
-    let l_inv = chol
-        .l()
-        .try_inverse()
-        .ok_or_else(|| anyhow::anyhow!("singular mass matrix"))?;
-    let a = &l_inv * k * l_inv.transpose();
-    let a = (&a + a.transpose()) * 0.5;
-    let mut f: Vec<f64> = a
-        .symmetric_eigenvalues()
-        .iter()
-        .map(|l| l.max(0.0).sqrt() / (2.0 * std::f64::consts::PI))
-        .collect();
-    f.sort_by(f64::total_cmp);
-    Ok(f)
-}
-
 fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
     (0..m.nrows())
         .map(|i| m.row(i).iter().copied().collect())
@@ -116,7 +95,8 @@ pub fn run(a: &InspectArgs) -> Result<()> {
     let mass = rbd::crba(&model, &mut data, &q).clone();
     let gravity = rbd::gravity(&model, &mut data, &q).clone();
     let coriolis = rbd::coriolis_torque(&model, &mut data, &q, &qd).clone();
-    let freqs = natural_frequencies(&mass, &DMatrix::from_diagonal(&DVector::from_vec(kq)))?;
+    let freqs = rbd::natural_frequencies(&mass, &DMatrix::from_diagonal(&DVector::from_vec(kq)))
+        .ok_or_else(|| anyhow::anyhow!("the mass matrix is not positive definite"))?;
     let rot = DMatrix::from_column_slice(3, 3, pose.rotation.as_slice());
     if a.json {
         let out = json!({

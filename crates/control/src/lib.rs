@@ -19,9 +19,10 @@ pub use config::{
     LimitsConfig, ProjectorConfig, TaskConfig, TrajectoryConfig, WeightingSpec, PRESETS,
 };
 pub use controller::{Command, ControlError, Controller, FrictionCompensation, TargetSource};
-pub use impedance::{damping_from_ratio, rotation_vector, JointImpedance, Target, TaskImpedance};
+pub use impedance::{damping_from_ratio, JointImpedance, Target, TaskImpedance};
 pub use projector::{
     Projector, ProjectorStatus, WeightingError, WeightingMatrix, DEFAULT_MIN_RECIPROCAL_CONDITION,
 };
+pub use rbd::spatial::rotation_vector;
 pub use stack::{Level, Stack, StackMethod};
 pub use trajectory::{downward_orientation, CrankTrajectory};

@@ -18,6 +18,7 @@ mod energy;
 mod error;
 mod kinematics;
 pub mod linalg;
+mod modal;
 mod model;
 mod rnea;
 pub mod spatial;
@@ -34,6 +35,7 @@ pub use kinematics::{
     Reference,
 };
 pub use linalg::NotPositiveDefinite;
+pub use modal::natural_frequencies;
 pub use model::{Frame, Joint, JointLimits, JointType, Model};
 pub use rnea::{coriolis_torque, gravity, gravity_from_kinematics, nonlinear_effects, rnea};
 pub use spatial::{Force, Inertia, Motion, Pose, SpatialInertia};

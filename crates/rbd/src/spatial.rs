@@ -100,6 +100,40 @@ pub fn axis_angle_to_matrix_sc(a: &Vector3<f64>, s: f64, c: f64) -> Matrix3<f64>
     )
 }
 
+/// The rotation vector û θ of a rotation matrix (its logarithm), θ ∈ [0, π]. Exact and finite
+/// everywhere: the sine form near θ = 0 (û θ → vee(R − Rᵀ)/2), the cosine form near π where
+/// sin θ vanishes (û ûᵀ = ((R + Rᵀ)/2 − cos θ I)/(1 − cos θ), sign from vee(R − Rᵀ)).
+pub fn rotation_vector(r: &Matrix3<f64>) -> Vector3<f64> {
+    let w = Vector3::new(
+        r[(2, 1)] - r[(1, 2)],
+        r[(0, 2)] - r[(2, 0)],
+        r[(1, 0)] - r[(0, 1)],
+    ) * 0.5;
+    let s = w.norm();
+    let c = ((r.trace() - 1.0) * 0.5).clamp(-1.0, 1.0);
+    let theta = s.atan2(c);
+    if c > -0.9 {
+        // θ < ~154°: θ / sin θ is well conditioned; its series for tiny s.
+        let k = if s < 1e-8 {
+            1.0 + theta * theta / 6.0
+        } else {
+            theta / s
+        };
+        return w * k;
+    }
+    // Near π: the axis from the symmetric part, largest diagonal entry first.
+    let b = (r + r.transpose()) * 0.5 - Matrix3::identity() * c;
+    let d = 1.0 - c;
+    let i = (0..3)
+        .max_by(|&a, &b2| b[(a, a)].total_cmp(&b[(b2, b2)]))
+        .unwrap_or(0);
+    let mut u = b.column(i) / (b[(i, i)].max(0.0) * d).sqrt();
+    if u.dot(&w) < 0.0 {
+        u = -u;
+    }
+    u.normalize() * theta
+}
+
 /// The skew-symmetric matrix [v]× with [v]× w = v × w.
 #[inline]
 pub fn skew(v: &Vector3<f64>) -> Matrix3<f64> {
@@ -402,6 +436,30 @@ mod tests {
             * axis_angle_to_matrix(&Vector3::y(), rpy[1])
             * axis_angle_to_matrix(&Vector3::x(), rpy[0]);
         assert!((rpy_to_matrix(rpy) - r).norm() < 1e-14);
+    }
+
+    #[test]
+    fn rotation_vector_inverts_rodrigues_from_zero_to_pi() {
+        let axis = Vector3::new(0.3, -0.5, 0.81).normalize();
+        for theta in [
+            0.0,
+            1e-12,
+            1e-6,
+            0.3,
+            2.0,
+            2.7,
+            3.0,
+            3.1,
+            std::f64::consts::PI - 1e-9,
+        ] {
+            let r = axis_angle_to_matrix(&axis, theta);
+            let v = rotation_vector(&r);
+            assert!(v.iter().all(|x| x.is_finite()));
+            assert!((v - axis * theta).norm() < 1e-7, "θ = {theta}: {v}");
+        }
+        let v = rotation_vector(&axis_angle_to_matrix(&axis, std::f64::consts::PI));
+        assert!((v.norm() - std::f64::consts::PI).abs() < 1e-12);
+        assert!(v.normalize().dot(&axis).abs() > 1.0 - 1e-12);
     }
 
     #[test]

@@ -1,6 +1,6 @@
 //! Physical properties of the algorithms on random states (proptest).
 
-use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
+use nalgebra::{DMatrix, DVector, Vector3};
 use proptest::prelude::*;
 use rbd::*;
 
@@ -23,23 +23,6 @@ fn state() -> impl Strategy<Value = (usize, DVector<f64>, DVector<f64>, DVector<
         let v = |lim: f64| proptest::collection::vec(-lim..lim, n).prop_map(DVector::from_vec);
         (Just(m), v(2.0), v(1.5), v(3.0))
     })
-}
-
-/// The rotation vector of R (log map), for small finite differences.
-fn log3(r: &Matrix3<f64>) -> Vector3<f64> {
-    let w = Vector3::new(
-        r[(2, 1)] - r[(1, 2)],
-        r[(0, 2)] - r[(2, 0)],
-        r[(1, 0)] - r[(0, 1)],
-    ) * 0.5;
-    let s = w.norm();
-    let c = ((r.trace() - 1.0) * 0.5).clamp(-1.0, 1.0);
-    let theta = s.atan2(c);
-    if s < 1e-12 {
-        w
-    } else {
-        w * (theta / s)
-    }
 }
 
 proptest! {
@@ -96,7 +79,7 @@ proptest! {
             forward_kinematics(model, &mut data, &qm);
             let pm = frame_pose(model, &data, tool);
             let dv = (pp.translation - pm.translation) / (2.0 * h);
-            let dw = log3(&(pp.rotation * pm.rotation.transpose())) / (2.0 * h);
+            let dw = rbd::spatial::rotation_vector(&(pp.rotation * pm.rotation.transpose())) / (2.0 * h);
             for k in 0..3 {
                 prop_assert!((jac[(k, j)] - dv[k]).abs() < 1e-7, "J[{k},{j}]");
                 prop_assert!((jac[(k + 3, j)] - dw[k]).abs() < 1e-7, "J[{},{j}]", k + 3);

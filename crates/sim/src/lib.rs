@@ -15,6 +15,6 @@ pub use environment::{
 pub use plant::{Plant, PlantKind, PlantParams, IIWA7_REFLECTED_ROTOR_INERTIA};
 pub use simulator::{end_effector, Divergence, Simulator};
 pub use trial::{
-    natural_frequencies, run_trial, Condition, ControllerKind, Measure, Nullspace, Protocol,
-    Sample, SensorNoise, TrialConfig, TrialError, TrialResult, TrialSummary,
+    run_trial, Condition, ControllerKind, Measure, Nullspace, Protocol, Sample, SensorNoise,
+    TrialConfig, TrialError, TrialResult, TrialSummary,
 };

@@ -382,15 +382,21 @@ pub fn run_trial(
     };
     let radius = ccfg.trajectory.radius;
     let steps = (p.revolutions as f64 * period / p.control_dt).round() as usize;
-    let mut acc = vec![(0.0f64, 0usize); p.revolutions * p.motions];
+    let mut tally = Tally {
+        squares: vec![(0.0, 0); p.revolutions * p.motions],
+        normal_force_sum: 0.0,
+        normal_force_min: f64::INFINITY,
+        radius_sum: 0.0,
+        kept: 0,
+        damped_steps: 0,
+        saturated_steps: 0,
+        frequencies: Frequencies::new(&controller),
+    };
     let mut samples = Vec::with_capacity(
         (p.motions * steps)
             .checked_div(p.record_every)
             .map_or(0, |c| c + 1),
     );
-    let (mut fn_sum, mut fn_min, mut r_sum, mut kept) = (0.0, f64::INFINITY, 0.0, 0usize);
-    let (mut damped_steps, mut saturated_steps) = (0, 0);
-    let mut freq = Frequencies::new(&controller);
     let (mut qm, mut qdm) = (DVector::zeros(n), DVector::zeros(n));
     let total = (p.motions * steps) as f64;
     for motion in 0..p.motions {
@@ -406,8 +412,8 @@ pub fn run_trial(
             let _ = controller.step(&qm, &qdm, t);
             let cmd = controller.command();
             sim.tau_command.copy_from(&cmd.tau);
-            damped_steps += cmd.projector.is_damped() as usize;
-            saturated_steps += cmd.saturated as usize;
+            tally.damped_steps += cmd.projector.is_damped() as usize;
+            tally.saturated_steps += cmd.saturated as usize;
             let ee = sim.end_effector();
             let reading = sim
                 .env
@@ -433,44 +439,26 @@ pub fn run_trial(
                 Measure::ForceN => f_expected - f_n,
             };
             if rev < p.revolutions {
-                let a = &mut acc[motion * p.revolutions + rev];
+                let a = &mut tally.squares[motion * p.revolutions + rev];
                 a.0 += err * err;
                 a.1 += 1;
                 if rev >= p.discard {
-                    fn_sum += f_n;
-                    fn_min = fn_min.min(f_n);
-                    r_sum += r;
-                    kept += 1;
-                    freq.add(&sim.q);
+                    tally.normal_force_sum += f_n;
+                    tally.normal_force_min = tally.normal_force_min.min(f_n);
+                    tally.radius_sum += r;
+                    tally.kept += 1;
+                    tally.frequencies.add(&sim.q);
                 }
             }
             if p.record_every > 0 && k % p.record_every == 0 {
                 samples.push(sample(
-                    motion,
-                    t,
-                    controller.target.at(t),
-                    &sim,
-                    &ee,
-                    pos,
-                    force,
-                    f_n,
-                    &cmd.tau,
-                    period,
+                    motion, t, &sim, &ee, pos, force, f_n, &cmd.tau, period,
                 ));
             }
             for _ in 0..substeps {
                 if let Err(reason) = sim.step() {
-                    let summary = summarize(
-                        cfg,
-                        measure,
-                        &acc,
-                        f_expected,
-                        (fn_sum, fn_min, r_sum, kept),
-                        &mut freq,
-                        damped_steps,
-                        saturated_steps,
-                        sim.t + motion as f64 * steps as f64 * p.control_dt,
-                    );
+                    let elapsed = sim.t + motion as f64 * steps as f64 * p.control_dt;
+                    let summary = tally.summary(cfg, measure, f_expected, elapsed);
                     return Err(TrialError::Diverged {
                         motion,
                         reason,
@@ -485,52 +473,59 @@ pub fn run_trial(
     }
     progress(1.0);
     let simulated = p.motions as f64 * steps as f64 * p.control_dt;
-    let summary = summarize(
-        cfg,
-        measure,
-        &acc,
-        f_expected,
-        (fn_sum, fn_min, r_sum, kept),
-        &mut freq,
-        damped_steps,
-        saturated_steps,
-        simulated,
-    );
+    let summary = tally.summary(cfg, measure, f_expected, simulated);
     Ok(TrialResult { summary, samples })
 }
 
-#[allow(clippy::too_many_arguments)]
-fn summarize(
-    cfg: &TrialConfig,
-    measure: Measure,
-    acc: &[(f64, usize)],
-    f_expected: f64,
-    (fn_sum, fn_min, r_sum, kept): (f64, f64, f64, usize),
-    freq: &mut Frequencies,
+/// What a trial accumulates per control sample.
+struct Tally {
+    /// (Σ err², count) per motion and revolution.
+    squares: Vec<(f64, usize)>,
+    normal_force_sum: f64,
+    normal_force_min: f64,
+    radius_sum: f64,
+    /// Samples in the kept revolutions.
+    kept: usize,
     damped_steps: usize,
     saturated_steps: usize,
-    simulated_s: f64,
-) -> TrialSummary {
-    let p = &cfg.protocol;
-    let rmse: Vec<f64> = (0..p.motions)
-        .flat_map(|m| (p.discard..p.revolutions).map(move |r| m * p.revolutions + r))
-        .filter(|&i| acc[i].1 > 0)
-        .map(|i| (acc[i].0 / acc[i].1 as f64).sqrt())
-        .collect();
-    let mean = |s: f64| if kept > 0 { s / kept as f64 } else { f64::NAN };
-    TrialSummary {
-        condition: cfg.condition.clone(),
-        measure,
-        rmse_mean: rmse.iter().sum::<f64>() / rmse.len().max(1) as f64,
-        rmse,
-        f_expected_n: f_expected,
-        mean_normal_force_n: mean(fn_sum),
-        min_normal_force_n: fn_min,
-        mean_radius_m: mean(r_sum),
-        natural_frequencies_hz: freq.mean(),
-        damped_steps,
-        saturated_steps,
-        simulated_s,
+    frequencies: Frequencies,
+}
+
+impl Tally {
+    fn summary(
+        &self,
+        cfg: &TrialConfig,
+        measure: Measure,
+        f_expected: f64,
+        simulated_s: f64,
+    ) -> TrialSummary {
+        let p = &cfg.protocol;
+        let rmse: Vec<f64> = (0..p.motions)
+            .flat_map(|m| (p.discard..p.revolutions).map(move |r| m * p.revolutions + r))
+            .filter(|&i| self.squares[i].1 > 0)
+            .map(|i| (self.squares[i].0 / self.squares[i].1 as f64).sqrt())
+            .collect();
+        let mean = |s: f64| {
+            if self.kept > 0 {
+                s / self.kept as f64
+            } else {
+                f64::NAN
+            }
+        };
+        TrialSummary {
+            condition: cfg.condition.clone(),
+            measure,
+            rmse_mean: rmse.iter().sum::<f64>() / rmse.len().max(1) as f64,
+            rmse,
+            f_expected_n: f_expected,
+            mean_normal_force_n: mean(self.normal_force_sum),
+            min_normal_force_n: self.normal_force_min,
+            mean_radius_m: mean(self.radius_sum),
+            natural_frequencies_hz: self.frequencies.mean(),
+            damped_steps: self.damped_steps,
+            saturated_steps: self.saturated_steps,
+            simulated_s,
+        }
     }
 }
 
@@ -538,7 +533,6 @@ fn summarize(
 fn sample(
     motion: usize,
     t: f64,
-    target: control::Target,
     sim: &Simulator,
     ee: &EndEffector,
     handle: [f64; 2],
@@ -547,7 +541,6 @@ fn sample(
     tau: &DVector<f64>,
     period: f64,
 ) -> Sample {
-    let _ = target;
     let rot = rbd::frame_pose_at(&sim.plant.model, sim.frame, &sim.q).rotation;
     let rv = control::rotation_vector(&rot);
     Sample {
@@ -743,7 +736,7 @@ impl Frequencies {
             return;
         }
         let m = rbd::crba(&self.model, &mut self.data, q).clone();
-        if let Ok(f) = natural_frequencies(&m, &self.kq) {
+        if let Some(f) = rbd::natural_frequencies(&m, &self.kq) {
             self.sum.iter_mut().zip(f).for_each(|(s, x)| *s += x);
             self.count += 1;
         }
@@ -755,25 +748,6 @@ impl Frequencies {
             .map(|s| s / self.count.max(1) as f64)
             .collect()
     }
-}
-
-/// Natural frequencies [Hz], ascending, of M⁻¹K: K a = ω² M a as the symmetric L⁻¹ K L⁻ᵀ
-/// with M = L Lᵀ (paper, Appendix A, eq. 22).
-pub fn natural_frequencies(mass: &DMatrix<f64>, k: &DMatrix<f64>) -> Result<Vec<f64>, String> {
-    let chol = mass
-        .clone()
-        .cholesky()
-        .ok_or("mass matrix is not positive definite")?;
-    let l_inv = chol.l().try_inverse().ok_or("singular mass matrix")?;
-    let a = &l_inv * k * l_inv.transpose();
-    let a = (&a + a.transpose()) * 0.5;
-    let mut f: Vec<f64> = a
-        .symmetric_eigenvalues()
-        .iter()
-        .map(|l| l.max(0.0).sqrt() / (2.0 * std::f64::consts::PI))
-        .collect();
-    f.sort_by(f64::total_cmp);
-    Ok(f)
 }
 
 /// FNV-1a, for deriving noise streams from labels deterministically.

@@ -33,6 +33,7 @@ fn unforced_undamped_arm_conserves_energy_over_80_s() {
         }
     }
     worst = worst.max((s.energy() - e0).abs());
+    eprintln!("RK4 1 ms, 80 s: E0 = {e0:.6} J, max |ΔE| = {worst:.3e} J");
     // RK4 at 1 ms: measured 1.05e-5 J over 80 s; the bound leaves a margin of 3.
     assert!(worst < 3e-5, "|ΔE| = {worst:e} J");
 }

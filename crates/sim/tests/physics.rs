@@ -207,3 +207,53 @@ fn a_diverging_trial_says_when_and_why_and_keeps_its_record() {
         other => panic!("expected a divergence, got {other:?}"),
     }
 }
+
+#[test]
+fn held_target_force_is_steady_under_the_dynamics() {
+    // The arm from q0, the target held at φ = 0 (radius 0.1 m), the constraint on, ideal plant,
+    // W = I: after the transient the normal force settles at the series-spring value.
+    let nominal = rbd::builtin::iiwa7(0.06);
+    let plant = Plant::new(&nominal, &PlantParams::ideal(), 0);
+    let mut controller = control::ControllerConfig::preset("paper-1d")
+        .unwrap()
+        .build(&plant.nominal)
+        .unwrap();
+    let crank = match &controller.target {
+        control::TargetSource::Crank(c) => *c,
+        _ => unreachable!(),
+    };
+    controller.target = control::TargetSource::Fixed(crank.target(0.0));
+    let mut params = HandleParams::ideal();
+    params.constrained = true;
+    let env = InMotionHandle {
+        params,
+        center: crank.center,
+    };
+    let frame = plant.model.frame_id("tool").unwrap();
+    let q0 = rbd::builtin::iiwa7_q0();
+    let mut s = Simulator::new(plant, Box::new(env), frame, 0.001, &q0, 0);
+    // The handle starts at the end-effector, at the centre: the transient carries both out.
+    let (mut qm, mut qdm) = (DVector::zeros(7), DVector::zeros(7));
+    let mut forces = Vec::new();
+    for k in 0..2000 {
+        s.measure_joints(&mut qm, &mut qdm);
+        controller.step(&qm, &qdm, k as f64 * 0.005).unwrap();
+        s.tau_command.copy_from(&controller.command().tau);
+        for _ in 0..5 {
+            s.step().unwrap();
+        }
+        if k >= 1600 {
+            forces.push(s.reading().unwrap().normal_force);
+        }
+    }
+    let series = 0.02 / (1.0 / 1800.0 + 1.0 / 2500.0 + 1.0 / 1e6);
+    let (lo, hi) = forces
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), f| {
+            (a.min(*f), b.max(*f))
+        });
+    assert!(
+        (lo - series).abs() < 0.01 * series && (hi - series).abs() < 0.01 * series,
+        "f_n in [{lo}, {hi}] vs {series} N"
+    );
+}

@@ -1,7 +1,7 @@
 //! A global allocator that counts this thread's allocations, for tests that prove a hot path
 //! allocates nothing. In a test binary:
 //!
-//! ```ignore
+//! ```text
 //! #[global_allocator]
 //! static GLOBAL: alloc_counter::Counting = alloc_counter::Counting;
 //! let before = alloc_counter::allocations();

@@ -1,6 +1,8 @@
 //! Argument helpers shared by the subcommands: robot selection and joint-vector parsing.
 
 use anyhow::{bail, Context, Result};
+use clap::Args;
+use nalgebra::DMatrix;
 use nalgebra::DVector;
 use rbd::{builtin, JointType, Model};
 
@@ -100,4 +102,59 @@ pub fn numbers(flag: &str, text: &str, n: usize) -> Result<Vec<f64>> {
         bail!("{flag}: expected {n} values, got {}", v.len());
     }
     Ok(v)
+}
+
+/// The robot options shared by the commands that take one.
+#[derive(Args, Debug)]
+pub struct RobotArgs {
+    /// Robot: iiwa7, planar3r or a URDF file.
+    #[arg(long, default_value = "iiwa7")]
+    pub model: String,
+    /// Distance from the iiwa7 flange to the tool frame [m].
+    #[arg(long, default_value_t = rbd::builtin::DEFAULT_TOOL_LENGTH)]
+    pub tool_length: f64,
+}
+
+impl RobotArgs {
+    /// The model these options name.
+    pub fn load(&self) -> Result<Model> {
+        load_model(&self.model, self.tool_length)
+    }
+}
+
+/// The joint-state options shared by `inspect` and `torque`.
+#[derive(Args, Debug)]
+pub struct StateArgs {
+    /// Joint positions, comma-separated, degrees (metres for prismatic joints). Default: the
+    /// paper's q0 for the iiwa7, zeros otherwise.
+    #[arg(long, allow_hyphen_values = true)]
+    pub q: Option<String>,
+    /// Joint velocities, comma-separated, deg/s (m/s for prismatic joints). Default: zeros.
+    #[arg(long, allow_hyphen_values = true)]
+    pub qd: Option<String>,
+    /// Read --q and --qd in radians and rad/s.
+    #[arg(long)]
+    pub rad: bool,
+}
+
+impl StateArgs {
+    /// (q, q̇) in radians for `model`.
+    pub fn state(&self, model: &Model) -> Result<(DVector<f64>, DVector<f64>)> {
+        let q = match &self.q {
+            Some(t) => joint_vector("--q", t, model, self.rad)?,
+            None => default_q(model),
+        };
+        let qd = match &self.qd {
+            Some(t) => joint_vector("--qd", t, model, self.rad)?,
+            None => DVector::zeros(model.nv()),
+        };
+        Ok((q, qd))
+    }
+}
+
+/// A matrix as nested rows, for JSON.
+pub fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
+    (0..m.nrows())
+        .map(|i| m.row(i).iter().copied().collect())
+        .collect()
 }

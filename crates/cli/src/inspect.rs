@@ -1,7 +1,7 @@
 //! `redundancy inspect`: a frame's pose and Jacobian, M(q), g(q), C(q, q̇) q̇ and the natural
 //! frequencies of the joint stiffness.
 
-use crate::args::{default_frame, default_q, joint_vector, load_model, numbers};
+use crate::args::{default_frame, numbers, rows, RobotArgs, StateArgs};
 use anyhow::{bail, Result};
 use clap::Args;
 use nalgebra::{DMatrix, DVector};
@@ -11,29 +11,17 @@ use serde_json::json;
 /// Options of `inspect`.
 #[derive(Args, Debug)]
 pub struct InspectArgs {
-    /// Robot: iiwa7, planar3r or a URDF file.
-    #[arg(long, default_value = "iiwa7")]
-    model: String,
+    #[command(flatten)]
+    robot: RobotArgs,
     /// Frame to report (default: `tool`, or the model's last frame).
     #[arg(long)]
     frame: Option<String>,
-    /// Joint positions, comma-separated, degrees (metres for prismatic joints). Default: the
-    /// paper's q0 for the iiwa7, zeros otherwise.
-    #[arg(long, allow_hyphen_values = true)]
-    q: Option<String>,
-    /// Joint velocities, comma-separated, deg/s (m/s for prismatic joints). Default: zeros.
-    #[arg(long, allow_hyphen_values = true)]
-    qd: Option<String>,
-    /// Read --q and --qd in radians and rad/s.
-    #[arg(long)]
-    rad: bool,
+    #[command(flatten)]
+    state: StateArgs,
     /// Joint stiffness diagonal Kq [N·m/rad] for the natural frequencies. Default: the paper's
     /// Table II Kq for a 7-joint arm, Table IV's for the planar 3R, 10 otherwise.
     #[arg(long, allow_hyphen_values = true)]
     kq: Option<String>,
-    /// Distance from the iiwa7 flange to the tool frame [m].
-    #[arg(long, default_value_t = rbd::builtin::DEFAULT_TOOL_LENGTH)]
-    tool_length: f64,
     /// Print one JSON object instead of text.
     #[arg(long)]
     json: bool,
@@ -46,12 +34,6 @@ pub fn default_kq(model: &Model) -> Vec<f64> {
         3 => vec![5.0; 3],
         n => vec![10.0; n],
     }
-}
-
-fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
-    (0..m.nrows())
-        .map(|i| m.row(i).iter().copied().collect())
-        .collect()
 }
 
 fn fmt_matrix(m: &DMatrix<f64>) -> String {
@@ -71,17 +53,10 @@ fn fmt_vector(v: &DVector<f64>) -> String {
 
 /// Runs `inspect`.
 pub fn run(a: &InspectArgs) -> Result<()> {
-    let model = load_model(&a.model, a.tool_length)?;
+    let model = a.robot.load()?;
     let frame_name = a.frame.clone().unwrap_or_else(|| default_frame(&model));
     let frame = model.frame_id(&frame_name)?;
-    let q = match &a.q {
-        Some(t) => joint_vector("--q", t, &model, a.rad)?,
-        None => default_q(&model),
-    };
-    let qd = match &a.qd {
-        Some(t) => joint_vector("--qd", t, &model, a.rad)?,
-        None => DVector::zeros(model.nv()),
-    };
+    let (q, qd) = a.state.state(&model)?;
     let kq = match &a.kq {
         Some(t) => numbers("--kq", t, model.nv())?,
         None => default_kq(&model),

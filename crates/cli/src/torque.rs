@@ -1,18 +1,17 @@
 //! `redundancy torque`: the commanded torque and its parts at one state.
 
-use crate::args::{default_q, joint_vector, load_model};
+use crate::args::{rows, RobotArgs, StateArgs};
 use anyhow::{Context, Result};
 use clap::Args;
 use control::{ControllerConfig, WeightingSpec};
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DVector;
 use serde_json::json;
 
 /// Options of `torque`.
 #[derive(Args, Debug)]
 pub struct TorqueArgs {
-    /// Robot: iiwa7 or a URDF file.
-    #[arg(long, default_value = "iiwa7")]
-    model: String,
+    #[command(flatten)]
+    robot: RobotArgs,
     /// Controlled frame (overrides the config's task.frame).
     #[arg(long)]
     frame: Option<String>,
@@ -25,21 +24,11 @@ pub struct TorqueArgs {
     /// Weighting matrix: 0 (superposition), I, M, B or K (overrides the config).
     #[arg(long)]
     weighting: Option<String>,
-    /// Joint positions, comma-separated, degrees (default: q0).
-    #[arg(long, allow_hyphen_values = true)]
-    q: Option<String>,
-    /// Joint velocities, comma-separated, deg/s (default: zeros).
-    #[arg(long, allow_hyphen_values = true)]
-    qd: Option<String>,
-    /// Read --q and --qd in radians and rad/s.
-    #[arg(long)]
-    rad: bool,
+    #[command(flatten)]
+    state: StateArgs,
     /// Time on the crank trajectory [s].
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     t: f64,
-    /// Distance from the iiwa7 flange to the tool frame [m].
-    #[arg(long, default_value_t = rbd::builtin::DEFAULT_TOOL_LENGTH)]
-    tool_length: f64,
     /// Print one JSON object.
     #[arg(long)]
     json: bool,
@@ -57,12 +46,6 @@ pub fn load_config(config: Option<&str>, preset: &str) -> Result<ControllerConfi
     })
 }
 
-fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
-    (0..m.nrows())
-        .map(|i| m.row(i).iter().copied().collect())
-        .collect()
-}
-
 fn fmt(v: &DVector<f64>) -> String {
     let r: Vec<String> = v.iter().map(|x| format!("{x:9.4}")).collect();
     format!("[{}]", r.join(" "))
@@ -70,7 +53,7 @@ fn fmt(v: &DVector<f64>) -> String {
 
 /// Runs `torque`.
 pub fn run(a: &TorqueArgs) -> Result<()> {
-    let model = load_model(&a.model, a.tool_length)?;
+    let model = a.robot.load()?;
     let mut cfg = load_config(a.config.as_deref(), &a.preset)?;
     if let Some(f) = &a.frame {
         cfg.task.frame = f.clone();
@@ -82,14 +65,7 @@ pub fn run(a: &TorqueArgs) -> Result<()> {
         anyhow::bail!("--t: {} is not a finite time", a.t);
     }
     let mut controller = cfg.build(&model)?;
-    let q = match &a.q {
-        Some(t) => joint_vector("--q", t, &model, a.rad)?,
-        None => default_q(&model),
-    };
-    let qd = match &a.qd {
-        Some(t) => joint_vector("--qd", t, &model, a.rad)?,
-        None => DVector::zeros(model.nv()),
-    };
+    let (q, qd) = a.state.state(&model)?;
     controller.step(&q, &qd, a.t)?;
     let c = controller.command().clone();
     let n = controller.nullspace_projector().clone();

@@ -431,13 +431,7 @@ fn figures_for(dir: &Path, t: &Table, plant: PlantKind, stats: &PlantStats) -> R
                                 nullspace_name(n)
                             ))
                             .map(|x| stars(x.p).to_string());
-                        Bar {
-                            label: nullspace_name(n).into(),
-                            value: mean(&d) * k,
-                            err: sd(&d) * k,
-                            mark,
-                            color: i + 1,
-                        }
+                        difference_bar(nullspace_name(n).into(), &d, k, mark, i + 1)
                     })
                     .collect(),
             })
@@ -477,13 +471,7 @@ fn figures_for(dir: &Path, t: &Table, plant: PlantKind, stats: &PlantStats) -> R
                                     nullspace_name(n)
                                 ))
                                 .map(|x| stars(x.p).to_string());
-                            Bar {
-                                label: format!("I − {w}"),
-                                value: mean(&d) * k,
-                                err: sd(&d) * k,
-                                mark,
-                                color: i + 2,
-                            }
+                            difference_bar(format!("I − {w}"), &d, k, mark, i + 2)
                         })
                         .collect(),
                 })
@@ -502,6 +490,17 @@ fn figures_for(dir: &Path, t: &Table, plant: PlantKind, stats: &PlantStats) -> R
         &panels,
         2,
     )
+}
+
+/// A bar of per-revolution differences `d` (mean ± sd, scaled by `k`) with its mark.
+fn difference_bar(label: String, d: &[f64], k: f64, mark: Option<String>, color: usize) -> Bar {
+    Bar {
+        label,
+        value: mean(d) * k,
+        err: sd(d) * k,
+        mark,
+        color,
+    }
 }
 
 fn mean(v: &[f64]) -> f64 {

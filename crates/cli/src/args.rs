@@ -37,11 +37,7 @@ pub fn default_frame(model: &Model) -> String {
 
 /// The default configuration: the paper's q0 for the iiwa7, zeros otherwise.
 pub fn default_q(model: &Model) -> DVector<f64> {
-    if model.name == "iiwa7" && model.nv() == 7 {
-        builtin::iiwa7_q0()
-    } else {
-        DVector::zeros(model.nv())
-    }
+    control::default_rest(model)
 }
 
 /// Parses `V,V,...` with one value per joint; degrees (deg/s) for revolute joints unless `rad`,

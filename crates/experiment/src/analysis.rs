@@ -19,15 +19,6 @@ pub fn nullspace_name(n: Nullspace) -> &'static str {
     }
 }
 
-/// Text name of a controller condition.
-pub fn controller_name(c: ControllerKind) -> &'static str {
-    match c {
-        ControllerKind::Standard => "standard",
-        ControllerKind::Fast => "fast",
-        ControllerKind::Low => "low",
-    }
-}
-
 impl<'a> Table<'a> {
     /// The plant's runs of Table III (no diagnostic variants).
     pub fn new(runs: &'a [Run], plant: PlantKind) -> Self {
@@ -127,7 +118,8 @@ pub struct PlantStats {
     pub problems: Vec<String>,
 }
 
-fn constraint_name(c: bool) -> &'static str {
+/// "constrained" or "unconstrained".
+pub fn constraint_name(c: bool) -> &'static str {
     if c {
         "constrained"
     } else {
@@ -162,7 +154,7 @@ pub fn analyse(t: &Table) -> PlantStats {
         for (j, &c) in CONTROLLERS.iter().enumerate() {
             match two_sample_t(&cells[0][j], &cells[1][j], false) {
                 Ok(test) => out.ttests.push(NamedTTest {
-                    name: format!("0 − I, {cn}, {}: 1D vs 4D (two-sample)", controller_name(c)),
+                    name: format!("0 − I, {cn}, {}: 1D vs 4D (two-sample)", c.name()),
                     test,
                 }),
                 Err(e) => out.problems.push(e.to_string()),
@@ -170,11 +162,7 @@ pub fn analyse(t: &Table) -> PlantStats {
             for (i, &n) in NULLSPACES.iter().enumerate() {
                 match one_sample_t(&cells[i][j], 0.0) {
                     Ok(test) => out.ttests.push(NamedTTest {
-                        name: format!(
-                            "0 − I, {cn}, {}, {} vs 0",
-                            controller_name(c),
-                            nullspace_name(n)
-                        ),
+                        name: format!("0 − I, {cn}, {}, {} vs 0", c.name(), nullspace_name(n)),
                         test,
                     }),
                     Err(e) => out.problems.push(e.to_string()),
@@ -209,7 +197,7 @@ pub fn analyse(t: &Table) -> PlantStats {
                         Ok(test) => out.ttests.push(NamedTTest {
                             name: format!(
                                 "I − {w}, {cn}, {}, {} vs 0",
-                                controller_name(c),
+                                c.name(),
                                 nullspace_name(n)
                             ),
                             test,

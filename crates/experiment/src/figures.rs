@@ -206,14 +206,7 @@ fn lines<DB: DrawingBackend>(
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
         }
     }
-    chart
-        .configure_series_labels()
-        .label_font((F, 14))
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::UpperRight)
-        .draw()?;
-    Ok(())
+    draw_legend(&mut chart)
 }
 
 fn bars<DB: DrawingBackend>(
@@ -254,7 +247,7 @@ fn bars<DB: DrawingBackend>(
         .light_line_style(RGBColor(235, 235, 235))
         .draw()?;
     let width = 0.8 / per;
-    let mut legend: Vec<(String, usize)> = Vec::new();
+    let mut entries: Vec<(String, usize)> = Vec::new();
     for (gi, g) in p.groups.iter().enumerate() {
         for (bi, b) in g.bars.iter().enumerate() {
             let x = gi as f64 + 0.1 + bi as f64 * width;
@@ -279,26 +272,38 @@ fn bars<DB: DrawingBackend>(
                     (F, 13).into_font(),
                 )))?;
             }
-            if !legend.iter().any(|(l, _)| *l == b.label) {
-                legend.push((b.label.clone(), b.color));
+            if !entries.iter().any(|(l, _)| *l == b.label) {
+                entries.push((b.label.clone(), b.color));
             }
         }
     }
-    for (label, color) in legend {
+    for (label, color) in entries {
         let c = COLORS[color % COLORS.len()];
         chart
             .draw_series(std::iter::empty::<Rectangle<(f64, f64)>>())?
             .label(label)
             .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 14, y + 5)], c.filled()));
     }
+    draw_legend(&mut chart)
+}
+
+type Chart<'a, DB> = ChartContext<
+    'a,
+    DB,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
+/// The legend box, the same on every panel.
+fn draw_legend<'a, DB: DrawingBackend + 'a>(
+    chart: &mut Chart<'a, DB>,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     chart
         .configure_series_labels()
         .label_font((F, 14))
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
         .position(SeriesLabelPosition::UpperRight)
-        .draw()?;
-    Ok(())
+        .draw()
 }
 
 /// A circle of radius r about the origin as a polyline.

@@ -1,7 +1,7 @@
 //! `redundancy reproduce`: the sweep, the analyses, the figures and the report, into one
 //! directory.
 
-use crate::analysis::{self, controller_name, nullspace_name, Finding, PlantStats, Table};
+use crate::analysis::{self, constraint_name, nullspace_name, Finding, PlantStats, Table};
 use crate::appendix_b;
 use crate::figures::{self, Bar, BarPanel, Group, Line, LinePanel, Panel};
 use crate::stats::stars;
@@ -35,15 +35,16 @@ pub struct Outcome {
     pub verdicts: Vec<(String, usize, String)>,
 }
 
+/// The (W, nullspace) pairs drawn in Figs. 3 and 4 (their series are kept by the sweep).
+const SERIES: [(&str, sim::Nullspace); 4] = [
+    ("0", sim::Nullspace::OneD),
+    ("I", sim::Nullspace::OneD),
+    ("0", sim::Nullspace::FourD),
+    ("I", sim::Nullspace::FourD),
+];
+
 /// The paper's natural frequencies (Appendix A) [Hz].
 pub const PAPER_FREQUENCIES: [f64; 7] = [0.28, 0.38, 0.81, 1.09, 2.52, 3.65, 7.13];
-
-fn plant_name(p: PlantKind) -> &'static str {
-    match p {
-        PlantKind::Ideal => "ideal",
-        PlantKind::Hardware => "hardware",
-    }
-}
 
 #[derive(Serialize)]
 struct PlantReport {
@@ -79,7 +80,7 @@ pub fn reproduce(opts: &Options, tick: &(dyn Fn() + Sync)) -> Result<Outcome, St
         }
         findings.push(b.clone());
         reports.push(PlantReport {
-            plant: plant_name(plant).into(),
+            plant: plant.name().into(),
             stats,
             findings,
             natural_frequencies_hz: mean_frequencies(&runs, plant),
@@ -150,11 +151,11 @@ fn write_conditions(path: &Path, runs: &[Run]) -> Result<(), String> {
         let c = &r.condition;
         let head = format!(
             "{},{},{},{},{},{},{}",
-            plant_name(c.plant),
+            c.plant.name(),
             r.variant.clone().unwrap_or_default(),
             c.weighting,
             nullspace_name(c.nullspace),
-            controller_name(c.controller),
+            c.controller.name(),
             c.constrained,
             c.seed
         );
@@ -257,7 +258,7 @@ fn sd(v: &[f64]) -> f64 {
 }
 
 fn figures_for(dir: &Path, t: &Table, plant: PlantKind, stats: &PlantStats) -> Result<(), String> {
-    let p = plant_name(plant);
+    let p = plant.name();
     let series = |w: &str, n, c| {
         t.run(w, n, sim::ControllerKind::Standard, c)
             .map(|r| &r.series)
@@ -279,15 +280,7 @@ fn figures_for(dir: &Path, t: &Table, plant: PlantKind, stats: &PlantStats) -> R
                 dashed: true,
             });
         }
-        for (k, (w, n)) in [
-            ("0", sim::Nullspace::OneD),
-            ("I", sim::Nullspace::OneD),
-            ("0", sim::Nullspace::FourD),
-            ("I", sim::Nullspace::FourD),
-        ]
-        .into_iter()
-        .enumerate()
-        {
+        for (k, (w, n)) in SERIES.into_iter().enumerate() {
             if let Some(s) = series(w, n, c) {
                 lines.push(Line {
                     label: format!("W={w}, {}", nullspace_name(n)),
@@ -298,10 +291,7 @@ fn figures_for(dir: &Path, t: &Table, plant: PlantKind, stats: &PlantStats) -> R
             }
         }
         panels.push(Panel::Lines(LinePanel {
-            title: format!(
-                "{}, standard",
-                if c { "constrained" } else { "unconstrained" }
-            ),
+            title: format!("{}, standard", constraint_name(c)),
             x_label: "x [m]".into(),
             y_label: "y [m]".into(),
             lines,
@@ -318,15 +308,7 @@ fn figures_for(dir: &Path, t: &Table, plant: PlantKind, stats: &PlantStats) -> R
     // Fig. 4: normal force over the crank angle.
     let mut lines = Vec::new();
     let mut fe = 0.0;
-    for (k, (w, n)) in [
-        ("0", sim::Nullspace::OneD),
-        ("I", sim::Nullspace::OneD),
-        ("0", sim::Nullspace::FourD),
-        ("I", sim::Nullspace::FourD),
-    ]
-    .into_iter()
-    .enumerate()
-    {
+    for (k, (w, n)) in SERIES.into_iter().enumerate() {
         if let Some(r) = t.run(w, n, sim::ControllerKind::Standard, true) {
             fe = r.summary.as_ref().map_or(fe, |s| s.f_expected_n);
             lines.push(Line {
@@ -372,7 +354,7 @@ fn figures_for(dir: &Path, t: &Table, plant: PlantKind, stats: &PlantStats) -> R
             .iter()
             .flat_map(|&ctl| NULLSPACES.iter().map(move |&n| (ctl, n)))
             .map(|(ctl, n)| Group {
-                label: format!("{} {}", controller_name(ctl), nullspace_name(n)),
+                label: format!("{} {}", ctl.name(), nullspace_name(n)),
                 bars: WEIGHTINGS
                     .iter()
                     .enumerate()
@@ -401,10 +383,7 @@ fn figures_for(dir: &Path, t: &Table, plant: PlantKind, stats: &PlantStats) -> R
         });
         figures::save(
             dir,
-            &format!(
-                "fig{fig}_rmse_{}_{p}",
-                if c { "constrained" } else { "unconstrained" }
-            ),
+            &format!("fig{fig}_rmse_{}_{p}", constraint_name(c)),
             &format!("Fig. {fig} — RMSE by weighting matrix and nullspace ({p} plant)"),
             &[panel],
             1,
@@ -414,11 +393,11 @@ fn figures_for(dir: &Path, t: &Table, plant: PlantKind, stats: &PlantStats) -> R
     let mut panels = Vec::new();
     for c in [false, true] {
         let (k, unit) = scale(c);
-        let cn = if c { "constrained" } else { "unconstrained" };
+        let cn = constraint_name(c);
         let groups = CONTROLLERS
             .iter()
             .map(|&ctl| Group {
-                label: controller_name(ctl).into(),
+                label: ctl.name().into(),
                 bars: NULLSPACES
                     .iter()
                     .enumerate()
@@ -427,7 +406,7 @@ fn figures_for(dir: &Path, t: &Table, plant: PlantKind, stats: &PlantStats) -> R
                         let mark = stats
                             .ttest(&format!(
                                 "0 − I, {cn}, {}, {} vs 0",
-                                controller_name(ctl),
+                                ctl.name(),
                                 nullspace_name(n)
                             ))
                             .map(|x| stars(x.p).to_string());
@@ -454,11 +433,11 @@ fn figures_for(dir: &Path, t: &Table, plant: PlantKind, stats: &PlantStats) -> R
     for c in [false, true] {
         for &n in &NULLSPACES {
             let (k, unit) = scale(c);
-            let cn = if c { "constrained" } else { "unconstrained" };
+            let cn = constraint_name(c);
             let groups = CONTROLLERS
                 .iter()
                 .map(|&ctl| Group {
-                    label: controller_name(ctl).into(),
+                    label: ctl.name().into(),
                     bars: ["M", "B", "K"]
                         .iter()
                         .enumerate()
@@ -467,7 +446,7 @@ fn figures_for(dir: &Path, t: &Table, plant: PlantKind, stats: &PlantStats) -> R
                             let mark = stats
                                 .ttest(&format!(
                                     "I − {w}, {cn}, {}, {} vs 0",
-                                    controller_name(ctl),
+                                    ctl.name(),
                                     nullspace_name(n)
                                 ))
                                 .map(|x| stars(x.p).to_string());
@@ -591,7 +570,7 @@ fn report(
         opts.sweep
             .plants
             .iter()
-            .map(|p| plant_name(*p))
+            .map(|p| p.name())
             .collect::<Vec<_>>()
             .join(", "),
         env!("CARGO_PKG_VERSION")
@@ -660,7 +639,7 @@ fn report(
             let _ = writeln!(
                 w,
                 "### RMSE, {} (mean ± sd of the revolutions) [{unit}]\n",
-                if c { "constrained" } else { "unconstrained" }
+                constraint_name(c)
             );
             let _ = writeln!(
                 w,
@@ -683,7 +662,7 @@ fn report(
                     let _ = writeln!(
                         w,
                         "| {} | {} | {} |",
-                        controller_name(ctl),
+                        ctl.name(),
                         nullspace_name(n),
                         cells.join(" | ")
                     );

@@ -18,6 +18,16 @@ pub enum PlantKind {
     Hardware,
 }
 
+impl PlantKind {
+    /// The plant's name: ideal or hardware.
+    pub fn name(&self) -> &'static str {
+        match self {
+            PlantKind::Ideal => "ideal",
+            PlantKind::Hardware => "hardware",
+        }
+    }
+}
+
 /// Reflected rotor inertia of the iiwa7's motors, rotor × 160² [kg·m²]
 /// (`shared/data/iiwa7-r800.md`).
 pub const IIWA7_REFLECTED_ROTOR_INERTIA: [f64; 7] = [

@@ -20,6 +20,17 @@ pub enum Nullspace {
     FourD,
 }
 
+impl ControllerKind {
+    /// The condition's name: standard, fast or low.
+    pub fn name(&self) -> &'static str {
+        match self {
+            ControllerKind::Standard => "standard",
+            ControllerKind::Fast => "fast",
+            ControllerKind::Low => "low",
+        }
+    }
+}
+
 /// The controller condition of Table III.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -59,20 +70,13 @@ impl Condition {
                 Nullspace::OneD => "1d",
                 Nullspace::FourD => "4d",
             },
-            match self.controller {
-                ControllerKind::Standard => "standard",
-                ControllerKind::Fast => "fast",
-                ControllerKind::Low => "low",
-            },
+            self.controller.name(),
             if self.constrained {
                 "constrained"
             } else {
                 "unconstrained"
             },
-            match self.plant {
-                PlantKind::Ideal => "ideal",
-                PlantKind::Hardware => "hardware",
-            }
+            self.plant.name()
         )
     }
 

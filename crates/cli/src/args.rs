@@ -10,10 +10,11 @@ use rbd::{builtin, JointType, Model};
 pub fn load_model(spec: &str, tool_length: f64) -> Result<Model> {
     match spec {
         "iiwa7" => Ok(builtin::iiwa7(tool_length)),
+        "iiwa7-explicit" => Ok(builtin::iiwa7_explicit(tool_length)),
         "planar3r" => Ok(builtin::planar3r()),
         path => {
             if !std::path::Path::new(path).exists() {
-                bail!("--model: \"{path}\" is neither a built-in robot (iiwa7, planar3r) nor an existing URDF file");
+                bail!("--model: \"{path}\" is neither a built-in robot (iiwa7, iiwa7-explicit, planar3r) nor an existing URDF file");
             }
             Ok(rbd::load_urdf_file(path)?)
         }
@@ -103,7 +104,7 @@ pub fn numbers(flag: &str, text: &str, n: usize) -> Result<Vec<f64>> {
 /// The robot options shared by the commands that take one.
 #[derive(Args, Debug)]
 pub struct RobotArgs {
-    /// Robot: iiwa7, planar3r or a URDF file.
+    /// Robot: iiwa7, iiwa7-explicit, planar3r or a URDF file.
     #[arg(long, default_value = "iiwa7")]
     pub model: String,
     /// Distance from the iiwa7 flange to the tool frame [m].

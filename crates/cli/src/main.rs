@@ -34,6 +34,13 @@ enum Command {
 }
 
 fn main() {
+    // A closed stdout (`redundancy torque | head -1`) ends the program the usual way, by
+    // SIGPIPE, instead of a panic in println!.
+    #[cfg(unix)]
+    // SAFETY: resetting a signal to its default disposition at start-up, before any thread.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Inspect(a) => inspect::run(a),

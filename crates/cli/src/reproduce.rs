@@ -3,10 +3,16 @@
 use crate::run::progress_bar;
 use anyhow::{bail, Context, Result};
 use clap::Args;
+use experiment::findings::Thresholds;
 use experiment::reproduce::{reproduce, Options};
 use experiment::sweep::SweepConfig;
 use sim::PlantKind;
 use std::path::PathBuf;
+
+/// The most worker threads `--jobs` may ask for.
+pub const MAX_JOBS: usize = 256;
+/// The most trials per condition `--replicates` may ask for.
+pub const MAX_REPLICATES: u32 = 50;
 
 /// Options of `reproduce`.
 #[derive(Args, Debug)]
@@ -17,12 +23,19 @@ pub struct ReproduceArgs {
     /// Output directory.
     #[arg(long, default_value = "out")]
     out: PathBuf,
-    /// Worker threads (default: one per core).
+    /// Worker threads (default: one per core; at most 256).
     #[arg(long)]
     jobs: Option<usize>,
-    /// Seed of the hardware robot's errors and the noise.
+    /// Seed of the hardware robot's errors.
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// Trials per condition on the hardware-like plant (the ideal plant is deterministic and
+    /// runs one): with 2 or more the report adds the between-trial analysis.
+    #[arg(long, default_value_t = 2)]
+    replicates: u32,
+    /// Also run the error budget and the sensitivity sweep (several minutes).
+    #[arg(long)]
+    sensitivity: bool,
     /// Shortened protocol for smoke tests (said so in the report).
     #[arg(long)]
     quick: bool,
@@ -39,10 +52,19 @@ pub fn run(a: &ReproduceArgs) -> Result<()> {
         "both" => vec![PlantKind::Ideal, PlantKind::Hardware],
         other => bail!("--plant: \"{other}\" is not ideal, hardware or both"),
     };
-    if a.jobs == Some(0) {
-        bail!("--jobs: must be at least 1");
+    match a.jobs {
+        Some(0) => bail!("--jobs: must be at least 1"),
+        Some(j) if j > MAX_JOBS => {
+            bail!("--jobs: {j} is more than the limit of {MAX_JOBS} threads")
+        }
+        _ => {}
     }
-    let trials = plants.len() * 60 + plants.contains(&PlantKind::Hardware) as usize * 2;
+    if a.replicates == 0 || a.replicates > MAX_REPLICATES {
+        bail!(
+            "--replicates: {} must be between 1 and {MAX_REPLICATES}",
+            a.replicates
+        );
+    }
     let planar_q0_deg = match &a.planar_q0 {
         Some(t) => {
             let v = crate::args::numbers("--planar-q0", t, 3)?;
@@ -50,18 +72,22 @@ pub fn run(a: &ReproduceArgs) -> Result<()> {
         }
         None => experiment::appendix_b::Q0_DEG,
     };
+    let sweep = SweepConfig {
+        seed: a.seed,
+        quick: a.quick,
+        ..SweepConfig::new(plants, a.replicates)
+    };
+    let trials = experiment::sweep::jobs(&sweep).len();
     let opts = Options {
         planar_q0_deg,
-        sweep: SweepConfig {
-            plants,
-            seed: a.seed,
-            quick: a.quick,
-        },
+        sweep,
         out: a.out.clone(),
         command: std::iter::once("redundancy".to_string())
             .chain(std::env::args().skip(1))
             .collect::<Vec<_>>()
             .join(" "),
+        thresholds: Thresholds::default(),
+        sensitivity: a.sensitivity,
     };
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(a.jobs.unwrap_or(0))
@@ -72,14 +98,18 @@ pub fn run(a: &ReproduceArgs) -> Result<()> {
         .install(|| reproduce(&opts, &|| pb.inc(1)))
         .map_err(anyhow::Error::msg)?;
     pb.finish_and_clear();
-    println!("{} trials in {:.1} s; wrote {}/report.md, conditions.csv, stats.json, anova.csv, ttests.csv, frequencies.csv and the figures", trials, outcome.wall_s, a.out.display());
+    println!(
+        "{trials} trials (plus the sensitivity runs, if asked) in {:.1} s; wrote {}/report.md and its tables and figures",
+        outcome.wall_s,
+        a.out.display()
+    );
     let mut last = String::new();
-    for (plant, n, v) in &outcome.verdicts {
+    for (plant, n, v, edge) in &outcome.verdicts {
         if *plant != last {
             print!("\n{plant}:");
             last = plant.clone();
         }
-        print!(" {n}:{v};");
+        print!(" {n}: {v}{};", if *edge { " (knife-edge)" } else { "" });
     }
     println!();
     if !outcome.failed.is_empty() {
@@ -87,7 +117,7 @@ pub fn run(a: &ReproduceArgs) -> Result<()> {
             eprintln!("failed: {f}");
         }
         bail!(
-            "{} condition(s) failed; the report lists them",
+            "{} trial(s) failed; the report lists them",
             outcome.failed.len()
         );
     }

@@ -7,7 +7,7 @@ use sim::{Condition, ControllerKind, Nullspace, PlantKind, TrialConfig, TrialErr
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
-/// Options of `run`.
+/// Options of `run`. Each flag overrides the same key of `--config` (or of the defaults).
 #[derive(Args, Debug)]
 pub struct RunArgs {
     /// Weighting matrix: 0 (superposition), I, M, B or K. Default I.
@@ -25,9 +25,18 @@ pub struct RunArgs {
     /// Plant: ideal or hardware (with its default imperfections, coupling and noise). Default hardware.
     #[arg(long)]
     plant: Option<String>,
-    /// Seed of the hardware errors and the noise. Default 1.
+    /// Seed of the robot's errors. Default 1.
     #[arg(long)]
     seed: Option<u64>,
+    /// Repetition of the trial (draws its friction level, sensor offsets and noise). Default 0.
+    #[arg(long)]
+    replicate: Option<u32>,
+    /// Robot: iiwa7-explicit (the paper's authors' parameters, default) or iiwa7 (lbr-stack).
+    #[arg(long)]
+    model: Option<String>,
+    /// Distance from the flange to the end-effector point [m]. Default 0.06.
+    #[arg(long)]
+    tool_length: Option<f64>,
     /// Full trial configuration (TOML, as printed by --print-config); flags override it.
     #[arg(long)]
     config: Option<PathBuf>,
@@ -37,15 +46,15 @@ pub struct RunArgs {
     /// Print the summary as JSON.
     #[arg(long)]
     json: bool,
-    /// Print the full default configuration (with the flags applied) and exit.
+    /// Print the full configuration (with the flags applied, the controller resolved) and exit.
     #[arg(long)]
     print_config: bool,
 }
 
 fn parse_nullspace(s: &str) -> Result<Nullspace> {
     match s {
-        "1d" | "1D" => Ok(Nullspace::OneD),
-        "4d" | "4D" => Ok(Nullspace::FourD),
+        "1d" => Ok(Nullspace::OneD),
+        "4d" => Ok(Nullspace::FourD),
         _ => bail!("--nullspace: \"{s}\" is not 1d or 4d"),
     }
 }
@@ -68,7 +77,7 @@ fn parse_plant(s: &str) -> Result<PlantKind> {
 }
 
 /// The trial configuration from the file (if any) and the flags.
-fn config(a: &RunArgs) -> Result<TrialConfig> {
+pub fn config(a: &RunArgs) -> Result<TrialConfig> {
     let mut cfg = match &a.config {
         Some(path) => {
             let text = std::fs::read_to_string(path)
@@ -76,38 +85,41 @@ fn config(a: &RunArgs) -> Result<TrialConfig> {
             toml::from_str::<TrialConfig>(&text)
                 .with_context(|| format!("in {}", path.display()))?
         }
-        None => {
-            let plant = parse_plant(a.plant.as_deref().unwrap_or("hardware"))?;
-            TrialConfig::new(Condition {
-                weighting: "I".into(),
-                nullspace: Nullspace::OneD,
-                controller: ControllerKind::Standard,
-                constrained: a.constrained,
-                plant,
-                seed: 1,
-            })
-        }
+        None => TrialConfig::new(Condition {
+            weighting: "I".into(),
+            nullspace: Nullspace::OneD,
+            controller: ControllerKind::Standard,
+            constrained: false,
+            plant: PlantKind::Hardware,
+            seed: 1,
+            replicate: 0,
+        }),
     };
-    let c = &mut cfg.condition;
+    if cfg.controller.is_some() && (a.nullspace.is_some() || a.controller.is_some()) {
+        bail!("--nullspace and --controller choose the condition's preset, but the config has its own [controller]: edit that section, or remove it to use the preset");
+    }
     if let Some(w) = &a.weighting {
-        if !["0", "I", "M", "B", "K"].contains(&w.as_str()) {
+        if !sim::WEIGHTING_NAMES.contains(&w.as_str()) {
             bail!("--weighting: \"{w}\" is not 0, I, M, B or K");
         }
-        c.weighting = w.clone();
+        cfg.condition.weighting = w.clone();
+        if let Some(c) = &mut cfg.controller {
+            c.projector.weighting = control::WeightingSpec::Name(w.clone());
+        }
     }
     if let Some(n) = &a.nullspace {
-        c.nullspace = parse_nullspace(n)?;
+        cfg.condition.nullspace = parse_nullspace(n)?;
     }
     if let Some(k) = &a.controller {
-        c.controller = parse_controller(k)?;
+        cfg.condition.controller = parse_controller(k)?;
     }
     if let Some(p) = &a.plant {
         let kind = parse_plant(p)?;
-        if kind != c.plant {
+        if kind != cfg.plant.kind {
             // A different plant brings its own imperfections, coupling and sensor noise.
             let fresh = TrialConfig::new(Condition {
                 plant: kind,
-                ..c.clone()
+                ..cfg.condition.clone()
             });
             cfg.plant = fresh.plant;
             cfg.handle = fresh.handle;
@@ -115,42 +127,58 @@ fn config(a: &RunArgs) -> Result<TrialConfig> {
         }
         cfg.condition.plant = kind;
     }
-    let c = &mut cfg.condition;
     if a.constrained {
-        c.constrained = true;
+        cfg.condition.constrained = true;
     }
     if let Some(s) = a.seed {
-        c.seed = s;
+        cfg.condition.seed = s;
+    }
+    if let Some(r) = a.replicate {
+        cfg.condition.replicate = r;
+    }
+    if let Some(m) = &a.model {
+        cfg.robot.model = m.clone();
+    }
+    if let Some(l) = a.tool_length {
+        cfg.robot.tool_length = l;
     }
     cfg.handle.constrained = cfg.condition.constrained;
+    let n = cfg.robot.model().map_err(anyhow::Error::msg)?.nv();
+    cfg.validate(n).map_err(anyhow::Error::msg)?;
     Ok(cfg)
 }
 
-/// Writes the time series as CSV.
-pub fn write_series(path: &Path, r: &TrialResult) -> Result<()> {
+/// Writes the time series as CSV, joint columns named by joint, units in every name.
+pub fn write_series(path: &Path, r: &TrialResult, joints: &[String]) -> Result<()> {
     let mut w =
         csv::Writer::from_path(path).with_context(|| format!("cannot write {}", path.display()))?;
-    let n = r.samples.first().map_or(7, |s| s.q.len());
-    let mut head: Vec<String> = vec!["motion".into(), "t".into(), "phi".into()];
-    for k in ["q", "qd", "tau"] {
-        head.extend((1..=n).map(|j| format!("{k}{j}")));
+    let mut head: Vec<String> = vec!["motion".into(), "t_s".into(), "phi_rad".into()];
+    for (k, unit) in [("q", "rad"), ("qd", "rad_s"), ("tau", "nm")] {
+        head.extend(joints.iter().map(|j| format!("{k}_{j}_{unit}")));
     }
     head.extend(
         [
-            "ee_x", "ee_y", "ee_z", "ee_rx", "ee_ry", "ee_rz", "handle_x", "handle_y", "force_x",
-            "force_y", "f_n",
+            "ee_x_m",
+            "ee_y_m",
+            "ee_z_m",
+            "ee_rx_rad",
+            "ee_ry_rad",
+            "ee_rz_rad",
+            "handle_x_m",
+            "handle_y_m",
+            "force_x_n",
+            "force_y_n",
+            "f_n_n",
         ]
         .map(String::from),
     );
     w.write_record(&head)?;
+    let mut row: Vec<String> = Vec::with_capacity(head.len());
     for s in &r.samples {
-        let mut row: Vec<String> = vec![
-            s.motion.to_string(),
-            format!("{}", s.t),
-            format!("{}", s.phi),
-        ];
+        row.clear();
+        row.extend([s.motion.to_string(), s.t.to_string(), s.phi.to_string()]);
         for v in [&s.q, &s.qd, &s.tau] {
-            row.extend(v.iter().map(|x| format!("{x}")));
+            row.extend(v.iter().map(|x| x.to_string()));
         }
         row.extend(
             s.ee_position
@@ -158,9 +186,9 @@ pub fn write_series(path: &Path, r: &TrialResult) -> Result<()> {
                 .chain(&s.ee_rotation)
                 .chain(&s.handle)
                 .chain(&s.force)
-                .map(|x| format!("{x}")),
+                .chain(std::iter::once(&s.normal_force))
+                .map(|x| x.to_string()),
         );
-        row.push(format!("{}", s.normal_force));
         w.write_record(&row)?;
     }
     w.flush()?;
@@ -184,8 +212,9 @@ pub fn progress_bar(len: u64, what: &str) -> ProgressBar {
 
 /// Runs `run`.
 pub fn run(a: &RunArgs) -> Result<()> {
-    let cfg = config(a)?;
+    let mut cfg = config(a)?;
     if a.print_config {
+        cfg.controller = Some(cfg.controller_config());
         print!("{}", toml::to_string(&cfg)?);
         return Ok(());
     }
@@ -200,10 +229,28 @@ pub fn run(a: &RunArgs) -> Result<()> {
             motion,
             reason,
             partial,
-        }) => (*partial, Some(format!("motion {motion}: {reason}"))),
+        }) => (
+            *partial,
+            Some(format!("diverged: motion {motion}: {reason}")),
+        ),
+        Err(e @ TrialError::Faults { .. }) => {
+            let msg = e.to_string();
+            match e {
+                TrialError::Faults { partial, .. } => (*partial, Some(msg)),
+                _ => unreachable!(),
+            }
+        }
         Err(e) => return Err(e.into()),
     };
-    write_series(&a.out.join("series.csv"), &result)?;
+    let joints: Vec<String> = cfg
+        .robot
+        .model()
+        .map_err(anyhow::Error::msg)?
+        .joints
+        .iter()
+        .map(|j| j.name.clone())
+        .collect();
+    write_series(&a.out.join("series.csv"), &result, &joints)?;
     let mut summary = serde_json::to_value(&result.summary)?;
     summary["error"] = serde_json::json!(error);
     let text = serde_json::to_string_pretty(&summary)?;
@@ -230,7 +277,7 @@ pub fn run(a: &RunArgs) -> Result<()> {
     }
     if let Some(e) = error {
         bail!(
-            "the trial diverged: {e} (the record up to then is in {})",
+            "the trial failed: {e} (the record up to then is in {})",
             a.out.display()
         );
     }

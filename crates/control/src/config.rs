@@ -470,7 +470,7 @@ impl ControllerConfig {
 
 /// The rest pose used when the config gives none: the paper's q₀ for the iiwa7, else zeros.
 pub fn default_rest(model: &Model) -> DVector<f64> {
-    if model.name == "iiwa7" && model.nv() == 7 {
+    if (model.name == "iiwa7" || model.name == "iiwa7-explicit") && model.nv() == 7 {
         rbd::builtin::iiwa7_q0()
     } else {
         DVector::zeros(model.nv())

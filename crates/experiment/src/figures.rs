@@ -3,6 +3,7 @@
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::path::Path;
 
 const FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
@@ -94,7 +95,17 @@ pub enum Panel {
     Bars(BarPanel),
 }
 
-/// Writes `stem.svg` and `stem.png` with the panels side by side (`cols` per row).
+/// Width of a full-width figure [px].
+pub const MIN_WIDTH: u32 = 1600;
+const PANEL_HEIGHT: u32 = 560;
+const TITLE_HEIGHT: u32 = 70;
+const MARGIN: u32 = 14;
+const X_LABEL_AREA: u32 = 50;
+const Y_LABEL_AREA: u32 = 80;
+const LEGEND_ROW: u32 = 26;
+
+/// Writes `stem.svg` and `stem.png` with the panels side by side (`cols` per row), at least
+/// [`MIN_WIDTH`] pixels wide, the title above them and each panel's legend below its axes.
 pub fn save(
     dir: &Path,
     stem: &str,
@@ -104,7 +115,10 @@ pub fn save(
 ) -> Result<(), String> {
     register_font();
     let rows = panels.len().div_ceil(cols);
-    let size = (560 * cols as u32, 60 + 440 * rows as u32);
+    let size = (
+        MIN_WIDTH.max(620 * cols as u32),
+        TITLE_HEIGHT + PANEL_HEIGHT * rows as u32,
+    );
     let svg = dir.join(format!("{stem}.svg"));
     let png = dir.join(format!("{stem}.png"));
     draw(
@@ -132,16 +146,94 @@ fn draw<DB: DrawingBackend>(
 ) -> Result<(), String> {
     let e = |x: DrawingAreaErrorKind<DB::ErrorType>| format!("{x:?}");
     root.fill(&WHITE).map_err(e)?;
-    let root = root.titled(title, (F, 26)).map_err(e)?;
+    let (top, body) = root.split_vertically(TITLE_HEIGHT);
+    let (w, _) = top.dim_in_pixel();
+    top.draw(&Text::new(
+        title.to_string(),
+        (w as i32 / 2, TITLE_HEIGHT as i32 / 2),
+        (F, 26)
+            .into_font()
+            .into_text_style(&top)
+            .pos(Pos::new(HPos::Center, VPos::Center)),
+    ))
+    .map_err(e)?;
     let rows = panels.len().div_ceil(cols);
-    let areas = root.split_evenly((rows, cols));
+    let areas = body.split_evenly((rows, cols));
     for (area, panel) in areas.iter().zip(panels) {
+        let entries = legend_entries(panel);
+        let per_row = 3usize;
+        let legend_h = LEGEND_ROW * entries.len().div_ceil(per_row) as u32 + 8;
+        let (_, h) = area.dim_in_pixel();
+        let (chart_area, legend_area) = area.split_vertically(h.saturating_sub(legend_h));
         match panel {
-            Panel::Lines(p) => lines(area, p).map_err(e)?,
-            Panel::Bars(p) => bars(area, p).map_err(e)?,
+            Panel::Lines(p) => lines(&chart_area, p).map_err(e)?,
+            Panel::Bars(p) => bars(&chart_area, p).map_err(e)?,
         }
+        legend(&legend_area, &entries, per_row).map_err(e)?;
     }
     root.present().map_err(e)?;
+    Ok(())
+}
+
+/// (label, colour, dashed, bar) of a panel's series, without repeats.
+fn legend_entries(panel: &Panel) -> Vec<(String, usize, bool, bool)> {
+    let mut out: Vec<(String, usize, bool, bool)> = Vec::new();
+    let mut push = |l: &str, c: usize, d: bool, b: bool| {
+        if !out.iter().any(|x| x.0 == l) {
+            out.push((l.to_string(), c, d, b));
+        }
+    };
+    match panel {
+        Panel::Lines(p) => p
+            .lines
+            .iter()
+            .for_each(|l| push(&l.label, l.color, l.dashed, false)),
+        Panel::Bars(p) => p
+            .groups
+            .iter()
+            .flat_map(|g| &g.bars)
+            .for_each(|b| push(&b.label, b.color, false, true)),
+    }
+    out
+}
+
+fn legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    entries: &[(String, usize, bool, bool)],
+    per_row: usize,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let (w, _) = area.dim_in_pixel();
+    let left = (MARGIN + Y_LABEL_AREA) as i32;
+    let col_w = (w as i32 - left - MARGIN as i32) / per_row as i32;
+    for (i, (label, color, dashed, bar)) in entries.iter().enumerate() {
+        let x = left + (i % per_row) as i32 * col_w;
+        let y = 4 + (i / per_row) as i32 * LEGEND_ROW as i32 + LEGEND_ROW as i32 / 2;
+        let c = COLORS[color % COLORS.len()];
+        if *bar {
+            area.draw(&Rectangle::new([(x, y - 7), (x + 22, y + 7)], c.filled()))?;
+        } else if *dashed {
+            for k in 0..3 {
+                let x0 = x + k * 9;
+                area.draw(&PathElement::new(
+                    vec![(x0, y), (x0 + 5, y)],
+                    ShapeStyle::from(&c).stroke_width(2),
+                ))?;
+            }
+        } else {
+            area.draw(&PathElement::new(
+                vec![(x, y), (x + 24, y)],
+                ShapeStyle::from(&c).stroke_width(3),
+            ))?;
+        }
+        area.draw(&Text::new(
+            label.clone(),
+            (x + 32, y),
+            (F, 16)
+                .into_font()
+                .into_text_style(area)
+                .pos(Pos::new(HPos::Left, VPos::Center)),
+        ))?;
+    }
     Ok(())
 }
 
@@ -158,22 +250,35 @@ fn range(v: impl Iterator<Item = f64>) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
+/// The panel's title above its chart; returns the area left for the chart.
+fn titled<'a, DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    title: &str,
+) -> Result<DrawingArea<DB, Shift>, DrawingAreaErrorKind<DB::ErrorType>> {
+    area.titled(title, (F, 20))
+}
+
 fn lines<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     p: &LinePanel,
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let area = titled(area, &p.title)?;
     let (mut x0, mut x1) = range(p.lines.iter().flat_map(|l| l.points.iter().map(|q| q.0)));
     let (mut y0, mut y1) = range(p.lines.iter().flat_map(|l| l.points.iter().map(|q| q.1)));
     if p.equal {
-        let half = ((x1 - x0).max(y1 - y0)) / 2.0;
+        // One metre is as many pixels along x as along y: the ranges follow the plot's shape.
+        let (w, h) = area.dim_in_pixel();
+        let pw = w.saturating_sub(2 * MARGIN + Y_LABEL_AREA).max(1) as f64;
+        let ph = h.saturating_sub(2 * MARGIN + X_LABEL_AREA).max(1) as f64;
+        let per_px = ((x1 - x0) / pw).max((y1 - y0) / ph);
         let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
-        (x0, x1, y0, y1) = (cx - half, cx + half, cy - half, cy + half);
+        (x0, x1) = (cx - per_px * pw / 2.0, cx + per_px * pw / 2.0);
+        (y0, y1) = (cy - per_px * ph / 2.0, cy + per_px * ph / 2.0);
     }
-    let mut chart = ChartBuilder::on(area)
-        .caption(&p.title, (F, 20))
-        .margin(12)
-        .x_label_area_size(45)
-        .y_label_area_size(70)
+    let mut chart = ChartBuilder::on(&area)
+        .margin(MARGIN)
+        .x_label_area_size(X_LABEL_AREA)
+        .y_label_area_size(Y_LABEL_AREA)
         .build_cartesian_2d(x0..x1, y0..y1)?;
     chart
         .configure_mesh()
@@ -187,32 +292,26 @@ fn lines<DB: DrawingBackend>(
         let c = COLORS[l.color % COLORS.len()];
         let style = ShapeStyle::from(&c).stroke_width(2);
         if l.dashed {
-            let pts: Vec<(f64, f64)> = l.points.clone();
             // Dashes: every other short segment.
             chart.draw_series(
-                pts.windows(2)
+                l.points
+                    .windows(2)
                     .enumerate()
                     .filter(|(i, _)| i % 2 == 0)
                     .map(|(_, w)| PathElement::new(vec![w[0], w[1]], style)),
             )?;
-            chart
-                .draw_series(std::iter::empty::<PathElement<(f64, f64)>>())?
-                .label(&l.label)
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 8, y)], style));
         } else {
-            chart
-                .draw_series(LineSeries::new(l.points.iter().copied(), style))?
-                .label(&l.label)
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+            chart.draw_series(LineSeries::new(l.points.iter().copied(), style))?;
         }
     }
-    draw_legend(&mut chart)
+    Ok(())
 }
 
 fn bars<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     p: &BarPanel,
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let area = titled(area, &p.title)?;
     let per = p.groups.iter().map(|g| g.bars.len()).max().unwrap_or(1) as f64;
     let n = p.groups.len() as f64;
     let values = p.groups.iter().flat_map(|g| {
@@ -222,11 +321,10 @@ fn bars<DB: DrawingBackend>(
     });
     let (y0, y1) = range(values);
     let y1 = y1 + (y1 - y0) * 0.12; // room for the marks
-    let mut chart = ChartBuilder::on(area)
-        .caption(&p.title, (F, 20))
-        .margin(12)
-        .x_label_area_size(45)
-        .y_label_area_size(70)
+    let mut chart = ChartBuilder::on(&area)
+        .margin(MARGIN)
+        .x_label_area_size(X_LABEL_AREA)
+        .y_label_area_size(Y_LABEL_AREA)
         .build_cartesian_2d(0.0..n, y0..y1)?;
     let labels: Vec<String> = p.groups.iter().map(|g| g.label.clone()).collect();
     chart
@@ -247,7 +345,6 @@ fn bars<DB: DrawingBackend>(
         .light_line_style(RGBColor(235, 235, 235))
         .draw()?;
     let width = 0.8 / per;
-    let mut entries: Vec<(String, usize)> = Vec::new();
     for (gi, g) in p.groups.iter().enumerate() {
         for (bi, b) in g.bars.iter().enumerate() {
             let x = gi as f64 + 0.1 + bi as f64 * width;
@@ -272,38 +369,9 @@ fn bars<DB: DrawingBackend>(
                     (F, 13).into_font(),
                 )))?;
             }
-            if !entries.iter().any(|(l, _)| *l == b.label) {
-                entries.push((b.label.clone(), b.color));
-            }
         }
     }
-    for (label, color) in entries {
-        let c = COLORS[color % COLORS.len()];
-        chart
-            .draw_series(std::iter::empty::<Rectangle<(f64, f64)>>())?
-            .label(label)
-            .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 14, y + 5)], c.filled()));
-    }
-    draw_legend(&mut chart)
-}
-
-type Chart<'a, DB> = ChartContext<
-    'a,
-    DB,
-    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
->;
-
-/// The legend box, the same on every panel.
-fn draw_legend<'a, DB: DrawingBackend + 'a>(
-    chart: &mut Chart<'a, DB>,
-) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
-    chart
-        .configure_series_labels()
-        .label_font((F, 14))
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::UpperRight)
-        .draw()
+    Ok(())
 }
 
 /// A circle of radius r about the origin as a polyline.

@@ -17,6 +17,8 @@ pub struct FTest {
     pub f: f64,
     /// p value, P(F' ≥ F).
     pub p: f64,
+    /// Effect size: partial η² = SS / (SS + SS_error).
+    pub partial_eta_squared: f64,
 }
 
 /// A two-way ANOVA table: factor A, factor B, their interaction, and the residual.
@@ -44,6 +46,7 @@ pub enum StatsError {
 
 fn f_test(ss: f64, df: usize, ms_error: f64, df_error: usize) -> FTest {
     let f = (ss / df as f64) / ms_error;
+    let partial_eta_squared = ss / (ss + ms_error * df_error as f64);
     let p = if f.is_finite() {
         FisherSnedecor::new(df as f64, df_error as f64)
             .map(|d| d.sf(f))
@@ -59,6 +62,7 @@ fn f_test(ss: f64, df: usize, ms_error: f64, df_error: usize) -> FTest {
         df_error,
         f,
         p,
+        partial_eta_squared,
     }
 }
 
@@ -129,6 +133,15 @@ pub struct TTest {
     pub p: f64,
     /// The mean (one-sample) or the difference of means (two-sample).
     pub mean: f64,
+    /// 95 % confidence interval of `mean`: mean ± t₀.₉₇₅(df) · se.
+    pub ci95: [f64; 2],
+}
+
+fn ci95(mean: f64, se: f64, df: f64) -> [f64; 2] {
+    let q = StudentsT::new(0.0, 1.0, df)
+        .map(|d| d.inverse_cdf(0.975))
+        .unwrap_or(f64::NAN);
+    [mean - q * se, mean + q * se]
 }
 
 fn two_sided(t: f64, df: f64) -> f64 {
@@ -160,12 +173,14 @@ pub fn one_sample_t(x: &[f64], mu0: f64) -> Result<TTest, StatsError> {
     }
     let (m, v) = mean_var(x);
     let n = x.len() as f64;
-    let t = (m - mu0) / (v / n).sqrt();
+    let se = (v / n).sqrt();
+    let t = (m - mu0) / se;
     Ok(TTest {
         t,
         df: n - 1.0,
         p: two_sided(t, n - 1.0),
         mean: m - mu0,
+        ci95: ci95(m - mu0, se, n - 1.0),
     })
 }
 
@@ -182,21 +197,22 @@ pub fn two_sample_t(x: &[f64], y: &[f64], welch: bool) -> Result<TTest, StatsErr
     let (mx, vx) = mean_var(x);
     let (my, vy) = mean_var(y);
     let (nx, ny) = (x.len() as f64, y.len() as f64);
-    let (t, df) = if welch {
+    let (se, df) = if welch {
         let (ax, ay) = (vx / nx, vy / ny);
-        let t = (mx - my) / (ax + ay).sqrt();
         let df = (ax + ay).powi(2) / (ax * ax / (nx - 1.0) + ay * ay / (ny - 1.0));
-        (t, df)
+        ((ax + ay).sqrt(), df)
     } else {
         let df = nx + ny - 2.0;
         let sp = ((nx - 1.0) * vx + (ny - 1.0) * vy) / df;
-        ((mx - my) / (sp * (1.0 / nx + 1.0 / ny)).sqrt(), df)
+        ((sp * (1.0 / nx + 1.0 / ny)).sqrt(), df)
     };
+    let t = (mx - my) / se;
     Ok(TTest {
         t,
         df,
         p: two_sided(t, df),
         mean: mx - my,
+        ci95: ci95(mx - my, se, df),
     })
 }
 

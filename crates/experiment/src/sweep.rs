@@ -1,13 +1,14 @@
-//! The sweep: all 60 conditions of Table III for each plant, in parallel.
+//! The sweep: all 60 conditions of Table III for each plant, each repeated, in parallel.
 
 use rayon::prelude::*;
 use serde::Serialize;
 use sim::{
     Condition, ControllerKind, Nullspace, PlantKind, Sample, TrialConfig, TrialError, TrialSummary,
 };
+use std::sync::Arc;
 
 /// The weighting matrices of Table I, in the paper's order.
-pub const WEIGHTINGS: [&str; 5] = ["0", "I", "M", "B", "K"];
+pub const WEIGHTINGS: [&str; 5] = sim::WEIGHTING_NAMES;
 /// The nullspace dimensions.
 pub const NULLSPACES: [Nullspace; 2] = [Nullspace::OneD, Nullspace::FourD];
 /// The controller conditions.
@@ -17,24 +18,54 @@ pub const CONTROLLERS: [ControllerKind; 3] = [
     ControllerKind::Low,
 ];
 
+/// A change applied to every trial's configuration (a sensitivity level, a diagnostic).
+pub type Adjust = Arc<dyn Fn(&mut TrialConfig) + Send + Sync>;
+
 /// What to run.
-#[derive(Clone, Debug)]
+#[derive(Clone)]
 pub struct SweepConfig {
     /// Plants to run.
     pub plants: Vec<PlantKind>,
-    /// Seed of the hardware robot's errors (and, mixed with each condition, of its noise).
+    /// Seed of the hardware robot's errors.
     pub seed: u64,
     /// Shortened protocol (2 revolutions per motion, the first discarded) for smoke tests.
     pub quick: bool,
+    /// Trials per condition on the hardware-like plant. The ideal plant is deterministic (its
+    /// repetitions would be identical), so it always runs one.
+    pub replicates: u32,
+    /// Keep the decimated series of the conditions drawn in Figs. 3–6.
+    pub keep_series: bool,
+    /// Applied to every trial's configuration last.
+    pub adjust: Option<Adjust>,
 }
 
-/// One run: a condition of Table III, or an extra diagnostic run.
+impl SweepConfig {
+    /// The plain reproduction on `plants`: seed 1, full protocol, `replicates` repetitions.
+    pub fn new(plants: Vec<PlantKind>, replicates: u32) -> Self {
+        Self {
+            plants,
+            seed: 1,
+            quick: false,
+            replicates,
+            keep_series: true,
+            adjust: None,
+        }
+    }
+
+    /// Repetitions run on `plant`.
+    pub fn replicates_for(&self, plant: PlantKind) -> u32 {
+        match plant {
+            PlantKind::Ideal => 1,
+            PlantKind::Hardware => self.replicates.max(1),
+        }
+    }
+}
+
+/// One run: a trial of the sweep.
 #[derive(Clone, Debug, Serialize)]
 pub struct Run {
     /// The condition.
     pub condition: Condition,
-    /// A diagnostic variant, e.g. `ideal-coupling`; `None` for the 60 conditions.
-    pub variant: Option<String>,
     /// The summary, if the trial finished.
     pub summary: Option<TrialSummary>,
     /// The error, if it did not.
@@ -58,6 +89,7 @@ pub fn conditions(plant: PlantKind, seed: u64) -> Vec<Condition> {
                         constrained,
                         plant,
                         seed,
+                        replicate: 0,
                     });
                 }
             }
@@ -66,79 +98,63 @@ pub fn conditions(plant: PlantKind, seed: u64) -> Vec<Condition> {
     out
 }
 
-/// Whether a condition's time series is kept for the figures (Figs. 3 and 4).
-fn keeps_series(c: &Condition) -> bool {
-    c.controller == ControllerKind::Standard && (c.weighting == "0" || c.weighting == "I")
+/// Whether a condition's series is drawn (Figs. 3–6: W = 0 and I, first trial).
+pub fn drawn(c: &Condition) -> bool {
+    c.replicate == 0 && (c.weighting == "0" || c.weighting == "I")
 }
 
-fn trial_config(c: &Condition, quick: bool, variant: Option<&str>) -> TrialConfig {
-    let mut cfg = TrialConfig::new(c.clone());
-    cfg.protocol.record_every = if keeps_series(c) && variant.is_none() {
-        10
-    } else {
-        0
-    };
-    if quick {
-        cfg.protocol.revolutions = 2;
+/// The trial configuration of a condition in a sweep.
+pub fn trial_config(c: &Condition, cfg: &SweepConfig) -> TrialConfig {
+    let mut t = TrialConfig::new(c.clone());
+    t.protocol.record_every = if cfg.keep_series && drawn(c) { 10 } else { 0 };
+    if cfg.quick {
+        t.protocol.revolutions = 2;
     }
-    if variant == Some("ideal-coupling") {
-        // The hardware plant with the coupling of the ideal plant: no free play, 1e6 N/m.
-        let ideal = sim::HandleParams::ideal();
-        cfg.handle.free_play = 0.0;
-        cfg.handle.coupling_stiffness = ideal.coupling_stiffness;
-        cfg.handle.coupling_damping = ideal.coupling_damping;
+    if let Some(f) = &cfg.adjust {
+        f(&mut t);
     }
-    cfg
+    t
 }
 
-/// Every run of the sweep: for each plant the 60 conditions and, for the hardware plant, the
-/// standard W = I 1D trials again with the ideal coupling (finding 7). `tick` is called once per
-/// finished run, from any thread.
-pub fn run_sweep(cfg: &SweepConfig, tick: &(dyn Fn() + Sync)) -> Vec<Run> {
-    let mut jobs: Vec<(Condition, Option<&'static str>)> = Vec::new();
+/// Every trial of the sweep, in a fixed order.
+pub fn jobs(cfg: &SweepConfig) -> Vec<TrialConfig> {
+    let mut out = Vec::new();
     for &plant in &cfg.plants {
-        jobs.extend(conditions(plant, cfg.seed).into_iter().map(|c| (c, None)));
-        if plant == PlantKind::Hardware {
-            for constrained in [false, true] {
-                let c = Condition {
-                    weighting: "I".into(),
-                    nullspace: Nullspace::OneD,
-                    controller: ControllerKind::Standard,
-                    constrained,
-                    plant,
-                    seed: cfg.seed,
-                };
-                jobs.push((c, Some("ideal-coupling")));
+        for r in 0..cfg.replicates_for(plant) {
+            for mut c in conditions(plant, cfg.seed) {
+                c.replicate = r;
+                out.push(trial_config(&c, cfg));
             }
         }
     }
-    // Longest first (the slow trials take three times the fast ones); results in job order.
-    let mut jobs: Vec<(usize, Condition, Option<&str>)> = jobs
-        .into_iter()
-        .enumerate()
-        .map(|(i, (c, v))| (i, c, v))
-        .collect();
-    jobs.sort_by_key(|(_, c, _)| c.controller == ControllerKind::Fast);
+    out
+}
+
+/// Runs the trials in parallel; results in the order given. `tick` is called once per
+/// finished trial, from any thread.
+pub fn run_jobs(jobs: Vec<TrialConfig>, tick: &(dyn Fn() + Sync)) -> Vec<Run> {
+    // Longest first (the slow trials take three times the fast ones).
+    let mut jobs: Vec<(usize, TrialConfig)> = jobs.into_iter().enumerate().collect();
+    jobs.sort_by_key(|(_, c)| c.condition.controller == ControllerKind::Fast);
     let mut runs: Vec<(usize, Run)> = jobs
         .into_par_iter()
-        .map(|(i, c, variant)| {
-            let tc = trial_config(&c, cfg.quick, variant);
+        .map(|(i, tc)| {
+            let condition = tc.condition.clone();
             let run = match sim::run_trial(&tc, &mut |_| {}) {
                 Ok(r) => Run {
-                    condition: c,
-                    variant: variant.map(String::from),
+                    condition,
                     summary: Some(r.summary),
                     error: None,
                     series: r.samples.into_iter().filter(|s| s.motion == 0).collect(),
                 },
                 Err(e) => {
                     let series = match &e {
-                        TrialError::Diverged { partial, .. } => partial.samples.clone(),
+                        TrialError::Diverged { partial, .. }
+                        | TrialError::Faults { partial, .. } => partial.samples.clone(),
                         _ => Vec::new(),
                     };
                     Run {
-                        condition: c,
-                        variant: variant.map(String::from),
+                        condition,
                         summary: None,
                         error: Some(e.to_string()),
                         series,
@@ -151,4 +167,9 @@ pub fn run_sweep(cfg: &SweepConfig, tick: &(dyn Fn() + Sync)) -> Vec<Run> {
         .collect();
     runs.sort_by_key(|(i, _)| *i);
     runs.into_iter().map(|(_, r)| r).collect()
+}
+
+/// Every trial of the sweep.
+pub fn run_sweep(cfg: &SweepConfig, tick: &(dyn Fn() + Sync)) -> Vec<Run> {
+    run_jobs(jobs(cfg), tick)
 }

@@ -7,6 +7,11 @@ use nalgebra::Vector3;
 
 /// The iiwa7 URDF shipped with the crate (tool frame 0.06 m beyond the flange).
 pub const IIWA7_URDF: &str = include_str!("../models/iiwa7.urdf");
+/// The iiwa7 with the parameters of the paper's authors' toolbox Exp[licit]
+/// (explicit-robotics/Explicit-MATLAB, `robots/iiwa7.m`; `shared/data/iiwa7-explicit.md`).
+pub const IIWA7_EXPLICIT_URDF: &str = include_str!("../models/iiwa7-explicit.urdf");
+/// The names [`by_name`] knows.
+pub const NAMES: [&str; 3] = ["iiwa7", "iiwa7-explicit", "planar3r"];
 /// The planar 3R URDF shipped with the crate.
 pub const PLANAR3R_URDF: &str = include_str!("../models/planar3r.urdf");
 /// Default distance from the flange to the centre of the U-joint [m] (SPEC §1).
@@ -17,8 +22,36 @@ pub const IIWA7_Q0_DEG: [f64; 7] = [-56.16, -47.4, 87.7, 83.2, -42.1, -71.9, 28.
 /// The KUKA LBR iiwa 7 R800 with its `tool` frame `tool_length` metres beyond the flange along
 /// the flange's z axis.
 pub fn iiwa7(tool_length: f64) -> Model {
-    let mut m =
-        load_urdf_str(IIWA7_URDF, "<built-in iiwa7>").expect("built-in iiwa7 URDF is valid");
+    with_tool(
+        load_urdf_str(IIWA7_URDF, "<built-in iiwa7>").expect("built-in iiwa7 URDF is valid"),
+        tool_length,
+    )
+}
+
+/// The iiwa7 as the paper's authors model it in Exp[licit]: masses 2.7426 4.9464 2.5451
+/// 4.6376 1.7140 2.4272 0.4219 kg, diagonal inertias about the COMs, flange 31.4 mm beyond
+/// joint 7; `tool` frame `tool_length` beyond the flange. Its natural frequencies of M(q₀)⁻¹K_q
+/// (Table II's K_q) are 0.292 0.399 0.743 1.004 2.483 3.690 7.133 Hz, against the paper's
+/// Appendix A 0.28 0.38 0.81 1.09 2.52 3.65 7.13 Hz (the lbr-stack [`iiwa7`]: 0.302 … 9.220).
+pub fn iiwa7_explicit(tool_length: f64) -> Model {
+    with_tool(
+        load_urdf_str(IIWA7_EXPLICIT_URDF, "<built-in iiwa7-explicit>")
+            .expect("built-in iiwa7-explicit URDF is valid"),
+        tool_length,
+    )
+}
+
+/// A built-in robot by name (see [`NAMES`]); `tool_length` applies to the iiwa7 variants.
+pub fn by_name(name: &str, tool_length: f64) -> Option<Model> {
+    match name {
+        "iiwa7" => Some(iiwa7(tool_length)),
+        "iiwa7-explicit" => Some(iiwa7_explicit(tool_length)),
+        "planar3r" => Some(planar3r()),
+        _ => None,
+    }
+}
+
+fn with_tool(mut m: Model, tool_length: f64) -> Model {
     let tool = Pose {
         rotation: nalgebra::Matrix3::identity(),
         translation: Vector3::new(0.0, 0.0, tool_length),

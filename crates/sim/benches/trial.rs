@@ -21,6 +21,7 @@ fn bench(c: &mut Criterion) {
             constrained: true,
             plant,
             seed: 1,
+            replicate: 0,
         });
         cfg.protocol.record_every = 0;
         g.bench_function(format!("slow_trial_78s_W={w}_{plant:?}"), |b| {
@@ -29,7 +30,7 @@ fn bench(c: &mut Criterion) {
     }
     g.finish();
     let nominal = rbd::builtin::iiwa7(0.06);
-    let plant = Plant::new(&nominal, &PlantParams::ideal(), 0);
+    let plant = Plant::new(&nominal, &PlantParams::ideal(), 0, 0);
     let frame = plant.model.frame_id("tool").unwrap();
     let mut s = Simulator::new(
         plant,

@@ -23,6 +23,7 @@ fn main() {
             PlantKind::Hardware
         },
         seed: 1,
+        replicate: 0,
     };
     let mut cfg = TrialConfig::new(condition);
     cfg.protocol.record_every = 0;

@@ -84,7 +84,8 @@ pub struct HandleParams {
     pub coupling_damping: f64,
     /// Radius of the circular free play in x–y [m].
     pub free_play: f64,
-    /// Render the circular constraint.
+    /// Render the circular constraint; set from the trial's condition, never read from a file.
+    #[serde(skip)]
     pub constrained: bool,
     /// Constraint radius [m].
     pub constraint_radius: f64,
@@ -92,6 +93,10 @@ pub struct HandleParams {
     pub constraint_stiffness: f64,
     /// Constraint normal damping [N·s/m].
     pub constraint_damping: f64,
+    /// Where the InMotion's centre sits relative to the real end-effector at q₀, x and y [m]:
+    /// the experimenter's registration error (0: registered exactly).
+    #[serde(default)]
+    pub registration_error: [f64; 2],
 }
 
 impl HandleParams {
@@ -107,7 +112,45 @@ impl HandleParams {
             constraint_radius: 0.08,
             constraint_stiffness: 2500.0,
             constraint_damping: 40.0,
+            registration_error: [0.0, 0.0],
         }
+    }
+
+    /// Checks every field; the message names the field, the value and the allowed range.
+    pub fn validate(&self) -> Result<(), String> {
+        use crate::config::in_range;
+        in_range("handle.mass", self.mass, 1e-3, 1e3)?;
+        in_range("handle.damping", self.damping, 0.0, 1e5)?;
+        in_range(
+            "handle.coupling_stiffness",
+            self.coupling_stiffness,
+            1.0,
+            1e8,
+        )?;
+        in_range("handle.coupling_damping", self.coupling_damping, 0.0, 1e5)?;
+        in_range("handle.free_play", self.free_play, 0.0, 0.05)?;
+        in_range(
+            "handle.constraint_radius",
+            self.constraint_radius,
+            1e-3,
+            1.0,
+        )?;
+        in_range(
+            "handle.constraint_stiffness",
+            self.constraint_stiffness,
+            0.0,
+            1e7,
+        )?;
+        in_range(
+            "handle.constraint_damping",
+            self.constraint_damping,
+            0.0,
+            1e5,
+        )?;
+        for (i, e) in self.registration_error.iter().enumerate() {
+            in_range(&format!("handle.registration_error[{i}]"), *e, -0.05, 0.05)?;
+        }
+        Ok(())
     }
 
     /// The hardware-like coupling: ±1.5 mm free play, 1e5 N/m, 200 N·s/m.

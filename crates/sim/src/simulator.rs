@@ -59,6 +59,14 @@ pub struct Simulator {
     pub s: Vec<f64>,
     /// Commanded torque, held (zero-order hold) until changed.
     pub tau_command: DVector<f64>,
+    /// What the inner torque loop delivers: the command through a first-order lag, minus the
+    /// torque-sensor offset [N·m].
+    pub tau_actuator: DVector<f64>,
+    /// The slowly varying joint torque disturbance (Ornstein–Uhlenbeck) [N·m].
+    pub disturbance: DVector<f64>,
+    /// The torque the joints transmit to the links at the last step (actuator, noise,
+    /// disturbance, friction) [N·m]; it deflects the elastic joints.
+    pub tau_joint: DVector<f64>,
     data: Data,
     rng: ChaCha8Rng,
     tau_noise: DVector<f64>,
@@ -97,6 +105,9 @@ impl Simulator {
             qd: z(),
             s: vec![0.0; k],
             tau_command: z(),
+            tau_actuator: z(),
+            disturbance: z(),
+            tau_joint: z(),
             data,
             rng: ChaCha8Rng::seed_from_u64(seed),
             tau_noise: z(),
@@ -142,13 +153,48 @@ impl Simulator {
         t + v + self.env.energy(&ee, &self.s)
     }
 
-    /// Joint readings as the controller gets them: q + offset + noise, q̇ + noise.
+    /// Joint readings as the controller gets them: the motor-side encoder, q + offset +
+    /// τ_J / K_J + noise, and q̇ + noise.
     pub fn measure_joints(&mut self, q: &mut DVector<f64>, qd: &mut DVector<f64>) {
         let p = &self.plant.params;
         for j in 0..self.q.len() {
-            q[j] =
-                self.q[j] + self.plant.joint_offset[j] + noise(&mut self.rng, p.position_noise_std);
+            q[j] = self.q[j]
+                + self.plant.joint_offset[j]
+                + self.plant.joint_compliance[j] * self.tau_joint[j]
+                + noise(&mut self.rng, p.position_noise_std);
             qd[j] = self.qd[j] + noise(&mut self.rng, p.velocity_noise_std);
+        }
+    }
+
+    /// Puts the inner torque loop at steady state on the current command (the start of a
+    /// motion from rest).
+    pub fn settle_actuators(&mut self) {
+        for j in 0..self.tau_actuator.len() {
+            self.tau_actuator[j] = self.tau_command[j] - self.plant.torque_sensor_offset[j];
+        }
+    }
+
+    /// The actuator and disturbance states one physics step on: the exact discrete first-order
+    /// lag τ_a ← τ_a + (1 − e^{−h/T})(τ_cmd − offset − τ_a) and the Ornstein–Uhlenbeck step
+    /// d ← a d + σ√(1 − a²) ξ, a = e^{−h/T_d}.
+    fn advance_actuators(&mut self) {
+        let p = &self.plant.params;
+        let h = self.dt;
+        let lag = if p.torque_loop_time_constant > 0.0 {
+            1.0 - (-h / p.torque_loop_time_constant).exp()
+        } else {
+            1.0
+        };
+        let a = (-h / p.disturbance_time_constant).exp();
+        let kick = p.disturbance_std * (1.0 - a * a).sqrt();
+        let (noise_std, dist_std) = (p.torque_noise_std, p.disturbance_std);
+        for j in 0..self.tau_actuator.len() {
+            let target = self.tau_command[j] - self.plant.torque_sensor_offset[j];
+            self.tau_actuator[j] += lag * (target - self.tau_actuator[j]);
+            if dist_std > 0.0 {
+                self.disturbance[j] = a * self.disturbance[j] + kick * noise(&mut self.rng, 1.0);
+            }
+            self.tau_noise[j] = self.disturbance[j] + noise(&mut self.rng, noise_std);
         }
     }
 
@@ -179,7 +225,11 @@ impl Simulator {
                 + col[3] * w.moment.x
                 + col[4] * w.moment.y
                 + col[5] * w.moment.z;
-            self.tau[j] = self.tau_command[j] + self.tau_noise[j] + self.friction[j] + ext;
+            let joint = self.tau_actuator[j] + self.tau_noise[j] + self.friction[j];
+            if stage == 0 {
+                self.tau_joint[j] = joint;
+            }
+            self.tau[j] = joint + ext;
         }
         rbd::aba_from_kinematics(model, &mut self.data, v, &self.tau);
         self.kq[stage].copy_from(v);
@@ -188,10 +238,7 @@ impl Simulator {
 
     /// One physics step of length dt (RK4), then the divergence checks.
     pub fn step(&mut self) -> Result<(), Divergence> {
-        let std = self.plant.params.torque_noise_std;
-        for j in 0..self.tau_noise.len() {
-            self.tau_noise[j] = noise(&mut self.rng, std);
-        }
+        self.advance_actuators();
         let h = self.dt;
         self.derivative(0, false);
         for (stage, c) in [(1, 0.5 * h), (2, 0.5 * h), (3, h)] {

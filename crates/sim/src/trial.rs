@@ -2,217 +2,15 @@
 //! φ = 0, two motions of three revolutions, the first revolution of each discarded, and the
 //! measures (17) and (18) per revolution.
 
-use crate::environment::{EndEffector, Environment, HandleParams, InMotionHandle};
-use crate::plant::{Plant, PlantKind, PlantParams};
-use crate::simulator::{end_effector, Divergence, Simulator};
-use control::{Controller, ControllerConfig, WeightingSpec};
-use nalgebra::{DMatrix, DVector};
+use crate::condition::Condition;
+use crate::config::TrialConfig;
+use crate::environment::{EndEffector, InMotionHandle};
+use crate::equilibrium::equilibrium;
+use crate::plant::Plant;
+use crate::simulator::{Divergence, Simulator};
+use control::Controller;
+use nalgebra::{DMatrix, DVector, Vector3};
 use serde::{Deserialize, Serialize};
-
-/// Nullspace dimension of the iiwa7 task: 6D task (1D nullspace) or translation only (4D).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-pub enum Nullspace {
-    /// 6D task.
-    #[serde(rename = "1d")]
-    OneD,
-    /// 3D task.
-    #[serde(rename = "4d")]
-    FourD,
-}
-
-impl ControllerKind {
-    /// The condition's name: standard, fast or low.
-    pub fn name(&self) -> &'static str {
-        match self {
-            ControllerKind::Standard => "standard",
-            ControllerKind::Fast => "fast",
-            ControllerKind::Low => "low",
-        }
-    }
-}
-
-/// The controller condition of Table III.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum ControllerKind {
-    /// K_q, 13 s/rev.
-    Standard,
-    /// K_q, 4 s/rev.
-    Fast,
-    /// K_q,low, 13 s/rev.
-    Low,
-}
-
-/// One cell of Table III (plus the plant and the seed).
-#[derive(Clone, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-pub struct Condition {
-    /// Weighting matrix: 0, I, M, B, K.
-    pub weighting: String,
-    /// Nullspace dimension.
-    pub nullspace: Nullspace,
-    /// Controller.
-    pub controller: ControllerKind,
-    /// Circular constraint on.
-    pub constrained: bool,
-    /// Plant.
-    pub plant: PlantKind,
-    /// Seed of the hardware errors and the noise.
-    pub seed: u64,
-}
-
-impl Condition {
-    /// The standard condition's name fields as text, e.g. `W=I 1d standard unconstrained ideal`.
-    pub fn label(&self) -> String {
-        format!(
-            "W={} {} {} {} {}",
-            self.weighting,
-            match self.nullspace {
-                Nullspace::OneD => "1d",
-                Nullspace::FourD => "4d",
-            },
-            self.controller.name(),
-            if self.constrained {
-                "constrained"
-            } else {
-                "unconstrained"
-            },
-            self.plant.name()
-        )
-    }
-
-    /// The controller of this condition: Table II's preset, the weighting, the period.
-    pub fn controller_config(&self) -> ControllerConfig {
-        let preset = match (self.nullspace, self.controller) {
-            (Nullspace::OneD, ControllerKind::Low) => "paper-1d-low",
-            (Nullspace::FourD, ControllerKind::Low) => "paper-4d-low",
-            (Nullspace::OneD, _) => "paper-1d",
-            (Nullspace::FourD, _) => "paper-4d",
-        };
-        let mut c = ControllerConfig::preset(preset).expect("built-in preset");
-        c.projector.weighting = WeightingSpec::Name(self.weighting.clone());
-        c.trajectory.period = if self.controller == ControllerKind::Fast {
-            4.0
-        } else {
-            13.0
-        };
-        c
-    }
-}
-
-/// Timing and protocol of a trial.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Protocol {
-    /// Physics time step [s].
-    pub physics_dt: f64,
-    /// Controller sample time, zero-order hold [s] (a multiple of `physics_dt`).
-    pub control_dt: f64,
-    /// Motions per trial.
-    pub motions: usize,
-    /// Revolutions per motion.
-    pub revolutions: usize,
-    /// Revolutions discarded at the start of each motion.
-    pub discard: usize,
-    /// Distance from the flange to the end-effector point [m].
-    pub tool_length: f64,
-    /// Keep every k-th control sample in the time series (0: keep none).
-    pub record_every: usize,
-    /// Kinetic energy above which the run is declared diverged [J].
-    pub max_kinetic_energy: f64,
-}
-
-impl Default for Protocol {
-    fn default() -> Self {
-        Self {
-            physics_dt: 0.001,
-            control_dt: 0.005,
-            motions: 2,
-            revolutions: 3,
-            discard: 1,
-            tool_length: rbd::builtin::DEFAULT_TOOL_LENGTH,
-            record_every: 1,
-            max_kinetic_energy: 1e3,
-        }
-    }
-}
-
-/// Measurement noise of the InMotion's sensors.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SensorNoise {
-    /// Handle position noise [m] (16-bit encoders: about 1e-5 m).
-    pub position_std: f64,
-    /// Force sensor noise [N].
-    pub force_std: f64,
-}
-
-/// Everything one trial needs; the TOML config of `redundancy run`.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct TrialConfig {
-    /// The condition.
-    pub condition: Condition,
-    /// The plant's imperfections.
-    pub plant: PlantParams,
-    /// The handle and its coupling (`constrained` follows the condition).
-    pub handle: HandleParams,
-    /// The InMotion's measurement noise.
-    pub handle_noise: SensorNoise,
-    /// Timing.
-    pub protocol: Protocol,
-    /// The controller; default: the condition's preset. Its `projector.weighting` and
-    /// `trajectory.period` always follow the condition.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub controller: Option<ControllerConfig>,
-}
-
-impl TrialConfig {
-    /// The defaults for a condition: its plant's parameters and coupling.
-    pub fn new(condition: Condition) -> Self {
-        let hardware = condition.plant == PlantKind::Hardware;
-        let mut handle = if hardware {
-            HandleParams::hardware()
-        } else {
-            HandleParams::ideal()
-        };
-        handle.constrained = condition.constrained;
-        Self {
-            plant: PlantParams::for_kind(condition.plant),
-            handle,
-            handle_noise: SensorNoise {
-                position_std: if hardware { 1e-5 } else { 0.0 },
-                force_std: if hardware { 0.1 } else { 0.0 },
-            },
-            protocol: Protocol::default(),
-            controller: Some(condition.controller_config()),
-            condition,
-        }
-    }
-
-    /// The controller description in force: the given one (with the condition's weighting and
-    /// period) or the condition's preset.
-    pub fn controller_config(&self) -> ControllerConfig {
-        match &self.controller {
-            Some(c) => {
-                let mut c = c.clone();
-                let d = self.condition.controller_config();
-                c.projector.weighting = d.projector.weighting;
-                c.trajectory.period = d.trajectory.period;
-                c
-            }
-            None => self.condition.controller_config(),
-        }
-    }
-
-    /// f_expected = (r₀ − r_c) k_x k_c / (k_x + k_c): the static normal force of the task spring
-    /// in series with the constraint, from the gains in force (SPEC §6).
-    pub fn f_expected(&self) -> f64 {
-        let c = self.controller_config();
-        let kx = c.task.stiffness[0];
-        let kc = self.handle.constraint_stiffness;
-        (c.trajectory.radius - self.handle.constraint_radius) * kx * kc / (kx + kc)
-    }
-}
 
 /// What is measured: position (17) unconstrained, force (18) constrained.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -264,6 +62,8 @@ pub struct TrialSummary {
     pub rmse_mean: f64,
     /// f_expected [N].
     pub f_expected_n: f64,
+    /// Largest |Δx| or |Δf| over the kept revolutions [m or N].
+    pub peak_error: f64,
     /// Mean of f_n over the kept revolutions [N].
     pub mean_normal_force_n: f64,
     /// Minimum of f_n over the kept revolutions [N] (negative: pushing inward).
@@ -277,6 +77,13 @@ pub struct TrialSummary {
     pub damped_steps: usize,
     /// Control steps where a torque limit was hit.
     pub saturated_steps: usize,
+    /// Control steps where the controller reported a fault (non-finite input or result) and
+    /// the safe torque was sent instead.
+    pub fault_steps: usize,
+    /// Control steps in all.
+    pub control_steps: usize,
+    /// The first fault, if any.
+    pub first_fault: Option<String>,
     /// Simulated time [s].
     pub simulated_s: f64,
 }
@@ -299,6 +106,20 @@ pub enum TrialError {
     /// No static equilibrium was found for the start.
     #[error("no static equilibrium found at the start: {0}")]
     Equilibrium(String),
+    /// The controller faulted on more than `protocol.max_fault_share` of the steps.
+    #[error("the controller faulted on {faults} of {steps} control steps (more than {limit_percent} %); first: {first}")]
+    Faults {
+        /// Steps with a fault.
+        faults: usize,
+        /// Steps run.
+        steps: usize,
+        /// The limit [%].
+        limit_percent: f64,
+        /// The first fault.
+        first: String,
+        /// What was recorded.
+        partial: Box<TrialResult>,
+    },
     /// The simulation diverged.
     #[error("motion {motion}: {reason}")]
     Diverged {
@@ -316,68 +137,47 @@ pub fn run_trial(
     cfg: &TrialConfig,
     progress: &mut dyn FnMut(f64),
 ) -> Result<TrialResult, TrialError> {
+    let nominal = cfg.robot.model().map_err(TrialError::Config)?;
+    let n = nominal.nv();
+    cfg.validate(n).map_err(TrialError::Config)?;
     let p = &cfg.protocol;
-    let ratio = p.control_dt / p.physics_dt;
-    let substeps = ratio.round() as usize;
-    if !(p.physics_dt > 0.0 && p.control_dt > 0.0)
-        || substeps == 0
-        || (ratio - substeps as f64).abs() > 1e-9
-    {
-        return Err(TrialError::Config(format!(
-            "protocol.control_dt = {} must be a positive multiple of protocol.physics_dt = {}",
-            p.control_dt, p.physics_dt
-        )));
-    }
-    if cfg.plant.kind != cfg.condition.plant {
-        return Err(TrialError::Config(format!(
-            "plant.kind = {:?} but condition.plant = {:?}: they must agree",
-            cfg.plant.kind, cfg.condition.plant
-        )));
-    }
-    if p.discard >= p.revolutions {
-        return Err(TrialError::Config(format!(
-            "protocol.discard = {} leaves no revolution of {}",
-            p.discard, p.revolutions
-        )));
-    }
-    let nominal = rbd::builtin::iiwa7(p.tool_length);
-    let plant = Plant::new(&nominal, &cfg.plant, cfg.condition.seed);
+    let substeps = (p.control_dt / p.physics_dt).round() as usize;
+    let (noise_seed, trial_seed) = seeds(&cfg.condition);
+    let plant = Plant::new(&nominal, &cfg.plant, cfg.condition.seed, trial_seed);
     let ccfg = cfg.controller_config();
     let mut controller = ccfg
-        .build(&plant.nominal)
-        .map_err(|e| TrialError::Config(e.to_string()))?;
+        .build(&client_model(&plant.nominal, cfg.client.last_inertia_scale))
+        .map_err(|e| TrialError::Config(format!("controller: {e}")))?;
     controller.friction = plant.friction_compensation();
     let frame = plant
         .model
         .frame_id("tool")
-        .expect("iiwa7 has a tool frame");
+        .map_err(|e| TrialError::Config(e.to_string()))?;
     let period = ccfg.trajectory.period;
-    let center = match &controller.target {
-        control::TargetSource::Crank(c) => c.center,
-        control::TargetSource::Fixed(t) => t.position,
-    };
+    // The experimenter puts the InMotion's centre under the real end-effector with the arm at
+    // q₀ as it measures it; the controller's circle is about where its model puts that point.
+    let q0 = controller.joint.rest.clone();
+    let q0_true = &q0 - &plant.joint_offset;
+    let real = rbd::frame_pose_at(&plant.model, frame, &q0_true).translation;
+    let reg = cfg.handle.registration_error;
     let mut handle = cfg.handle.clone();
     handle.constrained = cfg.condition.constrained;
     let env = InMotionHandle {
         params: handle,
-        center,
+        center: real + Vector3::new(reg[0], reg[1], 0.0),
     };
-    let q0 = controller.joint.rest.clone();
-    // Physics noise depends on the seed and the condition, the robot's errors on the seed only.
-    let noise_seed = cfg.condition.seed ^ hash(&cfg.condition.label());
     let mut sim = Simulator::new(
         plant,
         Box::new(env.clone()),
         frame,
         p.physics_dt,
-        &q0,
+        &q0_true,
         noise_seed,
     );
     sim.max_kinetic_energy = p.max_kinetic_energy;
     let (q_eq, s_eq) =
         equilibrium(&mut sim, &mut controller, &env).map_err(TrialError::Equilibrium)?;
 
-    let n = q0.len();
     let f_expected = cfg.f_expected();
     let measure = if cfg.condition.constrained {
         Measure::ForceN
@@ -388,12 +188,16 @@ pub fn run_trial(
     let steps = (p.revolutions as f64 * period / p.control_dt).round() as usize;
     let mut tally = Tally {
         squares: vec![(0.0, 0); p.revolutions * p.motions],
+        peak_error: 0.0,
         normal_force_sum: 0.0,
         normal_force_min: f64::INFINITY,
         radius_sum: 0.0,
         kept: 0,
         damped_steps: 0,
         saturated_steps: 0,
+        fault_steps: 0,
+        control_steps: 0,
+        first_fault: None,
         frequencies: Frequencies::new(&controller),
     };
     let mut samples = Vec::with_capacity(
@@ -401,7 +205,9 @@ pub fn run_trial(
             .checked_div(p.record_every)
             .map_or(0, |c| c + 1),
     );
+    let mut client = Client::new(&cfg.client, n, cfg.plant.command_delay, p.control_dt);
     let (mut qm, mut qdm) = (DVector::zeros(n), DVector::zeros(n));
+    let sensors = &cfg.handle_noise;
     let total = (p.motions * steps) as f64;
     for motion in 0..p.motions {
         sim.q.copy_from(&q_eq);
@@ -412,10 +218,19 @@ pub fn run_trial(
         for k in 0..steps {
             let t = k as f64 * p.control_dt;
             sim.measure_joints(&mut qm, &mut qdm);
-            // A fault leaves the safe torque in the command; the divergence checks catch the rest.
-            let _ = controller.step(&qm, &qdm, t);
+            client.velocity(k, &qm, &mut qdm);
+            if let Err(e) = controller.step(&qm, &qdm, t) {
+                tally.fault_steps += 1;
+                tally
+                    .first_fault
+                    .get_or_insert_with(|| format!("motion {motion}, t = {t:.3} s: {e}"));
+            }
+            tally.control_steps += 1;
             let cmd = controller.command();
-            sim.tau_command.copy_from(&cmd.tau);
+            client.send(k, &cmd.tau, &mut sim.tau_command);
+            if k == 0 {
+                sim.settle_actuators();
+            }
             tally.damped_steps += cmd.projector.is_damped() as usize;
             tally.saturated_steps += cmd.saturated as usize;
             let ee = sim.end_effector();
@@ -423,13 +238,19 @@ pub fn run_trial(
                 .env
                 .measure(&ee, &sim.s)
                 .expect("the handle has sensors");
-            let pos = [
-                reading.position.x + sim.noise(cfg.handle_noise.position_std),
-                reading.position.y + sim.noise(cfg.handle_noise.position_std),
-            ];
+            let mut pos = [0.0; 2];
+            for (i, x) in [reading.position.x, reading.position.y]
+                .into_iter()
+                .enumerate()
+            {
+                pos[i] = quantise(
+                    x + sim.noise(sensors.position_std),
+                    sensors.position_quantum,
+                );
+            }
             let force = [
-                reading.force.x + sim.noise(cfg.handle_noise.force_std),
-                reading.force.y + sim.noise(cfg.handle_noise.force_std),
+                reading.force.x + sim.noise(sensors.force_std),
+                reading.force.y + sim.noise(sensors.force_std),
             ];
             let r = (pos[0] * pos[0] + pos[1] * pos[1]).sqrt();
             let f_n = if r > 1e-12 {
@@ -447,6 +268,7 @@ pub fn run_trial(
                 a.0 += err * err;
                 a.1 += 1;
                 if rev >= p.discard {
+                    tally.peak_error = tally.peak_error.max(err.abs());
                     tally.normal_force_sum += f_n;
                     tally.normal_force_min = tally.normal_force_min.min(f_n);
                     tally.radius_sum += r;
@@ -455,9 +277,8 @@ pub fn run_trial(
                 }
             }
             if p.record_every > 0 && k % p.record_every == 0 {
-                samples.push(sample(
-                    motion, t, &sim, &ee, pos, force, f_n, &cmd.tau, period,
-                ));
+                let tau = &sim.tau_command;
+                samples.push(sample(motion, t, &sim, &ee, pos, force, f_n, tau, period));
             }
             for _ in 0..substeps {
                 if let Err(reason) = sim.step() {
@@ -478,13 +299,117 @@ pub fn run_trial(
     progress(1.0);
     let simulated = p.motions as f64 * steps as f64 * p.control_dt;
     let summary = tally.summary(cfg, measure, f_expected, simulated);
+    if summary.fault_steps as f64 > p.max_fault_share * summary.control_steps as f64 {
+        return Err(TrialError::Faults {
+            faults: summary.fault_steps,
+            steps: summary.control_steps,
+            limit_percent: p.max_fault_share * 100.0,
+            first: summary.first_fault.clone().unwrap_or_default(),
+            partial: Box::new(TrialResult { summary, samples }),
+        });
+    }
     Ok(TrialResult { summary, samples })
+}
+
+/// The seeds of a trial's noise stream and of its per-trial draws (friction level, sensor
+/// offsets): from the robot seed, the condition and the repetition, so that every trial of
+/// the design is a run of its own and the same inputs give the same numbers.
+fn seeds(c: &Condition) -> (u64, u64) {
+    let base = c.seed ^ hash(&c.label());
+    (base, base.rotate_left(17) ^ 0x9e37_79b9_7f4a_7c15)
+}
+
+/// The controller's model as the client holds it: M_nn scaled by `scale` through the last
+/// joint's armature.
+fn client_model(model: &rbd::Model, scale: f64) -> rbd::Model {
+    let mut m = model.clone();
+    if scale != 1.0 {
+        let n = m.nv();
+        let mut data = rbd::Data::new(&m);
+        let mnn = rbd::crba(&m, &mut data, &DVector::zeros(n))[(n - 1, n - 1)];
+        m.armature[n - 1] += (scale - 1.0) * mnn;
+    }
+    m
+}
+
+fn quantise(x: f64, quantum: f64) -> f64 {
+    if quantum > 0.0 {
+        (x / quantum).round() * quantum
+    } else {
+        x
+    }
+}
+
+/// The robot-side client between the controller and the wire: velocity by finite difference,
+/// moving average and delay of the command. Preallocated.
+struct Client {
+    finite_difference: bool,
+    dt: f64,
+    q_prev: DVector<f64>,
+    window: Vec<DVector<f64>>,
+    delay: bool,
+    delayed: DVector<f64>,
+}
+
+impl Client {
+    fn new(cfg: &crate::config::ClientConfig, n: usize, delay: usize, dt: f64) -> Self {
+        Self {
+            finite_difference: cfg.finite_difference_velocity,
+            dt,
+            q_prev: DVector::zeros(n),
+            window: vec![DVector::zeros(n); cfg.torque_average.max(1)],
+            delay: delay > 0,
+            delayed: DVector::zeros(n),
+        }
+    }
+
+    /// Replaces the measured q̇ by (q_k − q_{k−1}) / Δt (zero at the first step of a motion,
+    /// which starts at rest).
+    fn velocity(&mut self, k: usize, q: &DVector<f64>, qd: &mut DVector<f64>) {
+        if !self.finite_difference {
+            return;
+        }
+        for j in 0..q.len() {
+            qd[j] = if k == 0 {
+                0.0
+            } else {
+                (q[j] - self.q_prev[j]) / self.dt
+            };
+        }
+        self.q_prev.copy_from(q);
+    }
+
+    /// The torque the robot receives at step k: the mean of the last commands, one period late
+    /// if delayed (the current one at the start of a motion, from rest).
+    fn send(&mut self, k: usize, tau: &DVector<f64>, out: &mut DVector<f64>) {
+        let w = self.window.len();
+        if k == 0 {
+            self.window.iter_mut().for_each(|x| x.copy_from(tau));
+        } else {
+            self.window[k % w].copy_from(tau);
+        }
+        let avg = |out: &mut DVector<f64>, window: &[DVector<f64>]| {
+            out.fill(0.0);
+            for x in window {
+                *out += x;
+            }
+            *out /= window.len() as f64;
+        };
+        if self.delay && k > 0 {
+            out.copy_from(&self.delayed);
+            avg(&mut self.delayed, &self.window);
+        } else {
+            avg(out, &self.window);
+            self.delayed.copy_from(out);
+        }
+    }
 }
 
 /// What a trial accumulates per control sample.
 struct Tally {
     /// (Σ err², count) per motion and revolution.
     squares: Vec<(f64, usize)>,
+    peak_error: f64,
     normal_force_sum: f64,
     normal_force_min: f64,
     radius_sum: f64,
@@ -492,6 +417,9 @@ struct Tally {
     kept: usize,
     damped_steps: usize,
     saturated_steps: usize,
+    fault_steps: usize,
+    control_steps: usize,
+    first_fault: Option<String>,
     frequencies: Frequencies,
 }
 
@@ -522,12 +450,16 @@ impl Tally {
             rmse_mean: rmse.iter().sum::<f64>() / rmse.len().max(1) as f64,
             rmse,
             f_expected_n: f_expected,
+            peak_error: self.peak_error,
             mean_normal_force_n: mean(self.normal_force_sum),
             min_normal_force_n: self.normal_force_min,
             mean_radius_m: mean(self.radius_sum),
             natural_frequencies_hz: self.frequencies.mean(),
             damped_steps: self.damped_steps,
             saturated_steps: self.saturated_steps,
+            fault_steps: self.fault_steps,
+            control_steps: self.control_steps,
+            first_fault: self.first_fault.clone(),
             simulated_s,
         }
     }
@@ -560,153 +492,6 @@ fn sample(
         force,
         normal_force,
     }
-}
-
-/// The start: (q, s) at rest where the controller's torque, the coupling and gravity balance
-/// with the target at φ = 0 (and, constrained, the handle is in equilibrium on the circle).
-///
-/// Found by continuation from q₀, each step solved by damped Newton on the static residual with
-/// a finite-difference Jacobian: first the target moves from the frame's pose at q₀ to its pose
-/// at φ = 0 with the constraint off (the handle follows the end-effector), then the constraint
-/// stiffness ramps up from zero. Going straight to the end would start 0.1 m and 22° away,
-/// where the torques saturate, and could settle the handle on the wrong side of the circle.
-fn equilibrium(
-    sim: &mut Simulator,
-    controller: &mut Controller,
-    env: &InMotionHandle,
-) -> Result<(DVector<f64>, Vec<f64>), String> {
-    let n = sim.q.len();
-    let model = sim.plant.model.clone();
-    let mut data = rbd::Data::new(&model);
-    let offset = sim.plant.joint_offset.clone();
-    let frame = sim.frame;
-    let original = controller.target.clone();
-    let goal = original.at(0.0);
-    let start = rbd::frame_pose_at(
-        controller.model(),
-        controller.task.frame,
-        &(&sim.q + &offset),
-    );
-    let turn = control::rotation_vector(&(goal.orientation * start.rotation.transpose()));
-    let axis = turn.try_normalize(0.0).unwrap_or(nalgebra::Vector3::z());
-    // (target fraction, constraint fraction) per continuation step.
-    let steps = 40;
-    let mut stages: Vec<(f64, f64)> = (1..=steps)
-        .map(|k| (k as f64 / steps as f64, 0.0))
-        .collect();
-    if env.params.constrained {
-        stages.extend((1..=steps).map(|k| (1.0, k as f64 / steps as f64)));
-    }
-    let mut q = sim.q.clone();
-    let mut handle = nalgebra::Vector2::zeros();
-    let mut norm = f64::INFINITY;
-    for &(l, mu) in &stages {
-        let with_handle = mu > 0.0;
-        let dim = n + if with_handle { 2 } else { 0 };
-        let rot = rbd::spatial::axis_angle_to_matrix(&axis, turn.norm() * l) * start.rotation;
-        controller.target = control::TargetSource::Fixed(control::Target::fixed(
-            start.translation * (1.0 - l) + goal.position * l,
-            rot,
-        ));
-        let mut env_l = env.clone();
-        env_l.params.constrained = with_handle;
-        env_l.params.constraint_stiffness = env.params.constraint_stiffness * mu;
-        env_l.params.constraint_damping = env.params.constraint_damping * mu;
-        if with_handle && mu == stages.iter().find(|s| s.1 > 0.0).map_or(0.0, |s| s.1) {
-            // The constraint switches on with the handle where the end-effector left it.
-            let ee = end_effector(&model, &mut data, frame, &q, &DVector::zeros(n));
-            handle =
-                nalgebra::Vector2::new(ee.position.x - env.center.x, ee.position.y - env.center.y);
-        }
-        let mut residual = |z: &DVector<f64>, controller: &mut Controller| -> DVector<f64> {
-            let q = z.rows(0, n).clone_owned();
-            let zero = DVector::zeros(n);
-            let ee = end_effector(&model, &mut data, frame, &q, &zero);
-            let mut s = vec![0.0; 4];
-            env_l.initial_state(&ee, &mut s);
-            if with_handle {
-                s[0] = z[n];
-                s[1] = z[n + 1];
-            }
-            let mut ds = vec![0.0; 4];
-            let w = env_l.evaluate(&ee, &s, &mut ds);
-            let jac = data.jacobian.clone();
-            controller.reset();
-            let _ = controller.step(&(&q + &offset), &zero, 0.0);
-            let g = rbd::gravity(&model, &mut data, &q).clone();
-            let mut r = DVector::zeros(dim);
-            for j in 0..n {
-                let ext =
-                    jac[(0, j)] * w.force.x + jac[(1, j)] * w.force.y + jac[(2, j)] * w.force.z;
-                r[j] = controller.command().tau[j] + ext - g[j];
-            }
-            if with_handle {
-                r[n] = ds[2] * env.params.mass;
-                r[n + 1] = ds[3] * env.params.mass;
-            }
-            r
-        };
-        let mut z = DVector::zeros(dim);
-        z.rows_mut(0, n).copy_from(&q);
-        if with_handle {
-            z[n] = handle.x;
-            z[n + 1] = handle.y;
-        }
-        let mut r = residual(&z, controller);
-        let last = l == 1.0 && (mu == 1.0 || !env.params.constrained);
-        let tol = if last { 1e-10 } else { 1e-6 };
-        for _ in 0..50 {
-            norm = r.norm();
-            if norm < tol {
-                break;
-            }
-            let mut jac = DMatrix::zeros(dim, dim);
-            for k in 0..dim {
-                let h = 1e-7;
-                let mut zp = z.clone();
-                zp[k] += h;
-                let mut zm = z.clone();
-                zm[k] -= h;
-                let col = (residual(&zp, controller) - residual(&zm, controller)) / (2.0 * h);
-                jac.set_column(k, &col);
-            }
-            let Some(dz) = jac.lu().solve(&(-&r)) else {
-                controller.target = original;
-                return Err(format!("singular static Jacobian (residual {norm:.3e})"));
-            };
-            let mut alpha = 1.0;
-            loop {
-                let zt = &z + &dz * alpha;
-                let rt = residual(&zt, controller);
-                if rt.norm() < norm || alpha < 1e-4 {
-                    z = zt;
-                    r = rt;
-                    break;
-                }
-                alpha *= 0.5;
-            }
-        }
-        norm = r.norm();
-        q = z.rows(0, n).clone_owned();
-        if with_handle {
-            handle = nalgebra::Vector2::new(z[n], z[n + 1]);
-        }
-    }
-    controller.target = original;
-    controller.reset();
-    if norm > 1e-7 {
-        return Err(format!("Newton stalled with residual {norm:.3e}"));
-    }
-    sim.q.copy_from(&q);
-    sim.qd.fill(0.0);
-    let ee = sim.end_effector();
-    let mut s = vec![0.0; sim.s.len()];
-    env.initial_state(&ee, &mut s);
-    if env.params.constrained {
-        s[0] = handle.x;
-        s[1] = handle.y;
-    }
-    Ok((q, s))
 }
 
 /// Running mean of the natural frequencies of M(q)⁻¹K_q (Appendix A), on the controller's

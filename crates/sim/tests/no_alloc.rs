@@ -12,7 +12,7 @@ fn physics_step_does_not_allocate() {
     let nominal = rbd::builtin::iiwa7(0.06);
     let mut params = HandleParams::hardware();
     params.constrained = true;
-    let plant = Plant::new(&nominal, &PlantParams::hardware(), 1);
+    let plant = Plant::new(&nominal, &PlantParams::hardware(), 1, 0);
     let frame = plant.model.frame_id("tool").unwrap();
     let q0 = rbd::builtin::iiwa7_q0();
     let mut data = rbd::Data::new(&nominal);

@@ -7,7 +7,7 @@ use sim::*;
 
 fn free_arm(q: &DVector<f64>, qd: &DVector<f64>) -> Simulator {
     let nominal = rbd::builtin::iiwa7(0.06);
-    let plant = Plant::new(&nominal, &PlantParams::ideal(), 0);
+    let plant = Plant::new(&nominal, &PlantParams::ideal(), 0, 0);
     let frame = plant.model.frame_id("tool").unwrap();
     let mut s = Simulator::new(plant, Box::new(FreeSpace), frame, 0.001, q, 0);
     s.qd.copy_from(qd);
@@ -80,6 +80,7 @@ fn condition(
         constrained,
         plant,
         seed,
+        replicate: 0,
     }
 }
 
@@ -154,8 +155,8 @@ fn same_seed_same_result_other_seed_other_robot() {
     ));
     assert_eq!(a, b, "bit-identical");
     let nominal = rbd::builtin::iiwa7(0.06);
-    let p7 = Plant::new(&nominal, &PlantParams::hardware(), 7);
-    let p8 = Plant::new(&nominal, &PlantParams::hardware(), 8);
+    let p7 = Plant::new(&nominal, &PlantParams::hardware(), 7, 0);
+    let p8 = Plant::new(&nominal, &PlantParams::hardware(), 8, 0);
     assert_ne!(p7.joint_offset, p8.joint_offset);
     assert_ne!(p7.model.inertias, p8.model.inertias);
     assert_ne!(p7.model.joints[2].placement, p8.model.joints[2].placement);
@@ -174,19 +175,19 @@ fn every_imperfection_switches_off_alone() {
     let nominal = rbd::builtin::iiwa7(0.06);
     let mut p = PlantParams::hardware();
     p.joint_offset_std = 0.0;
-    let plant = Plant::new(&nominal, &p, 3);
+    let plant = Plant::new(&nominal, &p, 3, 0);
     assert!(plant.joint_offset.iter().all(|x| *x == 0.0));
     assert_ne!(plant.model.inertias, nominal.inertias);
     let mut p = PlantParams::hardware();
     p.mass_rel_std = 0.0;
     p.com_std = 0.0;
-    let plant = Plant::new(&nominal, &p, 3);
+    let plant = Plant::new(&nominal, &p, 3, 0);
     assert_eq!(plant.model.inertias, nominal.inertias);
     assert!(
         plant.nominal.armature.iter().all(|a| *a == 0.0),
         "the hardware controller does not know the rotor"
     );
-    let ideal = Plant::new(&nominal, &PlantParams::ideal(), 3);
+    let ideal = Plant::new(&nominal, &PlantParams::ideal(), 3, 0);
     assert_eq!(ideal.model.inertias, nominal.inertias);
     assert_eq!(ideal.nominal.armature, ideal.model.armature);
 }
@@ -213,7 +214,7 @@ fn held_target_force_is_steady_under_the_dynamics() {
     // The arm from q0, the target held at φ = 0 (radius 0.1 m), the constraint on, ideal plant,
     // W = I: after the transient the normal force settles at the series-spring value.
     let nominal = rbd::builtin::iiwa7(0.06);
-    let plant = Plant::new(&nominal, &PlantParams::ideal(), 0);
+    let plant = Plant::new(&nominal, &PlantParams::ideal(), 0, 0);
     let mut controller = control::ControllerConfig::preset("paper-1d")
         .unwrap()
         .build(&plant.nominal)

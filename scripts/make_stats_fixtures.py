@@ -25,9 +25,17 @@ def anova(rng, a, b, n, effect):
     rows = [{"A": i, "B": j, "y": y} for i in range(a) for j in range(b) for y in cells[i][j]]
     df = pd.DataFrame(rows)
     table = sm.stats.anova_lm(ols("y ~ C(A) * C(B)", data=df).fit(), typ=2)
-    get = lambda k: {"ss": float(table.loc[k, "sum_sq"]), "df": int(table.loc[k, "df"]), "f": float(table.loc[k, "F"]), "p": float(table.loc[k, "PR(>F)"])}
+    sse = float(table.loc["Residual", "sum_sq"])
+    get = lambda k: {"ss": float(table.loc[k, "sum_sq"]), "df": int(table.loc[k, "df"]), "f": float(table.loc[k, "F"]), "p": float(table.loc[k, "PR(>F)"]),
+                     "partial_eta_squared": float(table.loc[k, "sum_sq"]) / (float(table.loc[k, "sum_sq"]) + sse)}
     return {"cells": cells, "a": get("C(A)"), "b": get("C(B)"), "interaction": get("C(A):C(B)"),
             "ss_error": float(table.loc["Residual", "sum_sq"]), "df_error": int(table.loc["Residual", "df"])}
+
+
+def ci(result):
+    """scipy's 95 % confidence interval of the mean (one-sample: of x̄ itself, not x̄ − μ₀)."""
+    c = result.confidence_interval(0.95)
+    return [float(c.low), float(c.high)]
 
 
 def main():
@@ -42,9 +50,9 @@ def main():
         welch = st.ttest_ind(x, y, equal_var=False)
         ttests.append({
             "x": list(x), "y": list(y), "mu0": 0.1,
-            "one_sample": {"t": float(one.statistic), "p": float(one.pvalue), "df": float(one.df)},
-            "student": {"t": float(student.statistic), "p": float(student.pvalue), "df": float(student.df)},
-            "welch": {"t": float(welch.statistic), "p": float(welch.pvalue), "df": float(welch.df)},
+            "one_sample": {"t": float(one.statistic), "p": float(one.pvalue), "df": float(one.df), "ci95": ci(one)},
+            "student": {"t": float(student.statistic), "p": float(student.pvalue), "df": float(student.df), "ci95": ci(student)},
+            "welch": {"t": float(welch.statistic), "p": float(welch.pvalue), "df": float(welch.df), "ci95": ci(welch)},
         })
     os.makedirs(os.path.join(ROOT, "fixtures/stats"), exist_ok=True)
     import scipy, statsmodels

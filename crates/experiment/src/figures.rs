@@ -161,8 +161,16 @@ fn draw<DB: DrawingBackend>(
     let areas = body.split_evenly((rows, cols));
     for (area, panel) in areas.iter().zip(panels) {
         let entries = legend_entries(panel);
-        let per_row = 3usize;
-        let legend_h = LEGEND_ROW * entries.len().div_ceil(per_row) as u32 + 8;
+        // About 9 px per character of the 16 px font, plus the swatch.
+        let (aw, _) = area.dim_in_pixel();
+        let longest = entries
+            .iter()
+            .map(|e| e.0.chars().count())
+            .max()
+            .unwrap_or(1);
+        let usable = aw.saturating_sub(2 * MARGIN + Y_LABEL_AREA) as usize;
+        let per_row = (usable / (longest * 9 + 48)).clamp(1, 4);
+        let legend_h = LEGEND_ROW * entries.len().div_ceil(per_row) as u32 + 20;
         let (_, h) = area.dim_in_pixel();
         let (chart_area, legend_area) = area.split_vertically(h.saturating_sub(legend_h));
         match panel {

@@ -30,6 +30,11 @@ fn anova_and_t_tests_agree_with_statsmodels_and_scipy() {
             assert_eq!(got.df as f64, f(&want["df"]));
             close(&format!("anova {k} {name} F"), got.f, f(&want["f"]));
             close(&format!("anova {k} {name} p"), got.p, f(&want["p"]));
+            close(
+                &format!("anova {k} {name} partial eta squared"),
+                got.partial_eta_squared,
+                f(&want["partial_eta_squared"]),
+            );
             assert_eq!(got.df_error as f64, f(&case["df_error"]));
         }
         close("SS error", t.ss_error, f(&case["ss_error"]));
@@ -37,12 +42,21 @@ fn anova_and_t_tests_agree_with_statsmodels_and_scipy() {
     for (k, case) in fx["ttests"].as_array().unwrap().iter().enumerate() {
         let x: Vec<f64> = serde_json::from_value(case["x"].clone()).unwrap();
         let y: Vec<f64> = serde_json::from_value(case["y"].clone()).unwrap();
-        for (name, got) in [
-            ("one_sample", one_sample_t(&x, f(&case["mu0"])).unwrap()),
-            ("student", two_sample_t(&x, &y, false).unwrap()),
-            ("welch", two_sample_t(&x, &y, true).unwrap()),
+        let mu0 = f(&case["mu0"]);
+        for (name, got, shift) in [
+            ("one_sample", one_sample_t(&x, mu0).unwrap(), mu0),
+            ("student", two_sample_t(&x, &y, false).unwrap(), 0.0),
+            ("welch", two_sample_t(&x, &y, true).unwrap(), 0.0),
         ] {
             let want = &case[name];
+            // scipy's one-sample interval is of x̄; ours of x̄ − μ₀.
+            for i in 0..2 {
+                close(
+                    &format!("t test {k} {name} ci95[{i}]"),
+                    got.ci95[i] + shift,
+                    f(&want["ci95"][i]),
+                );
+            }
             close(&format!("t test {k} {name} t"), got.t, f(&want["t"]));
             close(&format!("t test {k} {name} df"), got.df, f(&want["df"]));
             close(&format!("t test {k} {name} p"), got.p, f(&want["p"]));

@@ -58,11 +58,13 @@ pub const IIWA7_REFLECTED_ROTOR_INERTIA: [f64; 7] = [
 /// - `friction_trial_rel_std` 10 %: friction changes between trials with temperature and
 ///   lubrication; drawn once per trial, it makes trials differ from each other.
 /// - `torque_noise_std` 0.1 N·m: ripple of the joint-torque control (white, per physics step).
-/// - `disturbance_std` 0.05 N·m, `disturbance_time_constant` 2 s: a slowly varying joint
+/// - `disturbance_std` 0.15 N·m, `disturbance_time_constant` 2 s: a slowly varying joint
 ///   torque (cable forces, torque-sensor drift, unmodelled friction), an Ornstein–Uhlenbeck
 ///   process. It is what makes one revolution differ from the next; its size is chosen so that
-///   the within-cell spread of RMSE 0 − I is of the order the paper's own F values imply
-///   (≈ 0.1–0.2 mm, ≈ 0.1–0.2 N; see the report's statistics section).
+///   the within-cell spread of RMSE 0 − I between revolutions is of the order the paper's own
+///   F values imply with this simulation's effects (measured on seed 1: 0.10 mm and 0.19 N
+///   against 0.12–0.16 mm and 0.10–0.14 N implied; the report's statistics section recomputes
+///   both on every run). With 0.05 N·m the revolutions differ by a third of that.
 /// - `torque_sensor_offset_std` 0.1 N·m: offset of the joint-torque sensors after zeroing,
 ///   drawn per trial; the inner loop regulates the sensed torque, so the joint gets the
 ///   command minus the offset.
@@ -174,7 +176,7 @@ impl PlantParams {
             stiction_ratio: 1.3,
             friction_trial_rel_std: 0.1,
             torque_noise_std: 0.1,
-            disturbance_std: 0.05,
+            disturbance_std: 0.15,
             torque_sensor_offset_std: 0.1,
             command_delay: 1,
             torque_loop_time_constant: 0.002,

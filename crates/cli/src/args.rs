@@ -8,6 +8,9 @@ use rbd::{builtin, JointType, Model};
 
 /// `iiwa7`, `planar3r` or a path to a URDF file.
 pub fn load_model(spec: &str, tool_length: f64) -> Result<Model> {
+    if !(tool_length.is_finite() && (0.0..=0.5).contains(&tool_length)) {
+        bail!("--tool-length: {tool_length} must be a finite length in [0, 0.5] m");
+    }
     match spec {
         "iiwa7" => Ok(builtin::iiwa7(tool_length)),
         "iiwa7-explicit" => Ok(builtin::iiwa7_explicit(tool_length)),

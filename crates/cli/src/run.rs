@@ -143,6 +143,9 @@ pub fn config(a: &RunArgs) -> Result<TrialConfig> {
         cfg.robot.tool_length = l;
     }
     cfg.handle.constrained = cfg.condition.constrained;
+    if cfg.protocol.record_every == 0 {
+        bail!("protocol.record_every = 0 would record nothing, and run writes series.csv: use 1 or more");
+    }
     let n = cfg.robot.model().map_err(anyhow::Error::msg)?.nv();
     cfg.validate(n).map_err(anyhow::Error::msg)?;
     Ok(cfg)

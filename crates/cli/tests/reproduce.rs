@@ -1,73 +1,107 @@
-//! `redundancy reproduce --quick` end to end: the files exist, parse, and hold every condition.
+//! `redundancy reproduce --quick` end to end: the files exist, every CSV parses with its
+//! header's column count and units in the names, the report shows per finding the paper's
+//! quote, the rule, the numbers, the margins and the verdicts of both plants.
 
 use serde_json::Value;
-use std::process::Command;
+mod common;
+use common::run;
 
 #[test]
 fn quick_reproduction_writes_every_file_and_condition() {
     let out = std::env::temp_dir().join(format!("redundancy-reproduce-{}", std::process::id()));
-    let status = Command::new(env!("CARGO_BIN_EXE_redundancy"))
-        .args([
-            "reproduce",
-            "--quick",
-            "--plant",
-            "ideal",
-            "--out",
-            out.to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
+    let (ok, stdout, err) = run(&[
+        "reproduce",
+        "--quick",
+        "--replicates",
+        "2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
     assert!(
-        status.status.success(),
-        "{}",
-        String::from_utf8_lossy(&status.stderr)
+        stdout.contains("ideal:") && stdout.contains("hardware:"),
+        "{stdout}"
     );
-    let csv = std::fs::read_to_string(out.join("conditions.csv")).unwrap();
-    let rows: Vec<Vec<&str>> = csv
-        .lines()
-        .skip(1)
-        .map(|l| l.split(',').collect())
-        .collect();
-    // 60 conditions × 1 kept revolution per motion × 2 motions
-    assert_eq!(rows.len(), 120, "{csv}");
+    // Every CSV: strict parse, every row as long as the header.
+    for f in [
+        "conditions.csv",
+        "anova.csv",
+        "ttests.csv",
+        "frequencies.csv",
+        "findings.csv",
+    ] {
+        let mut r = csv::ReaderBuilder::new()
+            .flexible(false)
+            .from_path(out.join(f))
+            .unwrap();
+        let n = r.headers().unwrap().len();
+        let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
+        assert!(!rows.is_empty(), "{f}");
+        assert!(rows.iter().all(|x| x.len() == n), "{f}");
+    }
+    let mut r = csv::Reader::from_path(out.join("conditions.csv")).unwrap();
+    let head = r.headers().unwrap().clone();
+    for col in [
+        "rmse_position_mm",
+        "rmse_force_n",
+        "min_normal_force_n",
+        "replicate",
+    ] {
+        assert!(head.iter().any(|h| h == col), "{col}");
+    }
+    let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
+    // ideal: 60 trials; hardware: 60 × 2; one kept revolution per motion, two motions.
+    assert_eq!(rows.len(), (60 + 120) * 2);
     let mut seen = std::collections::BTreeSet::new();
-    for r in &rows {
-        assert_eq!(r[0], "ideal");
-        assert!(r[9].parse::<f64>().unwrap().is_finite());
-        seen.insert((r[2], r[3], r[4], r[5]));
+    for x in &rows {
+        let v = if &x[4] == "true" { &x[9] } else { &x[8] };
+        assert!(v.parse::<f64>().unwrap().is_finite());
+        seen.insert((
+            x[0].to_string(),
+            x[1].to_string(),
+            x[2].to_string(),
+            x[3].to_string(),
+            x[4].to_string(),
+            x[6].to_string(),
+        ));
     }
-    assert_eq!(seen.len(), 60, "every condition of Table III");
-    for w in ["0", "I", "M", "B", "K"] {
-        assert!(seen.iter().any(|s| s.0 == w));
-    }
+    assert_eq!(
+        seen.len(),
+        180,
+        "every condition of Table III, every repetition"
+    );
     let stats: Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("stats.json")).unwrap()).unwrap();
-    let plant = &stats["plants"][0];
-    assert_eq!(plant["plant"], "ideal");
-    // 2 ANOVAs of 0 − I and 4 of I − W, with the design's degrees of freedom (n = 2 here)
-    let anovas = plant["stats"]["anovas"].as_array().unwrap();
-    assert_eq!(anovas.len(), 6);
-    assert_eq!(anovas[0]["table"]["a"]["df"], 1);
-    assert_eq!(anovas[0]["table"]["df_error"], 6);
-    assert_eq!(plant["findings"].as_array().unwrap().len(), 7);
-    assert_eq!(plant["natural_frequencies_hz"].as_array().unwrap().len(), 7);
-    for f in ["anova.csv", "ttests.csv", "frequencies.csv"] {
-        assert!(
-            std::fs::read_to_string(out.join(f))
-                .unwrap()
-                .lines()
-                .count()
-                > 2,
-            "{f}"
-        );
+    let ideal = &stats["plants"][0];
+    assert_eq!(ideal["plant"], "ideal");
+    assert_eq!(
+        ideal["statistics"].as_array().unwrap().len(),
+        0,
+        "no ANOVA on a deterministic plant"
+    );
+    assert_eq!(ideal["findings"].as_array().unwrap().len(), 8);
+    let hw = &stats["plants"][1];
+    let designs = hw["statistics"].as_array().unwrap();
+    assert_eq!(designs.len(), 2, "revolutions and trials");
+    // The paper's design with n = 2 revolutions here: F(1, 6); between trials n = 2 too.
+    for d in designs {
+        let a = &d["anovas"][0]["table"];
+        assert_eq!(a["a"]["df"], 1);
+        assert_eq!(a["df_error"], 6);
+        assert!(a["a"]["partial_eta_squared"].as_f64().unwrap() > 0.0);
     }
+    assert_eq!(
+        stats["appendix_a"].as_array().unwrap().len(),
+        2,
+        "both models"
+    );
     for fig in [
-        "fig3_trajectories_ideal",
-        "fig4_normal_force_ideal",
-        "fig5_rmse_unconstrained_ideal",
-        "fig6_rmse_constrained_ideal",
-        "fig7_diff_0_minus_I_ideal",
-        "fig8_diff_I_minus_W_ideal",
+        "fig3_standard_unconstrained_ideal",
+        "fig4_standard_constrained_hardware",
+        "fig5_fast_ideal",
+        "fig6_low_stiffness_hardware",
+        "fig7_rmse_0_minus_I_ideal",
+        "fig8_rmse_I_minus_W_hardware",
         "fig9_planar_3r",
     ] {
         for ext in ["svg", "png"] {
@@ -80,10 +114,76 @@ fn quick_reproduction_writes_every_file_and_condition() {
                 p.display()
             );
         }
+        let png = std::fs::read(out.join(format!("{fig}.png"))).unwrap();
+        let width = u32::from_be_bytes([png[16], png[17], png[18], png[19]]);
+        assert!(width >= 1600, "{fig}: {width} px");
     }
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(report.contains("QUICK RUN"));
     assert!(report.contains("## Verdicts"));
-    assert!(report.contains("(fig3_trajectories_ideal.png)"));
+    assert!(report.contains("| # | finding | ideal | hardware |"));
+    assert!(
+        report.contains("> “The disruption of the task was sufficient"),
+        "the paper's quote"
+    );
+    assert!(report.contains("Rule: the smallest normal force"));
+    assert!(
+        report.contains("| margin |")
+            && report.contains("paper's number")
+            && report.contains("**ours**")
+    );
+    assert!(report.contains("No ANOVA or t test: this plant is deterministic"));
+    assert!(report.contains("(fig4_standard_constrained_hardware.png)"));
+    assert!(
+        report.contains("| `fig5_fast_ideal.png` | Fig. 5 |"),
+        "file-to-figure table"
+    );
+    assert!(
+        report.contains("iiwa7-explicit at q₀"),
+        "Appendix A for both models"
+    );
     assert!(report.contains("--quick"), "the exact command");
+}
+
+#[test]
+fn bad_options_are_refused_at_once() {
+    let (ok, _, err) = run(&["reproduce", "--jobs", "100000"]);
+    assert!(
+        !ok && err.contains("--jobs: 100000 is more than the limit of 256"),
+        "{err}"
+    );
+    let (ok, _, err) = run(&["reproduce", "--replicates", "0"]);
+    assert!(!ok && err.contains("--replicates"), "{err}");
+    let (ok, _, err) = run(&["reproduce", "--plant", "real"]);
+    assert!(!ok && err.contains("--plant"), "{err}");
+}
+
+#[test]
+fn a_closed_stdout_ends_quietly() {
+    use std::io::Read;
+    for _ in 0..8 {
+        let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_redundancy"))
+            .args(["torque"])
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        let mut first = [0u8; 1];
+        child
+            .stdout
+            .as_mut()
+            .unwrap()
+            .read_exact(&mut first)
+            .unwrap();
+        drop(child.stdout.take());
+        let out = child.wait_with_output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!err.contains("panicked"), "{err}");
+        use std::os::unix::process::ExitStatusExt;
+        assert!(
+            out.status.success() || out.status.signal() == Some(13),
+            "{:?}",
+            out.status
+        );
+    }
 }

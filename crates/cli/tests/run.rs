@@ -1,4 +1,5 @@
-//! `redundancy run` as a user runs it.
+//! `redundancy run` as a user runs it: every flag against the equivalent TOML key and against
+//! the sweep's cell, bit for bit; the printed config reads back; bad input is refused.
 
 use serde_json::Value;
 mod common;
@@ -10,85 +11,278 @@ fn tmp(name: &str) -> std::path::PathBuf {
     d
 }
 
+fn rmse(v: &Value) -> Vec<f64> {
+    v["rmse"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
+/// `run ARGS --json`, its summary.
+fn summary(args: &[&str], out: &std::path::Path) -> Value {
+    let mut a = vec!["run", "--json", "--out", out.to_str().unwrap()];
+    a.extend_from_slice(args);
+    let (ok, stdout, err) = run(&a);
+    assert!(ok, "{args:?}: {err}");
+    serde_json::from_str(&stdout).unwrap()
+}
+
+/// The sweep's own trial of a condition, with an optional change: its per-revolution RMSE.
+fn sweep_cell(c: sim::Condition, edit: impl Fn(&mut sim::TrialConfig)) -> Vec<f64> {
+    let cfg = experiment::sweep::SweepConfig::new(vec![c.plant], 1);
+    let mut t = experiment::sweep::trial_config(&c, &cfg);
+    edit(&mut t);
+    sim::run_trial(&t, &mut |_| {}).unwrap().summary.rmse
+}
+
+fn condition(
+    w: &str,
+    n: sim::Nullspace,
+    c: sim::ControllerKind,
+    k: bool,
+    p: sim::PlantKind,
+) -> sim::Condition {
+    sim::Condition {
+        weighting: w.into(),
+        nullspace: n,
+        controller: c,
+        constrained: k,
+        plant: p,
+        seed: 1,
+        replicate: 0,
+    }
+}
+
+#[test]
+fn every_flag_equals_its_toml_key_and_the_sweeps_cell() {
+    use sim::ControllerKind::*;
+    use sim::Nullspace::*;
+    use sim::PlantKind::*;
+    let dir = tmp("flags");
+    let (ok, defaults, _) = run(&["run", "--print-config"]);
+    assert!(ok);
+    type Edit = fn(&mut sim::TrialConfig);
+    let none: Edit = |_| {};
+    // (flags, the same as a TOML edit of the defaults, the sweep's condition and change)
+    type Case<'a> = (Vec<&'a str>, Vec<(&'a str, &'a str)>, sim::Condition, Edit);
+    let cases: Vec<Case> = vec![
+        (
+            vec!["--plant", "ideal", "--weighting", "0", "--nullspace", "4d"],
+            vec![],
+            condition("0", FourD, Standard, false, Ideal),
+            none,
+        ),
+        (
+            vec!["--weighting", "M", "--controller", "fast"],
+            vec![],
+            condition("M", OneD, Fast, false, Hardware),
+            none,
+        ),
+        (
+            vec!["--controller", "low"],
+            vec![],
+            condition("I", OneD, Low, false, Hardware),
+            none,
+        ),
+        (
+            vec!["--constrained", "--controller", "fast"],
+            vec![],
+            condition("I", OneD, Fast, true, Hardware),
+            none,
+        ),
+        (
+            vec!["--seed", "3", "--controller", "fast"],
+            vec![("seed = 1", "seed = 3")],
+            sim::Condition {
+                seed: 3,
+                ..condition("I", OneD, Fast, false, Hardware)
+            },
+            none,
+        ),
+        (
+            vec!["--replicate", "2", "--controller", "fast"],
+            vec![("replicate = 0", "replicate = 2")],
+            sim::Condition {
+                replicate: 2,
+                ..condition("I", OneD, Fast, false, Hardware)
+            },
+            none,
+        ),
+        (
+            vec!["--model", "iiwa7", "--controller", "fast"],
+            vec![("model = \"iiwa7-explicit\"", "model = \"iiwa7\"")],
+            condition("I", OneD, Fast, false, Hardware),
+            |t| t.robot.model = "iiwa7".into(),
+        ),
+        (
+            vec!["--tool-length", "0.1", "--controller", "fast"],
+            vec![("tool_length = 0.06", "tool_length = 0.1")],
+            condition("I", OneD, Fast, false, Hardware),
+            |t| t.robot.tool_length = 0.1,
+        ),
+    ];
+    for (flags, edits, cond, edit) in cases {
+        let by_flag = rmse(&summary(&flags, &dir));
+        let sweep = sweep_cell(cond.clone(), edit);
+        assert_eq!(by_flag, sweep, "{flags:?}: flag vs the sweep's cell");
+        // The same through a config file: the printed config of the flags, and (where the key
+        // is a plain value) the defaults edited by hand.
+        let mut a = vec!["run", "--print-config"];
+        a.extend_from_slice(&flags);
+        let (_, printed, _) = run(&a);
+        let path = dir.join("printed.toml");
+        std::fs::write(&path, &printed).unwrap();
+        assert_eq!(
+            rmse(&summary(&["--config", path.to_str().unwrap()], &dir)),
+            sweep,
+            "{flags:?} printed"
+        );
+        if !edits.is_empty() {
+            let mut text = defaults.clone();
+            for (from, to) in &edits {
+                assert!(text.contains(from), "{from}");
+                text = text.replacen(from, to, 1);
+            }
+            if flags.contains(&"fast") {
+                text = text
+                    .replace("controller = \"standard\"", "controller = \"fast\"")
+                    .replace("period = 13.0", "period = 4.0");
+            }
+            std::fs::write(&path, text).unwrap();
+            assert_eq!(
+                rmse(&summary(&["--config", path.to_str().unwrap()], &dir)),
+                sweep,
+                "{flags:?} by hand"
+            );
+        }
+    }
+    // The measured bug of issue 11: the 4D superposition is 3.5 mm, not the 1D 11 mm.
+    let v = summary(
+        &["--plant", "ideal", "--weighting", "0", "--nullspace", "4d"],
+        &dir,
+    );
+    let m = v["rmse_mean"].as_f64().unwrap();
+    assert!(m > 2e-3 && m < 5e-3, "4D superposition {m}");
+}
+
+#[test]
+fn the_printed_config_agrees_with_itself_and_its_keys_are_honoured() {
+    let (ok, text, _) = run(&[
+        "run",
+        "--print-config",
+        "--controller",
+        "fast",
+        "--nullspace",
+        "4d",
+        "--weighting",
+        "B",
+    ]);
+    assert!(ok);
+    assert!(
+        text.contains("controller = \"fast\"") && text.contains("period = 4.0"),
+        "{text}"
+    );
+    assert!(
+        text.contains("weighting = \"B\"") && text.contains("directions = [\"x\", \"y\", \"z\"]"),
+        "{text}"
+    );
+    assert!(!text.contains("constrained = true\nconstraint_radius"));
+    let dir = tmp("keys");
+    let path = dir.join("c.toml");
+    // A controller key that contradicts the condition is refused, naming both.
+    std::fs::write(&path, text.replace("period = 4.0", "period = 13.0")).unwrap();
+    let (ok, _, err) = run(&["run", "--config", path.to_str().unwrap()]);
+    assert!(
+        !ok && err.contains("controller.trajectory.period = 13")
+            && err.contains("condition.controller = fast"),
+        "{err}"
+    );
+    std::fs::write(
+        &path,
+        text.replace("weighting = \"B\"\nmin", "weighting = \"M\"\nmin"),
+    )
+    .unwrap();
+    let (ok, _, err) = run(&["run", "--config", path.to_str().unwrap()]);
+    assert!(
+        !ok && err.contains("controller.projector.weighting = \"M\""),
+        "{err}"
+    );
+    // The handle's constraint is the condition's: not a handle key.
+    std::fs::write(
+        &path,
+        text.replace("[handle]\n", "[handle]\nconstrained = true\n"),
+    )
+    .unwrap();
+    let (ok, _, err) = run(&["run", "--config", path.to_str().unwrap()]);
+    assert!(!ok && err.contains("unknown field `constrained`"), "{err}");
+    // A flag that picks a preset cannot silently replace the file's controller.
+    std::fs::write(&path, &text).unwrap();
+    let (ok, _, err) = run(&[
+        "run",
+        "--config",
+        path.to_str().unwrap(),
+        "--nullspace",
+        "1d",
+    ]);
+    assert!(!ok && err.contains("[controller]"), "{err}");
+    // A controller gain in the file is used.
+    std::fs::write(&path, &text).unwrap();
+    let a = rmse(&summary(&["--config", path.to_str().unwrap()], &dir));
+    std::fs::write(
+        &path,
+        text.replacen("stiffness = [1800.0", "stiffness = [1500.0", 1),
+    )
+    .unwrap();
+    let b = rmse(&summary(&["--config", path.to_str().unwrap()], &dir));
+    assert_ne!(a, b);
+}
+
 #[test]
 fn a_trial_writes_its_series_and_summary() {
     let out = tmp("ok");
-    let (ok, stdout, err) = run(&[
-        "run",
-        "--plant",
-        "ideal",
-        "--weighting",
-        "0",
-        "--json",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(ok, "{err}");
-    let v: Value = serde_json::from_str(&stdout).unwrap();
+    let v = summary(&["--plant", "ideal", "--weighting", "0"], &out);
     for k in [
         "condition",
         "measure",
         "rmse",
         "rmse_mean",
         "f_expected_n",
-        "mean_normal_force_n",
+        "peak_error",
+        "fault_steps",
+        "control_steps",
     ] {
         assert!(v.get(k).is_some(), "missing {k}");
     }
     assert_eq!(v["measure"], "position_m");
     assert_eq!(v["rmse"].as_array().unwrap().len(), 4);
-    assert_eq!(v["condition"]["weighting"], "0");
-    assert_eq!(v["condition"]["plant"], "ideal");
+    assert_eq!(v["fault_steps"], 0);
     let on_disk: Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     assert_eq!(on_disk, v);
-    let csv = std::fs::read_to_string(out.join("series.csv")).unwrap();
-    let mut lines = csv.lines();
-    let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let mut r = csv::Reader::from_path(out.join("series.csv")).unwrap();
+    let head: Vec<String> = r.headers().unwrap().iter().map(String::from).collect();
     for col in [
-        "t", "phi", "q1", "qd7", "tau3", "ee_x", "handle_y", "force_x", "f_n",
+        "t_s",
+        "phi_rad",
+        "q_A1_rad",
+        "qd_A7_rad_s",
+        "tau_A3_nm",
+        "ee_x_m",
+        "handle_y_m",
+        "force_x_n",
+        "f_n_n",
     ] {
-        assert!(head.contains(&col), "missing column {col}");
+        assert!(
+            head.iter().any(|h| h == col),
+            "missing column {col}: {head:?}"
+        );
     }
-    // two motions of 3 × 13 s at 200 Hz
-    assert_eq!(lines.count(), 2 * 3 * 13 * 200);
-}
-
-#[test]
-fn print_config_round_trips_and_flags_override_it() {
-    let (ok, text, _) = run(&[
-        "run",
-        "--print-config",
-        "--plant",
-        "ideal",
-        "--constrained",
-        "--nullspace",
-        "4d",
-    ]);
-    assert!(ok);
-    assert!(
-        text.contains("[controller.task]")
-            && text.contains("[plant]")
-            && text.contains("[protocol]"),
-        "{text}"
-    );
-    let dir = tmp("cfg");
-    let path = dir.join("trial.toml");
-    let short = text.replace("revolutions = 3", "revolutions = 2");
-    std::fs::write(&path, short).unwrap();
-    let (ok, stdout, err) = run(&[
-        "run",
-        "--config",
-        path.to_str().unwrap(),
-        "--json",
-        "--out",
-        dir.to_str().unwrap(),
-    ]);
-    assert!(ok, "{err}");
-    let v: Value = serde_json::from_str(&stdout).unwrap();
-    assert_eq!(v["measure"], "force_n");
-    assert_eq!(v["condition"]["nullspace"], "4d");
-    assert_eq!(v["rmse"].as_array().unwrap().len(), 2);
+    // two motions of 3 × 13 s at 200 Hz, every row as long as the header
+    let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
+    assert_eq!(rows.len(), 2 * 3 * 13 * 200);
+    assert!(rows.iter().all(|x| x.len() == head.len()));
 }
 
 #[test]
@@ -97,12 +291,62 @@ fn bad_input_and_divergence_are_reported() {
     assert!(!ok && err.contains("--weighting: \"Z\""), "{err}");
     let (ok, _, err) = run(&["run", "--nullspace", "2d"]);
     assert!(!ok && err.contains("--nullspace"), "{err}");
+    let (ok, _, err) = run(&["run", "--tool-length", "nan"]);
+    assert!(!ok && err.contains("robot.tool_length = NaN"), "{err}");
+    let (ok, _, err) = run(&["inspect", "--tool-length", "nan"]);
+    assert!(!ok && err.contains("--tool-length"), "{err}");
+    let (ok, _, err) = run(&["run", "--model", "ur5"]);
+    assert!(!ok && err.contains("robot.model = \"ur5\""), "{err}");
     let dir = tmp("bad");
     let path = dir.join("bad.toml");
     std::fs::write(&path, "[condition]\nweighting = \"I\"\n").unwrap();
     let (ok, _, err) = run(&["run", "--config", path.to_str().unwrap()]);
     assert!(!ok && err.contains("missing field"), "{err}");
     let (_, text, _) = run(&["run", "--print-config", "--plant", "ideal"]);
+    for (from, to, msg) in [
+        (
+            "joint_offset_std = 0.0",
+            "joint_offset_std = inf",
+            "plant.joint_offset_std = inf",
+        ),
+        ("motions = 2", "motions = 0", "protocol.motions = 0"),
+        (
+            "motions = 2",
+            "motions = 100000",
+            "limit of 1000 revolutions",
+        ),
+        (
+            "free_play = 0.0",
+            "free_play = -1.0",
+            "handle.free_play = -1",
+        ),
+        (
+            "force_std = 0.0",
+            "force_std = -0.5",
+            "handle_noise.force_std = -0.5",
+        ),
+        (
+            "coulomb = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]",
+            "coulomb = [0.0, 0.0]",
+            "plant.coulomb has 2 values",
+        ),
+        (
+            "record_every = 1",
+            "record_every = 0",
+            "protocol.record_every = 0",
+        ),
+    ] {
+        assert!(text.contains(from), "{from}");
+        std::fs::write(&path, text.replace(from, to)).unwrap();
+        let (ok, _, err) = run(&[
+            "run",
+            "--config",
+            path.to_str().unwrap(),
+            "--out",
+            dir.to_str().unwrap(),
+        ]);
+        assert!(!ok && err.contains(msg), "{to}: {err}");
+    }
     std::fs::write(
         &path,
         text.replace("physics_dt = 0.001", "physics_dt = 0.005"),
@@ -129,4 +373,37 @@ fn bad_input_and_divergence_are_reported() {
             .count()
             > 1
     );
+}
+
+#[test]
+fn faults_fail_the_trial_and_are_reported() {
+    let dir = tmp("faults");
+    let (_, text, _) = run(&[
+        "run",
+        "--print-config",
+        "--plant",
+        "ideal",
+        "--controller",
+        "fast",
+    ]);
+    let path = dir.join("f.toml");
+    std::fs::write(
+        &path,
+        text.replace("nan_state_every = 0", "nan_state_every = 20"),
+    )
+    .unwrap();
+    let (ok, _, err) = run(&[
+        "run",
+        "--config",
+        path.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(
+        !ok && err.contains("faulted on") && err.contains("more than 1 %"),
+        "{err}"
+    );
+    let v: Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(v["fault_steps"], 2 * 3 * 4 * 200 / 20);
 }

@@ -39,7 +39,7 @@ pub fn appendix_a(path: &[Vec<f64>], tool_length: f64) -> Vec<ModelFrequencies> 
         .filter_map(|name| {
             let model = rbd::builtin::by_name(name, tool_length)?;
             let at_q0_hz = frequencies(&model, &rbd::builtin::iiwa7_q0())?;
-            let mut sum = vec![0.0; 7];
+            let mut sum = [0.0; 7];
             let mut count = 0;
             for q in path {
                 if let Some(f) = frequencies(&model, &nalgebra::DVector::from_column_slice(q)) {

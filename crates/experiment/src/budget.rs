@@ -6,8 +6,11 @@ use crate::sweep::run_jobs;
 use serde::Serialize;
 use sim::{Condition, ControllerKind, HandleParams, Nullspace, PlantKind, TrialConfig};
 
+/// Switches one imperfection off in a trial's configuration.
+pub type SwitchOff = fn(&mut TrialConfig);
+
 /// The imperfections of the hardware-like plant, by group: (name, switch it off).
-pub const IMPERFECTIONS: [(&str, fn(&mut TrialConfig)); 13] = [
+pub const IMPERFECTIONS: [(&str, SwitchOff); 13] = [
     ("kinematic errors (joint offsets, link lengths)", |c| {
         c.plant.joint_offset_std = 0.0;
         c.plant.link_length_std = 0.0;

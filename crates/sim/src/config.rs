@@ -147,6 +147,14 @@ impl Default for ClientConfig {
     }
 }
 
+/// Faults injected into a trial, to show what the controller and the trial do with them.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FaultConfig {
+    /// Every k-th control step the measured joint state is NaN (a sensor dropout); 0: never.
+    pub nan_state_every: usize,
+}
+
 /// Everything one trial needs; the TOML config of `redundancy run`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -165,6 +173,9 @@ pub struct TrialConfig {
     /// The robot-side client.
     #[serde(default)]
     pub client: ClientConfig,
+    /// Injected faults.
+    #[serde(default)]
+    pub faults: FaultConfig,
     /// Timing.
     pub protocol: Protocol,
     /// The controller. Absent: the condition's preset. Present: used as given, and it must
@@ -194,6 +205,7 @@ impl TrialConfig {
                 position_quantum: if hardware { 2e-5 } else { 0.0 },
             },
             client: ClientConfig::default(),
+            faults: FaultConfig::default(),
             protocol: Protocol::default(),
             controller: None,
             condition,

@@ -14,8 +14,8 @@ mod trial;
 
 pub use condition::{Condition, ControllerKind, Nullspace, WEIGHTING_NAMES};
 pub use config::{
-    in_range, ClientConfig, Protocol, RobotConfig, SensorNoise, TrialConfig, DEFAULT_MODEL,
-    MAX_RECORDED_SAMPLES, MAX_REVOLUTIONS, TRIAL_MODELS,
+    in_range, ClientConfig, FaultConfig, Protocol, RobotConfig, SensorNoise, TrialConfig,
+    DEFAULT_MODEL, MAX_RECORDED_SAMPLES, MAX_REVOLUTIONS, TRIAL_MODELS,
 };
 pub use environment::{
     EndEffector, Environment, FreeSpace, HandleParams, HandleReading, InMotionHandle, Wrench,

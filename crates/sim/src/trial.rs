@@ -219,6 +219,10 @@ pub fn run_trial(
             let t = k as f64 * p.control_dt;
             sim.measure_joints(&mut qm, &mut qdm);
             client.velocity(k, &qm, &mut qdm);
+            let every = cfg.faults.nan_state_every;
+            if every > 0 && (k + 1) % every == 0 {
+                qm[0] = f64::NAN;
+            }
             if let Err(e) = controller.step(&qm, &qdm, t) {
                 tally.fault_steps += 1;
                 tally

@@ -121,21 +121,27 @@ pub fn save(
     );
     let svg = dir.join(format!("{stem}.svg"));
     let png = dir.join(format!("{stem}.png"));
-    draw(
-        SVGBackend::new(&svg, size).into_drawing_area(),
-        title,
-        panels,
-        cols,
-    )
-    .map_err(|e| format!("{}: {e}", svg.display()))?;
-    draw(
-        BitMapBackend::new(&png, size).into_drawing_area(),
-        title,
-        panels,
-        cols,
-    )
-    .map_err(|e| format!("{}: {e}", png.display()))?;
-    Ok(())
+    let (a, b) = rayon::join(
+        || {
+            draw(
+                SVGBackend::new(&svg, size).into_drawing_area(),
+                title,
+                panels,
+                cols,
+            )
+            .map_err(|e| format!("{}: {e}", svg.display()))
+        },
+        || {
+            draw(
+                BitMapBackend::new(&png, size).into_drawing_area(),
+                title,
+                panels,
+                cols,
+            )
+            .map_err(|e| format!("{}: {e}", png.display()))
+        },
+    );
+    a.and(b)
 }
 
 fn draw<DB: DrawingBackend>(

@@ -613,7 +613,7 @@ pub fn practice_finding(ideal: &Table, hardware: &Table, th: &Thresholds) -> Fin
     }
     Finding::new(
         7,
-        "In practice (hardware-like plant) projection also shows measurable task conflict; in theory (ideal plant) it shows none.",
+        "In practice (hardware-like plant) projection also shows measurable task conflict; in theory (ideal plant) its conflict stays below the measurable level.",
         vec![
             "In practice, we observed that both nullspace projections and impedance superposition resulted in measurable task conflict.",
             "Using nullspace projection, the task conflict was theoretically expected to be zero.",

@@ -40,6 +40,8 @@ pub struct ReportInput<'a> {
     pub thresholds: &'a Thresholds,
     /// Failed trials.
     pub failed: &'a [String],
+    /// Control steps with a controller fault, over every finished trial.
+    pub fault_steps: usize,
     /// Wall time [s].
     pub wall_s: f64,
 }
@@ -82,6 +84,11 @@ pub fn report(r: &ReportInput) -> String {
         env!("CARGO_PKG_VERSION")
     );
     let _ = writeln!(w, "- wall time {:.1} s", r.wall_s);
+    let _ = writeln!(
+        w,
+        "- controller faults: {} control steps over all finished trials (a trial fails when more than `protocol.max_fault_share` = 1 % of its steps fault)",
+        r.fault_steps
+    );
     if r.sweep.quick {
         let _ = writeln!(w, "- **QUICK RUN**: 2 revolutions per motion, the first discarded (2 RMSEs per trial instead of 4). Not the paper's design; use the full run for conclusions.");
     }
@@ -104,7 +111,7 @@ pub fn report(r: &ReportInput) -> String {
         budget(w, b);
     }
     match r.sensitivity {
-        Some(rows) => sensitivity(w, rows),
+        Some(rows) => sensitivity(w, r, rows),
         None => {
             let _ = writeln!(w, "## Sensitivity\n\nNot run: `redundancy reproduce --sensitivity` sweeps the unknown parameters and the thresholds (several minutes).\n");
         }
@@ -403,45 +410,58 @@ fn budget(w: &mut String, b: &Budget) {
     }
 }
 
-fn sensitivity(w: &mut String, rows: &[Row]) {
-    let _ = writeln!(w, "## Sensitivity: over which range each finding holds\n\nOne parameter at a time away from the defaults (one trial per condition; the baseline is the main run). Each cell lists the values and the verdict there (h holds, p partly, ✗ does not hold, ? undetermined); the full table with the deciding quantities and margins is `sensitivity.csv`.\n");
-    let mut params: Vec<&str> = Vec::new();
-    for r in rows {
-        if !params.contains(&r.parameter.as_str()) {
-            params.push(&r.parameter);
-        }
-    }
-    let mut keys: Vec<(usize, &str)> = Vec::new();
-    for r in rows {
-        if !keys.contains(&(r.finding, r.plant.as_str())) {
-            keys.push((r.finding, &r.plant));
-        }
-    }
-    keys.sort();
+fn sensitivity(w: &mut String, r: &ReportInput, rows: &[Row]) {
+    let _ = writeln!(w, "## Sensitivity: over which range each finding holds\n\nOne parameter at a time away from the defaults, each level a full sweep of the plant(s) it changes with one trial per condition; the project's own thresholds halved and doubled on the main run's cells; Appendix B's q₀ over a grid. `sensitivity.csv` has, per level, finding and plant, the deciding check, its quantity and margin.\n");
     let short = |v: &str| match v {
-        "holds" => "h",
-        "partly" => "p",
-        "does not hold" => "✗",
-        _ => "?",
+        "holds" => "holds",
+        "partly" => "partly",
+        "does not hold" => "**no**",
+        _ => "**?**",
     };
-    let _ = writeln!(
-        w,
-        "| finding, plant | {} |\n|---|{}",
-        params.join(" | "),
-        "---|".repeat(params.len())
-    );
-    for (f, p) in keys {
-        let cells: Vec<String> = params
-            .iter()
-            .map(|par| {
-                rows.iter()
-                    .filter(|r| r.finding == f && r.plant == p && r.parameter == *par)
-                    .map(|r| format!("{}: {}", r.value, short(&r.verdict)))
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            })
-            .collect();
-        let _ = writeln!(w, "| {f}, {p} | {} |", cells.join(" | "));
+    for (plant, _, fs, _) in &r.plants {
+        let p = plant.name();
+        let _ = writeln!(w, "### What moves the verdicts, {p} plant\n");
+        for f in fs.iter() {
+            let moved: Vec<String> = rows
+                .iter()
+                .filter(|x| x.plant == p && x.finding == f.number && x.verdict != f.verdict.text())
+                .map(|x| format!("{} = {} → {}", x.parameter, x.value, x.verdict))
+                .collect();
+            let _ = writeln!(
+                w,
+                "- {} ({}): {}",
+                f.number,
+                f.verdict.text(),
+                if moved.is_empty() {
+                    "the same at every level swept".to_string()
+                } else {
+                    moved.join("; ")
+                }
+            );
+        }
+        let _ = writeln!(w, "\n| parameter | value | failed trials | 1 | 2 | 3 | 4 | 5 | 6 | 7 |\n|---|---|---|---|---|---|---|---|---|---|");
+        let mut levels: Vec<(&str, &str)> = Vec::new();
+        for x in rows.iter().filter(|x| x.plant == p && x.finding <= 7) {
+            if !levels.contains(&(x.parameter.as_str(), x.value.as_str())) {
+                levels.push((&x.parameter, &x.value));
+            }
+        }
+        for (par, val) in levels {
+            let at: Vec<&Row> = rows
+                .iter()
+                .filter(|x| x.plant == p && x.parameter == par && x.value == val)
+                .collect();
+            let cells: Vec<String> = (1..=7)
+                .map(|n| at.iter().find(|x| x.finding == n).map_or("".into(), |x| short(&x.verdict).to_string()))
+                .collect();
+            let failed = at.first().map_or(0, |x| x.failed_trials);
+            let _ = writeln!(w, "| {par} | {val} | {failed} | {} |", cells.join(" | "));
+        }
+        let _ = writeln!(w);
+    }
+    let _ = writeln!(w, "### Finding 8 over Appendix B's q₀ (ours: the paper only draws it)\n\n| q₀ | verdict | ratio RMSE_x(0D) / RMSE_x(1D) |\n|---|---|---|");
+    for x in rows.iter().filter(|x| x.plant == "planar") {
+        let _ = writeln!(w, "| {} | {} | {} |", x.value, x.verdict, x.quantity);
     }
     let _ = writeln!(w);
 }

@@ -61,6 +61,7 @@ pub fn reproduce(opts: &Options, tick: &(dyn Fn() + Sync)) -> Result<Outcome, St
         || appendix_b::run(opts.planar_q0_deg),
     );
     let th = &opts.thresholds;
+
     let table = |p: PlantKind| {
         if opts.sweep.plants.contains(&p) {
             Table::new(&runs, p)
@@ -97,10 +98,14 @@ pub fn reproduce(opts: &Options, tick: &(dyn Fn() + Sync)) -> Result<Outcome, St
     let frequencies =
         appendix_a::appendix_a(&joint_path(&runs), sim::RobotConfig::default().tool_length);
     let trial_frequencies = trial_frequencies(&runs, &opts.sweep.plants);
-    for (plant, t, _, stats) in &per_plant {
-        paper_figures::plant_figures(&opts.out, &runs, t, *plant, stats.first())?;
-    }
-    paper_figures::figure_9(&opts.out, &planar)?;
+    use rayon::prelude::*;
+    per_plant
+        .par_iter()
+        .map(|(plant, t, _, stats)| {
+            paper_figures::plant_figures(&opts.out, &runs, t, *plant, stats.first())
+        })
+        .chain(rayon::iter::once(paper_figures::figure_9(&opts.out, &planar)))
+        .collect::<Result<Vec<()>, String>>()?;
     let failed = failures(&runs);
     let (budget, sens) = if opts.sensitivity {
         let b = budget::error_budget(opts.sweep.seed, opts.sweep.quick, tick);
@@ -148,6 +153,11 @@ pub fn reproduce(opts: &Options, tick: &(dyn Fn() + Sync)) -> Result<Outcome, St
         sensitivity: sens.as_deref(),
         thresholds: th,
         failed: &failed,
+        fault_steps: runs
+            .iter()
+            .filter_map(|r| r.summary.as_ref())
+            .map(|s| s.fault_steps)
+            .sum(),
         wall_s,
     };
     std::fs::write(opts.out.join("report.md"), report(&input)).map_err(|e| e.to_string())?;

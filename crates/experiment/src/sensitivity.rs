@@ -4,7 +4,7 @@
 
 use crate::appendix_b;
 use crate::findings::{self, Finding, Thresholds};
-use crate::sweep::{run_sweep, Adjust, SweepConfig};
+use crate::sweep::{jobs, run_jobs, Adjust, SweepConfig};
 use crate::table::Table;
 use serde::Serialize;
 use sim::{PlantKind, TrialConfig};
@@ -159,6 +159,8 @@ pub struct Row {
     pub quantity: String,
     /// Its margin (fraction of the threshold; positive passes).
     pub margin: Option<f64>,
+    /// Trials of this level and plant that failed (their cells are missing).
+    pub failed_trials: usize,
 }
 
 /// The rows of one set of findings.
@@ -175,6 +177,7 @@ pub fn rows(parameter: &str, value: &str, plant: &str, fs: &[Finding]) -> Vec<Ro
                 deciding: d.map_or(String::new(), |c| c.what.clone()),
                 quantity: d.map_or(String::new(), |c| c.display()),
                 margin: d.and_then(|c| c.margin()),
+                failed_trials: 0,
             }
         })
         .collect()
@@ -199,7 +202,8 @@ pub fn evaluate(
         .collect()
 }
 
-/// Runs every level; the baseline tables stand in for the plant a level does not change.
+/// Runs every level, all their trials in one parallel batch; the baseline tables stand in for
+/// the plant a level does not change.
 pub fn run(
     levels: &[Level],
     baseline: (&Table, &Table),
@@ -208,32 +212,41 @@ pub fn run(
     quick: bool,
     tick: &(dyn Fn() + Sync),
 ) -> Vec<Row> {
-    let mut out = Vec::new();
-    for l in levels {
-        let cfg = SweepConfig {
+    let configs: Vec<SweepConfig> = levels
+        .iter()
+        .map(|l| SweepConfig {
             plants: l.plants.clone(),
             seed,
             quick,
             replicates: 1,
             keep_series: false,
             adjust: Some(l.adjust.clone()),
-        };
-        let runs = run_sweep(&cfg, tick);
-        let ideal = l
-            .plants
-            .contains(&PlantKind::Ideal)
-            .then(|| Table::new(&runs, PlantKind::Ideal));
-        let hw = l
-            .plants
-            .contains(&PlantKind::Hardware)
-            .then(|| Table::new(&runs, PlantKind::Hardware));
+        })
+        .collect();
+    let batches: Vec<Vec<sim::TrialConfig>> = configs.iter().map(jobs).collect();
+    let sizes: Vec<usize> = batches.iter().map(Vec::len).collect();
+    let mut all = run_jobs(batches.into_iter().flatten().collect(), tick).into_iter();
+    let mut out = Vec::new();
+    for (l, size) in levels.iter().zip(sizes) {
+        let runs: Vec<_> = all.by_ref().take(size).collect();
+        let table = |p: PlantKind| l.plants.contains(&p).then(|| Table::new(&runs, p));
+        let (ideal, hw) = (table(PlantKind::Ideal), table(PlantKind::Hardware));
         let pair = (
             ideal.as_ref().unwrap_or(baseline.0),
             hw.as_ref().unwrap_or(baseline.1),
         );
         for (plant, fs) in evaluate(Some(pair.0), Some(pair.1), th) {
             if l.plants.contains(&plant) {
-                out.extend(rows(l.parameter, &l.value, plant.name(), &fs));
+                let failed = runs
+                    .iter()
+                    .filter(|r| r.condition.plant == plant && r.error.is_some())
+                    .count();
+                out.extend(rows(l.parameter, &l.value, plant.name(), &fs).into_iter().map(
+                    |mut r| {
+                        r.failed_trials = failed;
+                        r
+                    },
+                ));
             }
         }
     }
@@ -302,6 +315,7 @@ pub fn write_csv(path: &std::path::Path, rows: &[Row]) -> Result<(), String> {
         "deciding_check",
         "deciding_quantity",
         "margin_fraction",
+        "failed_trials",
     ])
     .map_err(|e| e.to_string())?;
     for r in rows {
@@ -314,6 +328,7 @@ pub fn write_csv(path: &std::path::Path, rows: &[Row]) -> Result<(), String> {
             r.deciding.clone(),
             r.quantity.clone(),
             r.margin.map_or(String::new(), |m| m.to_string()),
+            r.failed_trials.to_string(),
         ])
         .map_err(|e| e.to_string())?;
     }

@@ -135,14 +135,7 @@ impl Table {
         c: ControllerKind,
         k: bool,
     ) -> Option<Vec<f64>> {
-        let (x, y) = (self.cell(a, n, c, k)?, self.cell(b, n, c, k)?);
-        (x.revolutions.len() == y.revolutions.len()).then(|| {
-            x.revolutions
-                .iter()
-                .zip(&y.revolutions)
-                .map(|(p, q)| p - q)
-                .collect()
-        })
+        self.pairwise(a, b, n, c, k, |x| &x.revolutions)
     }
 
     /// Trial-wise RMSE(a) − RMSE(b), pairing trials by repetition.
@@ -154,8 +147,19 @@ impl Table {
         c: ControllerKind,
         k: bool,
     ) -> Option<Vec<f64>> {
-        let (x, y) = (self.cell(a, n, c, k)?, self.cell(b, n, c, k)?);
-        (x.trials.len() == y.trials.len())
-            .then(|| x.trials.iter().zip(&y.trials).map(|(p, q)| p - q).collect())
+        self.pairwise(a, b, n, c, k, |x| &x.trials)
+    }
+
+    fn pairwise(
+        &self,
+        a: &str,
+        b: &str,
+        n: Nullspace,
+        c: ControllerKind,
+        k: bool,
+        field: fn(&Cell) -> &Vec<f64>,
+    ) -> Option<Vec<f64>> {
+        let (x, y) = (field(self.cell(a, n, c, k)?), field(self.cell(b, n, c, k)?));
+        (x.len() == y.len()).then(|| x.iter().zip(y).map(|(p, q)| p - q).collect())
     }
 }

@@ -549,3 +549,40 @@ fn hash(s: &str) -> u64 {
         (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3)
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::ClientConfig;
+
+    #[global_allocator]
+    static GLOBAL: alloc_counter::Counting = alloc_counter::Counting;
+
+    #[test]
+    fn the_client_allocates_nothing_and_delays_by_one_period() {
+        let cfg = ClientConfig {
+            finite_difference_velocity: true,
+            torque_average: 3,
+            last_inertia_scale: 1.0,
+        };
+        let mut client = Client::new(&cfg, 7, 1, 0.005);
+        let (mut q, mut qd, mut out) = (DVector::zeros(7), DVector::zeros(7), DVector::zeros(7));
+        let mut tau = DVector::zeros(7);
+        let before = alloc_counter::allocations();
+        let mut sent = [0.0; 6];
+        for k in 0..6 {
+            q.fill(0.01 * k as f64);
+            client.velocity(k, &q, &mut qd);
+            tau.fill(k as f64);
+            client.send(k, &tau, &mut out);
+            sent[k] = out[0];
+        }
+        assert_eq!(alloc_counter::allocations() - before, 0);
+        assert!((qd[3] - 2.0).abs() < 1e-12, "(0.05 − 0.04) / 0.005");
+        // Step k sends the 3-sample mean of the commands up to k − 1.
+        assert_eq!(sent[0], 0.0);
+        assert_eq!(sent[1], 0.0);
+        assert!((sent[2] - 1.0 / 3.0).abs() < 1e-12);
+        assert!((sent[5] - 3.0).abs() < 1e-12, "mean of 2, 3, 4");
+    }
+}

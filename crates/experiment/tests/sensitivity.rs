@@ -1,0 +1,100 @@
+//! The error budget and the sensitivity machinery on short protocols.
+
+use experiment::budget::{error_budget, IMPERFECTIONS};
+use experiment::findings::Thresholds;
+use experiment::sensitivity::{self, Level};
+use experiment::sweep::{run_sweep, SweepConfig};
+use experiment::table::Table;
+use sim::{Condition, ControllerKind, Nullspace, PlantKind, TrialConfig};
+use std::sync::Arc;
+
+fn ideal_trial(constrained: bool) -> f64 {
+    let mut c = TrialConfig::new(Condition {
+        weighting: "I".into(),
+        nullspace: Nullspace::OneD,
+        controller: ControllerKind::Standard,
+        constrained,
+        plant: PlantKind::Ideal,
+        seed: 1,
+        replicate: 0,
+    });
+    c.protocol.record_every = 0;
+    c.protocol.revolutions = 2;
+    sim::run_trial(&c, &mut |_| {}).unwrap().summary.rmse_mean
+}
+
+#[test]
+fn the_budget_with_every_imperfection_off_is_the_ideal_plant() {
+    let b = error_budget(1, true, &|| {});
+    assert_eq!(b.rows.len(), 2 * IMPERFECTIONS.len());
+    for (k, none, all) in &b.totals {
+        let (none, all) = (none.unwrap(), all.unwrap());
+        let ideal = ideal_trial(*k);
+        assert!(
+            (none - ideal).abs() < 1e-9 * ideal,
+            "constrained {k}: none {none} vs ideal {ideal}"
+        );
+        assert!(
+            all > 3.0 * none,
+            "the hardware-like plant conflicts: {all} vs {none}"
+        );
+        for row in b.rows.iter().filter(|r| r.constrained == *k) {
+            let (alone, all_but) = (row.alone.unwrap(), row.all_but.unwrap());
+            assert!(
+                alone.is_finite() && all_but.is_finite(),
+                "{}",
+                row.imperfection
+            );
+        }
+    }
+    // Friction alone is a large part of projection's conflict in this plant.
+    let friction = b
+        .rows
+        .iter()
+        .find(|r| !r.constrained && r.imperfection.starts_with("friction"))
+        .unwrap();
+    assert!(friction.alone.unwrap() > 2.0 * b.totals[0].1.unwrap());
+}
+
+#[test]
+fn a_level_reruns_the_sweep_and_reports_every_finding() {
+    let th = Thresholds::default();
+    let cfg = SweepConfig {
+        quick: true,
+        keep_series: false,
+        ..SweepConfig::new(vec![PlantKind::Ideal], 1)
+    };
+    let runs = run_sweep(&cfg, &|| {});
+    let ideal = Table::new(&runs, PlantKind::Ideal);
+    assert_eq!(ideal.len(), 60);
+    let hardware = Table::default();
+    let levels = vec![Level {
+        parameter: "tool length",
+        value: "0.15 m".into(),
+        plants: vec![PlantKind::Ideal],
+        adjust: Arc::new(|c: &mut TrialConfig| c.robot.tool_length = 0.15),
+    }];
+    let rows = sensitivity::run(&levels, (&ideal, &hardware), &th, 1, true, &|| {});
+    // Findings 1–7 on the ideal plant; 7 is undetermined without the hardware table.
+    assert_eq!(rows.len(), 7);
+    assert!(rows
+        .iter()
+        .all(|r| r.parameter == "tool length" && r.plant == "ideal"));
+    assert_eq!(rows[6].verdict, "undetermined");
+    assert!(rows[..6]
+        .iter()
+        .all(|r| r.margin.is_some() && !r.quantity.is_empty()));
+    // The thresholds' sweep needs no simulation and moves verdicts: halving 'small' turns
+    // finding 6's first check (max |W − I| < 1.5 mm) knife-edge or failing somewhere.
+    let t = sensitivity::threshold_rows((&ideal, &ideal), (2.5, 1.0), &th);
+    assert!(t.iter().any(|r| r.parameter.contains("much larger")
+        && r.finding == 8
+        && r.value == "2 × default"
+        && r.verdict == "partly"));
+    assert!(t.iter().any(|r| r.parameter.contains("much larger")
+        && r.value == "0.5 × default"
+        && r.verdict == "holds"));
+    let q = sensitivity::q0_rows(&th);
+    assert_eq!(q.len(), 12);
+    assert!(q.iter().all(|r| r.finding == 8 && r.margin.is_some()));
+}

@@ -452,7 +452,11 @@ fn sensitivity(w: &mut String, r: &ReportInput, rows: &[Row]) {
                 .filter(|x| x.plant == p && x.parameter == par && x.value == val)
                 .collect();
             let cells: Vec<String> = (1..=7)
-                .map(|n| at.iter().find(|x| x.finding == n).map_or("".into(), |x| short(&x.verdict).to_string()))
+                .map(|n| {
+                    at.iter()
+                        .find(|x| x.finding == n)
+                        .map_or("".into(), |x| short(&x.verdict).to_string())
+                })
                 .collect();
             let failed = at.first().map_or(0, |x| x.failed_trials);
             let _ = writeln!(w, "| {par} | {val} | {failed} | {} |", cells.join(" | "));

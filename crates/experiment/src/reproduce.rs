@@ -104,7 +104,9 @@ pub fn reproduce(opts: &Options, tick: &(dyn Fn() + Sync)) -> Result<Outcome, St
         .map(|(plant, t, _, stats)| {
             paper_figures::plant_figures(&opts.out, &runs, t, *plant, stats.first())
         })
-        .chain(rayon::iter::once(paper_figures::figure_9(&opts.out, &planar)))
+        .chain(rayon::iter::once(paper_figures::figure_9(
+            &opts.out, &planar,
+        )))
         .collect::<Result<Vec<()>, String>>()?;
     let failed = failures(&runs);
     let (budget, sens) = if opts.sensitivity {

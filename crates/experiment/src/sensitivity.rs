@@ -241,12 +241,14 @@ pub fn run(
                     .iter()
                     .filter(|r| r.condition.plant == plant && r.error.is_some())
                     .count();
-                out.extend(rows(l.parameter, &l.value, plant.name(), &fs).into_iter().map(
-                    |mut r| {
-                        r.failed_trials = failed;
-                        r
-                    },
-                ));
+                out.extend(
+                    rows(l.parameter, &l.value, plant.name(), &fs)
+                        .into_iter()
+                        .map(|mut r| {
+                            r.failed_trials = failed;
+                            r
+                        }),
+                );
             }
         }
     }

@@ -90,11 +90,18 @@ pub fn write_conditions(path: &Path, runs: &[Run]) -> Result<(), String> {
     done(w, path)
 }
 
-fn scale(analysis: &str) -> (f64, &'static str) {
-    if analysis.contains("unconstrained") {
-        (1e3, "mm")
+/// Whether an analysis or test is of position (unconstrained) rather than force.
+fn is_position(name: &str) -> bool {
+    name.contains("unconstrained")
+}
+
+/// (position, force) cells of a quantity in mm (mm² with `squared`) or N (N²).
+fn split(name: &str, v: f64, squared: bool) -> [String; 2] {
+    if is_position(name) {
+        let k = if squared { 1e6 } else { 1e3 };
+        [(v * k).to_string(), String::new()]
     } else {
-        (1.0, "n")
+        [String::new(), v.to_string()]
     }
 }
 
@@ -108,7 +115,8 @@ pub fn write_anova(path: &Path, stats: &[(String, PlantStats)]) -> Result<(), St
         "effect",
         "df",
         "df_error",
-        "ss_si_units_squared",
+        "ss_position_mm2",
+        "ss_force_n2",
         "f",
         "p",
         "partial_eta_squared",
@@ -121,6 +129,7 @@ pub fn write_anova(path: &Path, stats: &[(String, PlantStats)]) -> Result<(), St
                 (a.factor_b.as_str(), a.table.b),
                 ("interaction", a.table.interaction),
             ] {
+                let [sp, sf] = split(&a.name, x.ss, true);
                 w.write_record([
                     plant.clone(),
                     s.design.name().into(),
@@ -128,7 +137,8 @@ pub fn write_anova(path: &Path, stats: &[(String, PlantStats)]) -> Result<(), St
                     effect.into(),
                     x.df.to_string(),
                     x.df_error.to_string(),
-                    x.ss.to_string(),
+                    sp,
+                    sf,
                     x.f.to_string(),
                     x.p.to_string(),
                     x.partial_eta_squared.to_string(),
@@ -140,17 +150,19 @@ pub fn write_anova(path: &Path, stats: &[(String, PlantStats)]) -> Result<(), St
     done(w, path)
 }
 
-/// Every t test; means and confidence limits in mm (position) or N (force).
+/// Every t test; means and 95 % confidence limits in mm (position) or N (force).
 pub fn write_ttests(path: &Path, stats: &[(String, PlantStats)]) -> Result<(), String> {
     let mut w = writer(path)?;
     w.write_record([
         "plant",
         "design",
         "test",
-        "unit",
-        "mean",
-        "ci95_low",
-        "ci95_high",
+        "mean_position_mm",
+        "ci95_low_position_mm",
+        "ci95_high_position_mm",
+        "mean_force_n",
+        "ci95_low_force_n",
+        "ci95_high_force_n",
         "t",
         "df",
         "p",
@@ -158,15 +170,19 @@ pub fn write_ttests(path: &Path, stats: &[(String, PlantStats)]) -> Result<(), S
     .map_err(e(path))?;
     for (plant, s) in stats {
         for t in &s.ttests {
-            let (k, unit) = scale(&t.name);
+            let [mp, mf] = split(&t.name, t.test.mean, false);
+            let [lp, lf] = split(&t.name, t.test.ci95[0], false);
+            let [hp, hf] = split(&t.name, t.test.ci95[1], false);
             w.write_record([
                 plant.clone(),
                 s.design.name().into(),
                 t.name.clone(),
-                unit.into(),
-                (t.test.mean * k).to_string(),
-                (t.test.ci95[0] * k).to_string(),
-                (t.test.ci95[1] * k).to_string(),
+                mp,
+                lp,
+                hp,
+                mf,
+                lf,
+                hf,
                 t.test.t.to_string(),
                 t.test.df.to_string(),
                 t.test.p.to_string(),
@@ -206,6 +222,7 @@ pub fn write_findings(path: &Path, findings: &[(String, Vec<Finding>)]) -> Resul
         "finding",
         "verdict",
         "check",
+        "unit_si",
         "value_si",
         "op",
         "threshold_si",
@@ -222,6 +239,12 @@ pub fn write_findings(path: &Path, findings: &[(String, Vec<Finding>)]) -> Resul
                     f.number.to_string(),
                     f.verdict.text().into(),
                     c.what.clone(),
+                    match c.unit {
+                        "mm" => "m",
+                        "N" => "N",
+                        _ => "1",
+                    }
+                    .into(),
                     c.value.map_or(String::new(), |v| v.to_string()),
                     format!("{:?}", c.op).to_lowercase(),
                     c.threshold.to_string(),
@@ -234,4 +257,37 @@ pub fn write_findings(path: &Path, findings: &[(String, Vec<Finding>)]) -> Resul
         }
     }
     done(w, path)
+}
+
+/// The error budget, position in mm and force in N.
+pub fn write_budget(path: &Path, b: &crate::budget::Budget) -> Result<(), String> {
+    let mut w = csv::Writer::from_path(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let err = |e: csv::Error| e.to_string();
+    let mut head = vec!["constrained".to_string(), "imperfection".to_string()];
+    for q in ["alone", "all_but", "none", "all"] {
+        head.push(format!("rmse_{q}_position_mm"));
+        head.push(format!("rmse_{q}_force_n"));
+    }
+    w.write_record(&head).map_err(err)?;
+    for row in &b.rows {
+        let tot = b.totals.iter().find(|t| t.0 == row.constrained);
+        let mut rec = vec![row.constrained.to_string(), row.imperfection.clone()];
+        for v in [
+            row.alone,
+            row.all_but,
+            tot.and_then(|t| t.1),
+            tot.and_then(|t| t.2),
+        ] {
+            let v = v.map_or(String::new(), |x| {
+                if row.constrained { x } else { x * 1e3 }.to_string()
+            });
+            if row.constrained {
+                rec.extend([String::new(), v]);
+            } else {
+                rec.extend([v, String::new()]);
+            }
+        }
+        w.write_record(&rec).map_err(err)?;
+    }
+    w.flush().map_err(|e| e.to_string())
 }

@@ -3,7 +3,7 @@
 
 use crate::appendix_a::{self, ModelFrequencies};
 use crate::appendix_b;
-use crate::budget::{self, Budget};
+use crate::budget;
 use crate::findings::{self, Finding, Thresholds};
 use crate::output;
 use crate::paper_figures;
@@ -126,7 +126,7 @@ pub fn reproduce(opts: &Options, tick: &(dyn Fn() + Sync)) -> Result<Outcome, St
         ));
         rows.extend(sensitivity::q0_rows(th));
         sensitivity::write_csv(&opts.out.join("sensitivity.csv"), &rows)?;
-        write_budget(&opts.out.join("budget.csv"), &b)?;
+        output::write_budget(&opts.out.join("budget.csv"), &b)?;
         (Some(b), Some(rows))
     } else {
         (None, None)
@@ -226,41 +226,6 @@ fn write_files(
         serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?,
     )
     .map_err(|e| format!("stats.json: {e}"))
-}
-
-fn write_budget(path: &std::path::Path, b: &Budget) -> Result<(), String> {
-    let mut w = csv::Writer::from_path(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let err = |e: csv::Error| e.to_string();
-    w.write_record([
-        "constrained",
-        "imperfection",
-        "unit",
-        "rmse_alone",
-        "rmse_all_but",
-        "rmse_none",
-        "rmse_all",
-    ])
-    .map_err(err)?;
-    for row in &b.rows {
-        let (k, unit) = if row.constrained {
-            (1.0, "n")
-        } else {
-            (1e3, "mm")
-        };
-        let tot = b.totals.iter().find(|t| t.0 == row.constrained);
-        let f = |x: Option<f64>| x.map_or(String::new(), |v| (v * k).to_string());
-        w.write_record([
-            row.constrained.to_string(),
-            row.imperfection.clone(),
-            unit.into(),
-            f(row.alone),
-            f(row.all_but),
-            f(tot.and_then(|t| t.1)),
-            f(tot.and_then(|t| t.2)),
-        ])
-        .map_err(err)?;
-    }
-    w.flush().map_err(|e| e.to_string())
 }
 
 /// The joint path of W = I, 1D, standard, unconstrained (ideal plant if run), for Appendix A.

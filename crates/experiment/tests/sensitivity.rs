@@ -8,6 +8,18 @@ use experiment::table::Table;
 use sim::{Condition, ControllerKind, Nullspace, PlantKind, TrialConfig};
 use std::sync::Arc;
 
+/// Parses a CSV strictly: `rows` records, each as long as the header.
+fn strict_csv(path: &std::path::Path, rows: usize) {
+    let mut r = csv::ReaderBuilder::new()
+        .flexible(false)
+        .from_path(path)
+        .unwrap();
+    let n = r.headers().unwrap().len();
+    let recs: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
+    assert_eq!(recs.len(), rows, "{}", path.display());
+    assert!(recs.iter().all(|x| x.len() == n));
+}
+
 fn ideal_trial(constrained: bool) -> f64 {
     let mut c = TrialConfig::new(Condition {
         weighting: "I".into(),
@@ -47,6 +59,10 @@ fn the_budget_with_every_imperfection_off_is_the_ideal_plant() {
             );
         }
     }
+    let dir = std::env::temp_dir().join(format!("redundancy-budget-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    experiment::output::write_budget(&dir.join("budget.csv"), &b).unwrap();
+    strict_csv(&dir.join("budget.csv"), 2 * IMPERFECTIONS.len());
     // Friction alone is a large part of projection's conflict in this plant.
     let friction = b
         .rows
@@ -94,6 +110,10 @@ fn a_level_reruns_the_sweep_and_reports_every_finding() {
     assert!(t.iter().any(|r| r.parameter.contains("much larger")
         && r.value == "0.5 × default"
         && r.verdict == "holds"));
+    let dir = std::env::temp_dir().join(format!("redundancy-sens-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    sensitivity::write_csv(&dir.join("sensitivity.csv"), &rows).unwrap();
+    strict_csv(&dir.join("sensitivity.csv"), 7);
     let q = sensitivity::q0_rows(&th);
     assert_eq!(q.len(), 12);
     assert!(q.iter().all(|r| r.finding == 8 && r.margin.is_some()));

@@ -570,12 +570,12 @@ mod tests {
         let mut tau = DVector::zeros(7);
         let before = alloc_counter::allocations();
         let mut sent = [0.0; 6];
-        for k in 0..6 {
+        for (k, slot) in sent.iter_mut().enumerate() {
             q.fill(0.01 * k as f64);
             client.velocity(k, &q, &mut qd);
             tau.fill(k as f64);
             client.send(k, &tau, &mut out);
-            sent[k] = out[0];
+            *slot = out[0];
         }
         assert_eq!(alloc_counter::allocations() - before, 0);
         assert!((qd[3] - 2.0).abs() < 1e-12, "(0.05 − 0.04) / 0.005");

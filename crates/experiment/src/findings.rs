@@ -350,7 +350,7 @@ fn finding_1(t: &Table, th: &Thresholds) -> Finding {
         1,
         "Standard condition, 1D nullspace: superposition causes substantial task conflict (by design), projection removes it.",
         vec![
-            "the 'moderate' joint-space stiffness was chosen to be large enough to cause substantial deviation from the desired end-effector task (more than 10 cm when unconstrained and more than 10 N when constrained) when the impedances were superimposed (i.e. the 0 projector case).",
+            "the 'moderate' joint-space stiffness was chosen to be large enough to cause substantial deviation from the desired end-effector task (more than 10 cm when unconstrained and more than 10 N when constrained) when the impedances were superimposed (i.e. the **0** projector case).",
             "In the 1D nullspace case, the zero projector (impedance superposition) introduced substantial task conflict",
         ],
         "in each constraint condition, W = 0, 1D, standard deviates by more than 10 mm / 10 N at its peak (the paper's numbers; 'cm' read as mm), and its RMSE exceeds that of W = I",
@@ -472,7 +472,7 @@ fn finding_4(t: &Table, th: &Thresholds) -> Finding {
         4,
         "Fast motion: with 1D both approaches deviate; 4D reduces the deviations and nearly eliminates superposition's disadvantage.",
         vec![
-            "With a 1D nullspace, both impedance superposition W−1 = 0 and nullspace projection W = I showed visible deviations from nominal motion when unconstrained (Figure 5, top left) and from nominal force when constrained",
+            "With a 1D nullspace, both impedance superposition W⁻¹ = 0 and nullspace projection W = I showed visible deviations from nominal motion when unconstrained (Figure 5, top left) and from nominal force when constrained",
             "With a 4D nullspace, these deviations were substantially reduced",
             "While impedance superposition was clearly inferior with a 1D nullspace, that disadvantage was nearly eliminated by the 4D nullspace.",
         ],

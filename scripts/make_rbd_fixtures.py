@@ -15,9 +15,12 @@ import numpy as np
 import pinocchio as pin
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+# name: (URDF, the frame whose Jacobian is compared)
 MODELS = {
-    "iiwa7": os.path.join(ROOT, "crates/rbd/models/iiwa7.urdf"),
-    "awkward": os.path.join(ROOT, "crates/rbd/tests/models/awkward.urdf"),
+    "iiwa7": (os.path.join(ROOT, "crates/rbd/models/iiwa7.urdf"), "tool"),
+    "awkward": (os.path.join(ROOT, "crates/rbd/tests/models/awkward.urdf"), "tool"),
+    # A tree with branches named out of file order, visuals, materials, gazebo, transmission.
+    "branched": (os.path.join(ROOT, "crates/rbd/tests/models/branched.urdf"), "l_hand"),
 }
 STATES = 25
 
@@ -30,7 +33,7 @@ def vec(v):
     return [float(x) for x in np.asarray(v).ravel()]
 
 
-def make(name, path, rng):
+def make(name, path, tool_name, rng):
     model = pin.buildModelFromUrdf(path)
     data = model.createData()
     # One angle per degree of freedom; Pinocchio stores a continuous joint as (cos θ, sin θ).
@@ -46,7 +49,7 @@ def make(name, path, rng):
             t = theta[j.idx_v]
             q[j.idx_q : j.idx_q + j.nq] = [t] if j.nq == 1 else [np.cos(t), np.sin(t)]
         return q
-    tool = model.getFrameId("tool")
+    tool = model.getFrameId(tool_name)
     links = [f.name for f in model.frames if f.type == pin.FrameType.BODY]
     states = []
     for _ in range(STATES):
@@ -83,11 +86,18 @@ def make(name, path, rng):
         ddq = pin.aba(model, data, q, v, tau).copy()
         kinetic = pin.computeKineticEnergy(model, data, q, v)
         potential = pin.computePotentialEnergy(model, data, q)
-        lam6 = np.linalg.inv(j_world @ np.linalg.solve(mass, j_world.T))
         jx = j_world[:3]
-        lam3 = np.linalg.inv(jx @ np.linalg.solve(mass, jx.T))
+        # Task inertias only where the task's rows are independent (a tree's hand has 4 DoF).
+        a6 = j_world @ np.linalg.solve(mass, j_world.T)
+        a3 = jx @ np.linalg.solve(mass, jx.T)
+        extra = {}
+        if np.linalg.cond(a6) < 1e10:
+            extra["task_inertia_6d"] = mat(np.linalg.inv(a6))
+        if np.linalg.cond(a3) < 1e10:
+            extra["task_inertia_translation"] = mat(np.linalg.inv(a3))
         states.append(
             {
+                **extra,
                 "q": vec(theta),
                 "v": vec(v),
                 "a": vec(a),
@@ -104,8 +114,6 @@ def make(name, path, rng):
                 "aba": vec(ddq),
                 "kinetic_energy": float(kinetic),
                 "potential_energy": float(potential),
-                "task_inertia_6d": mat(lam6),
-                "task_inertia_translation": mat(lam3),
             }
         )
     return {
@@ -113,6 +121,7 @@ def make(name, path, rng):
         "model": name,
         "urdf": os.path.relpath(path, ROOT),
         "joint_names": [model.names[i] for i in range(1, model.njoints)],
+        "tool": tool_name,
         "states": states,
     }
 
@@ -121,8 +130,8 @@ def main():
     out = os.path.join(ROOT, "fixtures/rbd")
     os.makedirs(out, exist_ok=True)
     rng = np.random.default_rng(20211)
-    for name, path in MODELS.items():
-        fx = make(name, path, rng)
+    for name, (path, tool) in MODELS.items():
+        fx = make(name, path, tool, rng)
         with open(os.path.join(out, f"{name}.json"), "w") as f:
             json.dump(fx, f, indent=1)
         print(f"wrote fixtures/rbd/{name}.json ({len(fx['states'])} states)", file=sys.stderr)

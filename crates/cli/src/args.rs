@@ -24,19 +24,14 @@ pub fn load_model(spec: &str, tool_length: f64) -> Result<Model> {
     }
 }
 
-/// The default frame: `tool` if the model has one, else its last frame.
+/// The default frame: the tip of the model's longest chain ([`rbd::Model::tip_frame`]), said on
+/// stderr when it is not the built-in iiwa7's `tool`.
 pub fn default_frame(model: &Model) -> String {
-    model
-        .frame_id("tool")
-        .map(|_| "tool".to_string())
-        .unwrap_or_else(|_| {
-            model
-                .frames
-                .last()
-                .expect("a model has frames")
-                .name
-                .clone()
-        })
+    let name = model.frames[model.tip_frame()].name.clone();
+    if name != "tool" {
+        eprintln!("note: no --frame given; using \"{name}\", the tip of the longest chain");
+    }
+    name
 }
 
 /// The default configuration: the paper's q0 for the iiwa7, zeros otherwise.
@@ -116,9 +111,13 @@ pub struct RobotArgs {
 }
 
 impl RobotArgs {
-    /// The model these options name.
+    /// The model these options name; the loader's warnings go to stderr.
     pub fn load(&self) -> Result<Model> {
-        load_model(&self.model, self.tool_length)
+        let m = load_model(&self.model, self.tool_length)?;
+        for w in &m.warnings {
+            eprintln!("warning: {w}");
+        }
+        Ok(m)
     }
 }
 

@@ -76,6 +76,8 @@ pub fn run(a: &InspectArgs) -> Result<()> {
     if a.json {
         let out = json!({
             "model": model.name,
+            "joints": model.joints.iter().map(|j| j.name.as_str()).collect::<Vec<_>>(),
+            "warnings": model.warnings,
             "q": q.as_slice(),
             "qd": qd.as_slice(),
             "frame": frame_name,

@@ -92,6 +92,41 @@ fn planar3r_and_urdf_files_load() {
     );
     let (ok, _, err) = run(&["inspect", "--model", path]);
     assert!(ok, "{err}");
+    // A tree: joints named in Pinocchio's order, the default frame said, the warning shown.
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../rbd/tests/models/branched.urdf"
+    );
+    let (ok, out, err) = run(&["inspect", "--model", path, "--json"]);
+    assert!(ok, "{err}");
+    let v: Value = serde_json::from_str(&out).unwrap();
+    let joints: Vec<&str> = v["joints"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|j| j.as_str().unwrap())
+        .collect();
+    assert_eq!(
+        joints,
+        [
+            "torso_lift",
+            "head_pan",
+            "l_shoulder",
+            "l_elbow",
+            "l_wrist",
+            "r_shoulder",
+            "r_elbow"
+        ]
+    );
+    assert_eq!(v["frame"], "l_hand");
+    assert!(
+        err.contains("using \"l_hand\", the tip of the longest chain"),
+        "{err}"
+    );
+    assert!(err.contains("warning:") && err.contains("antenna"), "{err}");
+    assert_eq!(v["warnings"].as_array().unwrap().len(), 1);
+    let (ok, _, err) = run(&["inspect", "--model", "/dev/zero"]);
+    assert!(!ok && err.contains("larger than the limit"), "{err}");
 }
 
 #[test]

@@ -23,6 +23,7 @@ mod model;
 mod rnea;
 pub mod spatial;
 mod urdf;
+pub mod urdf_text;
 
 pub use aba::{aba, aba_from_kinematics};
 pub use crba::{coriolis_matrix, crba, crba_from_kinematics, factor_mass_matrix, minv};

@@ -82,7 +82,8 @@ pub struct Model {
     pub name: String,
     /// Where the model came from (a path or `<built-in NAME>`), used in messages.
     pub source: String,
-    /// Moving joints in topological order: `joints[i].parent < Some(i)`.
+    /// Moving joints in Pinocchio's order: depth first from the root, the children of a link
+    /// sorted by joint name; so `joints[i].parent < Some(i)`.
     pub joints: Vec<Joint>,
     /// Body inertias in body frames (links merged across fixed joints).
     pub inertias: Vec<Inertia>,
@@ -93,6 +94,8 @@ pub struct Model {
     /// Joint armature Iₐ [kg·m² or kg] (reflected rotor inertia), added to the diagonal of M as
     /// Pinocchio's `armature`; zero when loaded from URDF.
     pub armature: Vec<f64>,
+    /// What the loader accepted but a user should know (e.g. a slightly negative inertia).
+    pub warnings: Vec<String>,
 }
 
 impl Model {
@@ -116,6 +119,32 @@ impl Model {
                     .collect::<Vec<_>>()
                     .join(", "),
             })
+    }
+
+    /// The tip of the longest chain: of the bodies with the most revolute joints between them
+    /// and the base, the one with the fewest prismatic joints (so a gripper's fingers do not
+    /// win over its hand), and of the frames on it the last one defined (the most distal
+    /// frame a URDF usually adds: flange, tool0, TCP).
+    pub fn tip_frame(&self) -> usize {
+        let count = |mut b: Option<usize>, ty: JointType| {
+            let mut k = 0;
+            while let Some(i) = b {
+                k += (self.joints[i].joint_type == ty) as usize;
+                b = self.joints[i].parent;
+            }
+            k
+        };
+        let key = |b: Option<usize>| {
+            (
+                count(b, JointType::Revolute),
+                std::cmp::Reverse(count(b, JointType::Prismatic)),
+            )
+        };
+        let body = (0..self.nv()).map(Some).max_by_key(|&b| key(b)).flatten();
+        self.frames
+            .iter()
+            .rposition(|f| f.body == body)
+            .unwrap_or(self.frames.len() - 1)
     }
 
     /// Adds (or, if the name exists, moves) a frame at `placement` in the frame `parent`.

@@ -8,29 +8,42 @@ use nalgebra::{Matrix3, Vector3};
 use std::collections::HashMap;
 use std::path::Path;
 
-/// Loads a URDF file.
+/// Loads a URDF file (at most [`MAX_URDF_BYTES`](crate::urdf_text::MAX_URDF_BYTES)).
 pub fn load_urdf_file(path: impl AsRef<Path>) -> Result<Model, ModelError> {
     let path = path.as_ref();
-    let text = std::fs::read_to_string(path).map_err(|e| ModelError::Io {
-        path: path.display().to_string(),
-        message: e.to_string(),
-    })?;
+    let text = crate::urdf_text::read_bounded(path)?;
     load_urdf_str(&text, &path.display().to_string())
 }
 
-/// Builds a model from URDF text; `source` names it in error messages.
+/// Builds a model from URDF text; `source` names it in error messages. Visual, collision,
+/// material, gazebo and transmission elements are ignored (they change neither kinematics nor
+/// dynamics); the nesting is bounded.
 pub fn load_urdf_str(text: &str, source: &str) -> Result<Model, ModelError> {
-    let robot = urdf_rs::read_from_string(text).map_err(|e| ModelError::Malformed {
+    let stripped = crate::urdf_text::strip(text, source)?;
+    let robot = urdf_rs::read_from_string(&stripped).map_err(|e| ModelError::Malformed {
         file: source.to_string(),
         message: e.to_string(),
     })?;
-    Builder { text, source }.build(&robot)
+    Builder {
+        text,
+        source,
+        warnings: Default::default(),
+    }
+    .build(&robot)
 }
 
 struct Builder<'a> {
     text: &'a str,
     source: &'a str,
+    warnings: std::cell::RefCell<Vec<String>>,
 }
+
+/// A negative inertia eigenvalue is refused only beyond this share of the tensor's largest
+/// entry and beyond [`INERTIA_ABS_TOL`]; smaller ones (rounding in exported CAD values) load
+/// with a warning, as Pinocchio loads them.
+pub const INERTIA_REL_TOL: f64 = 0.1;
+/// [kg·m²].
+pub const INERTIA_ABS_TOL: f64 = 1e-6;
 
 impl Builder<'_> {
     fn at(&self, tag: &str, name: &str) -> Box<Location> {
@@ -86,11 +99,19 @@ impl Builder<'_> {
         );
         let eig = tensor.symmetric_eigenvalues();
         let scale = tensor.abs().max().max(1e-12);
-        if eig.min() < -1e-9 * scale {
+        let lowest = eig.min();
+        if lowest < -(INERTIA_REL_TOL * scale).max(INERTIA_ABS_TOL) {
             return Err(ModelError::InertiaNotPsd {
                 at: self.at("link", name),
                 eigenvalues: [eig[0], eig[1], eig[2]],
             });
+        }
+        if lowest < -1e-9 * scale {
+            self.warnings.borrow_mut().push(format!(
+                "{}: inertia eigenvalue {lowest:.3e} kg·m² is negative ({:.1e} of the tensor's scale): loaded as given",
+                self.at("link", name),
+                -lowest / scale
+            ));
         }
         let origin = self.pose("link", name, "inertial origin", &i.origin)?;
         Ok(Inertia {
@@ -190,6 +211,11 @@ impl Builder<'_> {
             parent_joint[c] = Some(ji);
             children[p].push(ji);
         }
+        // Pinocchio's order: depth first, the children of a link by joint name (urdfdom keeps its
+        // joints in a name-sorted map).
+        for c in children.iter_mut() {
+            c.sort_by(|a, b| robot.joints[*a].name.cmp(&robot.joints[*b].name));
+        }
         let roots: Vec<usize> = (0..robot.links.len())
             .filter(|&i| parent_joint[i].is_none())
             .collect();
@@ -212,9 +238,10 @@ impl Builder<'_> {
             frames: Vec::new(),
             gravity: Vector3::new(0.0, 0.0, -9.81),
             armature: Vec::new(),
+            warnings: Vec::new(),
         };
         let mut visited = vec![false; robot.links.len()];
-        // Depth-first, children in file order, bodies numbered when reached: parents come first.
+        // Depth-first, children by joint name, bodies numbered when reached: parents first.
         // Each entry: (link, joint it hangs from, parent body, placement in the parent body).
         let mut stack: Vec<(usize, Option<usize>, Option<usize>, Pose)> =
             vec![(root, None, None, Pose::identity())];
@@ -266,6 +293,7 @@ impl Builder<'_> {
         if model.joints.is_empty() {
             return Err(ModelError::NoJoints { file });
         }
+        model.warnings = self.warnings.take();
         Ok(model)
     }
 

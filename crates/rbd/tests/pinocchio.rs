@@ -55,7 +55,7 @@ fn check(model: &Model, name: &str) {
         .collect();
     let ours: Vec<&str> = model.joints.iter().map(|j| j.name.as_str()).collect();
     assert_eq!(names, ours, "joint order");
-    let tool = model.frame_id("tool").unwrap();
+    let tool = model.frame_id(fx["tool"].as_str().unwrap()).unwrap();
     let states = fx["states"].as_array().unwrap();
     assert!(states.len() >= 20);
     for (s, st) in states.iter().enumerate() {
@@ -113,6 +113,10 @@ fn check(model: &Model, name: &str) {
             (Directions::ALL, "task_inertia_6d"),
             (Directions::TRANSLATION, "task_inertia_translation"),
         ] {
+            // Absent where the task's rows are dependent (a tree's hand).
+            if st.get(key).is_none() {
+                continue;
+            }
             // Λ inverts J M⁻¹ Jᵀ: both sides lose digits in proportion to its condition number.
             let lam = task_inertia(&mut data, &j_base, dirs)
                 .unwrap()
@@ -175,6 +179,22 @@ fn check(model: &Model, name: &str) {
 #[test]
 fn iiwa7_agrees_with_pinocchio() {
     check(&builtin::iiwa7(builtin::DEFAULT_TOOL_LENGTH), "iiwa7");
+}
+
+#[test]
+fn a_branched_tree_loads_as_pinocchio_loads_it() {
+    // Joints in Pinocchio's order (depth first, children by name), although the file lists the
+    // right arm first; visuals, materials (one with an empty texture), gazebo and transmission
+    // elements ignored; a tiny negative antenna inertia loaded with a warning.
+    let path = format!("{}/tests/models/branched.urdf", env!("CARGO_MANIFEST_DIR"));
+    let model = load_urdf_file(path).unwrap();
+    assert_eq!(model.warnings.len(), 1, "{:?}", model.warnings);
+    assert!(
+        model.warnings[0].contains("antenna"),
+        "{:?}",
+        model.warnings
+    );
+    check(&model, "branched");
 }
 
 #[test]

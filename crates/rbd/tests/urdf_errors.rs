@@ -165,3 +165,53 @@ fn fixed_links_merge_into_their_parent() {
     assert_eq!(f.body, Some(6));
     assert!((f.placement.translation.z - 0.095).abs() < 1e-15);
 }
+
+#[test]
+fn reading_is_bounded_in_size_and_depth() {
+    // An endless file is refused after the size limit, not read into memory without end.
+    let e = load_urdf_file("/dev/zero").unwrap_err().to_string();
+    assert!(
+        e.contains("/dev/zero") && e.contains("larger than the limit of 64 MiB"),
+        "{e}"
+    );
+    // 100 000 nested elements: refused at the depth limit, no stack overflow.
+    let deep = format!(
+        "<robot name=\"t\">{}{}</robot>",
+        "<a>".repeat(100_000),
+        "</a>".repeat(100_000)
+    );
+    let e = err(&deep);
+    assert!(
+        e.contains("nested deeper than the limit of 64") && e.contains("line 1"),
+        "{e}"
+    );
+    let e = err("<robot name=\"t\">\n<link name=\"a\">\n</robot>");
+    assert!(e.contains("line 3"), "where the XML breaks: {e}");
+}
+
+#[test]
+fn elements_that_change_nothing_never_stop_a_load() {
+    let extra = r#"<link name="b"><visual><geometry><mesh filename="package://x/y.dae"/></geometry>
+      <material name="m"><texture/></material></visual><collision><geometry><sphere/></geometry></collision></link>
+      <joint name="f" type="fixed"><parent link="a"/><child link="b"/></joint>
+      <gazebo><plugin name="p" filename="libp.so"><weird/></plugin></gazebo>
+      <transmission name="t"><type>x</type></transmission>"#;
+    let m = load_urdf_str(&arm("revolute", extra, "1", INERTIA, "0 0 0.1"), "ok.urdf").unwrap();
+    assert_eq!(m.nv(), 1);
+    assert!(m.frame_id("b").is_ok());
+}
+
+#[test]
+fn a_slightly_negative_inertia_loads_with_a_warning_a_clearly_negative_one_does_not() {
+    let tiny = r#"ixx="1e-4" ixy="1.0000001e-4" ixz="0" iyy="1e-4" iyz="0" izz="1e-4""#;
+    let m = load_urdf_str(&arm("revolute", "", "1", tiny, "0 0 0.1"), "cad.urdf").unwrap();
+    assert_eq!(m.warnings.len(), 1);
+    assert!(
+        m.warnings[0].contains("link \"a\"") && m.warnings[0].contains("negative"),
+        "{:?}",
+        m.warnings
+    );
+    let bad = r#"ixx="1" ixy="3" ixz="0" iyy="1" iyz="0" izz="1""#;
+    let e = err(&arm("revolute", "", "1", bad, "0 0 0.1"));
+    assert!(e.contains("not positive semi-definite"), "{e}");
+}

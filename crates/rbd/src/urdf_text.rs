@@ -1,0 +1,102 @@
+//! Reading URDF text safely before it is parsed: bounded size and nesting, and without the
+//! elements that do not change kinematics or dynamics (visual, collision, material, gazebo,
+//! transmission), so that a published URDF whose rendering or simulator extensions our parser
+//! does not know still loads, as it does in Pinocchio.
+
+use crate::error::ModelError;
+use quick_xml::events::Event;
+use quick_xml::{Reader, Writer};
+use std::io::Read;
+use std::path::Path;
+
+/// The largest URDF file read [bytes]: 64 MiB (published robots are well under 5 MiB).
+pub const MAX_URDF_BYTES: u64 = 64 << 20;
+/// The deepest element nesting accepted (a URDF needs 4 or 5 levels).
+pub const MAX_URDF_DEPTH: usize = 64;
+/// Elements dropped before parsing, with everything inside them.
+pub const IGNORED_ELEMENTS: [&str; 5] =
+    ["visual", "collision", "material", "gazebo", "transmission"];
+
+/// The text of a URDF file, refused beyond [`MAX_URDF_BYTES`] before it is all read.
+pub fn read_bounded(path: &Path) -> Result<String, ModelError> {
+    let io = |message: String| ModelError::Io {
+        path: path.display().to_string(),
+        message,
+    };
+    let file = std::fs::File::open(path).map_err(|e| io(e.to_string()))?;
+    let mut bytes = Vec::new();
+    file.take(MAX_URDF_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| io(e.to_string()))?;
+    if bytes.len() as u64 > MAX_URDF_BYTES {
+        return Err(io(format!(
+            "larger than the limit of {} MiB for a URDF file",
+            MAX_URDF_BYTES >> 20
+        )));
+    }
+    String::from_utf8(bytes).map_err(|e| io(format!("not UTF-8 text: {e}")))
+}
+
+/// The text without the [`IGNORED_ELEMENTS`], after checking the XML is well formed and no
+/// deeper than [`MAX_URDF_DEPTH`].
+pub fn strip(text: &str, source: &str) -> Result<String, ModelError> {
+    let malformed = |pos: u64, message: String| ModelError::Malformed {
+        file: source.to_string(),
+        message: format!("line {}: {message}", line_at(text, pos as usize)),
+    };
+    let mut reader = Reader::from_str(text);
+    let mut writer = Writer::new(Vec::with_capacity(text.len()));
+    let (mut depth, mut skipping) = (0usize, None::<usize>);
+    loop {
+        let pos = reader.buffer_position();
+        let event = reader
+            .read_event()
+            .map_err(|e| malformed(pos, e.to_string()))?;
+        let ignored = |name: &[u8]| IGNORED_ELEMENTS.iter().any(|t| t.as_bytes() == name);
+        match &event {
+            Event::Eof => break,
+            Event::Start(e) => {
+                depth += 1;
+                if depth > MAX_URDF_DEPTH {
+                    return Err(malformed(
+                        pos,
+                        format!("elements nested deeper than the limit of {MAX_URDF_DEPTH}"),
+                    ));
+                }
+                if skipping.is_none() && ignored(e.name().as_ref()) {
+                    skipping = Some(depth);
+                }
+            }
+            Event::End(_) => {
+                let closes = skipping == Some(depth);
+                depth = depth.saturating_sub(1);
+                if closes {
+                    skipping = None;
+                    continue;
+                }
+            }
+            Event::Empty(e) if skipping.is_none() && ignored(e.name().as_ref()) => continue,
+            _ => {}
+        }
+        if skipping.is_none() {
+            writer
+                .write_event(event)
+                .map_err(|e| malformed(pos, e.to_string()))?;
+        }
+    }
+    if depth != 0 {
+        return Err(malformed(
+            text.len() as u64,
+            "the document ends inside an element".into(),
+        ));
+    }
+    String::from_utf8(writer.into_inner()).map_err(|e| malformed(0, e.to_string()))
+}
+
+fn line_at(text: &str, byte: usize) -> usize {
+    text.as_bytes()[..byte.min(text.len())]
+        .iter()
+        .filter(|b| **b == b'\n')
+        .count()
+        + 1
+}

@@ -1,0 +1,41 @@
+//! The default task frame: the tip of the longest chain.
+
+use rbd::{builtin, load_urdf_str};
+
+#[test]
+fn the_tip_is_the_end_of_the_longest_revolute_chain() {
+    let name = |m: &rbd::Model| m.frames[m.tip_frame()].name.clone();
+    assert_eq!(name(&builtin::iiwa7(0.06)), "tool");
+    assert_eq!(name(&builtin::iiwa7_explicit(0.06)), "tool");
+    assert_eq!(name(&builtin::planar3r()), "tip");
+    // A gripper: two prismatic fingers hang from the hand; the hand's last frame is the tip,
+    // not a finger, and a fixed TCP frame on the hand wins over the hand itself.
+    let link = |n: &str| {
+        format!(
+            r#"<link name="{n}"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>"#
+        )
+    };
+    let joint = |n: &str, p: &str, c: &str, t: &str| {
+        format!(
+            r#"<joint name="{n}" type="{t}"><parent link="{p}"/><child link="{c}"/><origin xyz="0 0 0.1"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>"#
+        )
+    };
+    let text = format!(
+        "<robot name=\"g\">{}{}{}{}{}{}{}{}{}{}{}{}</robot>",
+        link("base"),
+        link("l1"),
+        joint("j1", "base", "l1", "revolute"),
+        link("hand"),
+        joint("j2", "l1", "hand", "revolute"),
+        link("tcp"),
+        joint("tcp_joint", "hand", "tcp", "fixed"),
+        link("finger_a"),
+        joint("fa", "hand", "finger_a", "prismatic"),
+        link("finger_b"),
+        joint("fb", "hand", "finger_b", "prismatic"),
+        "",
+    );
+    let m = load_urdf_str(&text, "gripper.urdf").unwrap();
+    assert_eq!(m.nv(), 4);
+    assert_eq!(name(&m), "tcp");
+}

@@ -34,7 +34,7 @@ pub fn default_frame(model: &Model) -> String {
     name
 }
 
-/// The default configuration: the paper's q0 for the iiwa7, zeros otherwise.
+/// The default configuration: the model's home (the paper's q₀ for the built-in iiwa7 models).
 pub fn default_q(model: &Model) -> DVector<f64> {
     control::default_rest(model)
 }
@@ -125,7 +125,7 @@ impl RobotArgs {
 #[derive(Args, Debug)]
 pub struct StateArgs {
     /// Joint positions, comma-separated, degrees (metres for prismatic joints). Default: the
-    /// paper's q0 for the iiwa7, zeros otherwise.
+    /// model's home configuration (the paper's q₀ for the built-in iiwa7 models).
     #[arg(long, allow_hyphen_values = true)]
     pub q: Option<String>,
     /// Joint velocities, comma-separated, deg/s (m/s for prismatic joints). Default: zeros.

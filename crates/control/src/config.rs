@@ -67,7 +67,7 @@ pub struct JointConfig {
     /// ζ with m from the diagonal of M(q₀).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub damping_ratio: Option<f64>,
-    /// Rest pose q₀ [deg]; default the paper's q₀ for the iiwa7, zeros otherwise.
+    /// Rest pose q₀ [deg]; default the model's home configuration.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rest_deg: Option<Vec<f64>>,
 }
@@ -468,13 +468,9 @@ impl ControllerConfig {
     }
 }
 
-/// The rest pose used when the config gives none: the paper's q₀ for the iiwa7, else zeros.
+/// The rest pose used when the config gives none: the model's home configuration.
 pub fn default_rest(model: &Model) -> DVector<f64> {
-    if (model.name == "iiwa7" || model.name == "iiwa7-explicit") && model.nv() == 7 {
-        rbd::builtin::iiwa7_q0()
-    } else {
-        DVector::zeros(model.nv())
-    }
+    DVector::from_fn(model.nv(), |j, _| model.home.get(j).copied().unwrap_or(0.0))
 }
 
 fn finite(field: &str, v: &[f64], n: usize) -> Result<Vec<f64>, ConfigError> {

@@ -20,7 +20,7 @@ pub const DEFAULT_TOOL_LENGTH: f64 = 0.06;
 pub const IIWA7_Q0_DEG: [f64; 7] = [-56.16, -47.4, 87.7, 83.2, -42.1, -71.9, 28.8];
 
 /// The KUKA LBR iiwa 7 R800 with its `tool` frame `tool_length` metres beyond the flange along
-/// the flange's z axis.
+/// the flange's z axis; its home is the paper's q₀.
 pub fn iiwa7(tool_length: f64) -> Model {
     with_tool(
         load_urdf_str(IIWA7_URDF, "<built-in iiwa7>").expect("built-in iiwa7 URDF is valid"),
@@ -58,6 +58,7 @@ fn with_tool(mut m: Model, tool_length: f64) -> Model {
     };
     m.add_frame("tool", "flange", tool)
         .expect("the iiwa7 URDF has a flange frame");
+    m.home = iiwa7_q0().iter().copied().collect();
     m
 }
 

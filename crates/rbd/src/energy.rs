@@ -112,3 +112,52 @@ pub fn task_inertia<'d>(
     cholesky_inverse(&data.task_cholesky, m, &mut data.task_inertia);
     Ok(data.task_inertia.view((0, 0), (m, m)))
 }
+
+/// An upper bound on the largest eigenvalue of M(q) over every configuration:
+/// λ_max(M) ≤ tr M = Σⱼ Mⱼⱼ, and Mⱼⱼ ≤ Iₐ,ⱼ + Σ_{b in j's subtree} (m_b r_jb² + tr I_b) for a
+/// revolute joint j (r_jb bounds the distance of b's centre of mass from j's axis by the
+/// lengths along the chain and the prismatic travels), Iₐ,ⱼ + Σ m_b for a prismatic one.
+/// Infinite when a prismatic joint on the way has no finite travel. A cheap kinetic-energy
+/// test: T = ½ q̇ᵀ M q̇ ≤ ½ bound |q̇|².
+pub fn inertia_bound(model: &Model) -> f64 {
+    let n = model.nv();
+    let travel = |i: usize| {
+        let j = &model.joints[i];
+        match j.joint_type {
+            crate::model::JointType::Prismatic => j.limits.lower.abs().max(j.limits.upper.abs()),
+            crate::model::JointType::Revolute => 0.0,
+        }
+    };
+    let mut total = 0.0;
+    for j in 0..n {
+        let mut diag = model.armature.get(j).copied().unwrap_or(0.0);
+        for b in j..n {
+            // Is b in j's subtree? Walk up from b, summing the lengths on the way.
+            let (mut i, mut reach, mut inside) = (b, 0.0, false);
+            loop {
+                if i == j {
+                    inside = true;
+                    break;
+                }
+                reach += model.joints[i].placement.translation.norm() + travel(i);
+                match model.joints[i].parent {
+                    Some(p) if p >= j => i = p,
+                    _ => break,
+                }
+            }
+            if !inside {
+                continue;
+            }
+            let inertia = &model.inertias[b];
+            diag += match model.joints[j].joint_type {
+                crate::model::JointType::Prismatic => inertia.mass,
+                crate::model::JointType::Revolute => {
+                    let r = reach + inertia.com.norm();
+                    inertia.mass * r * r + inertia.inertia_com.trace()
+                }
+            };
+        }
+        total += diag;
+    }
+    total
+}

@@ -28,7 +28,7 @@ pub mod urdf_text;
 pub use aba::{aba, aba_from_kinematics};
 pub use crba::{coriolis_matrix, crba, crba_from_kinematics, factor_mass_matrix, minv};
 pub use data::Data;
-pub use energy::{kinetic_energy, potential_energy, task_inertia, Directions};
+pub use energy::{inertia_bound, kinetic_energy, potential_energy, task_inertia, Directions};
 pub use error::{Location, ModelError};
 pub use kinematics::{
     body_velocities, compute_frame_jacobian, forward_kinematics, frame_jacobian, frame_jdot_qdot,

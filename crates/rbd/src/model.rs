@@ -96,6 +96,9 @@ pub struct Model {
     pub armature: Vec<f64>,
     /// What the loader accepted but a user should know (e.g. a slightly negative inertia).
     pub warnings: Vec<String>,
+    /// The configuration the model's maker calls home [rad or m] (Pinocchio keeps it among
+    /// its reference configurations): zeros from a URDF; a built-in model may set its own.
+    pub home: Vec<f64>,
 }
 
 impl Model {

@@ -239,6 +239,7 @@ impl Builder<'_> {
             gravity: Vector3::new(0.0, 0.0, -9.81),
             armature: Vec::new(),
             warnings: Vec::new(),
+            home: Vec::new(),
         };
         let mut visited = vec![false; robot.links.len()];
         // Depth-first, children by joint name, bodies numbered when reached: parents first.
@@ -290,6 +291,7 @@ impl Builder<'_> {
             });
         }
         model.armature = vec![0.0; model.joints.len()];
+        model.home = vec![0.0; model.joints.len()];
         if model.joints.is_empty() {
             return Err(ModelError::NoJoints { file });
         }

@@ -39,3 +39,46 @@ fn the_tip_is_the_end_of_the_longest_revolute_chain() {
     assert_eq!(m.nv(), 4);
     assert_eq!(name(&m), "tcp");
 }
+
+#[test]
+fn the_inertia_bound_holds_everywhere_and_is_not_loose_by_orders() {
+    let dir = env!("CARGO_MANIFEST_DIR");
+    let models = [
+        builtin::iiwa7(0.06),
+        builtin::iiwa7_explicit(0.06),
+        builtin::planar3r(),
+        rbd::load_urdf_file(format!("{dir}/tests/models/branched.urdf")).unwrap(),
+        rbd::load_urdf_file(format!("{dir}/tests/models/awkward.urdf")).unwrap(),
+    ];
+    for model in models {
+        let bound = rbd::inertia_bound(&model);
+        assert!(bound.is_finite(), "{}", model.name);
+        let mut data = rbd::Data::new(&model);
+        let mut worst: f64 = 0.0;
+        let mut seed = 12345u64;
+        for _ in 0..300 {
+            let q = nalgebra::DVector::from_fn(model.nv(), |j, _| {
+                seed = seed
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                let u = (seed >> 11) as f64 / (1u64 << 53) as f64;
+                let l = &model.joints[j].limits;
+                let (lo, hi) = (l.lower.max(-3.1), l.upper.min(3.1));
+                lo + (hi - lo) * u
+            });
+            let m = rbd::crba(&model, &mut data, &q).clone();
+            let top = m.symmetric_eigenvalues().max();
+            assert!(
+                top <= bound,
+                "{}: λmax {top} above the bound {bound}",
+                model.name
+            );
+            worst = worst.max(top);
+        }
+        assert!(
+            bound < 100.0 * worst,
+            "{}: bound {bound} vs λmax {worst}",
+            model.name
+        );
+    }
+}

@@ -49,6 +49,8 @@ pub struct Simulator {
     pub dt: f64,
     /// Bound on the arm's kinetic energy before the run is declared diverged [J].
     pub max_kinetic_energy: f64,
+    /// An upper bound on λ_max(M(q)) over all q, from the true model ([`rbd::inertia_bound`]).
+    inertia_bound: f64,
     /// Time [s].
     pub t: f64,
     /// True joint positions.
@@ -100,6 +102,7 @@ impl Simulator {
             frame,
             dt,
             max_kinetic_energy: 1e3,
+            inertia_bound: rbd::inertia_bound(&plant.model),
             t: 0.0,
             q: q.clone(),
             qd: z(),
@@ -291,9 +294,9 @@ impl Simulator {
                 });
             }
         }
-        // ½ q̇ᵀ M q̇ bounded by ½ λ_max |q̇|²: a cheap test first, the exact energy only if needed.
+        // ½ q̇ᵀ M q̇ ≤ ½ λ_max |q̇|²: a cheap test first, the exact energy only if needed.
         let v2 = self.qd.norm_squared();
-        if v2 * 10.0 > self.max_kinetic_energy {
+        if 0.5 * self.inertia_bound * v2 > self.max_kinetic_energy {
             let m = &self.plant.model;
             let energy = rbd::kinetic_energy(m, &mut self.data, &self.q, &self.qd);
             if energy > self.max_kinetic_energy {

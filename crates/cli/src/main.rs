@@ -3,6 +3,7 @@
 
 mod args;
 mod inspect;
+mod nullspace;
 mod reproduce;
 mod run;
 mod torque;
@@ -31,6 +32,9 @@ enum Command {
     /// The main job: every condition of Table III for each plant, the paper's statistics,
     /// figures and a report with computed verdicts.
     Reproduce(reproduce::ReproduceArgs),
+    /// The paper's open question: superposition against projection as the nullspace grows,
+    /// on planar chains of 3–30 joints and the iiwa7.
+    NullspaceDimension(nullspace::NullspaceArgs),
 }
 
 fn main() {
@@ -47,6 +51,7 @@ fn main() {
         Command::Torque(a) => torque::run(a),
         Command::Run(a) => run::run(a),
         Command::Reproduce(a) => reproduce::run(a),
+        Command::NullspaceDimension(a) => nullspace::run(a),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

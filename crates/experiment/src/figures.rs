@@ -306,14 +306,7 @@ fn lines<DB: DrawingBackend>(
         let c = COLORS[l.color % COLORS.len()];
         let style = ShapeStyle::from(&c).stroke_width(2);
         if l.dashed {
-            // Dashes: every other short segment.
-            chart.draw_series(
-                l.points
-                    .windows(2)
-                    .enumerate()
-                    .filter(|(i, _)| i % 2 == 0)
-                    .map(|(_, w)| PathElement::new(vec![w[0], w[1]], style)),
-            )?;
+            chart.draw_series(DashedLineSeries::new(l.points.iter().copied(), 9, 6, style))?;
         } else {
             chart.draw_series(LineSeries::new(l.points.iter().copied(), style))?;
         }

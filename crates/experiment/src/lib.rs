@@ -10,6 +10,7 @@ pub mod appendix_b;
 pub mod budget;
 pub mod figures;
 pub mod findings;
+pub mod nullspace_dimension;
 pub mod output;
 pub mod paper_figures;
 pub mod report;

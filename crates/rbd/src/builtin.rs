@@ -71,6 +71,43 @@ pub fn planar3r() -> Model {
     m
 }
 
+/// URDF text of a planar chain of `n` revolute joints about z: equal thin rods of total length
+/// `length` and total mass `mass` (each m/n, l/n, inertia (m/n)(l/n)²/12 about its centre),
+/// frame `tip` at the end; Appendix B's arm is `planar_chain_urdf(3, 1.0, 1.0)`.
+pub fn planar_chain_urdf(n: usize, length: f64, mass: f64) -> String {
+    let (l, m) = (length / n as f64, mass / n as f64);
+    let i = m * l * l / 12.0;
+    let mut s = format!("<robot name=\"planar{n}\">\n  <link name=\"base\"/>\n");
+    for k in 1..=n {
+        let parent = if k == 1 {
+            "base".to_string()
+        } else {
+            format!("link{}", k - 1)
+        };
+        let offset = if k == 1 { 0.0 } else { l };
+        s += &format!(
+            "  <link name=\"link{k}\"><inertial><origin xyz=\"{:?} 0 0\"/><mass value=\"{m:?}\"/><inertia ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"{i:?}\" iyz=\"0\" izz=\"{i:?}\"/></inertial></link>\n",
+            l / 2.0
+        );
+        s += &format!(
+            "  <joint name=\"joint{k}\" type=\"continuous\"><parent link=\"{parent}\"/><child link=\"link{k}\"/><origin xyz=\"{offset:?} 0 0\"/><axis xyz=\"0 0 1\"/></joint>\n"
+        );
+    }
+    s += &format!("  <link name=\"tip\"/>\n  <joint name=\"tip_joint\" type=\"fixed\"><parent link=\"link{n}\"/><child link=\"tip\"/><origin xyz=\"{l:?} 0 0\"/></joint>\n</robot>\n");
+    s
+}
+
+/// The planar chain of [`planar_chain_urdf`] as a model, in a horizontal plane (no gravity).
+pub fn planar_chain(n: usize, length: f64, mass: f64) -> Model {
+    let mut m = load_urdf_str(
+        &planar_chain_urdf(n, length, mass),
+        "<built-in planar chain>",
+    )
+    .expect("generated planar chain URDF is valid");
+    m.gravity = Vector3::zeros();
+    m
+}
+
 /// The iiwa7's q0 in radians.
 pub fn iiwa7_q0() -> nalgebra::DVector<f64> {
     nalgebra::DVector::from_iterator(7, IIWA7_Q0_DEG.iter().map(|d| d.to_radians()))

@@ -202,3 +202,39 @@ fn awkward_arm_agrees_with_pinocchio() {
     let path = format!("{}/tests/models/awkward.urdf", env!("CARGO_MANIFEST_DIR"));
     check(&load_urdf_file(path).unwrap(), "awkward");
 }
+
+#[test]
+fn generated_planar_chains_agree_with_pinocchio() {
+    let fx = fixture("planar_chains");
+    for chain in fx["chains"].as_array().unwrap() {
+        let n = chain["n"].as_u64().unwrap() as usize;
+        let model = builtin::planar_chain(n, 1.0, 1.0);
+        assert_eq!(model.nv(), n);
+        let mut data = Data::new(&model);
+        let tip = model.frame_id("tip").unwrap();
+        for (s, st) in chain["states"].as_array().unwrap().iter().enumerate() {
+            let (q, v, a) = (vector(&st["q"]), vector(&st["v"]), vector(&st["a"]));
+            let p = frame_pose_at(&model, tip, &q).translation;
+            close(
+                &format!("n = {n}: tip"),
+                s,
+                p.as_slice(),
+                vector(&st["tip"]).as_slice(),
+            );
+            crba(&model, &mut data, &q);
+            close_m(
+                &format!("n = {n}: M"),
+                s,
+                &data.mass_matrix,
+                &matrix(&st["mass_matrix"]),
+            );
+            let tau = rnea(&model, &mut data, &q, &v, &a).clone();
+            close(
+                &format!("n = {n}: RNEA"),
+                s,
+                tau.as_slice(),
+                vector(&st["rnea"]).as_slice(),
+            );
+        }
+    }
+}

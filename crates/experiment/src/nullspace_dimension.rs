@@ -1,0 +1,682 @@
+//! The paper's open question: does a larger nullspace make plain impedance superposition as good
+//! as projection, and how does that scale with the number of joints?
+//!
+//! Quasi-static, as the paper's standard condition and Appendix B are: the arm follows a slowly
+//! moving target through static equilibria of τ_task(q) + P τ_q(q) = 0 (no gravity; on the iiwa7
+//! gravity is compensated exactly), solved by Newton continuation along one revolution of a
+//! 0.1 m circle about the end-effector's position at the rest pose. P is the identity
+//! (superposition), an exact nullspace projector (at equilibrium N τ_q = 0 for every W, so W = I
+//! and W = M coincide quasi-statically: they differ only in the dynamics), or franka_ros's
+//! always-damped pseudo-inverse N_λ = I − Jᵀ (J Jᵀ + λ² I)⁻¹ J, λ = 0.2. Measures: the task's
+//! RMSE in the controlled translational directions, the joint impedance's own error, and the
+//! energy the joint impedance pushes through the task, ∫ |P_conf| dt with
+//! P_conf = ẋᵀ Λ J M⁻¹ τ₂ (Dietrich et al., RA-L 2017; `shared/notes/conflict-power.md`), τ₂
+//! the joint level's torque as applied, ẋ the task velocity along the path.
+
+use crate::figures::{self, Line, LinePanel, Panel};
+use control::{JointImpedance, Target, TaskImpedance};
+use nalgebra::{DMatrix, DVector, Vector3, Vector6};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
+use rbd::{Directions, Model, Reference};
+use serde::Serialize;
+use std::path::Path;
+
+/// The damping λ of franka_ros's `cartesian_impedance_example_controller` pseudo-inverse.
+pub const FRANKA_LAMBDA: f64 = 0.2;
+/// The paper's 'small' position difference (§III-E) [m].
+pub const SMALL_M: f64 = 1.5e-3;
+/// Samples per revolution.
+const SAMPLES: usize = 120;
+/// The circle's radius [m] and the nominal period of a revolution [s] (for P_conf; the
+/// integrated energy of a quasi-static path does not depend on it).
+const RADIUS: f64 = 0.1;
+const PERIOD: f64 = 13.0;
+
+/// How the joint impedance is composed with the task.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub enum Method {
+    /// W⁻¹ = 0: τ = τ_task + τ_q.
+    Superposition,
+    /// Any exact projector (W = I, M, …): τ = τ_task + N τ_q.
+    Projection,
+    /// franka_ros: τ = τ_task + N_λ τ_q.
+    DampedPseudoInverse,
+}
+
+impl Method {
+    /// All three.
+    pub const ALL: [Method; 3] = [
+        Method::Superposition,
+        Method::Projection,
+        Method::DampedPseudoInverse,
+    ];
+
+    /// As text.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Method::Superposition => "superposition",
+            Method::Projection => "projection (any W)",
+            Method::DampedPseudoInverse => "damped pseudo-inverse (λ = 0.2)",
+        }
+    }
+}
+
+/// One arm and task of the study.
+#[derive(Clone, Debug)]
+pub struct Case {
+    /// Arm family, e.g. `planar, 2D task` or `iiwa7`.
+    pub family: String,
+    /// Joints.
+    pub n: usize,
+    /// Controlled rows of the 6-row Jacobian.
+    pub rows: Vec<usize>,
+    /// Rest pose index.
+    pub pose: usize,
+    /// Scale of the joint stiffness.
+    pub kq_scale: f64,
+}
+
+/// One row of `nullspace.csv`.
+#[derive(Clone, Debug, Serialize)]
+pub struct Row {
+    /// Arm family.
+    pub family: String,
+    /// Joints.
+    pub n: usize,
+    /// Task dimension.
+    pub task_dims: usize,
+    /// n − task dimension.
+    pub nullspace_dim: usize,
+    /// Method.
+    pub method: &'static str,
+    /// Joint stiffness scale.
+    pub kq_scale: f64,
+    /// Rest pose.
+    pub pose: usize,
+    /// Task RMSE in the controlled translational directions [m] (`None`: no equilibrium path).
+    pub task_rmse_m: Option<f64>,
+    /// Its worst sample [m].
+    pub task_peak_m: Option<f64>,
+    /// RMS of |q − q₀| [rad].
+    pub joint_rmse_rad: Option<f64>,
+    /// ∫ |P_conf| dt over the revolution [J].
+    pub conflict_energy_j: Option<f64>,
+}
+
+/// The arm of a case: the model, the task frame, the gains and the rest pose.
+struct Arm {
+    model: Model,
+    frame: usize,
+    task: TaskImpedance,
+    joint: JointImpedance,
+}
+
+fn arm(case: &Case, seed: u64) -> Arm {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed ^ (case.n as u64) << 8 ^ case.pose as u64);
+    let (model, kx, kq, q0) = if case.family.starts_with("iiwa7") {
+        let model = rbd::builtin::iiwa7_explicit(rbd::builtin::DEFAULT_TOOL_LENGTH);
+        let preset = control::ControllerConfig::preset("paper-1d").expect("preset");
+        let kx = Vector6::new(1800.0, 1800.0, 2000.0, 260.0, 260.0, 100.0);
+        let q0 = DVector::from_fn(7, |j, _| {
+            let d = if case.pose == 0 {
+                0.0
+            } else {
+                rng.random_range(-0.25..0.25)
+            };
+            rbd::builtin::iiwa7_q0()[j] + d
+        });
+        (model, kx, DVector::from_vec(preset.joint.stiffness), q0)
+    } else {
+        let n = case.n;
+        let model = rbd::builtin::planar_chain(n, 1.0, 1.0);
+        // Table IV: 500 N/m, 10 N·m/rad, 5 N·m/rad per joint. The rest pose is the same kind of
+        // shape whatever n: an arc turning by Θ ∈ [2.5, 3.5] rad in all (its chord, where the
+        // circle is centred, lies 0.56–0.76 m from the base, so the circle stays reachable),
+        // each joint's share Θ/n perturbed by up to ±30 %, the base turned at random.
+        let turn: f64 = rng.random_range(2.5..3.5) * if rng.random_bool(0.5) { 1.0 } else { -1.0 };
+        let q0 = DVector::from_fn(n, |j, _| {
+            let share = turn / n as f64 * rng.random_range(0.7..1.3);
+            if j == 0 {
+                rng.random_range(-std::f64::consts::PI..std::f64::consts::PI) + share / 2.0
+            } else {
+                share
+            }
+        });
+        (
+            model,
+            Vector6::new(500.0, 500.0, 0.0, 0.0, 0.0, 10.0),
+            DVector::from_element(n, 5.0),
+            q0,
+        )
+    };
+    let n = model.nv();
+    let frame = model.tip_frame();
+    let directions = Directions::from_rows(&case.rows).expect("rows");
+    let task = TaskImpedance {
+        frame,
+        directions,
+        stiffness: kx,
+        damping: Vector6::zeros(),
+        track_target_velocity: false,
+    };
+    let joint = JointImpedance {
+        stiffness: kq * case.kq_scale,
+        damping: DVector::zeros(n),
+        rest: q0,
+    };
+    Arm {
+        model,
+        frame,
+        task,
+        joint,
+    }
+}
+
+impl Arm {
+    /// (x, J_s) at q: the frame's pose and the controlled rows of its Jacobian.
+    fn jacobian(&self, data: &mut rbd::Data, q: &DVector<f64>) -> (rbd::Pose, DMatrix<f64>) {
+        let pose = rbd::compute_frame_jacobian(&self.model, data, q, self.frame, Reference::Base);
+        let rows: Vec<usize> = self.task.directions.rows().collect();
+        let js = DMatrix::from_fn(rows.len(), q.len(), |i, j| data.jacobian[(rows[i], j)]);
+        (pose, js)
+    }
+
+    /// The joint level's torque as applied: τ_q, N τ_q or N_λ τ_q.
+    fn joint_torque(
+        &self,
+        method: Method,
+        js: &DMatrix<f64>,
+        tau_q: &DVector<f64>,
+    ) -> DVector<f64> {
+        let lambda2 = match method {
+            Method::Superposition => return tau_q.clone(),
+            Method::Projection => 0.0,
+            Method::DampedPseudoInverse => FRANKA_LAMBDA * FRANKA_LAMBDA,
+        };
+        let a = js * js.transpose() + DMatrix::identity(js.nrows(), js.nrows()) * lambda2;
+        match a.cholesky() {
+            Some(c) => tau_q - js.transpose() * c.solve(&(js * tau_q)),
+            None => tau_q.clone(),
+        }
+    }
+
+    /// The static torque balance at q.
+    fn residual(
+        &self,
+        data: &mut rbd::Data,
+        q: &DVector<f64>,
+        target: &Target,
+        method: Method,
+    ) -> DVector<f64> {
+        let n = q.len();
+        let zero = DVector::zeros(n);
+        let (pose, js) = self.jacobian(data, q);
+        let jac = data.jacobian.clone();
+        let (mut tau_task, mut tau_q) = (DVector::zeros(n), DVector::zeros(n));
+        self.task.torque(&jac, &pose, &zero, target, &mut tau_task);
+        self.joint.torque(q, &zero, &mut tau_q);
+        tau_task + self.joint_torque(method, &js, &tau_q)
+    }
+
+    /// Damped Newton from `q` on the static balance with a central-difference Jacobian.
+    fn solve(
+        &self,
+        data: &mut rbd::Data,
+        q: &DVector<f64>,
+        target: &Target,
+        method: Method,
+    ) -> Option<DVector<f64>> {
+        let n = q.len();
+        let mut q = q.clone();
+        let mut r = self.residual(data, &q, target, method);
+        for _ in 0..40 {
+            if r.norm() < 1e-10 {
+                return Some(q);
+            }
+            let h = 1e-7;
+            let mut jac = DMatrix::zeros(n, n);
+            for k in 0..n {
+                let (mut qp, mut qm) = (q.clone(), q.clone());
+                qp[k] += h;
+                qm[k] -= h;
+                let col = (self.residual(data, &qp, target, method)
+                    - self.residual(data, &qm, target, method))
+                    / (2.0 * h);
+                jac.set_column(k, &col);
+            }
+            let dq = jac.lu().solve(&(-&r))?;
+            let mut alpha = 1.0;
+            loop {
+                let qt = &q + &dq * alpha;
+                let rt = self.residual(data, &qt, target, method);
+                if rt.norm() < r.norm() || alpha < 1e-6 {
+                    q = qt;
+                    r = rt;
+                    break;
+                }
+                alpha *= 0.5;
+            }
+        }
+        (r.norm() < 1e-8).then_some(q)
+    }
+}
+
+/// P_conf = ẋᵀ Λ J M⁻¹ τ₂ with ẋ = J q̇ and Λ = (J M⁻¹ Jᵀ)⁻¹: the power that the task's motion
+/// pushes through the joint level's torque τ₂ [W]. It pairs a velocity with a force, so it
+/// does not depend on the units or the scaling of the task coordinates.
+pub fn conflict_power(
+    js: &DMatrix<f64>,
+    mass: &DMatrix<f64>,
+    tau2: &DVector<f64>,
+    qd: &DVector<f64>,
+) -> f64 {
+    let Some(m) = mass.clone().cholesky() else {
+        return f64::NAN;
+    };
+    let minv_jt = m.solve(&js.transpose());
+    let Some(a) = (js * &minv_jt).cholesky() else {
+        return f64::NAN;
+    };
+    let xd = js * qd;
+    // ẋᵀ Λ (J M⁻¹ τ₂) = (Λ ẋ)ᵀ (J M⁻¹ τ₂); J M⁻¹ τ₂ = (M⁻¹ Jᵀ)ᵀ τ₂.
+    a.solve(&xd).dot(&(minv_jt.transpose() * tau2))
+}
+
+/// One case, every method: its rows.
+pub fn run_case(case: &Case, seed: u64) -> Vec<Row> {
+    let arm = arm(case, seed);
+    let mut data = rbd::Data::new(&arm.model);
+    let q0 = arm.joint.rest.clone();
+    let start = rbd::frame_pose_at(&arm.model, arm.frame, &q0);
+    let center = start.translation;
+    let at = |phi: f64| {
+        Target::fixed(
+            center + Vector3::new(RADIUS * phi.cos(), RADIUS * phi.sin(), 0.0),
+            start.rotation,
+        )
+    };
+    let translation: Vec<usize> = case.rows.iter().copied().filter(|r| *r < 3).collect();
+    let mut out = Vec::new();
+    for method in Method::ALL {
+        // From q₀ (target at the centre) out to the circle's start, then once round.
+        let mut q = q0.clone();
+        let mut path = Vec::with_capacity(SAMPLES + 1);
+        let mut ok = true;
+        for k in 1..=20 {
+            let s = k as f64 / 20.0;
+            let t = Target::fixed(center + Vector3::new(RADIUS * s, 0.0, 0.0), start.rotation);
+            match arm.solve(&mut data, &q, &t, method) {
+                Some(x) => q = x,
+                None => ok = false,
+            }
+        }
+        for k in 0..=SAMPLES {
+            if !ok {
+                break;
+            }
+            let phi = 2.0 * std::f64::consts::PI * k as f64 / SAMPLES as f64;
+            match arm.solve(&mut data, &q, &at(phi), method) {
+                Some(x) => {
+                    q = x;
+                    path.push((phi, q.clone()));
+                }
+                None => ok = false,
+            }
+        }
+        let row = |task_rmse_m, task_peak_m, joint_rmse_rad, conflict_energy_j| Row {
+            family: case.family.clone(),
+            n: case.n,
+            task_dims: case.rows.len(),
+            nullspace_dim: case.n - case.rows.len(),
+            method: method.name(),
+            kq_scale: case.kq_scale,
+            pose: case.pose,
+            task_rmse_m,
+            task_peak_m,
+            joint_rmse_rad,
+            conflict_energy_j,
+        };
+        if !ok {
+            out.push(row(None, None, None, None));
+            continue;
+        }
+        let (mut e2, mut peak, mut j2, mut energy) = (0.0, 0.0f64, 0.0, 0.0);
+        let dt = PERIOD / SAMPLES as f64;
+        for (k, (phi, q)) in path.iter().enumerate() {
+            let x = rbd::frame_pose_at(&arm.model, arm.frame, q).translation;
+            let e = at(*phi).position - x;
+            let err2: f64 = translation.iter().map(|&r| e[r] * e[r]).sum();
+            if k < SAMPLES {
+                e2 += err2;
+                j2 += (q - &q0).norm_squared();
+                peak = peak.max(err2.sqrt());
+                let mid = (q + &path[k + 1].1) * 0.5;
+                let qd = (&path[k + 1].1 - q) / dt;
+                let (_, js) = arm.jacobian(&mut data, &mid);
+                let mass = rbd::crba(&arm.model, &mut data, &mid).clone();
+                let mut tau_q = DVector::zeros(case.n);
+                arm.joint.torque(&mid, &DVector::zeros(case.n), &mut tau_q);
+                let tau2 = arm.joint_torque(method, &js, &tau_q);
+                energy += conflict_power(&js, &mass, &tau2, &qd).abs() * dt;
+            }
+        }
+        let s = SAMPLES as f64;
+        out.push(row(
+            Some((e2 / s).sqrt()),
+            Some(peak),
+            Some((j2 / s).sqrt()),
+            Some(energy),
+        ));
+    }
+    out
+}
+
+/// The cases: planar chains of `ns` joints with 1, 2 and 3 task dimensions, and the iiwa7 with
+/// 6 … 1 task directions; `poses` rest poses each; the joint stiffness scaled by `kq_scales`.
+pub fn cases(ns: &[usize], poses: usize, kq_scales: &[f64], iiwa: bool) -> Vec<Case> {
+    let mut out = Vec::new();
+    for &kq_scale in kq_scales {
+        for pose in 0..poses {
+            for &n in ns {
+                for (d, rows) in [(1, vec![0]), (2, vec![0, 1]), (3, vec![0, 1, 5])] {
+                    if n > d {
+                        out.push(Case {
+                            family: format!("planar, {d}D task"),
+                            n,
+                            rows,
+                            pose,
+                            kq_scale,
+                        });
+                    }
+                }
+            }
+            if iiwa {
+                for rows in [
+                    vec![0, 1, 2, 3, 4, 5],
+                    vec![0, 1, 2, 3, 4],
+                    vec![0, 1, 2, 5],
+                    vec![0, 1, 2],
+                    vec![0, 1],
+                    vec![0],
+                ] {
+                    out.push(Case {
+                        family: "iiwa7".into(),
+                        n: 7,
+                        rows,
+                        pose,
+                        kq_scale,
+                    });
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Every case in parallel; rows in case order.
+pub fn run(cases: &[Case], seed: u64) -> Vec<Row> {
+    cases
+        .par_iter()
+        .flat_map_iter(|c| run_case(c, seed))
+        .collect()
+}
+
+/// The smallest nullspace dimension of a family from which on (for every larger one swept)
+/// superposition's mean task RMSE over the poses stays below [`SMALL_M`] at a stiffness scale.
+pub fn threshold_dimension(rows: &[Row], family: &str, kq_scale: f64) -> Option<usize> {
+    let mut dims: Vec<usize> = rows
+        .iter()
+        .filter(|r| r.family == family && r.kq_scale == kq_scale)
+        .map(|r| r.nullspace_dim)
+        .collect();
+    dims.sort();
+    dims.dedup();
+    let below = |d: usize| {
+        mean(
+            rows,
+            family,
+            kq_scale,
+            d,
+            Method::Superposition.name(),
+            |r| r.task_rmse_m,
+        )
+        .is_some_and(|m| m < SMALL_M)
+    };
+    let mut answer = None;
+    for &d in dims.iter().rev() {
+        if below(d) {
+            answer = Some(d);
+        } else {
+            break;
+        }
+    }
+    answer
+}
+
+/// (mean, min, max) of a measure over the poses of a cell; `None` if any pose failed.
+pub fn stats(
+    rows: &[Row],
+    family: &str,
+    kq: f64,
+    dim: usize,
+    method: &str,
+    f: impl Fn(&Row) -> Option<f64>,
+) -> Option<(f64, f64, f64)> {
+    let v: Option<Vec<f64>> = rows
+        .iter()
+        .filter(|r| {
+            r.family == family && r.kq_scale == kq && r.nullspace_dim == dim && r.method == method
+        })
+        .map(&f)
+        .collect();
+    let v = v.filter(|v| !v.is_empty())?;
+    let m = v.iter().sum::<f64>() / v.len() as f64;
+    Some((
+        m,
+        v.iter().copied().fold(f64::INFINITY, f64::min),
+        v.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+    ))
+}
+
+fn mean(
+    rows: &[Row],
+    family: &str,
+    kq: f64,
+    dim: usize,
+    method: &str,
+    f: impl Fn(&Row) -> Option<f64>,
+) -> Option<f64> {
+    stats(rows, family, kq, dim, method, f).map(|s| s.0)
+}
+
+/// `nullspace.csv`, the figure and `nullspace.md` into `dir`.
+pub fn write(dir: &Path, rows: &[Row], command: &str) -> Result<(), String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let path = dir.join("nullspace.csv");
+    let mut w = csv::Writer::from_path(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    w.write_record([
+        "family",
+        "n",
+        "task_dims",
+        "nullspace_dim",
+        "method",
+        "kq_scale",
+        "pose",
+        "task_rmse_mm",
+        "task_peak_mm",
+        "joint_rmse_rad",
+        "conflict_energy_j",
+    ])
+    .map_err(|e| e.to_string())?;
+    let f = |x: Option<f64>, k: f64| x.map_or(String::new(), |v| (v * k).to_string());
+    for r in rows {
+        w.write_record([
+            r.family.clone(),
+            r.n.to_string(),
+            r.task_dims.to_string(),
+            r.nullspace_dim.to_string(),
+            r.method.to_string(),
+            r.kq_scale.to_string(),
+            r.pose.to_string(),
+            f(r.task_rmse_m, 1e3),
+            f(r.task_peak_m, 1e3),
+            f(r.joint_rmse_rad, 1.0),
+            f(r.conflict_energy_j, 1.0),
+        ])
+        .map_err(|e| e.to_string())?;
+    }
+    w.flush().map_err(|e| e.to_string())?;
+    let mut families: Vec<String> = Vec::new();
+    let mut scales: Vec<f64> = Vec::new();
+    for r in rows {
+        if !families.contains(&r.family) {
+            families.push(r.family.clone());
+        }
+        if !scales.contains(&r.kq_scale) {
+            scales.push(r.kq_scale);
+        }
+    }
+    let dims = |fam: &str| {
+        let mut d: Vec<usize> = rows
+            .iter()
+            .filter(|r| r.family == fam)
+            .map(|r| r.nullspace_dim)
+            .collect();
+        d.sort();
+        d.dedup();
+        d
+    };
+    // The figure: log₁₀ of superposition's and the damped projector's RMSE and conflict energy.
+    let k1 = if scales.contains(&1.0) {
+        1.0
+    } else {
+        scales[0]
+    };
+    let mut rmse_lines = Vec::new();
+    let mut energy_lines = Vec::new();
+    for (i, fam) in families.iter().enumerate() {
+        for (method, dashed) in [
+            (Method::Superposition, false),
+            (Method::DampedPseudoInverse, true),
+        ] {
+            let pts = |g: &dyn Fn(&Row) -> Option<f64>, k: f64| -> Vec<(f64, f64)> {
+                dims(fam)
+                    .into_iter()
+                    .filter_map(|d| {
+                        mean(rows, fam, k1, d, method.name(), g)
+                            .filter(|m| *m > 0.0)
+                            .map(|m| (d as f64, (m * k).log10()))
+                    })
+                    .collect()
+            };
+            let label = format!(
+                "{fam}, {}",
+                if dashed {
+                    "damped pinv"
+                } else {
+                    "superposition"
+                }
+            );
+            rmse_lines.push(Line {
+                label: label.clone(),
+                points: pts(&|r| r.task_rmse_m, 1e3),
+                color: i + 1,
+                dashed,
+            });
+            energy_lines.push(Line {
+                label,
+                points: pts(&|r| r.conflict_energy_j, 1.0),
+                color: i + 1,
+                dashed,
+            });
+        }
+    }
+    let max_dim = rows.iter().map(|r| r.nullspace_dim).max().unwrap_or(1) as f64;
+    rmse_lines.push(Line {
+        label: "1.5 mm (the paper's 'small')".into(),
+        points: (0..=20)
+            .map(|i| (max_dim * i as f64 / 20.0, (SMALL_M * 1e3).log10()))
+            .collect(),
+        color: 0,
+        dashed: true,
+    });
+    figures::save(
+        dir,
+        "fig_nullspace_dimension",
+        &format!("Task conflict against nullspace dimension (mean over rest poses, K_q × {k1}; projection: zero)"),
+        &[
+            Panel::Lines(LinePanel { title: "task RMSE of superposition and of the damped pseudo-inverse".into(), x_label: "nullspace dimension n − m".into(), y_label: "log₁₀ task RMSE [mm]".into(), lines: rmse_lines, equal: false }),
+            Panel::Lines(LinePanel { title: "energy the joint impedance pushes through the task per revolution".into(), x_label: "nullspace dimension n − m".into(), y_label: "log₁₀ ∫|P_conf| dt [J]".into(), lines: energy_lines, equal: false }),
+        ],
+        2,
+    )?;
+    std::fs::write(
+        dir.join("nullspace.md"),
+        report(rows, &families, &scales, command),
+    )
+    .map_err(|e| e.to_string())
+}
+
+fn report(rows: &[Row], families: &[String], scales: &[f64], command: &str) -> String {
+    use std::fmt::Write as _;
+    let mut s = String::new();
+    let w = &mut s;
+    let _ = writeln!(w, "# The nullspace-dimension study\n\n- command: `{command}`\n- quasi-static (see `experiment::nullspace_dimension`): superposition, an exact projector (any W: quasi-statically W = I and W = M give the same path, their projected joint torque vanishes at equilibrium), and franka_ros's damped pseudo-inverse (λ = {FRANKA_LAMBDA}); a 0.1 m circle about the end-effector at each rest pose; planar chains of 1 m and 1 kg with Table IV's gains, the iiwa7 (Exp[licit] model) with Table II's; K_q scaled by {scales:?}.\n- failed paths (no static equilibrium found along the circle): {}\n", rows.iter().filter(|r| r.task_rmse_m.is_none()).count());
+    let _ = writeln!(w, "## The answer\n\nThe smallest nullspace dimension from which on superposition's task RMSE (mean over the rest poses) stays below the paper's 1.5 mm:\n\n| family | {} |\n|---|{}", scales.iter().map(|k| format!("K_q × {k}")).collect::<Vec<_>>().join(" | "), "---|".repeat(scales.len()));
+    for fam in families {
+        let cells: Vec<String> = scales
+            .iter()
+            .map(|&k| {
+                threshold_dimension(rows, fam, k)
+                    .map_or("not within the dimensions swept".into(), |d| d.to_string())
+            })
+            .collect();
+        let _ = writeln!(w, "| {fam} | {} |", cells.join(" | "));
+    }
+    for &k in scales {
+        let _ = writeln!(w, "\n## K_q × {k}\n\n| family | nullspace dim | n | superposition RMSE [mm] mean (min–max) | damped pinv RMSE [mm] | projection RMSE [mm] | joint error, superposition / projection [rad] | conflict energy, superposition / damped [J] |\n|---|---|---|---|---|---|---|---|");
+        for fam in families {
+            let mut dims: Vec<(usize, usize)> = rows
+                .iter()
+                .filter(|r| &r.family == fam)
+                .map(|r| (r.nullspace_dim, r.n))
+                .collect();
+            dims.sort();
+            dims.dedup();
+            for (d, n) in dims {
+                let st = |m: Method, f: &dyn Fn(&Row) -> Option<f64>| {
+                    stats(rows, fam, k, d, m.name(), f)
+                };
+                let mm = |x: Option<(f64, f64, f64)>| {
+                    x.map_or("failed".into(), |(a, b, c)| {
+                        format!("{:.3} ({:.3}–{:.3})", a * 1e3, b * 1e3, c * 1e3)
+                    })
+                };
+                let one = |x: Option<(f64, f64, f64)>, k: f64| {
+                    x.map_or("failed".into(), |(a, _, _)| format!("{:.3}", a * k))
+                };
+                let _ = writeln!(
+                    w,
+                    "| {fam} | {d} | {n} | {} | {} | {} | {} / {} | {} / {} |",
+                    mm(st(Method::Superposition, &|r| r.task_rmse_m)),
+                    one(st(Method::DampedPseudoInverse, &|r| r.task_rmse_m), 1e3),
+                    one(st(Method::Projection, &|r| r.task_rmse_m), 1e3),
+                    one(st(Method::Superposition, &|r| r.joint_rmse_rad), 1.0),
+                    one(st(Method::Projection, &|r| r.joint_rmse_rad), 1.0),
+                    one(st(Method::Superposition, &|r| r.conflict_energy_j), 1.0),
+                    one(
+                        st(Method::DampedPseudoInverse, &|r| r.conflict_energy_j),
+                        1.0
+                    ),
+                );
+            }
+        }
+    }
+    let _ = writeln!(
+        w,
+        "\n![Task conflict against nullspace dimension](fig_nullspace_dimension.png)"
+    );
+    s
+}

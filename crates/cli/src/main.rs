@@ -6,6 +6,7 @@ mod inspect;
 mod nullspace;
 mod reproduce;
 mod run;
+mod study;
 mod torque;
 
 use clap::{Parser, Subcommand};
@@ -35,6 +36,9 @@ enum Command {
     /// The paper's open question: superposition against projection as the nullspace grows,
     /// on planar chains of 3–30 joints and the iiwa7.
     NullspaceDimension(nullspace::NullspaceArgs),
+    /// A grid of trials declared by config path (factors, levels, replicates), in shards if
+    /// asked; `study merge` joins the shards.
+    Study(study::StudyArgs),
 }
 
 fn main() {
@@ -52,6 +56,7 @@ fn main() {
         Command::Run(a) => run::run(a),
         Command::Reproduce(a) => reproduce::run(a),
         Command::NullspaceDimension(a) => nullspace::run(a),
+        Command::Study(a) => study::run(a),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

@@ -18,5 +18,6 @@ pub mod reproduce;
 pub mod sensitivity;
 pub mod statistics;
 pub mod stats;
+pub mod study;
 pub mod sweep;
 pub mod table;

@@ -1,5 +1,6 @@
 // Side-by-side reference timings of Pinocchio's C++ (header-only algorithms, -O3) on the same
-// iiwa7 URDF as crates/rbd/benches/dynamics.rs. Built and run by bench/pinocchio_bench.sh.
+// URDFs as crates/rbd/benches/dynamics.rs (the iiwa7; the generated chains of
+// bench/scaling.sh). Usage: pinocchio_bench URDF [FRAME]. Built by bench/pinocchio_bench.sh.
 #include <pinocchio/parsers/urdf.hpp>
 #include <pinocchio/algorithm/joint-configuration.hpp>
 #include <pinocchio/algorithm/kinematics.hpp>
@@ -34,7 +35,8 @@ int main(int argc, char** argv) {
   Model model;
   pinocchio::urdf::buildModel(argv[1], model);
   Data data(model);
-  const FrameIndex tool = model.getFrameId("tool");
+  // The frame of the Jacobian: argv[2], default "tool" (the iiwa7's).
+  const FrameIndex tool = model.getFrameId(argc > 2 ? argv[2] : "tool");
   const int N = 64;
   std::vector<Eigen::VectorXd> qs, vs, as;
   srand(1);
@@ -46,7 +48,7 @@ int main(int argc, char** argv) {
   Data::Matrix6x J(6, model.nv);
   volatile double sink = 0;
   auto report = [&](const char* name, double ns) { std::printf("%-12s %8.1f ns\n", name, ns); };
-  report("fk", time_ns([&](int i) { forwardKinematics(model, data, qs[i]); sink += data.oMi[7].translation()[0]; }, N));
+  report("fk", time_ns([&](int i) { forwardKinematics(model, data, qs[i]); sink += data.oMi[model.njoints - 1].translation()[0]; }, N));
   report("fk_jacobian", time_ns([&](int i) {
     J.setZero();
     computeFrameJacobian(model, data, qs[i], tool, LOCAL_WORLD_ALIGNED, J);

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds and runs bench/pinocchio_bench.cpp against the headers and libraries of the `pin` wheel
-# (pip install pin cmeel-eigen cmeel-urdfdom-headers). Usage: bash bench/pinocchio_bench.sh
+# (pip install pin cmeel-eigen cmeel-urdfdom-headers).
+# Usage: bash bench/pinocchio_bench.sh [URDF FRAME]   (default: the iiwa7 and its tool frame)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 prefix=$(python3 -c "import site; print(site.getsitepackages()[0])")/cmeel.prefix
@@ -10,4 +11,4 @@ out=${TMPDIR:-/tmp}/pinocchio_bench
   -I"$prefix/include" -I"$prefix/include/eigen3" -I"$prefix/include/urdfdom_headers" -I"$prefix/include/urdfdom" \
   -L"$prefix/lib" -Wl,-rpath,"$prefix/lib" \
   -lpinocchio_parsers -lpinocchio_default -lurdfdom_model -lboost_filesystem -lboost_serialization 2>&1 | grep -v warning || true
-"$out" "$here/../crates/rbd/models/iiwa7.urdf"
+if [ $# -ge 1 ]; then "$out" "$@"; else "$out" "$here/../crates/rbd/models/iiwa7.urdf" tool; fi

@@ -2,7 +2,9 @@
 """Reference values for the generated planar chains (rbd::builtin::planar_chain), by Pinocchio.
 
 Writes fixtures/rbd/planar_chains.json: for n = 3, 10, 30 (total length 1 m, mass 1 kg, thin
-rods), 5 random states each: tip position, M(q), RNEA(q, v, a) with no gravity. The URDF is
+rods), 5 random states each: tip position, M(q), RNEA(q, v, a) with no gravity; and the spatial
+chains of the scaling benchmarks (n = 7, 60, from `cargo run -p rbd --example chain_urdf`) with
+gravity: tip, M, RNEA, ABA. The URDF is
 generated here the same way as in Rust; the Rust test compares the two models' dynamics.
 
     pip install pin && python3 scripts/make_chain_fixtures.py
@@ -56,6 +58,33 @@ def main():
                 "rnea": pin.rnea(model, data, q, v, a).tolist(),
             })
         out["chains"].append({"n": n, "states": states})
+    # The spatial chains of the scaling benchmarks, from our own generator's URDF.
+    import subprocess
+    out["spatial_chains"] = []
+    for n in (7, 60):
+        urdf = subprocess.run(["cargo", "run", "-q", "--release", "-p", "rbd", "--example", "chain_urdf", "--", str(n)],
+                              cwd=ROOT, check=True, capture_output=True, text=True).stdout
+        model = pin.buildModelFromXML(urdf)
+        data = model.createData()
+        tip = model.getFrameId("tip")
+        states = []
+        for _ in range(5):
+            q = rng.uniform(-2.0, 2.0, n)
+            v = rng.normal(0.0, 1.0, n)
+            a = rng.normal(0.0, 1.0, n)
+            tau = rng.normal(0.0, 1.0, n)
+            pin.forwardKinematics(model, data, q)
+            pin.updateFramePlacements(model, data)
+            mass = pin.crba(model, data, q).copy()
+            mass = np.triu(mass) + np.triu(mass, 1).T
+            states.append({
+                "q": q.tolist(), "v": v.tolist(), "a": a.tolist(), "tau": tau.tolist(),
+                "tip": data.oMf[tip].translation.tolist(),
+                "mass_matrix": mass.tolist(),
+                "rnea": pin.rnea(model, data, q, v, a).tolist(),
+                "aba": pin.aba(model, data, q, v, tau).tolist(),
+            })
+        out["spatial_chains"].append({"n": n, "states": states})
     with open(os.path.join(ROOT, "fixtures/rbd/planar_chains.json"), "w") as f:
         json.dump(out, f, indent=1)
 

@@ -97,6 +97,35 @@ pub fn planar_chain_urdf(n: usize, length: f64, mass: f64) -> String {
     s
 }
 
+/// URDF text of a spatial chain of `n` revolute joints whose axes turn z, y, x, z, …: rods of
+/// 1/n m and 1/n kg along z (inertia m l²/12 across, m l²/120 about the rod, so that M is
+/// positive definite everywhere), joint limits ±3 rad, frame `tip` at the end. The generated arm of the scaling benchmarks (the same file on Pinocchio's side).
+pub fn spatial_chain_urdf(n: usize) -> String {
+    let (l, m) = (1.0 / n as f64, 1.0 / n as f64);
+    let i = m * l * l / 12.0;
+    let axes = ["0 0 1", "0 1 0", "1 0 0"];
+    let mut s = format!("<robot name=\"chain{n}\">\n  <link name=\"base\"/>\n");
+    for k in 1..=n {
+        let parent = if k == 1 {
+            "base".to_string()
+        } else {
+            format!("link{}", k - 1)
+        };
+        let offset = if k == 1 { 0.0 } else { l };
+        s += &format!(
+            "  <link name=\"link{k}\"><inertial><origin xyz=\"0 0 {:?}\"/><mass value=\"{m:?}\"/><inertia ixx=\"{i:?}\" ixy=\"0\" ixz=\"0\" iyy=\"{i:?}\" iyz=\"0\" izz=\"{:?}\"/></inertial></link>\n",
+            l / 2.0,
+            i / 10.0
+        );
+        s += &format!(
+            "  <joint name=\"joint{k}\" type=\"revolute\"><parent link=\"{parent}\"/><child link=\"link{k}\"/><origin xyz=\"0 0 {offset:?}\"/><axis xyz=\"{}\"/><limit lower=\"-3\" upper=\"3\" effort=\"100\" velocity=\"10\"/></joint>\n",
+            axes[(k - 1) % 3]
+        );
+    }
+    s += &format!("  <link name=\"tip\"/>\n  <joint name=\"tip_joint\" type=\"fixed\"><parent link=\"link{n}\"/><child link=\"tip\"/><origin xyz=\"0 0 {l:?}\"/></joint>\n</robot>\n");
+    s
+}
+
 /// The planar chain of [`planar_chain_urdf`] as a model, in a horizontal plane (no gravity).
 pub fn planar_chain(n: usize, length: f64, mass: f64) -> Model {
     let mut m = load_urdf_str(

@@ -238,3 +238,50 @@ fn generated_planar_chains_agree_with_pinocchio() {
         }
     }
 }
+
+#[test]
+fn generated_spatial_chains_agree_with_pinocchio() {
+    let fx = fixture("planar_chains");
+    for chain in fx["spatial_chains"].as_array().unwrap() {
+        let n = chain["n"].as_u64().unwrap() as usize;
+        let model = load_urdf_str(&builtin::spatial_chain_urdf(n), "chain").unwrap();
+        let mut data = Data::new(&model);
+        let tip = model.frame_id("tip").unwrap();
+        for (s, st) in chain["states"].as_array().unwrap().iter().enumerate() {
+            let (q, v, a, tau) = (
+                vector(&st["q"]),
+                vector(&st["v"]),
+                vector(&st["a"]),
+                vector(&st["tau"]),
+            );
+            let p = frame_pose_at(&model, tip, &q).translation;
+            close(
+                &format!("n = {n}: tip"),
+                s,
+                p.as_slice(),
+                vector(&st["tip"]).as_slice(),
+            );
+            crba(&model, &mut data, &q);
+            close_m(
+                &format!("n = {n}: M"),
+                s,
+                &data.mass_matrix,
+                &matrix(&st["mass_matrix"]),
+            );
+            let r = rnea(&model, &mut data, &q, &v, &a).clone();
+            close(
+                &format!("n = {n}: RNEA"),
+                s,
+                r.as_slice(),
+                vector(&st["rnea"]).as_slice(),
+            );
+            let d = aba(&model, &mut data, &q, &v, &tau).clone();
+            close(
+                &format!("n = {n}: ABA"),
+                s,
+                d.as_slice(),
+                vector(&st["aba"]).as_slice(),
+            );
+        }
+    }
+}

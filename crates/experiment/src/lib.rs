@@ -21,3 +21,4 @@ pub mod stats;
 pub mod study;
 pub mod sweep;
 pub mod table;
+pub mod verdict;

@@ -4,6 +4,7 @@
 //! 200 Hz with zero-order hold), an ideal and a hardware-like [`Plant`], the InMotion2 handle
 //! with its free play and circular constraint, and one trial of the protocol of SPEC §6.
 
+mod client;
 mod condition;
 mod config;
 mod environment;

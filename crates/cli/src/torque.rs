@@ -18,9 +18,11 @@ pub struct TorqueArgs {
     /// Controller config file (TOML); see `--preset` for the built-in ones.
     #[arg(long, conflicts_with = "preset")]
     config: Option<String>,
-    /// Built-in controller: paper-1d, paper-4d, paper-1d-low, paper-4d-low.
-    #[arg(long, default_value = "paper-1d")]
-    preset: String,
+    /// Built-in controller: paper-1d, paper-4d, paper-1d-low, paper-4d-low (Table II, for the
+    /// iiwa7), or generic (sized from any model). Default: paper-1d on the built-in iiwa7
+    /// models, generic otherwise.
+    #[arg(long)]
+    preset: Option<String>,
     /// Weighting matrix: 0 (superposition), I, M, B or K (overrides the config).
     #[arg(long)]
     weighting: Option<String>,
@@ -34,16 +36,29 @@ pub struct TorqueArgs {
     json: bool,
 }
 
-/// The controller config of `--config` or `--preset`.
-pub fn load_config(config: Option<&str>, preset: &str) -> Result<ControllerConfig> {
-    Ok(match config {
-        Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .with_context(|| format!("--config: cannot read \"{path}\""))?;
-            ControllerConfig::from_toml(&text).with_context(|| format!("in {path}"))?
-        }
-        None => ControllerConfig::preset(preset).context("--preset")?,
-    })
+/// The controller config of `--config` or `--preset` for `model` (named `spec` on the command
+/// line).
+pub fn load_config(
+    config: Option<&str>,
+    preset: Option<&str>,
+    spec: &str,
+    model: &rbd::Model,
+) -> Result<ControllerConfig> {
+    if let Some(path) = config {
+        let text = std::fs::read_to_string(path)
+            .with_context(|| format!("--config: cannot read \"{path}\""))?;
+        return ControllerConfig::from_toml(&text).with_context(|| format!("in {path}"));
+    }
+    let preset = preset.unwrap_or(if spec.starts_with("iiwa7") {
+        "paper-1d"
+    } else {
+        eprintln!("note: no --preset or --config given; using the generic controller sized from the model");
+        "generic"
+    });
+    if preset == "generic" {
+        return Ok(ControllerConfig::generic(model));
+    }
+    ControllerConfig::preset(preset).context("--preset")
 }
 
 fn fmt(v: &DVector<f64>) -> String {
@@ -54,7 +69,12 @@ fn fmt(v: &DVector<f64>) -> String {
 /// Runs `torque`.
 pub fn run(a: &TorqueArgs) -> Result<()> {
     let model = a.robot.load()?;
-    let mut cfg = load_config(a.config.as_deref(), &a.preset)?;
+    let mut cfg = load_config(
+        a.config.as_deref(),
+        a.preset.as_deref(),
+        &a.robot.model,
+        &model,
+    )?;
     if let Some(f) = &a.frame {
         cfg.task.frame = f.clone();
     }

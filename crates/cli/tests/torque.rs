@@ -88,3 +88,37 @@ fn presets_configs_and_errors() {
     assert!(v["projector_damping"].as_f64().unwrap() > 0.0);
     assert!(vec(&v["tau"]).iter().all(|x| x.is_finite()));
 }
+
+#[test]
+fn any_arm_gets_a_controller_sized_from_its_model() {
+    let tree = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../rbd/tests/models/branched.urdf"
+    );
+    for (model, n) in [("planar3r", 3), (tree, 7)] {
+        for w in ["0", "I", "M"] {
+            let (ok, out, err) = run(&[
+                "torque",
+                "--model",
+                model,
+                "--weighting",
+                w,
+                "--q",
+                &vec!["10"; n].join(","),
+                "--json",
+            ]);
+            assert!(ok, "{model}: {err}");
+            assert!(
+                err.contains("generic controller sized from the model"),
+                "{err}"
+            );
+            let v: Value = serde_json::from_str(&out).unwrap();
+            let tau = vec(&v["tau"]);
+            assert_eq!(tau.len(), n);
+            assert!(tau.iter().all(|x| x.is_finite()), "{model}: {tau:?}");
+        }
+    }
+    // The paper's presets still apply to the built-in iiwa7 by default, and name their limits.
+    let (ok, _, err) = run(&["torque", "--model", "planar3r", "--preset", "paper-1d"]);
+    assert!(!ok && err.contains("unknown frame \"tool\""), "{err}");
+}

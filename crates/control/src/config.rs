@@ -249,6 +249,52 @@ impl ControllerConfig {
         })
     }
 
+    /// A controller for any arm, sized from its model at its home configuration: Task 1 on the
+    /// tip of the longest chain ([`Model::tip_frame`]) in the directions the arm can move there
+    /// (translation first, at most n), 500 N/m and 50 N·m/rad, damping ratio 0.7 through the
+    /// task inertia (12); Task 2 with k_j = (2π · 0.5 Hz)² M_jj(q_home) — each joint alone would
+    /// swing at 0.5 Hz — and damping ratio 0.7 (13); W = I; a 0.1 m, 13 s circle.
+    pub fn generic(model: &Model) -> Self {
+        let names = ["x", "y", "z", "rx", "ry", "rz"];
+        let home = default_rest(model);
+        let mut data = Data::new(model);
+        let frame = model.tip_frame();
+        rbd::forward_kinematics(model, &mut data, &home);
+        rbd::frame_jacobian(model, &mut data, frame, Reference::Base);
+        let scale = data.jacobian.abs().max().max(1e-12);
+        let movable: Vec<usize> = (0..6)
+            .filter(|&r| data.jacobian.row(r).norm() > 1e-9 * scale)
+            .take(model.nv())
+            .collect();
+        rbd::crba_from_kinematics(model, &mut data);
+        let omega = 2.0 * std::f64::consts::PI * 0.5;
+        Self {
+            task: TaskConfig {
+                frame: model.frames[frame].name.clone(),
+                directions: movable.iter().map(|&r| names[r].to_string()).collect(),
+                stiffness: movable
+                    .iter()
+                    .map(|&r| if r < 3 { 500.0 } else { 50.0 })
+                    .collect(),
+                damping: None,
+                damping_ratio: Some(0.7),
+                track_target_velocity: false,
+            },
+            joint: JointConfig {
+                stiffness: (0..model.nv())
+                    .map(|j| omega * omega * data.mass_matrix[(j, j)].max(1e-6))
+                    .collect(),
+                damping: None,
+                damping_ratio: Some(0.7),
+                rest_deg: None,
+            },
+            projector: ProjectorConfig::default(),
+            compensation: CompensationConfig::default(),
+            limits: LimitsConfig::default(),
+            trajectory: TrajectoryConfig::default(),
+        }
+    }
+
     /// Parses TOML; syntax errors carry the line and column.
     pub fn from_toml(text: &str) -> Result<Self, ConfigError> {
         toml::from_str(text).map_err(|e| bad("config", "(TOML)", e.to_string()))

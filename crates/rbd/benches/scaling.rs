@@ -57,6 +57,13 @@ fn bench(c: &mut Criterion) {
         g.bench_function(BenchmarkId::new("minv", n), |b| {
             b.iter(|| black_box(minv(&model, &mut data, &qs[next()]).unwrap()[(0, 0)]))
         });
+        g.bench_function(BenchmarkId::new("minv_articulated", n), |b| {
+            b.iter(|| {
+                forward_kinematics(&model, &mut data, &qs[next()]);
+                minv_articulated(&model, &mut data).unwrap();
+                black_box(data.mass_inverse[(0, 0)]);
+            })
+        });
     }
     g.finish();
 }

@@ -50,13 +50,27 @@ fn composite_inertias(model: &Model, data: &mut Data) {
     }
 }
 
-/// M(q)⁻¹ by CRBA and a Cholesky factorisation M = L Lᵀ (kept in `data.mass_cholesky`):
-/// M⁻¹ = L⁻ᵀ L⁻¹. Result in `data.mass_inverse`. Fails only for a model with a massless chain.
+/// The most joints for which [`minv`] inverts M through its Cholesky factor (fixed-size code
+/// up to 8 joints beats the O(n²) algorithm); above, it runs [`minv_articulated`](crate::minv_articulated).
+pub const MINV_CHOLESKY_MAX_JOINTS: usize = 8;
+
+/// M(q)⁻¹, into `data.mass_inverse`: for up to [`MINV_CHOLESKY_MAX_JOINTS`] joints by CRBA and
+/// the Cholesky factor M = L Lᵀ (M⁻¹ = L⁻ᵀ L⁻¹), above (and a depth-first joint order, as every
+/// URDF loads) in O(n²) by [`minv_articulated`](crate::minv_articulated). Use
+/// [`factor_mass_matrix`] when the factor itself is wanted. Fails only for a model with a
+/// massless chain.
 pub fn minv<'d>(
     model: &Model,
     data: &'d mut Data,
     q: &DVector<f64>,
 ) -> Result<&'d DMatrix<f64>, NotPositiveDefinite> {
+    if model.nv() > MINV_CHOLESKY_MAX_JOINTS {
+        crate::forward_kinematics(model, data, q);
+        // A non-positive articulated pivot falls through to the factor, which names it.
+        if crate::minv_articulated(model, data).is_some() {
+            return Ok(&data.mass_inverse);
+        }
+    }
     crba(model, data, q);
     factor_mass_matrix(data)?;
     cholesky_inverse(&data.mass_cholesky, model.nv(), &mut data.mass_inverse);

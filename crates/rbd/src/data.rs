@@ -58,6 +58,14 @@ pub struct Data {
     pub(crate) task_cholesky: DMatrix<f64>,
     /// Workspace n × 6 (M⁻¹ Jᵀ).
     pub(crate) minv_jt: DMatrix<f64>,
+    /// Workspace of the O(n²) M⁻¹: the bias forces of all unit torques, 6 × n per body.
+    pub(crate) minv_force: Vec<f64>,
+    /// … and the accelerations, 6 × n per body.
+    pub(crate) minv_accel: Vec<f64>,
+    /// The end (exclusive) of each joint's subtree.
+    pub(crate) subtree_end: Vec<usize>,
+    /// Whether every subtree is contiguous (depth-first joint order).
+    pub(crate) depth_first: bool,
 }
 
 impl Data {
@@ -65,6 +73,7 @@ impl Data {
     pub fn new(model: &Model) -> Self {
         let n = model.nv();
         let nf = model.frames.len();
+        let (subtree_end, depth_first) = crate::minv::subtrees(model);
         Self {
             body_poses: vec![Pose::identity(); n],
             frame_poses: vec![Pose::identity(); nf],
@@ -91,6 +100,10 @@ impl Data {
             task_inertia: DMatrix::zeros(6, 6),
             task_cholesky: DMatrix::zeros(6, 6),
             minv_jt: DMatrix::zeros(n, 6),
+            minv_force: vec![0.0; 6 * n * n],
+            minv_accel: vec![0.0; 6 * n * n],
+            subtree_end,
+            depth_first,
         }
     }
 }

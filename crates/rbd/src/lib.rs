@@ -18,6 +18,7 @@ mod energy;
 mod error;
 mod kinematics;
 pub mod linalg;
+mod minv;
 mod modal;
 mod model;
 mod rnea;
@@ -36,6 +37,7 @@ pub use kinematics::{
     Reference,
 };
 pub use linalg::NotPositiveDefinite;
+pub use minv::minv_articulated;
 pub use modal::natural_frequencies;
 pub use model::{Frame, Joint, JointLimits, JointType, Model};
 pub use rnea::{coriolis_torque, gravity, gravity_from_kinematics, nonlinear_effects, rnea};

@@ -82,3 +82,40 @@ fn the_inertia_bound_holds_everywhere_and_is_not_loose_by_orders() {
         );
     }
 }
+
+#[test]
+fn the_articulated_minv_is_the_inverse_of_m() {
+    let dir = env!("CARGO_MANIFEST_DIR");
+    let models = [
+        builtin::iiwa7_explicit(0.06),
+        rbd::load_urdf_file(format!("{dir}/tests/models/branched.urdf")).unwrap(),
+        rbd::load_urdf_file(format!("{dir}/tests/models/awkward.urdf")).unwrap(),
+        rbd::load_urdf_str(&builtin::spatial_chain_urdf(15), "c").unwrap(),
+        rbd::load_urdf_str(&builtin::spatial_chain_urdf(60), "c").unwrap(),
+    ];
+    for mut model in models {
+        let n = model.nv();
+        model.armature = (0..n).map(|j| 0.01 * j as f64).collect();
+        let mut data = rbd::Data::new(&model);
+        let q = nalgebra::DVector::from_fn(n, |j, _| 0.3 * ((j * 7 % 5) as f64 - 2.0));
+        let m = rbd::crba(&model, &mut data, &q).clone();
+        rbd::forward_kinematics(&model, &mut data, &q);
+        rbd::minv_articulated(&model, &mut data).expect("depth-first");
+        let product = &m * &data.mass_inverse;
+        let err = (product - nalgebra::DMatrix::<f64>::identity(n, n))
+            .abs()
+            .max();
+        let cond = m.clone().symmetric_eigenvalues();
+        let kappa = cond.max() / cond.min();
+        assert!(
+            err < 1e-13 * kappa,
+            "{}: |M M⁻¹ − I| = {err:e} (κ = {kappa:e})",
+            model.name
+        );
+        assert_eq!(
+            data.mass_inverse,
+            data.mass_inverse.transpose(),
+            "symmetric"
+        );
+    }
+}

@@ -44,3 +44,20 @@ fn algorithms_do_not_allocate() {
         after - before
     );
 }
+
+#[test]
+fn long_chains_allocate_nothing_either() {
+    // 30 joints: the O(n²) M⁻¹ and the dynamic-size paths.
+    let model = load_urdf_str(&builtin::spatial_chain_urdf(30), "chain").unwrap();
+    let mut data = Data::new(&model);
+    let q = nalgebra::DVector::from_element(30, 0.2);
+    let v = nalgebra::DVector::from_element(30, -0.1);
+    let before = allocations();
+    for _ in 0..3 {
+        minv(&model, &mut data, &q).unwrap();
+        crba(&model, &mut data, &q);
+        aba(&model, &mut data, &q, &v, &v);
+        rnea(&model, &mut data, &q, &v, &v);
+    }
+    assert_eq!(allocations() - before, 0);
+}

@@ -86,7 +86,7 @@ pub fn config(a: &RunArgs) -> Result<TrialConfig> {
                 .with_context(|| format!("in {}", path.display()))?
         }
         None => TrialConfig::new(Condition {
-            weighting: "I".into(),
+            weighting: sim::Weighting::Identity,
             nullspace: Nullspace::OneD,
             controller: ControllerKind::Standard,
             constrained: false,
@@ -99,12 +99,10 @@ pub fn config(a: &RunArgs) -> Result<TrialConfig> {
         bail!("--nullspace and --controller choose the condition's preset, but the config has its own [controller]: edit that section, or remove it to use the preset");
     }
     if let Some(w) = &a.weighting {
-        if !sim::WEIGHTING_NAMES.contains(&w.as_str()) {
-            bail!("--weighting: \"{w}\" is not 0, I, M, B or K");
-        }
-        cfg.condition.weighting = w.clone();
+        let w: sim::Weighting = w.parse().map_err(|e| anyhow::anyhow!("--weighting: {e}"))?;
+        cfg.condition.weighting = w;
         if let Some(c) = &mut cfg.controller {
-            c.projector.weighting = control::WeightingSpec::Name(w.clone());
+            c.projector.weighting = control::WeightingSpec::Name(w.name().into());
         }
     }
     if let Some(n) = &a.nullspace {

@@ -45,7 +45,7 @@ fn condition(
     p: sim::PlantKind,
 ) -> sim::Condition {
     sim::Condition {
-        weighting: w.into(),
+        weighting: w.parse().unwrap(),
         nullspace: n,
         controller: c,
         constrained: k,

@@ -95,7 +95,7 @@ fn a_study_cell_is_the_sweeps_cell_bit_for_bit() {
     let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
     for w in ["0", "M"] {
         let c = sim::Condition {
-            weighting: w.into(),
+            weighting: w.parse().unwrap(),
             nullspace: sim::Nullspace::FourD,
             controller: sim::ControllerKind::Fast,
             constrained: true,
@@ -130,7 +130,7 @@ fn bad_study_files_are_refused_naming_the_problem() {
         ("[factors]\n\"plant.coulomb\" = [-1.0]\n", "plant"),
         (
             "[factors]\n\"condition.weighting\" = [\"Z\"]\n",
-            "condition.weighting = \"Z\"",
+            "unknown variant `Z`, expected one of `0`, `I`, `M`, `B`, `K`",
         ),
         ("[factors]\n\"condition.seed\" = \"5..2\"\n", "empty range"),
         ("[factors]\n\"condition.seed\" = []\n", "non-empty list"),

@@ -4,6 +4,7 @@
 
 use crate::sweep::run_jobs;
 use serde::Serialize;
+use sim::Weighting::Identity as WI;
 use sim::{Condition, ControllerKind, HandleParams, Nullspace, PlantKind, TrialConfig};
 
 /// Switches one imperfection off in a trial's configuration.
@@ -84,7 +85,7 @@ pub struct Budget {
 
 fn base(constrained: bool, seed: u64, quick: bool) -> TrialConfig {
     let mut c = TrialConfig::new(Condition {
-        weighting: "I".into(),
+        weighting: WI,
         nullspace: Nullspace::OneD,
         controller: ControllerKind::Standard,
         constrained,

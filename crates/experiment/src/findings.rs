@@ -6,6 +6,7 @@
 use crate::table::Table;
 pub use crate::verdict::{verdict, Check, Finding, Op, Source, Verdict, KNIFE_EDGE};
 use serde::Serialize;
+use sim::Weighting::{Damping as WB, Identity as WI, Mass as WM, Stiffness as WK, Zero as W0};
 use sim::{ControllerKind, Nullspace};
 use ControllerKind::{Fast, Low, Standard};
 use Nullspace::{FourD, OneD};
@@ -105,8 +106,8 @@ fn cn(k: bool) -> &'static str {
 
 /// 1 − gap(4D) / gap(1D): how much smaller the 0 − I gap is with 4D.
 fn reduction(t: &Table, c: ControllerKind, k: bool) -> Option<f64> {
-    let g1 = t.gap("0", "I", OneD, c, k)?;
-    let g4 = t.gap("0", "I", FourD, c, k)?;
+    let g1 = t.gap(W0, WI, OneD, c, k)?;
+    let g4 = t.gap(W0, WI, FourD, c, k)?;
     Some(1.0 - g4 / g1)
 }
 
@@ -128,7 +129,7 @@ fn finding_1(t: &Table, th: &Thresholds) -> Finding {
         checks.push(
             Check::new(
                 format!("{}: peak deviation of W = 0, 1D, standard", cn(k)),
-                t.cell("0", OneD, Standard, k).map(|c| c.peak_error),
+                t.cell(W0, OneD, Standard, k).map(|c| c.peak_error),
                 Op::Greater,
                 th.conflict(k),
             )
@@ -138,7 +139,7 @@ fn finding_1(t: &Table, th: &Thresholds) -> Finding {
         checks.push(
             Check::new(
                 format!("{}: RMSE(0) − RMSE(I), 1D, standard", cn(k)),
-                t.gap("0", "I", OneD, Standard, k),
+                t.gap(W0, WI, OneD, Standard, k),
                 Op::Greater,
                 0.0,
             )
@@ -147,7 +148,7 @@ fn finding_1(t: &Table, th: &Thresholds) -> Finding {
     }
     Finding::new(
         1,
-        "Standard condition, 1D nullspace: superposition causes substantial task conflict (by design), projection removes it.",
+        "Standard condition, 1D nullspace: superposition causes substantial task conflict (by design), far more than projection.",
         vec![
             "the 'moderate' joint-space stiffness was chosen to be large enough to cause substantial deviation from the desired end-effector task (more than 10 cm when unconstrained and more than 10 N when constrained) when the impedances were superimposed (i.e. the **0** projector case).",
             "In the 1D nullspace case, the zero projector (impedance superposition) introduced substantial task conflict",
@@ -175,7 +176,7 @@ fn finding_2(t: &Table, th: &Thresholds) -> Finding {
         checks.push(
             Check::new(
                 format!("{}: RMSE(0) − RMSE(I), 4D, standard", cn(k)),
-                t.gap("0", "I", FourD, Standard, k),
+                t.gap(W0, WI, FourD, Standard, k),
                 Op::Less,
                 th.small(k),
             )
@@ -197,7 +198,7 @@ fn finding_2(t: &Table, th: &Thresholds) -> Finding {
 }
 
 fn finding_3(t: &Table) -> Finding {
-    let cell = t.cell("0", OneD, Standard, true);
+    let cell = t.cell(W0, OneD, Standard, true);
     let check = Check::new(
         "min f_n of W = 0, 1D, standard, constrained",
         cell.map(|c| c.min_normal_force),
@@ -225,7 +226,7 @@ fn finding_4(t: &Table, th: &Thresholds) -> Finding {
         checks.push(
             Check::new(
                 format!("{}, W = 0: RMSE 1D fast", cn(k)),
-                t.mean("0", OneD, Fast, k),
+                t.mean(W0, OneD, Fast, k),
                 Op::Greater,
                 th.measurable(k),
             )
@@ -235,15 +236,15 @@ fn finding_4(t: &Table, th: &Thresholds) -> Finding {
         checks.push(
             Check::new(
                 format!("{}, W = I: RMSE 1D fast − 1D standard", cn(k)),
-                t.mean("I", OneD, Fast, k)
-                    .zip(t.mean("I", OneD, Standard, k))
+                t.mean(WI, OneD, Fast, k)
+                    .zip(t.mean(WI, OneD, Standard, k))
                     .map(|(a, b)| a - b),
                 Op::Greater,
                 0.0,
             )
             .unit(unit(k), th.small(k)),
         );
-        for w in ["0", "I"] {
+        for w in [W0, WI] {
             checks.push(
                 Check::new(
                     format!("{}, W = {w}: RMSE fast 4D − fast 1D", cn(k)),
@@ -282,8 +283,8 @@ fn finding_4(t: &Table, th: &Thresholds) -> Finding {
 
 fn finding_5(t: &Table, th: &Thresholds) -> Finding {
     let k = false;
-    let g_low = t.gap("0", "I", OneD, Low, k);
-    let g_std = t.gap("0", "I", OneD, Standard, k);
+    let g_low = t.gap(W0, WI, OneD, Low, k);
+    let g_std = t.gap(W0, WI, OneD, Standard, k);
     let checks = vec![
         Check::new(
             "unconstrained: RMSE(0) − RMSE(I), 1D, low",
@@ -301,7 +302,7 @@ fn finding_5(t: &Table, th: &Thresholds) -> Finding {
         .source(Source::Ours),
         Check::new(
             "unconstrained: |RMSE(0) − RMSE(I)|, 4D, low",
-            t.gap("0", "I", FourD, Low, k).map(f64::abs),
+            t.gap(W0, WI, FourD, Low, k).map(f64::abs),
             Op::Less,
             th.small_m,
         )
@@ -309,8 +310,8 @@ fn finding_5(t: &Table, th: &Thresholds) -> Finding {
         .unit("mm", 1.0),
         Check::new(
             "constrained: |gap(1D, low) − gap(4D, low)|",
-            t.gap("0", "I", OneD, Low, true)
-                .zip(t.gap("0", "I", FourD, Low, true))
+            t.gap(W0, WI, OneD, Low, true)
+                .zip(t.gap(W0, WI, FourD, Low, true))
                 .map(|(a, b)| (a - b).abs()),
             Op::Less,
             th.small_n,
@@ -337,12 +338,12 @@ fn finding_6(t: &Table, th: &Thresholds) -> Finding {
         let mut m_gain: Option<f64> = Some(f64::NEG_INFINITY);
         for n in [OneD, FourD] {
             for c in [Standard, Fast, Low] {
-                for w in ["M", "B", "K"] {
-                    let g = t.gap(w, "I", n, c, k).map(f64::abs);
+                for w in [WM, WB, WK] {
+                    let g = t.gap(w, WI, n, c, k).map(f64::abs);
                     worst = worst.zip(g).map(|(a, b)| a.max(b));
                 }
                 if c == Fast {
-                    let g = t.gap("I", "M", n, c, k);
+                    let g = t.gap(WI, WM, n, c, k);
                     m_gain = m_gain.zip(g).map(|(a, b)| a.max(b));
                 }
             }
@@ -387,8 +388,8 @@ fn finding_6(t: &Table, th: &Thresholds) -> Finding {
 pub fn practice_finding(ideal: &Table, hardware: &Table, th: &Thresholds) -> Finding {
     let mut checks = Vec::new();
     for k in [false, true] {
-        let pi = ideal.mean("I", OneD, Standard, k);
-        let ph = hardware.mean("I", OneD, Standard, k);
+        let pi = ideal.mean(WI, OneD, Standard, k);
+        let ph = hardware.mean(WI, OneD, Standard, k);
         checks.push(
             Check::new(
                 format!("{}: RMSE(I), 1D, standard, hardware − ideal", cn(k)),

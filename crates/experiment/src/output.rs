@@ -47,7 +47,7 @@ pub fn write_conditions(path: &Path, runs: &[Run]) -> Result<(), String> {
         let c = &r.condition;
         let head = [
             c.plant.name().to_string(),
-            c.weighting.clone(),
+            c.weighting.to_string(),
             c.nullspace.name().to_string(),
             c.controller.name().to_string(),
             c.constrained.to_string(),

@@ -8,6 +8,7 @@ use crate::statistics::{constraint_name, gap_test_name, weighting_test_name, Pla
 use crate::stats::stars;
 use crate::sweep::{Run, CONTROLLERS, NULLSPACES, WEIGHTINGS};
 use crate::table::Table;
+use sim::Weighting::{Damping as WB, Identity as WI, Mass as WM, Stiffness as WK, Zero as W0};
 use sim::{ControllerKind, Nullspace, PlantKind};
 use std::path::Path;
 
@@ -78,7 +79,7 @@ struct Source<'a> {
 }
 
 impl Source<'_> {
-    fn run(&self, w: &str, n: Nullspace, c: ControllerKind, k: bool) -> Option<&Run> {
+    fn run(&self, w: sim::Weighting, n: Nullspace, c: ControllerKind, k: bool) -> Option<&Run> {
         self.runs.iter().find(|r| {
             let x = &r.condition;
             x.plant == self.plant
@@ -105,9 +106,9 @@ impl Source<'_> {
                 dashed: true,
             });
         }
-        for (w, color) in [("0", 1), ("I", 2)] {
+        for (w, color) in [(W0, 1), (WI, 2)] {
             if let Some(r) = self.run(w, n, c, k) {
-                let label = if w == "0" { "W⁻¹ = 0" } else { "W = I" };
+                let label = if w == W0 { "W⁻¹ = 0" } else { "W = I" };
                 lines.push(Line {
                     label: label.into(),
                     points: r
@@ -136,10 +137,10 @@ impl Source<'_> {
     fn normal_force(&self, n: Nullspace, c: ControllerKind) -> Panel {
         let mut lines = Vec::new();
         let mut fe = f64::NAN;
-        for (w, color) in [("0", 1), ("I", 2)] {
+        for (w, color) in [(W0, 1), (WI, 2)] {
             if let Some(r) = self.run(w, n, c, true) {
                 fe = r.summary.as_ref().map_or(fe, |s| s.f_expected_n);
-                let label = if w == "0" { "W⁻¹ = 0" } else { "W = I" };
+                let label = if w == W0 { "W⁻¹ = 0" } else { "W = I" };
                 lines.push(Line {
                     label: label.into(),
                     points: r
@@ -183,10 +184,10 @@ impl Source<'_> {
                 bars: WEIGHTINGS
                     .iter()
                     .enumerate()
-                    .map(|(i, w)| {
+                    .map(|(i, &w)| {
                         let cell = self.table.cell(w, n, c, k);
                         Bar {
-                            label: if *w == "0" {
+                            label: if w == W0 {
                                 "W⁻¹ = 0".into()
                             } else {
                                 format!("W = {w}")
@@ -311,7 +312,7 @@ pub fn plant_figures(
                     .enumerate()
                     .map(|(i, &n)| {
                         diff_bar(
-                            table.diff("0", "I", n, c, k),
+                            table.diff(W0, WI, n, c, k),
                             format!("{} nullspace", n.name()),
                             k,
                             src.mark(&gap_test_name(k, c, n)),
@@ -341,12 +342,12 @@ pub fn plant_figures(
                 .iter()
                 .map(|&c| Group {
                     label: c.name().into(),
-                    bars: ["M", "B", "K"]
+                    bars: [WM, WB, WK]
                         .iter()
                         .enumerate()
-                        .map(|(i, w)| {
+                        .map(|(i, &w)| {
                             diff_bar(
-                                table.diff("I", w, n, c, k),
+                                table.diff(WI, w, n, c, k),
                                 format!("I − {w}"),
                                 k,
                                 src.mark(&weighting_test_name(w, k, c, n)),

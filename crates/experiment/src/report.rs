@@ -14,6 +14,7 @@ use crate::stats::stars;
 use crate::sweep::{SweepConfig, CONTROLLERS, NULLSPACES, WEIGHTINGS};
 use crate::table::Table;
 use sim::PlantKind;
+use sim::Weighting::{Damping as WB, Identity as WI, Mass as WM, Stiffness as WK, Zero as W0};
 use std::fmt::Write as _;
 
 /// Everything the report shows.
@@ -201,10 +202,10 @@ fn statistics(w: &mut String, r: &ReportInput) {
                 let (s, u) = scale(k);
                 for c in CONTROLLERS {
                     for n in NULLSPACES {
-                        let gap = t.gap("0", "I", n, c, k);
-                        let worst = ["M", "B", "K"]
+                        let gap = t.gap(W0, WI, n, c, k);
+                        let worst = [WM, WB, WK]
                             .iter()
-                            .map(|x| t.gap(x, "I", n, c, k).map(f64::abs))
+                            .map(|&x| t.gap(x, WI, n, c, k).map(f64::abs))
                             .collect::<Option<Vec<_>>>()
                             .map(|v| v.into_iter().fold(0.0, f64::max));
                         let f = |x: Option<f64>| {
@@ -318,7 +319,7 @@ fn rmse_tables(w: &mut String, r: &ReportInput) {
                 for n in NULLSPACES {
                     let cells: Vec<String> = WEIGHTINGS
                         .iter()
-                        .map(|x| match t.cell(x, n, c, k) {
+                        .map(|&x| match t.cell(x, n, c, k) {
                             Some(cell) => {
                                 let v = &cell.revolutions;
                                 let m = v.iter().sum::<f64>() / v.len().max(1) as f64;

@@ -13,6 +13,7 @@ use crate::statistics::{analyse, Design, PlantStats};
 use crate::sweep::{run_sweep, Run, SweepConfig};
 use crate::table::Table;
 use serde::Serialize;
+use sim::Weighting::Identity as WI;
 use sim::{ControllerKind, Nullspace, PlantKind};
 use std::path::PathBuf;
 
@@ -235,7 +236,7 @@ fn joint_path(runs: &[Run]) -> Vec<Vec<f64>> {
             let c = &r.condition;
             c.plant == plant
                 && c.replicate == 0
-                && c.weighting == "I"
+                && c.weighting == WI
                 && c.nullspace == Nullspace::OneD
                 && c.controller == ControllerKind::Standard
                 && !c.constrained

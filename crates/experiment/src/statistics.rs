@@ -6,7 +6,8 @@ use crate::stats::{one_sample_t, two_sample_t, two_way_anova, TTest, TwoWayAnova
 use crate::sweep::{CONTROLLERS, NULLSPACES};
 use crate::table::Table;
 use serde::Serialize;
-use sim::{ControllerKind, Nullspace};
+use sim::Weighting::{Damping as WB, Identity as WI, Mass as WM, Stiffness as WK, Zero as W0};
+use sim::{ControllerKind, Nullspace, Weighting};
 
 /// "constrained" or "unconstrained".
 pub fn constraint_name(c: bool) -> &'static str {
@@ -97,7 +98,7 @@ pub fn gap_test_name(k: bool, c: ControllerKind, n: Nullspace) -> String {
 }
 
 /// Name of an I − W t test of a cell.
-pub fn weighting_test_name(w: &str, k: bool, c: ControllerKind, n: Nullspace) -> String {
+pub fn weighting_test_name(w: Weighting, k: bool, c: ControllerKind, n: Nullspace) -> String {
     format!(
         "I − {w}, {}, {}, {} vs 0",
         constraint_name(k),
@@ -116,7 +117,7 @@ pub fn analyse(t: &Table, design: Design) -> PlantStats {
         ttests: Vec::new(),
         problems: Vec::new(),
     };
-    let diff = |a: &str, b: &str, n, c, k| match design {
+    let diff = |a: Weighting, b: Weighting, n, c, k| match design {
         Design::Revolutions => t.diff(a, b, n, c, k),
         Design::Trials => t.diff_trials(a, b, n, c, k),
     };
@@ -124,12 +125,7 @@ pub fn analyse(t: &Table, design: Design) -> PlantStats {
         let cn = constraint_name(k);
         let cells: Option<Vec<Vec<Vec<f64>>>> = NULLSPACES
             .iter()
-            .map(|&n| {
-                CONTROLLERS
-                    .iter()
-                    .map(|&c| diff("0", "I", n, c, k))
-                    .collect()
-            })
+            .map(|&n| CONTROLLERS.iter().map(|&c| diff(W0, WI, n, c, k)).collect())
             .collect();
         let Some(cells) = cells else {
             out.problems
@@ -164,9 +160,9 @@ pub fn analyse(t: &Table, design: Design) -> PlantStats {
             }
         }
         for &n in &NULLSPACES {
-            let cells: Option<Vec<Vec<Vec<f64>>>> = ["M", "B", "K"]
+            let cells: Option<Vec<Vec<Vec<f64>>>> = [WM, WB, WK]
                 .iter()
-                .map(|w| CONTROLLERS.iter().map(|&c| diff("I", w, n, c, k)).collect())
+                .map(|&w| CONTROLLERS.iter().map(|&c| diff(WI, w, n, c, k)).collect())
                 .collect();
             let name = format!("RMSE I − W, {}, {cn}", n.name());
             let Some(cells) = cells else {
@@ -182,7 +178,7 @@ pub fn analyse(t: &Table, design: Design) -> PlantStats {
                 }),
                 Err(e) => out.problems.push(format!("{name}: {e}")),
             }
-            for (i, w) in ["M", "B", "K"].iter().enumerate() {
+            for (i, &w) in [WM, WB, WK].iter().enumerate() {
                 for (j, &c) in CONTROLLERS.iter().enumerate() {
                     match one_sample_t(&cells[i][j], 0.0) {
                         Ok(test) => out.ttests.push(NamedTTest {
@@ -217,7 +213,7 @@ pub fn implied_spread(t: &Table, constrained: bool, effect: &str, f_paper: f64) 
         .map(|&n| {
             CONTROLLERS
                 .iter()
-                .map(|&c| t.gap("0", "I", n, c, constrained))
+                .map(|&c| t.gap(W0, WI, n, c, constrained))
                 .collect::<Option<Vec<f64>>>()
         })
         .collect::<Option<_>>()?;
@@ -256,8 +252,8 @@ pub fn within_spread(t: &Table, constrained: bool, design: Design) -> Option<f64
     for n in NULLSPACES {
         for c in CONTROLLERS {
             let d = match design {
-                Design::Revolutions => t.diff("0", "I", n, c, constrained)?,
-                Design::Trials => t.diff_trials("0", "I", n, c, constrained)?,
+                Design::Revolutions => t.diff(W0, WI, n, c, constrained)?,
+                Design::Trials => t.diff_trials(W0, WI, n, c, constrained)?,
             };
             if d.len() < 2 {
                 return None;

@@ -2,13 +2,14 @@
 
 use rayon::prelude::*;
 use serde::Serialize;
+use sim::Weighting::{Identity as WI, Zero as W0};
 use sim::{
     Condition, ControllerKind, Nullspace, PlantKind, Sample, TrialConfig, TrialError, TrialSummary,
 };
 use std::sync::Arc;
 
 /// The weighting matrices of Table I, in the paper's order.
-pub const WEIGHTINGS: [&str; 5] = sim::WEIGHTING_NAMES;
+pub const WEIGHTINGS: [sim::Weighting; 5] = sim::Weighting::ALL;
 /// The nullspace dimensions.
 pub const NULLSPACES: [Nullspace; 2] = [Nullspace::OneD, Nullspace::FourD];
 /// The controller conditions.
@@ -83,7 +84,7 @@ pub fn conditions(plant: PlantKind, seed: u64) -> Vec<Condition> {
             for nullspace in NULLSPACES {
                 for w in WEIGHTINGS {
                     out.push(Condition {
-                        weighting: w.into(),
+                        weighting: w,
                         nullspace,
                         controller,
                         constrained,
@@ -100,7 +101,7 @@ pub fn conditions(plant: PlantKind, seed: u64) -> Vec<Condition> {
 
 /// Whether a condition's series is drawn (Figs. 3–6: W = 0 and I, first trial).
 pub fn drawn(c: &Condition) -> bool {
-    c.replicate == 0 && (c.weighting == "0" || c.weighting == "I")
+    c.replicate == 0 && (c.weighting == W0 || c.weighting == WI)
 }
 
 /// The trial configuration of a condition in a sweep.

@@ -2,14 +2,14 @@
 //! is missing when any of its trials failed: an analysis that needs it is then undetermined.
 
 use crate::sweep::Run;
-use sim::{ControllerKind, Nullspace, PlantKind};
+use sim::{ControllerKind, Nullspace, PlantKind, Weighting};
 use std::collections::HashMap;
 
 /// The factors of a cell.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct Key {
-    /// Weighting: 0, I, M, B, K.
-    pub weighting: String,
+    /// Weighting.
+    pub weighting: Weighting,
     /// Nullspace dimension.
     pub nullspace: Nullspace,
     /// Controller condition.
@@ -20,9 +20,9 @@ pub struct Key {
 
 impl Key {
     /// The key of these factors.
-    pub fn new(w: &str, n: Nullspace, c: ControllerKind, constrained: bool) -> Self {
+    pub fn new(w: Weighting, n: Nullspace, c: ControllerKind, constrained: bool) -> Self {
         Self {
-            weighting: w.into(),
+            weighting: w,
             nullspace: n,
             controller: c,
             constrained,
@@ -64,7 +64,7 @@ impl Table {
             let c = &r.condition;
             groups
                 .entry(Key::new(
-                    &c.weighting,
+                    c.weighting,
                     c.nullspace,
                     c.controller,
                     c.constrained,
@@ -112,25 +112,32 @@ impl Table {
     }
 
     /// The cell of these factors, if all its trials finished.
-    pub fn cell(&self, w: &str, n: Nullspace, c: ControllerKind, k: bool) -> Option<&Cell> {
+    pub fn cell(&self, w: Weighting, n: Nullspace, c: ControllerKind, k: bool) -> Option<&Cell> {
         self.cells.get(&Key::new(w, n, c, k))
     }
 
     /// Mean RMSE of a cell.
-    pub fn mean(&self, w: &str, n: Nullspace, c: ControllerKind, k: bool) -> Option<f64> {
+    pub fn mean(&self, w: Weighting, n: Nullspace, c: ControllerKind, k: bool) -> Option<f64> {
         self.cell(w, n, c, k).map(Cell::mean)
     }
 
     /// Mean RMSE(a) − RMSE(b).
-    pub fn gap(&self, a: &str, b: &str, n: Nullspace, c: ControllerKind, k: bool) -> Option<f64> {
+    pub fn gap(
+        &self,
+        a: Weighting,
+        b: Weighting,
+        n: Nullspace,
+        c: ControllerKind,
+        k: bool,
+    ) -> Option<f64> {
         Some(self.mean(a, n, c, k)? - self.mean(b, n, c, k)?)
     }
 
     /// Revolution-wise RMSE(a) − RMSE(b) of the first trials.
     pub fn diff(
         &self,
-        a: &str,
-        b: &str,
+        a: Weighting,
+        b: Weighting,
         n: Nullspace,
         c: ControllerKind,
         k: bool,
@@ -141,8 +148,8 @@ impl Table {
     /// Trial-wise RMSE(a) − RMSE(b), pairing trials by repetition.
     pub fn diff_trials(
         &self,
-        a: &str,
-        b: &str,
+        a: Weighting,
+        b: Weighting,
         n: Nullspace,
         c: ControllerKind,
         k: bool,
@@ -152,8 +159,8 @@ impl Table {
 
     fn pairwise(
         &self,
-        a: &str,
-        b: &str,
+        a: Weighting,
+        b: Weighting,
         n: Nullspace,
         c: ControllerKind,
         k: bool,

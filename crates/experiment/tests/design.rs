@@ -7,6 +7,7 @@ use experiment::table::{Cell, Key, Table};
 use sim::ControllerKind::{self, Fast, Low, Standard};
 use sim::Nullspace::{self, FourD, OneD};
 use sim::PlantKind;
+use sim::Weighting::{self, Identity as WI, Mass as WM, Stiffness as WK, Zero as W0};
 
 #[test]
 fn sixty_distinct_conditions_per_plant() {
@@ -21,7 +22,7 @@ fn sixty_distinct_conditions_per_plant() {
 }
 
 /// Cell means of a table in which every finding of the paper holds [m or N].
-fn paper_like(w: &str, n: Nullspace, c: ControllerKind, k: bool) -> f64 {
+fn paper_like(w: Weighting, n: Nullspace, c: ControllerKind, k: bool) -> f64 {
     let unit = if k { 1000.0 } else { 1.0 };
     let i = match c {
         Fast => 2.0e-3,
@@ -37,13 +38,13 @@ fn paper_like(w: &str, n: Nullspace, c: ControllerKind, k: bool) -> f64 {
     };
     let fast_4d = if n == FourD && c == Fast { 0.5 } else { 1.0 };
     unit * match w {
-        "0" => zero,
-        "I" => i * fast_4d,
+        W0 => zero,
+        WI => i * fast_4d,
         _ => i * fast_4d + 0.05e-3,
     }
 }
 
-fn table(f: impl Fn(&str, Nullspace, ControllerKind, bool) -> f64, min_fn: f64) -> Table {
+fn table(f: impl Fn(Weighting, Nullspace, ControllerKind, bool) -> f64, min_fn: f64) -> Table {
     let mut t = Table::default();
     for k in [false, true] {
         for c in CONTROLLERS {
@@ -106,12 +107,12 @@ fn every_finding_holds_on_a_table_shaped_like_the_papers() {
 #[test]
 fn a_missing_cell_makes_the_findings_that_need_it_undetermined() {
     let cases: [(usize, Key); 6] = [
-        (1, Key::new("0", OneD, Standard, true)),
-        (2, Key::new("0", FourD, Fast, false)),
-        (3, Key::new("0", OneD, Standard, true)),
-        (4, Key::new("I", FourD, Fast, true)),
-        (5, Key::new("0", FourD, Low, false)),
-        (6, Key::new("K", OneD, Low, true)),
+        (1, Key::new(W0, OneD, Standard, true)),
+        (2, Key::new(W0, FourD, Fast, false)),
+        (3, Key::new(W0, OneD, Standard, true)),
+        (4, Key::new(WI, FourD, Fast, true)),
+        (5, Key::new(W0, FourD, Low, false)),
+        (6, Key::new(WK, OneD, Low, true)),
     ];
     for (n, key) in cases {
         let t = missing(key.clone());
@@ -122,7 +123,7 @@ fn a_missing_cell_makes_the_findings_that_need_it_undetermined() {
         );
     }
     // A cell no rule of finding 3 needs leaves it determined.
-    let t = missing(Key::new("K", FourD, Low, false));
+    let t = missing(Key::new(WK, FourD, Low, false));
     assert_eq!(finding(&t, 3).verdict, Verdict::Holds);
 }
 
@@ -131,7 +132,7 @@ fn finding_1_partly_and_not() {
     // Constrained superposition deviates only 5 N at its peak: half the rule fails.
     let t = table(
         |w, n, c, k| {
-            if k && w == "0" && n == OneD && c == Standard {
+            if k && w == W0 && n == OneD && c == Standard {
                 2.0
             } else {
                 paper_like(w, n, c, k)
@@ -143,8 +144,8 @@ fn finding_1_partly_and_not() {
     // Superposition no worse than projection and small everywhere.
     let t = table(
         |w, n, c, k| {
-            if w == "0" && n == OneD && c == Standard {
-                paper_like("I", n, c, k)
+            if w == W0 && n == OneD && c == Standard {
+                paper_like(WI, n, c, k)
             } else {
                 paper_like(w, n, c, k)
             }
@@ -159,8 +160,8 @@ fn finding_2_partly_and_not() {
     // 4D gap reduced by 70 % everywhere but still 3 mm / 3 N at the standard level.
     let t = table(
         |w, n, c, k| {
-            if w == "0" && n == FourD && c == Standard {
-                paper_like("0", OneD, c, k) * 0.3
+            if w == W0 && n == FourD && c == Standard {
+                paper_like(W0, OneD, c, k) * 0.3
             } else {
                 paper_like(w, n, c, k)
             }
@@ -171,8 +172,8 @@ fn finding_2_partly_and_not() {
     // 4D no better than 1D.
     let t = table(
         |w, n, c, k| {
-            if w == "0" && n == FourD {
-                paper_like("0", OneD, c, k)
+            if w == W0 && n == FourD {
+                paper_like(W0, OneD, c, k)
             } else {
                 paper_like(w, n, c, k)
             }
@@ -203,7 +204,7 @@ fn finding_4_partly_and_not() {
     // Projection no slower than standard when fast: those checks fail, the rest pass.
     let t = table(
         |w, n, c, k| {
-            if w == "I" && c == Fast {
+            if w == WI && c == Fast {
                 paper_like(w, n, Standard, k) * 0.9
             } else {
                 paper_like(w, n, c, k)
@@ -215,8 +216,8 @@ fn finding_4_partly_and_not() {
     // Nothing fast deviates, and 4D is worse than 1D.
     let t = table(
         |w, n, c, k| match (c, n) {
-            (Fast, OneD) => (if w == "0" { 0.3e-3 } else { 0.1e-3 }) * if k { 1000.0 } else { 1.0 },
-            (Fast, FourD) => (if w == "0" { 5e-3 } else { 0.15e-3 }) * if k { 1000.0 } else { 1.0 },
+            (Fast, OneD) => (if w == W0 { 0.3e-3 } else { 0.1e-3 }) * if k { 1000.0 } else { 1.0 },
+            (Fast, FourD) => (if w == W0 { 5e-3 } else { 0.15e-3 }) * if k { 1000.0 } else { 1.0 },
             _ => paper_like(w, n, c, k),
         },
         -2.0,
@@ -234,7 +235,7 @@ fn finding_5_partly_and_not() {
     // 4D low still 2 mm worse: only that check fails.
     let t = table(
         |w, n, c, k| {
-            if w == "0" && n == FourD && c == Low && !k {
+            if w == W0 && n == FourD && c == Low && !k {
                 2.2e-3
             } else {
                 paper_like(w, n, c, k)
@@ -249,10 +250,10 @@ fn finding_5_partly_and_not() {
         |w, n, c, k| {
             let u = if k { 1000.0 } else { 1.0 };
             match (w, n, c) {
-                ("0", OneD, Standard) => 0.1e-3 * u,
-                ("0", OneD, Low) => 0.1e-3 * u,
-                ("I", OneD, Low) => 2.5e-3 * u,
-                ("0", FourD, Low) => {
+                (W0, OneD, Standard) => 0.1e-3 * u,
+                (W0, OneD, Low) => 0.1e-3 * u,
+                (WI, OneD, Low) => 2.5e-3 * u,
+                (W0, FourD, Low) => {
                     if k {
                         3.0
                     } else {
@@ -277,8 +278,8 @@ fn finding_6_partly_and_not() {
     // M better than I by 0.3 mm / 0.3 N when fast: small, but M is superior.
     let t = table(
         |w, n, c, k| {
-            if w == "M" && c == Fast {
-                paper_like("I", n, c, k) - 0.3e-3 * if k { 1000.0 } else { 1.0 }
+            if w == WM && c == Fast {
+                paper_like(WI, n, c, k) - 0.3e-3 * if k { 1000.0 } else { 1.0 }
             } else {
                 paper_like(w, n, c, k)
             }
@@ -289,8 +290,8 @@ fn finding_6_partly_and_not() {
     // M better by 2 mm / 2 N: neither small nor not superior.
     let t = table(
         |w, n, c, k| {
-            if w == "M" && c == Fast {
-                paper_like("I", n, c, k) - 1.9e-3 * if k { 1000.0 } else { 1.0 }
+            if w == WM && c == Fast {
+                paper_like(WI, n, c, k) - 1.9e-3 * if k { 1000.0 } else { 1.0 }
             } else {
                 paper_like(w, n, c, k)
             }

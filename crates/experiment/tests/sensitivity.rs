@@ -22,7 +22,7 @@ fn strict_csv(path: &std::path::Path, rows: usize) {
 
 fn ideal_trial(constrained: bool) -> f64 {
     let mut c = TrialConfig::new(Condition {
-        weighting: "I".into(),
+        weighting: sim::Weighting::Identity,
         nullspace: Nullspace::OneD,
         controller: ControllerKind::Standard,
         constrained,

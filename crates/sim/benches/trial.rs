@@ -15,7 +15,7 @@ fn bench(c: &mut Criterion) {
         ("M", PlantKind::Hardware),
     ] {
         let mut cfg = TrialConfig::new(Condition {
-            weighting: w.into(),
+            weighting: w.parse().unwrap(),
             nullspace: Nullspace::OneD,
             controller: ControllerKind::Standard,
             constrained: true,

@@ -5,7 +5,7 @@ fn main() {
     let a: Vec<String> = std::env::args().collect();
     let get = |i: usize, d: &str| a.get(i).cloned().unwrap_or_else(|| d.to_string());
     let condition = Condition {
-        weighting: get(1, "I"),
+        weighting: get(1, "I").parse().expect("0, I, M, B or K"),
         nullspace: if get(2, "1d") == "1d" {
             Nullspace::OneD
         } else {

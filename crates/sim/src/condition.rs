@@ -66,15 +66,71 @@ impl ControllerKind {
     }
 }
 
-/// The weighting names of Table I, in the paper's order.
-pub const WEIGHTING_NAMES: [&str; 5] = ["0", "I", "M", "B", "K"];
+/// The weighting matrix of a condition (Table I), one spelling: "0" (superposition, W⁻¹ = 0),
+/// "I", "M" (the mass matrix), "B" (the joint damping B_q), "K" (the joint stiffness K_q).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+pub enum Weighting {
+    /// W⁻¹ = 0: superposition, N = I.
+    #[serde(rename = "0")]
+    Zero,
+    /// W = I.
+    #[serde(rename = "I")]
+    Identity,
+    /// W = M(q).
+    #[serde(rename = "M")]
+    Mass,
+    /// W = B_q.
+    #[serde(rename = "B")]
+    Damping,
+    /// W = K_q.
+    #[serde(rename = "K")]
+    Stiffness,
+}
+
+impl Weighting {
+    /// All five, in the paper's order.
+    pub const ALL: [Weighting; 5] = [
+        Weighting::Zero,
+        Weighting::Identity,
+        Weighting::Mass,
+        Weighting::Damping,
+        Weighting::Stiffness,
+    ];
+
+    /// Its one spelling: 0, I, M, B or K.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Weighting::Zero => "0",
+            Weighting::Identity => "I",
+            Weighting::Mass => "M",
+            Weighting::Damping => "B",
+            Weighting::Stiffness => "K",
+        }
+    }
+}
+
+impl std::fmt::Display for Weighting {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for Weighting {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        Weighting::ALL
+            .into_iter()
+            .find(|w| w.name() == s)
+            .ok_or_else(|| format!("\"{s}\" is not 0, I, M, B or K"))
+    }
+}
 
 /// One cell of Table III, plus the plant, the robot (its seed) and the repetition.
 #[derive(Clone, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Condition {
-    /// Weighting matrix: 0, I, M, B, K.
-    pub weighting: String,
+    /// Weighting matrix.
+    pub weighting: Weighting,
     /// Nullspace dimension.
     pub nullspace: Nullspace,
     /// Controller.
@@ -117,18 +173,6 @@ impl Condition {
         )
     }
 
-    /// Checks the weighting name.
-    pub fn validate(&self) -> Result<(), String> {
-        if !WEIGHTING_NAMES.contains(&self.weighting.as_str()) {
-            return Err(format!(
-                "condition.weighting = \"{}\": expected one of {}",
-                self.weighting,
-                WEIGHTING_NAMES.join(", ")
-            ));
-        }
-        Ok(())
-    }
-
     /// The controller of this condition: Table II's preset, the weighting, the period, the
     /// paper's q₀ as rest pose.
     pub fn controller_config(&self) -> ControllerConfig {
@@ -139,7 +183,7 @@ impl Condition {
             (Nullspace::FourD, _) => "paper-4d",
         };
         let mut c = ControllerConfig::preset(preset).expect("built-in preset");
-        c.projector.weighting = WeightingSpec::Name(self.weighting.clone());
+        c.projector.weighting = WeightingSpec::Name(self.weighting.name().into());
         c.trajectory.period = self.controller.period();
         c.joint.rest_deg = Some(rbd::builtin::IIWA7_Q0_DEG.to_vec());
         c

@@ -230,7 +230,6 @@ impl TrialConfig {
 
     /// Checks every field for an arm of `n` joints.
     pub fn validate(&self, n: usize) -> Result<(), String> {
-        self.condition.validate()?;
         if self.plant.kind != self.condition.plant {
             return Err(format!(
                 "plant.kind = {} but condition.plant = {}: they must agree",
@@ -331,7 +330,7 @@ impl TrialConfig {
             },
             WeightingSpec::Matrix(_) => "(matrix)".into(),
         };
-        if w != cond.weighting {
+        if w != cond.weighting.name() {
             return Err(format!(
                 "controller.projector.weighting = \"{w}\" but condition.weighting = \"{}\": {hint}",
                 cond.weighting

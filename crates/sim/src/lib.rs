@@ -13,7 +13,7 @@ mod plant;
 mod simulator;
 mod trial;
 
-pub use condition::{Condition, ControllerKind, Nullspace, WEIGHTING_NAMES};
+pub use condition::{Condition, ControllerKind, Nullspace, Weighting};
 pub use config::{
     in_range, ClientConfig, FaultConfig, Protocol, RobotConfig, SensorNoise, TrialConfig,
     DEFAULT_MODEL, MAX_RECORDED_SAMPLES, MAX_REVOLUTIONS, TRIAL_MODELS,

@@ -5,7 +5,7 @@ use sim::*;
 
 fn short(w: &str, plant: PlantKind, constrained: bool) -> TrialConfig {
     let mut c = TrialConfig::new(Condition {
-        weighting: w.into(),
+        weighting: w.parse().unwrap(),
         nullspace: Nullspace::OneD,
         controller: ControllerKind::Fast,
         constrained,
@@ -202,10 +202,6 @@ fn bad_values_are_refused_naming_the_field() {
         ),
         (|c| c.robot.model = "ur5".into(), "robot.model = \"ur5\""),
         (|c| c.client.torque_average = 0, "client.torque_average = 0"),
-        (
-            |c| c.condition.weighting = "Z".into(),
-            "condition.weighting = \"Z\"",
-        ),
     ];
     for (edit, msg) in cases {
         let mut c = short("I", PlantKind::Hardware, false);

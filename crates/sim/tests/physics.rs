@@ -74,7 +74,7 @@ fn condition(
     seed: u64,
 ) -> Condition {
     Condition {
-        weighting: w.into(),
+        weighting: w.parse().unwrap(),
         nullspace,
         controller: ControllerKind::Standard,
         constrained,

@@ -2,32 +2,19 @@
 //! Run: cargo bench -p rbd --bench dynamics
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use nalgebra::DVector;
 use rbd::*;
 use std::hint::black_box;
 
-fn states(n: usize, count: usize) -> Vec<DVector<f64>> {
-    // A fixed linear-congruential sequence: deterministic, no extra dependency.
-    let mut s: u64 = 0x2545_f491_4f6c_dd1d;
-    (0..count)
-        .map(|_| {
-            DVector::from_fn(n, |_, _| {
-                s = s
-                    .wrapping_mul(6364136223846793005)
-                    .wrapping_add(1442695040888963407);
-                ((s >> 11) as f64 / (1u64 << 53) as f64) * 4.0 - 2.0
-            })
-        })
-        .collect()
-}
+mod common;
+use common::states;
 
 fn bench(c: &mut Criterion) {
     let model = builtin::iiwa7(builtin::DEFAULT_TOOL_LENGTH);
     let mut data = Data::new(&model);
     let tool = model.frame_id("tool").unwrap();
-    let qs = states(7, 64);
-    let vs = states(7, 64);
-    let as_ = states(7, 64);
+    // One seed for all three, as before: q, q̇ and q̈ are the same vectors.
+    let qs = states(7, 64, 0x2545_f491_4f6c_dd1d);
+    let (vs, as_) = (qs.clone(), qs.clone());
     let mut k = 0usize;
     let mut next = || {
         k = (k + 1) % 64;

@@ -3,22 +3,11 @@
 //! (`bash bench/scaling.sh`). Run alone: cargo bench -p rbd --bench scaling
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use nalgebra::DVector;
 use rbd::*;
 use std::hint::black_box;
 
-fn states(n: usize, count: usize, mut s: u64) -> Vec<DVector<f64>> {
-    (0..count)
-        .map(|_| {
-            DVector::from_fn(n, |_, _| {
-                s = s
-                    .wrapping_mul(6364136223846793005)
-                    .wrapping_add(1442695040888963407);
-                ((s >> 11) as f64 / (1u64 << 53) as f64) * 4.0 - 2.0
-            })
-        })
-        .collect()
-}
+mod common;
+use common::states;
 
 fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("chain");

@@ -75,36 +75,71 @@ pub fn planar3r() -> Model {
 /// `length` and total mass `mass` (each m/n, l/n, inertia (m/n)(l/n)²/12 about its centre),
 /// frame `tip` at the end; Appendix B's arm is `planar_chain_urdf(3, 1.0, 1.0)`.
 pub fn planar_chain_urdf(n: usize, length: f64, mass: f64) -> String {
-    let (l, m) = (length / n as f64, mass / n as f64);
-    let i = m * l * l / 12.0;
-    let mut s = format!("<robot name=\"planar{n}\">\n  <link name=\"base\"/>\n");
-    for k in 1..=n {
-        let parent = if k == 1 {
-            "base".to_string()
-        } else {
-            format!("link{}", k - 1)
-        };
-        let offset = if k == 1 { 0.0 } else { l };
-        s += &format!(
-            "  <link name=\"link{k}\"><inertial><origin xyz=\"{:?} 0 0\"/><mass value=\"{m:?}\"/><inertia ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"{i:?}\" iyz=\"0\" izz=\"{i:?}\"/></inertial></link>\n",
-            l / 2.0
-        );
-        s += &format!(
-            "  <joint name=\"joint{k}\" type=\"continuous\"><parent link=\"{parent}\"/><child link=\"link{k}\"/><origin xyz=\"{offset:?} 0 0\"/><axis xyz=\"0 0 1\"/></joint>\n"
-        );
-    }
-    s += &format!("  <link name=\"tip\"/>\n  <joint name=\"tip_joint\" type=\"fixed\"><parent link=\"link{n}\"/><child link=\"tip\"/><origin xyz=\"{l:?} 0 0\"/></joint>\n</robot>\n");
-    s
+    chain_urdf(
+        &format!("planar{n}"),
+        n,
+        length,
+        mass,
+        0,
+        &["0 0 1"],
+        "continuous",
+        "",
+        0.0,
+    )
 }
 
 /// URDF text of a spatial chain of `n` revolute joints whose axes turn z, y, x, z, …: rods of
 /// 1/n m and 1/n kg along z (inertia m l²/12 across, m l²/120 about the rod, so that M is
-/// positive definite everywhere), joint limits ±3 rad, frame `tip` at the end. The generated arm of the scaling benchmarks (the same file on Pinocchio's side).
+/// positive definite everywhere), joint limits ±3 rad, frame `tip` at the end. The generated
+/// arm of the scaling benchmarks (the same file on Pinocchio's side).
 pub fn spatial_chain_urdf(n: usize) -> String {
-    let (l, m) = (1.0 / n as f64, 1.0 / n as f64);
-    let i = m * l * l / 12.0;
+    let limit = "<limit lower=\"-3\" upper=\"3\" effort=\"100\" velocity=\"10\"/>";
     let axes = ["0 0 1", "0 1 0", "1 0 0"];
-    let mut s = format!("<robot name=\"chain{n}\">\n  <link name=\"base\"/>\n");
+    chain_urdf(
+        &format!("chain{n}"),
+        n,
+        1.0,
+        1.0,
+        2,
+        &axes,
+        "revolute",
+        limit,
+        0.1,
+    )
+}
+
+/// A chain of `n` equal rods along base axis `along` (0 = x, 2 = z) with joint axes cycling
+/// through `axes`; `polar` is the inertia about the rod as a share of the inertia across it.
+#[allow(clippy::too_many_arguments)]
+fn chain_urdf(
+    name: &str,
+    n: usize,
+    length: f64,
+    mass: f64,
+    along: usize,
+    axes: &[&str],
+    joint_type: &str,
+    limit: &str,
+    polar: f64,
+) -> String {
+    let (l, m) = (length / n as f64, mass / n as f64);
+    let i = m * l * l / 12.0;
+    let vec = |v: f64| match along {
+        0 => format!("{v:?} 0 0"),
+        _ => format!("0 0 {v:?}"),
+    };
+    let about = if polar == 0.0 {
+        "0".to_string()
+    } else {
+        format!("{:?}", i * polar)
+    };
+    let across = format!("{i:?}");
+    let (ixx, izz) = if along == 0 {
+        (&about, &across)
+    } else {
+        (&across, &about)
+    };
+    let mut s = format!("<robot name=\"{name}\">\n  <link name=\"base\"/>\n");
     for k in 1..=n {
         let parent = if k == 1 {
             "base".to_string()
@@ -113,16 +148,19 @@ pub fn spatial_chain_urdf(n: usize) -> String {
         };
         let offset = if k == 1 { 0.0 } else { l };
         s += &format!(
-            "  <link name=\"link{k}\"><inertial><origin xyz=\"0 0 {:?}\"/><mass value=\"{m:?}\"/><inertia ixx=\"{i:?}\" ixy=\"0\" ixz=\"0\" iyy=\"{i:?}\" iyz=\"0\" izz=\"{:?}\"/></inertial></link>\n",
-            l / 2.0,
-            i / 10.0
+            "  <link name=\"link{k}\"><inertial><origin xyz=\"{}\"/><mass value=\"{m:?}\"/><inertia ixx=\"{ixx}\" ixy=\"0\" ixz=\"0\" iyy=\"{across}\" iyz=\"0\" izz=\"{izz}\"/></inertial></link>\n",
+            vec(l / 2.0)
         );
         s += &format!(
-            "  <joint name=\"joint{k}\" type=\"revolute\"><parent link=\"{parent}\"/><child link=\"link{k}\"/><origin xyz=\"0 0 {offset:?}\"/><axis xyz=\"{}\"/><limit lower=\"-3\" upper=\"3\" effort=\"100\" velocity=\"10\"/></joint>\n",
-            axes[(k - 1) % 3]
+            "  <joint name=\"joint{k}\" type=\"{joint_type}\"><parent link=\"{parent}\"/><child link=\"link{k}\"/><origin xyz=\"{}\"/><axis xyz=\"{}\"/>{limit}</joint>\n",
+            vec(offset),
+            axes[(k - 1) % axes.len()]
         );
     }
-    s += &format!("  <link name=\"tip\"/>\n  <joint name=\"tip_joint\" type=\"fixed\"><parent link=\"link{n}\"/><child link=\"tip\"/><origin xyz=\"0 0 {l:?}\"/></joint>\n</robot>\n");
+    s += &format!(
+        "  <link name=\"tip\"/>\n  <joint name=\"tip_joint\" type=\"fixed\"><parent link=\"link{n}\"/><child link=\"tip\"/><origin xyz=\"{}\"/></joint>\n</robot>\n",
+        vec(l)
+    );
     s
 }
 

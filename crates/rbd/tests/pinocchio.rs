@@ -204,84 +204,45 @@ fn awkward_arm_agrees_with_pinocchio() {
 }
 
 #[test]
-fn generated_planar_chains_agree_with_pinocchio() {
+fn generated_chains_agree_with_pinocchio() {
     let fx = fixture("planar_chains");
-    for chain in fx["chains"].as_array().unwrap() {
-        let n = chain["n"].as_u64().unwrap() as usize;
-        let model = builtin::planar_chain(n, 1.0, 1.0);
-        assert_eq!(model.nv(), n);
-        let mut data = Data::new(&model);
-        let tip = model.frame_id("tip").unwrap();
-        for (s, st) in chain["states"].as_array().unwrap().iter().enumerate() {
-            let (q, v, a) = (vector(&st["q"]), vector(&st["v"]), vector(&st["a"]));
-            let p = frame_pose_at(&model, tip, &q).translation;
-            close(
-                &format!("n = {n}: tip"),
-                s,
-                p.as_slice(),
-                vector(&st["tip"]).as_slice(),
-            );
-            crba(&model, &mut data, &q);
-            close_m(
-                &format!("n = {n}: M"),
-                s,
-                &data.mass_matrix,
-                &matrix(&st["mass_matrix"]),
-            );
-            let tau = rnea(&model, &mut data, &q, &v, &a).clone();
-            close(
-                &format!("n = {n}: RNEA"),
-                s,
-                tau.as_slice(),
-                vector(&st["rnea"]).as_slice(),
-            );
-        }
-    }
-}
-
-#[test]
-fn generated_spatial_chains_agree_with_pinocchio() {
-    let fx = fixture("planar_chains");
-    for chain in fx["spatial_chains"].as_array().unwrap() {
-        let n = chain["n"].as_u64().unwrap() as usize;
-        let model = load_urdf_str(&builtin::spatial_chain_urdf(n), "chain").unwrap();
-        let mut data = Data::new(&model);
-        let tip = model.frame_id("tip").unwrap();
-        for (s, st) in chain["states"].as_array().unwrap().iter().enumerate() {
-            let (q, v, a, tau) = (
-                vector(&st["q"]),
-                vector(&st["v"]),
-                vector(&st["a"]),
-                vector(&st["tau"]),
-            );
-            let p = frame_pose_at(&model, tip, &q).translation;
-            close(
-                &format!("n = {n}: tip"),
-                s,
-                p.as_slice(),
-                vector(&st["tip"]).as_slice(),
-            );
-            crba(&model, &mut data, &q);
-            close_m(
-                &format!("n = {n}: M"),
-                s,
-                &data.mass_matrix,
-                &matrix(&st["mass_matrix"]),
-            );
-            let r = rnea(&model, &mut data, &q, &v, &a).clone();
-            close(
-                &format!("n = {n}: RNEA"),
-                s,
-                r.as_slice(),
-                vector(&st["rnea"]).as_slice(),
-            );
-            let d = aba(&model, &mut data, &q, &v, &tau).clone();
-            close(
-                &format!("n = {n}: ABA"),
-                s,
-                d.as_slice(),
-                vector(&st["aba"]).as_slice(),
-            );
+    for (family, chains) in [
+        ("planar", &fx["chains"]),
+        ("spatial", &fx["spatial_chains"]),
+    ] {
+        for chain in chains.as_array().unwrap() {
+            let n = chain["n"].as_u64().unwrap() as usize;
+            let model = match family {
+                "planar" => builtin::planar_chain(n, 1.0, 1.0),
+                _ => load_urdf_str(&builtin::spatial_chain_urdf(n), "chain").unwrap(),
+            };
+            assert_eq!(model.nv(), n);
+            let mut data = Data::new(&model);
+            let tip = model.frame_id("tip").unwrap();
+            for (s, st) in chain["states"].as_array().unwrap().iter().enumerate() {
+                let what = |x: &str| format!("{family} n = {n}: {x}");
+                let (q, v, a) = (vector(&st["q"]), vector(&st["v"]), vector(&st["a"]));
+                let p = frame_pose_at(&model, tip, &q).translation;
+                close(&what("tip"), s, p.as_slice(), vector(&st["tip"]).as_slice());
+                crba(&model, &mut data, &q);
+                close_m(
+                    &what("M"),
+                    s,
+                    &data.mass_matrix,
+                    &matrix(&st["mass_matrix"]),
+                );
+                let r = rnea(&model, &mut data, &q, &v, &a).clone();
+                close(
+                    &what("RNEA"),
+                    s,
+                    r.as_slice(),
+                    vector(&st["rnea"]).as_slice(),
+                );
+                if st.get("aba").is_some() {
+                    let d = aba(&model, &mut data, &q, &v, &vector(&st["tau"])).clone();
+                    close(&what("ABA"), s, d.as_slice(), vector(&st["aba"]).as_slice());
+                }
+            }
         }
     }
 }

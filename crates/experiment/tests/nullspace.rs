@@ -41,6 +41,19 @@ fn projection_removes_the_conflict_superposition_has_and_the_damped_one_leaks_pa
             ep < 1e-3 * es,
             "projection's conflict energy {ep} vs superposition's {es}"
         );
+        // Against the constraint: projection gives the series springs' force exactly,
+        // superposition leaks, the damped projector less (tasks in x and y only).
+        match r.task_dims {
+            1 => assert!(r.force_rmse_n.is_none()),
+            _ => {
+                let (fs, fp, fd) = (
+                    r.force_rmse_n.unwrap(),
+                    proj.force_rmse_n.unwrap(),
+                    damped.force_rmse_n.unwrap(),
+                );
+                assert!(fp < 1e-6 && fd > fp && fd < fs, "{fp} < {fd} < {fs}");
+            }
+        }
         // Projection holds the task by moving the joints further from their rest.
         assert!(proj.joint_rmse_rad.unwrap() >= r.joint_rmse_rad.unwrap() * 0.999);
     }

@@ -28,6 +28,8 @@ pub use output::write;
 pub const FRANKA_LAMBDA: f64 = 0.2;
 /// The paper's 'small' position difference (§III-E) [m].
 pub const SMALL_M: f64 = 1.5e-3;
+/// … and force difference [N].
+pub const SMALL_N: f64 = 1.0;
 /// Samples per revolution.
 const SAMPLES: usize = 120;
 /// The circle's radius [m] and the nominal period of a revolution [s] (for P_conf; the
@@ -104,6 +106,35 @@ pub struct Row {
     pub joint_rmse_rad: Option<f64>,
     /// ∫ |P_conf| dt over the revolution [J].
     pub conflict_energy_j: Option<f64>,
+    /// RMSE of f_expected − f_n against the circular constraint over the revolution [N]
+    /// (`None` for a task that does not control both x and y, or without an equilibrium path).
+    pub force_rmse_n: Option<f64>,
+}
+
+/// The circular constraint of the forceful condition: radius [m] and normal stiffness [N/m],
+/// the InMotion's (SPEC §4), about the circle's centre.
+const CONSTRAINT_RADIUS: f64 = 0.08;
+const CONSTRAINT_STIFFNESS: f64 = 2500.0;
+
+/// A two-sided circular constraint in x–y about `center` with stiffness `k` (0: off).
+#[derive(Clone, Copy)]
+struct Constraint {
+    center: Vector3<f64>,
+    k: f64,
+}
+
+impl Constraint {
+    /// The force on the end-effector at `p` and its normal component f_n = k (ρ − r_c), the
+    /// push the end-effector exerts outward.
+    fn force(&self, p: &Vector3<f64>) -> (Vector3<f64>, f64) {
+        let d = Vector3::new(p.x - self.center.x, p.y - self.center.y, 0.0);
+        let rho = d.norm();
+        if rho < 1e-12 || self.k == 0.0 {
+            return (Vector3::zeros(), 0.0);
+        }
+        let f_n = self.k * (rho - CONSTRAINT_RADIUS);
+        (-d / rho * f_n, f_n)
+    }
 }
 
 /// The arm of a case: the model, the task frame, the gains and the rest pose.
@@ -203,13 +234,14 @@ impl Arm {
         }
     }
 
-    /// The static torque balance at q.
+    /// The static torque balance at q, with the constraint's force if any.
     fn residual(
         &self,
         data: &mut rbd::Data,
         q: &DVector<f64>,
         target: &Target,
         method: Method,
+        env: Option<Constraint>,
     ) -> DVector<f64> {
         let n = q.len();
         let zero = DVector::zeros(n);
@@ -218,7 +250,14 @@ impl Arm {
         let (mut tau_task, mut tau_q) = (DVector::zeros(n), DVector::zeros(n));
         self.task.torque(&jac, &pose, &zero, target, &mut tau_task);
         self.joint.torque(q, &zero, &mut tau_q);
-        tau_task + self.joint_torque(method, &js, &tau_q)
+        let mut r = tau_task + self.joint_torque(method, &js, &tau_q);
+        if let Some(c) = env {
+            let (f, _) = c.force(&pose.translation);
+            for j in 0..n {
+                r[j] += jac[(0, j)] * f.x + jac[(1, j)] * f.y;
+            }
+        }
+        r
     }
 
     /// Damped Newton from `q` on the static balance with a central-difference Jacobian.
@@ -228,10 +267,11 @@ impl Arm {
         q: &DVector<f64>,
         target: &Target,
         method: Method,
+        env: Option<Constraint>,
     ) -> Option<DVector<f64>> {
         let n = q.len();
         let mut q = q.clone();
-        let mut r = self.residual(data, &q, target, method);
+        let mut r = self.residual(data, &q, target, method, env);
         for _ in 0..40 {
             if r.norm() < 1e-10 {
                 return Some(q);
@@ -242,8 +282,8 @@ impl Arm {
                 let (mut qp, mut qm) = (q.clone(), q.clone());
                 qp[k] += h;
                 qm[k] -= h;
-                let col = (self.residual(data, &qp, target, method)
-                    - self.residual(data, &qm, target, method))
+                let col = (self.residual(data, &qp, target, method, env)
+                    - self.residual(data, &qm, target, method, env))
                     / (2.0 * h);
                 jac.set_column(k, &col);
             }
@@ -251,7 +291,7 @@ impl Arm {
             let mut alpha = 1.0;
             loop {
                 let qt = &q + &dq * alpha;
-                let rt = self.residual(data, &qt, target, method);
+                let rt = self.residual(data, &qt, target, method, env);
                 if rt.norm() < r.norm() || alpha < 1e-6 {
                     q = qt;
                     r = rt;
@@ -308,17 +348,18 @@ pub fn run_case(case: &Case, seed: u64) -> Vec<Row> {
         for k in 1..=20 {
             let s = k as f64 / 20.0;
             let t = Target::fixed(center + Vector3::new(RADIUS * s, 0.0, 0.0), start.rotation);
-            match arm.solve(&mut data, &q, &t, method) {
+            match arm.solve(&mut data, &q, &t, method, None) {
                 Some(x) => q = x,
                 None => ok = false,
             }
         }
+        let at_start = q.clone();
         for k in 0..=SAMPLES {
             if !ok {
                 break;
             }
             let phi = 2.0 * std::f64::consts::PI * k as f64 / SAMPLES as f64;
-            match arm.solve(&mut data, &q, &at(phi), method) {
+            match arm.solve(&mut data, &q, &at(phi), method, None) {
                 Some(x) => {
                     q = x;
                     path.push((phi, q.clone()));
@@ -326,6 +367,11 @@ pub fn run_case(case: &Case, seed: u64) -> Vec<Row> {
                 None => ok = false,
             }
         }
+        let force_rmse_n = if ok && case.rows.contains(&0) && case.rows.contains(&1) {
+            force_rmse(&arm, &mut data, at_start, &at, center, method)
+        } else {
+            None
+        };
         let row = |task_rmse_m, task_peak_m, joint_rmse_rad, conflict_energy_j| Row {
             family: case.family.clone(),
             n: case.n,
@@ -338,6 +384,7 @@ pub fn run_case(case: &Case, seed: u64) -> Vec<Row> {
             task_peak_m,
             joint_rmse_rad,
             conflict_energy_j,
+            force_rmse_n,
         };
         if !ok {
             out.push(row(None, None, None, None));
@@ -372,6 +419,42 @@ pub fn run_case(case: &Case, seed: u64) -> Vec<Row> {
         ));
     }
     out
+}
+
+/// The forceful condition: from the free equilibrium at φ = 0 the constraint's stiffness ramps
+/// up, then the target goes once round; RMSE of f_expected − f_n with f_expected the series
+/// springs' (r₀ − r_c) k_x k_c / (k_x + k_c).
+fn force_rmse(
+    arm: &Arm,
+    data: &mut rbd::Data,
+    mut q: DVector<f64>,
+    at: &dyn Fn(f64) -> Target,
+    center: Vector3<f64>,
+    method: Method,
+) -> Option<f64> {
+    let kx = arm.task.stiffness[0];
+    let expected =
+        (RADIUS - CONSTRAINT_RADIUS) * kx * CONSTRAINT_STIFFNESS / (kx + CONSTRAINT_STIFFNESS);
+    for k in 1..=20 {
+        let env = Constraint {
+            center,
+            k: CONSTRAINT_STIFFNESS * k as f64 / 20.0,
+        };
+        q = arm.solve(data, &q, &at(0.0), method, Some(env))?;
+    }
+    let env = Constraint {
+        center,
+        k: CONSTRAINT_STIFFNESS,
+    };
+    let mut e2 = 0.0;
+    for k in 0..SAMPLES {
+        let phi = 2.0 * std::f64::consts::PI * k as f64 / SAMPLES as f64;
+        q = arm.solve(data, &q, &at(phi), method, Some(env))?;
+        let p = rbd::frame_pose_at(&arm.model, arm.frame, &q).translation;
+        let (_, f_n) = env.force(&p);
+        e2 += (expected - f_n).powi(2);
+    }
+    Some((e2 / SAMPLES as f64).sqrt())
 }
 
 /// The cases: planar chains of `ns` joints with 1, 2 and 3 task dimensions, and the iiwa7 with
@@ -427,9 +510,21 @@ pub fn run(cases: &[Case], seed: u64) -> Vec<Row> {
 /// The smallest nullspace dimension of a family from which on (for every larger one swept)
 /// superposition's mean task RMSE over the poses stays below [`SMALL_M`] at a stiffness scale.
 pub fn threshold_dimension(rows: &[Row], family: &str, kq_scale: f64) -> Option<usize> {
+    threshold_dimension_by(rows, family, kq_scale, |r| r.task_rmse_m, SMALL_M)
+}
+
+/// The same for any measure and limit (e.g. the force RMSE against [`SMALL_N`]).
+pub fn threshold_dimension_by(
+    rows: &[Row],
+    family: &str,
+    kq_scale: f64,
+    measure: fn(&Row) -> Option<f64>,
+    limit: f64,
+) -> Option<usize> {
+    // The dimensions where the measure exists (a force needs a task in x and y).
     let mut dims: Vec<usize> = rows
         .iter()
-        .filter(|r| r.family == family && r.kq_scale == kq_scale)
+        .filter(|r| r.family == family && r.kq_scale == kq_scale && measure(r).is_some())
         .map(|r| r.nullspace_dim)
         .collect();
     dims.sort();
@@ -441,9 +536,9 @@ pub fn threshold_dimension(rows: &[Row], family: &str, kq_scale: f64) -> Option<
             kq_scale,
             d,
             Method::Superposition.name(),
-            |r| r.task_rmse_m,
+            measure,
         )
-        .is_some_and(|m| m < SMALL_M)
+        .is_some_and(|m| m < limit)
     };
     let mut answer = None;
     for &d in dims.iter().rev() {

@@ -1,7 +1,10 @@
 //! The study's files: `nullspace.csv`, the figure of conflict against nullspace dimension and
 //! `nullspace.md` with the answer.
 
-use super::{mean, stats, threshold_dimension, Method, Row, FRANKA_LAMBDA, SMALL_M};
+use super::{
+    mean, stats, threshold_dimension, threshold_dimension_by, Method, Row, FRANKA_LAMBDA, SMALL_M,
+    SMALL_N,
+};
 use crate::figures::{self, Line, LinePanel, Panel};
 use std::path::Path;
 
@@ -22,6 +25,7 @@ pub fn write(dir: &Path, rows: &[Row], command: &str) -> Result<(), String> {
         "task_peak_mm",
         "joint_rmse_rad",
         "conflict_energy_j",
+        "task_force_rmse_n",
     ])
     .map_err(|e| e.to_string())?;
     let f = |x: Option<f64>, k: f64| x.map_or(String::new(), |v| (v * k).to_string());
@@ -38,6 +42,7 @@ pub fn write(dir: &Path, rows: &[Row], command: &str) -> Result<(), String> {
             f(r.task_peak_m, 1e3),
             f(r.joint_rmse_rad, 1.0),
             f(r.conflict_energy_j, 1.0),
+            f(r.force_rmse_n, 1.0),
         ])
         .map_err(|e| e.to_string())?;
     }
@@ -70,6 +75,7 @@ pub fn write(dir: &Path, rows: &[Row], command: &str) -> Result<(), String> {
     };
     let mut rmse_lines = Vec::new();
     let mut energy_lines = Vec::new();
+    let mut force_lines = Vec::new();
     for (i, fam) in families.iter().enumerate() {
         for (method, dashed) in [
             (Method::Superposition, false),
@@ -100,11 +106,20 @@ pub fn write(dir: &Path, rows: &[Row], command: &str) -> Result<(), String> {
                 dashed,
             });
             energy_lines.push(Line {
-                label,
+                label: label.clone(),
                 points: pts(&|r| r.conflict_energy_j, 1.0),
                 color: i + 1,
                 dashed,
             });
+            let force = pts(&|r| r.force_rmse_n, 1.0);
+            if !force.is_empty() {
+                force_lines.push(Line {
+                    label,
+                    points: force,
+                    color: i + 1,
+                    dashed,
+                });
+            }
         }
     }
     let max_dim = rows.iter().map(|r| r.nullspace_dim).max().unwrap_or(1) as f64;
@@ -116,15 +131,24 @@ pub fn write(dir: &Path, rows: &[Row], command: &str) -> Result<(), String> {
         color: 0,
         dashed: true,
     });
+    force_lines.push(Line {
+        label: "1 N (the paper's 'small')".into(),
+        points: (0..=20)
+            .map(|i| (max_dim * i as f64 / 20.0, SMALL_N.log10()))
+            .collect(),
+        color: 0,
+        dashed: true,
+    });
     figures::save(
         dir,
         "fig_nullspace_dimension",
         &format!("Task conflict against nullspace dimension (mean over rest poses, K_q × {k1}; projection: zero)"),
         &[
             Panel::Lines(LinePanel { title: "task RMSE of superposition and of the damped pseudo-inverse".into(), x_label: "nullspace dimension n − m".into(), y_label: "log₁₀ task RMSE [mm]".into(), lines: rmse_lines, equal: false }),
+            Panel::Lines(LinePanel { title: "force RMSE against the circular constraint".into(), x_label: "nullspace dimension n − m".into(), y_label: "log₁₀ force RMSE [N]".into(), lines: force_lines, equal: false }),
             Panel::Lines(LinePanel { title: "energy the joint impedance pushes through the task per revolution".into(), x_label: "nullspace dimension n − m".into(), y_label: "log₁₀ ∫|P_conf| dt [J]".into(), lines: energy_lines, equal: false }),
         ],
-        2,
+        3,
     )?;
     std::fs::write(
         dir.join("nullspace.md"),
@@ -149,8 +173,22 @@ fn report(rows: &[Row], families: &[String], scales: &[f64], command: &str) -> S
             .collect();
         let _ = writeln!(w, "| {fam} | {} |", cells.join(" | "));
     }
+    let _ = writeln!(w, "\nThe same for the force against a circular constraint (r_c = 0.08 m, 2500 N/m, the InMotion's), superposition's force RMSE below the paper's 1 N (tasks that control x and y):\n\n| family | {} |\n|---|{}", scales.iter().map(|k| format!("K_q × {k}")).collect::<Vec<_>>().join(" | "), "---|".repeat(scales.len()));
+    for fam in families.iter().filter(|f| {
+        rows.iter()
+            .any(|r| &r.family == *f && r.force_rmse_n.is_some())
+    }) {
+        let cells: Vec<String> = scales
+            .iter()
+            .map(|&k| {
+                threshold_dimension_by(rows, fam, k, |r| r.force_rmse_n, SMALL_N)
+                    .map_or("not within the dimensions swept".into(), |d| d.to_string())
+            })
+            .collect();
+        let _ = writeln!(w, "| {fam} | {} |", cells.join(" | "));
+    }
     for &k in scales {
-        let _ = writeln!(w, "\n## K_q × {k}\n\n| family | nullspace dim | n | superposition RMSE [mm] mean (min–max) | damped pinv RMSE [mm] | projection RMSE [mm] | joint error, superposition / projection [rad] | conflict energy, superposition / damped [J] |\n|---|---|---|---|---|---|---|---|");
+        let _ = writeln!(w, "\n## K_q × {k}\n\n| family | nullspace dim | n | superposition RMSE [mm] mean (min–max) | damped pinv RMSE [mm] | projection RMSE [mm] | joint error, superposition / projection [rad] | conflict energy, superposition / damped [J] | force RMSE [N], superposition / damped / projection |\n|---|---|---|---|---|---|---|---|---|");
         for fam in families {
             let mut dims: Vec<(usize, usize)> = rows
                 .iter()
@@ -173,7 +211,7 @@ fn report(rows: &[Row], families: &[String], scales: &[f64], command: &str) -> S
                 };
                 let _ = writeln!(
                     w,
-                    "| {fam} | {d} | {n} | {} | {} | {} | {} / {} | {} / {} |",
+                    "| {fam} | {d} | {n} | {} | {} | {} | {} / {} | {} / {} | {} / {} / {} |",
                     mm(st(Method::Superposition, &|r| r.task_rmse_m)),
                     one(st(Method::DampedPseudoInverse, &|r| r.task_rmse_m), 1e3),
                     one(st(Method::Projection, &|r| r.task_rmse_m), 1e3),
@@ -184,6 +222,9 @@ fn report(rows: &[Row], families: &[String], scales: &[f64], command: &str) -> S
                         st(Method::DampedPseudoInverse, &|r| r.conflict_energy_j),
                         1.0
                     ),
+                    one(st(Method::Superposition, &|r| r.force_rmse_n), 1.0),
+                    one(st(Method::DampedPseudoInverse, &|r| r.force_rmse_n), 1.0),
+                    one(st(Method::Projection, &|r| r.force_rmse_n), 1.0),
                 );
             }
         }

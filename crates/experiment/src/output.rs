@@ -22,10 +22,51 @@ fn e(path: &Path) -> impl Fn(csv::Error) -> String + '_ {
     move |x| format!("{}: {x}", path.display())
 }
 
+/// The measure columns of `conditions.csv` and `study.csv`, after the factors.
+pub const MEASURE_COLUMNS: [&str; 8] = [
+    "revolution",
+    "rmse_position_mm",
+    "rmse_force_n",
+    "peak_error_position_mm",
+    "peak_error_force_n",
+    "min_normal_force_n",
+    "fault_steps",
+    "error",
+];
+
+/// The measure cells of a run: one row per kept revolution, position in mm or force in N, or
+/// one row with the error of a failed trial.
+pub fn measure_rows(r: &Run) -> Vec<Vec<String>> {
+    let Some(s) = &r.summary else {
+        let mut row = vec![String::new(); MEASURE_COLUMNS.len() - 1];
+        row.push(r.error.clone().unwrap_or_default());
+        return vec![row];
+    };
+    let split = |v: f64| match s.measure {
+        Measure::PositionM => [(v * 1e3).to_string(), String::new()],
+        Measure::ForceN => [String::new(), v.to_string()],
+    };
+    s.rmse
+        .iter()
+        .enumerate()
+        .map(|(i, v)| {
+            let mut row = vec![i.to_string()];
+            row.extend(split(*v));
+            row.extend(split(s.peak_error));
+            row.extend([
+                s.min_normal_force_n.to_string(),
+                s.fault_steps.to_string(),
+                String::new(),
+            ]);
+            row
+        })
+        .collect()
+}
+
 /// One row per kept revolution of every trial: position RMSE in mm or force RMSE in N.
 pub fn write_conditions(path: &Path, runs: &[Run]) -> Result<(), String> {
     let mut w = writer(path)?;
-    w.write_record([
+    let mut head: Vec<&str> = vec![
         "plant",
         "weighting",
         "nullspace",
@@ -33,19 +74,12 @@ pub fn write_conditions(path: &Path, runs: &[Run]) -> Result<(), String> {
         "constrained",
         "robot_seed",
         "replicate",
-        "revolution",
-        "rmse_position_mm",
-        "rmse_force_n",
-        "peak_error_position_mm",
-        "peak_error_force_n",
-        "min_normal_force_n",
-        "fault_steps",
-        "error",
-    ])
-    .map_err(e(path))?;
+    ];
+    head.extend(MEASURE_COLUMNS);
+    w.write_record(&head).map_err(e(path))?;
     for r in runs {
         let c = &r.condition;
-        let head = [
+        let factors = [
             c.plant.name().to_string(),
             c.weighting.to_string(),
             c.nullspace.name().to_string(),
@@ -54,37 +88,10 @@ pub fn write_conditions(path: &Path, runs: &[Run]) -> Result<(), String> {
             c.seed.to_string(),
             c.replicate.to_string(),
         ];
-        match &r.summary {
-            Some(s) => {
-                let position = s.measure == Measure::PositionM;
-                let (k, peak) = if position {
-                    (1e3, [format!("{}", s.peak_error * 1e3), String::new()])
-                } else {
-                    (1.0, [String::new(), format!("{}", s.peak_error)])
-                };
-                for (i, v) in s.rmse.iter().enumerate() {
-                    let (p, f) = if position {
-                        (format!("{}", v * k), String::new())
-                    } else {
-                        (String::new(), format!("{v}"))
-                    };
-                    let mut row: Vec<String> = head.to_vec();
-                    row.extend([i.to_string(), p, f]);
-                    row.extend(peak.clone());
-                    row.extend([
-                        format!("{}", s.min_normal_force_n),
-                        s.fault_steps.to_string(),
-                        String::new(),
-                    ]);
-                    w.write_record(&row).map_err(e(path))?;
-                }
-            }
-            None => {
-                let mut row: Vec<String> = head.to_vec();
-                row.extend(vec![String::new(); 7]);
-                row.push(r.error.clone().unwrap_or_default());
-                w.write_record(&row).map_err(e(path))?;
-            }
+        for cells in measure_rows(r) {
+            let mut row = factors.to_vec();
+            row.extend(cells);
+            w.write_record(&row).map_err(e(path))?;
         }
     }
     done(w, path)

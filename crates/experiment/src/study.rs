@@ -279,19 +279,7 @@ pub fn run(points: &[Point], tick: &(dyn Fn() + Sync)) -> Vec<Run> {
 pub fn header(factors: &[String]) -> Vec<String> {
     let mut h = vec!["trial".to_string(), "replicate".to_string()];
     h.extend(factors.iter().cloned());
-    h.extend(
-        [
-            "revolution",
-            "rmse_position_mm",
-            "rmse_force_n",
-            "peak_error_position_mm",
-            "peak_error_force_n",
-            "min_normal_force_n",
-            "fault_steps",
-            "error",
-        ]
-        .map(String::from),
-    );
+    h.extend(crate::output::MEASURE_COLUMNS.map(String::from));
     h
 }
 
@@ -301,40 +289,10 @@ pub fn rows(points: &[Point], runs: &[Run]) -> Vec<Vec<String>> {
     for (p, r) in points.iter().zip(runs) {
         let mut head = vec![p.index.to_string(), p.replicate.to_string()];
         head.extend(p.levels.iter().cloned());
-        match &r.summary {
-            Some(s) => {
-                let pos = s.measure == Measure::PositionM;
-                for (k, v) in s.rmse.iter().enumerate() {
-                    let mut row = head.clone();
-                    let (a, b) = if pos {
-                        ((v * 1e3).to_string(), String::new())
-                    } else {
-                        (String::new(), v.to_string())
-                    };
-                    let (c, d) = if pos {
-                        ((s.peak_error * 1e3).to_string(), String::new())
-                    } else {
-                        (String::new(), s.peak_error.to_string())
-                    };
-                    row.extend([
-                        k.to_string(),
-                        a,
-                        b,
-                        c,
-                        d,
-                        s.min_normal_force_n.to_string(),
-                        s.fault_steps.to_string(),
-                        String::new(),
-                    ]);
-                    out.push(row);
-                }
-            }
-            None => {
-                let mut row = head.clone();
-                row.extend(vec![String::new(); 7]);
-                row.push(r.error.clone().unwrap_or_default());
-                out.push(row);
-            }
+        for cells in crate::output::measure_rows(r) {
+            let mut row = head.clone();
+            row.extend(cells);
+            out.push(row);
         }
     }
     out

@@ -156,9 +156,10 @@ pub fn run_trial(
         .map_err(|e| TrialError::Config(e.to_string()))?;
     let period = ccfg.trajectory.period;
     // The experimenter puts the InMotion's centre under the real end-effector with the arm at
-    // q₀ as it measures it; the controller's circle is about where its model puts that point.
+    // rest where it measures q₀ (its zero offsets and, under gravity, its elastic deflection
+    // g/K between), the controller's circle is about where its model puts that point.
     let q0 = controller.joint.rest.clone();
-    let q0_true = &q0 - &plant.joint_offset;
+    let q0_true = registered_pose(&plant, &q0);
     let real = rbd::frame_pose_at(&plant.model, frame, &q0_true).translation;
     let reg = cfg.handle.registration_error;
     let mut handle = cfg.handle.clone();
@@ -322,6 +323,21 @@ pub fn run_trial(
 fn seeds(c: &Condition) -> (u64, u64) {
     let base = c.seed ^ hash(&c.label());
     (base, base.rotate_left(17) ^ 0x9e37_79b9_7f4a_7c15)
+}
+
+/// The true joint angles at rest where the encoders read `q_measured`: q + offset + g(q)/K =
+/// q_measured, by fixed-point iteration (the deflection is a few mrad: it converges at once).
+fn registered_pose(plant: &Plant, q_measured: &DVector<f64>) -> DVector<f64> {
+    let mut data = rbd::Data::new(&plant.model);
+    let mut q = q_measured - &plant.joint_offset;
+    if plant.joint_compliance.iter().all(|c| *c == 0.0) {
+        return q;
+    }
+    for _ in 0..5 {
+        let g = rbd::gravity(&plant.model, &mut data, &q).clone();
+        q = q_measured - &plant.joint_offset - g.component_mul(&plant.joint_compliance);
+    }
+    q
 }
 
 /// The controller's model as the client holds it: M_nn scaled by `scale` through the last

@@ -268,3 +268,29 @@ fn repetitions_differ_for_a_physical_reason_and_repeat_exactly() {
     c.condition.replicate = 0;
     assert_eq!(rmse(&c), r1);
 }
+
+#[test]
+fn the_registration_includes_the_joints_elastic_deflection() {
+    // Only soft joints (K = 2000 N·m/rad: ~10 mrad under gravity). Registered to where the
+    // deflected arm really puts the end-effector the RMSE is 2.07 mm (what remains is the
+    // controller's wrong belief of q along the path); registered without the deflection, as
+    // before, it was 2.83 mm.
+    let mut c = short("I", PlantKind::Hardware, false);
+    c.condition.controller = ControllerKind::Standard;
+    let k = c.plant.joint_stiffness.len();
+    let soft = c.plant.clone();
+    c.plant = PlantParams {
+        joint_stiffness: vec![2000.0; k],
+        ..PlantParams::ideal()
+    };
+    c.plant.kind = PlantKind::Hardware;
+    c.plant.controller_knows_rotor = soft.controller_knows_rotor;
+    c.handle = HandleParams::ideal();
+    c.handle_noise = SensorNoise {
+        position_std: 0.0,
+        force_std: 0.0,
+        position_quantum: 0.0,
+    };
+    let r = run_trial(&c, &mut |_| {}).unwrap().summary;
+    assert!(r.rmse_mean < 2.4e-3, "RMSE {} m", r.rmse_mean);
+}

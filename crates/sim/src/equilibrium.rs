@@ -4,7 +4,7 @@
 use crate::environment::{Environment, InMotionHandle};
 use crate::simulator::{end_effector, Simulator};
 use control::Controller;
-use nalgebra::{DMatrix, DVector, Vector2};
+use nalgebra::{DVector, Vector2};
 
 /// (q, s) at rest where the controller's torque (through the torque-sensor offset and seen
 /// through the elastic joints' deflection), the coupling and gravity balance with the target
@@ -101,41 +101,19 @@ pub fn equilibrium(
             z[n] = handle.x;
             z[n + 1] = handle.y;
         }
-        let mut r = residual(&z, controller);
         let last = l == 1.0 && (mu == 1.0 || !env.params.constrained);
         let tol = if last { 1e-10 } else { 1e-6 };
-        for _ in 0..50 {
-            norm = r.norm();
-            if norm < tol {
-                break;
+        let solved = rbd::damped_newton(&mut |z| residual(z, controller), z, tol, 50, 1e-4);
+        let z = match solved {
+            Ok((z, r)) => {
+                norm = r;
+                z
             }
-            let mut jac = DMatrix::zeros(dim, dim);
-            for k in 0..dim {
-                let h = 1e-7;
-                let mut zp = z.clone();
-                zp[k] += h;
-                let mut zm = z.clone();
-                zm[k] -= h;
-                let col = (residual(&zp, controller) - residual(&zm, controller)) / (2.0 * h);
-                jac.set_column(k, &col);
-            }
-            let Some(dz) = jac.lu().solve(&(-&r)) else {
+            Err(r) => {
                 controller.target = original;
-                return Err(format!("singular static Jacobian (residual {norm:.3e})"));
-            };
-            let mut alpha = 1.0;
-            loop {
-                let zt = &z + &dz * alpha;
-                let rt = residual(&zt, controller);
-                if rt.norm() < norm || alpha < 1e-4 {
-                    z = zt;
-                    r = rt;
-                    break;
-                }
-                alpha *= 0.5;
+                return Err(format!("singular static Jacobian (residual {r:.3e})"));
             }
-        }
-        norm = r.norm();
+        };
         q = z.rows(0, n).clone_owned();
         if with_handle {
             handle = Vector2::new(z[n], z[n + 1]);

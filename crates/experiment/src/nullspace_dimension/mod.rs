@@ -269,38 +269,11 @@ impl Arm {
         method: Method,
         env: Option<Constraint>,
     ) -> Option<DVector<f64>> {
-        let n = q.len();
-        let mut q = q.clone();
-        let mut r = self.residual(data, &q, target, method, env);
-        for _ in 0..40 {
-            if r.norm() < 1e-10 {
-                return Some(q);
-            }
-            let h = 1e-7;
-            let mut jac = DMatrix::zeros(n, n);
-            for k in 0..n {
-                let (mut qp, mut qm) = (q.clone(), q.clone());
-                qp[k] += h;
-                qm[k] -= h;
-                let col = (self.residual(data, &qp, target, method, env)
-                    - self.residual(data, &qm, target, method, env))
-                    / (2.0 * h);
-                jac.set_column(k, &col);
-            }
-            let dq = jac.lu().solve(&(-&r))?;
-            let mut alpha = 1.0;
-            loop {
-                let qt = &q + &dq * alpha;
-                let rt = self.residual(data, &qt, target, method, env);
-                if rt.norm() < r.norm() || alpha < 1e-6 {
-                    q = qt;
-                    r = rt;
-                    break;
-                }
-                alpha *= 0.5;
-            }
+        let mut f = |q: &DVector<f64>| self.residual(data, q, target, method, env);
+        match rbd::damped_newton(&mut f, q.clone(), 1e-10, 40, 1e-6) {
+            Ok((q, r)) if r < 1e-8 => Some(q),
+            _ => None,
         }
-        (r.norm() < 1e-8).then_some(q)
     }
 }
 

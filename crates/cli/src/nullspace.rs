@@ -2,7 +2,7 @@
 
 use anyhow::{bail, Result};
 use clap::Args;
-use experiment::nullspace_dimension::{cases, run as run_study, write, Method, Row, SMALL_M};
+use hermus2021::nullspace_dimension::{cases, run as run_study, write, Method, Row, SMALL_M};
 use std::path::PathBuf;
 
 /// Options of `nullspace-dimension`.
@@ -58,7 +58,7 @@ pub fn run(a: &NullspaceArgs) -> Result<()> {
         }
     }
     for fam in families {
-        let d = experiment::nullspace_dimension::threshold_dimension(&rows, fam, 1.0);
+        let d = hermus2021::nullspace_dimension::threshold_dimension(&rows, fam, 1.0);
         println!(
             "{fam}: superposition within {:.1} mm of projection from nullspace dimension {}",
             SMALL_M * 1e3,

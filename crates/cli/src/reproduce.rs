@@ -3,9 +3,9 @@
 use crate::run::progress_bar;
 use anyhow::{bail, Context, Result};
 use clap::Args;
-use experiment::findings::Thresholds;
-use experiment::reproduce::{reproduce, Options};
-use experiment::sweep::SweepConfig;
+use hermus2021::findings::Thresholds;
+use hermus2021::reproduce::{reproduce, Options};
+use hermus2021::sweep::SweepConfig;
 use sim::PlantKind;
 use std::path::PathBuf;
 
@@ -70,14 +70,14 @@ pub fn run(a: &ReproduceArgs) -> Result<()> {
             let v = crate::args::numbers("--planar-q0", t, 3)?;
             [v[0], v[1], v[2]]
         }
-        None => experiment::appendix_b::Q0_DEG,
+        None => hermus2021::appendix_b::Q0_DEG,
     };
     let sweep = SweepConfig {
         seed: a.seed,
         quick: a.quick,
         ..SweepConfig::new(plants, a.replicates)
     };
-    let trials = experiment::sweep::jobs(&sweep).len();
+    let trials = hermus2021::sweep::jobs(&sweep).len();
     let opts = Options {
         planar_q0_deg,
         sweep,

@@ -2,8 +2,11 @@
 
 use anyhow::{bail, Context, Result};
 use clap::Args;
+use hermus2021::crank::{
+    Condition, ControllerKind, Nullspace, TrialConfig, TrialError, TrialResult,
+};
 use indicatif::{ProgressBar, ProgressStyle};
-use sim::{Condition, ControllerKind, Nullspace, PlantKind, TrialConfig, TrialError, TrialResult};
+use sim::PlantKind;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
@@ -86,7 +89,7 @@ pub fn config(a: &RunArgs) -> Result<TrialConfig> {
                 .with_context(|| format!("in {}", path.display()))?
         }
         None => TrialConfig::new(Condition {
-            weighting: sim::Weighting::Identity,
+            weighting: hermus2021::crank::Weighting::Identity,
             nullspace: Nullspace::OneD,
             controller: ControllerKind::Standard,
             constrained: false,
@@ -99,7 +102,8 @@ pub fn config(a: &RunArgs) -> Result<TrialConfig> {
         bail!("--nullspace and --controller choose the condition's preset, but the config has its own [controller]: edit that section, or remove it to use the preset");
     }
     if let Some(w) = &a.weighting {
-        let w: sim::Weighting = w.parse().map_err(|e| anyhow::anyhow!("--weighting: {e}"))?;
+        let w: hermus2021::crank::Weighting =
+            w.parse().map_err(|e| anyhow::anyhow!("--weighting: {e}"))?;
         cfg.condition.weighting = w;
         if let Some(c) = &mut cfg.controller {
             c.projector.weighting = control::WeightingSpec::Name(w.name().into());
@@ -222,7 +226,7 @@ pub fn run(a: &RunArgs) -> Result<()> {
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("--out: cannot create {}", a.out.display()))?;
     let pb = progress_bar(1000, &cfg.condition.label());
-    let outcome = sim::run_trial(&cfg, &mut |f| pb.set_position((f * 1000.0) as u64));
+    let outcome = hermus2021::crank::run_trial(&cfg, &mut |f| pb.set_position((f * 1000.0) as u64));
     pb.finish_and_clear();
     let (result, error) = match outcome {
         Ok(r) => (r, None),
@@ -260,7 +264,7 @@ pub fn run(a: &RunArgs) -> Result<()> {
         println!("{text}");
     } else {
         let s = &result.summary;
-        let unit = if matches!(s.measure, sim::Measure::PositionM) {
+        let unit = if matches!(s.measure, hermus2021::crank::Measure::PositionM) {
             "m"
         } else {
             "N"

@@ -4,8 +4,8 @@
 use crate::run::progress_bar;
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand};
-use experiment::figures::{self, Bar, BarPanel, Group, Panel};
-use experiment::study::{self, Study};
+use hermus2021::figures::{self, Bar, BarPanel, Group, Panel};
+use hermus2021::study::{self, Study};
 use std::path::PathBuf;
 
 /// Options of `study`.
@@ -14,7 +14,7 @@ use std::path::PathBuf;
 pub struct StudyArgs {
     #[command(subcommand)]
     command: Option<StudyCommand>,
-    /// The study file (TOML; see the `experiment::study` docs for its keys).
+    /// The study file (TOML; see the `hermus2021::study` docs for its keys).
     file: Option<PathBuf>,
     /// Output directory.
     #[arg(long, default_value = "out/study")]
@@ -151,13 +151,13 @@ fn plots(
     dir: &std::path::Path,
     s: &Study,
     points: &[study::Point],
-    runs: &[experiment::sweep::Run],
+    runs: &[hermus2021::sweep::Run],
 ) -> Result<(), String> {
     for (fi, factor) in s.factors.iter().enumerate() {
         let mut panels = Vec::new();
         for (measure, unit, k) in [
-            (sim::Measure::PositionM, "mm", 1e3),
-            (sim::Measure::ForceN, "N", 1.0),
+            (hermus2021::crank::Measure::PositionM, "mm", 1e3),
+            (hermus2021::crank::Measure::ForceN, "N", 1.0),
         ] {
             let groups: Vec<Group> = s.levels[fi]
                 .iter()

@@ -30,21 +30,27 @@ fn summary(args: &[&str], out: &std::path::Path) -> Value {
 }
 
 /// The sweep's own trial of a condition, with an optional change: its per-revolution RMSE.
-fn sweep_cell(c: sim::Condition, edit: impl Fn(&mut sim::TrialConfig)) -> Vec<f64> {
-    let cfg = experiment::sweep::SweepConfig::new(vec![c.plant], 1);
-    let mut t = experiment::sweep::trial_config(&c, &cfg);
+fn sweep_cell(
+    c: hermus2021::crank::Condition,
+    edit: impl Fn(&mut hermus2021::crank::TrialConfig),
+) -> Vec<f64> {
+    let cfg = hermus2021::sweep::SweepConfig::new(vec![c.plant], 1);
+    let mut t = hermus2021::sweep::trial_config(&c, &cfg);
     edit(&mut t);
-    sim::run_trial(&t, &mut |_| {}).unwrap().summary.rmse
+    hermus2021::crank::run_trial(&t, &mut |_| {})
+        .unwrap()
+        .summary
+        .rmse
 }
 
 fn condition(
     w: &str,
-    n: sim::Nullspace,
-    c: sim::ControllerKind,
+    n: hermus2021::crank::Nullspace,
+    c: hermus2021::crank::ControllerKind,
     k: bool,
     p: sim::PlantKind,
-) -> sim::Condition {
-    sim::Condition {
+) -> hermus2021::crank::Condition {
+    hermus2021::crank::Condition {
         weighting: w.parse().unwrap(),
         nullspace: n,
         controller: c,
@@ -57,16 +63,21 @@ fn condition(
 
 #[test]
 fn every_flag_equals_its_toml_key_and_the_sweeps_cell() {
-    use sim::ControllerKind::*;
-    use sim::Nullspace::*;
+    use hermus2021::crank::ControllerKind::*;
+    use hermus2021::crank::Nullspace::*;
     use sim::PlantKind::*;
     let dir = tmp("flags");
     let (ok, defaults, _) = run(&["run", "--print-config"]);
     assert!(ok);
-    type Edit = fn(&mut sim::TrialConfig);
+    type Edit = fn(&mut hermus2021::crank::TrialConfig);
     let none: Edit = |_| {};
     // (flags, the same as a TOML edit of the defaults, the sweep's condition and change)
-    type Case<'a> = (Vec<&'a str>, Vec<(&'a str, &'a str)>, sim::Condition, Edit);
+    type Case<'a> = (
+        Vec<&'a str>,
+        Vec<(&'a str, &'a str)>,
+        hermus2021::crank::Condition,
+        Edit,
+    );
     let cases: Vec<Case> = vec![
         (
             vec!["--plant", "ideal", "--weighting", "0", "--nullspace", "4d"],
@@ -95,7 +106,7 @@ fn every_flag_equals_its_toml_key_and_the_sweeps_cell() {
         (
             vec!["--seed", "3", "--controller", "fast"],
             vec![("seed = 1", "seed = 3")],
-            sim::Condition {
+            hermus2021::crank::Condition {
                 seed: 3,
                 ..condition("I", OneD, Fast, false, Hardware)
             },
@@ -104,7 +115,7 @@ fn every_flag_equals_its_toml_key_and_the_sweeps_cell() {
         (
             vec!["--replicate", "2", "--controller", "fast"],
             vec![("replicate = 0", "replicate = 2")],
-            sim::Condition {
+            hermus2021::crank::Condition {
                 replicate: 2,
                 ..condition("I", OneD, Fast, false, Hardware)
             },

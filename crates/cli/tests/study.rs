@@ -94,20 +94,21 @@ fn a_study_cell_is_the_sweeps_cell_bit_for_bit() {
     let mut r = csv::Reader::from_path(dir.join("study.csv")).unwrap();
     let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
     for w in ["0", "M"] {
-        let c = sim::Condition {
+        let c = hermus2021::crank::Condition {
             weighting: w.parse().unwrap(),
-            nullspace: sim::Nullspace::FourD,
-            controller: sim::ControllerKind::Fast,
+            nullspace: hermus2021::crank::Nullspace::FourD,
+            controller: hermus2021::crank::ControllerKind::Fast,
             constrained: true,
             plant: sim::PlantKind::Hardware,
             seed: 1,
             replicate: 0,
         };
-        let cfg = experiment::sweep::SweepConfig::new(vec![c.plant], 1);
-        let want = sim::run_trial(&experiment::sweep::trial_config(&c, &cfg), &mut |_| {})
-            .unwrap()
-            .summary
-            .rmse;
+        let cfg = hermus2021::sweep::SweepConfig::new(vec![c.plant], 1);
+        let want =
+            hermus2021::crank::run_trial(&hermus2021::sweep::trial_config(&c, &cfg), &mut |_| {})
+                .unwrap()
+                .summary
+                .rmse;
         let got: Vec<f64> = rows
             .iter()
             .filter(|x| &x[2] == w)

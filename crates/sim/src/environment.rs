@@ -118,7 +118,7 @@ impl HandleParams {
 
     /// Checks every field; the message names the field, the value and the allowed range.
     pub fn validate(&self) -> Result<(), String> {
-        use crate::config::in_range;
+        use crate::plant::in_range;
         in_range("handle.mass", self.mass, 1e-3, 1e3)?;
         in_range("handle.damping", self.damping, 0.0, 1e5)?;
         in_range(

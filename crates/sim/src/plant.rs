@@ -14,7 +14,7 @@ use serde::{Deserialize, Serialize};
 pub enum PlantKind {
     /// The controller's model is the plant's: no friction, no noise, no free play.
     Ideal,
-    /// Seeded, documented imperfections of a real iiwa (the defaults below).
+    /// Seeded, documented imperfections of a real arm ([`PlantParams::hardware`]).
     Hardware,
 }
 
@@ -28,55 +28,12 @@ impl PlantKind {
     }
 }
 
-/// Reflected rotor inertia of the iiwa7's motors, rotor × 160² [kg·m²]
-/// (`shared/data/iiwa7-r800.md`): the default of [`PlantParams::rotor_inertia`].
-pub const IIWA7_REFLECTED_ROTOR_INERTIA: [f64; 7] = [
-    7.171875e-5 * 25600.0,
-    1.737109e-4 * 25600.0,
-    1.266406e-4 * 25600.0,
-    7.09765e-5 * 25600.0,
-    5.4375e-5 * 25600.0,
-    5.4765e-5 * 25600.0,
-    5.4375e-5 * 25600.0,
-];
-
 /// Every imperfection of the plant, each a parameter that can be switched off alone (zero;
 /// `stiction_ratio` 1, `joint_stiffness` empty).
 ///
-/// Hardware defaults and their reasons (none of them is given by the paper; all are ours):
-/// - `rotor_fraction` 0.03 of `rotor_inertia`: a torque-controlled iiwa hides most of its
-///   motor inertia behind the joint-torque loop, not all; below 0.01 the 200 Hz rotational
-///   damping of joint 7 is near its stability limit (SPEC §5). Only the ideal controller knows it.
-/// - `joint_offset_std` 0.1°: residual zero-offset (mastering) error of a calibrated iiwa.
-/// - `link_length_std` 0.5 mm: machining and assembly tolerance along each joint origin.
-/// - `mass_rel_std` 5 %, `com_std` 5 mm: CAD-derived inertias scaled to the datasheet mass.
-/// - `coulomb` ≈ 0.2–1 N·m, `viscous` ≈ 0.05–0.4 N·m·s/rad: friction of harmonic drives after
-///   the torque loop, larger on the big proximal joints; `friction_compensated` 0.6: the
-///   robot's friction compensation removes most but not all of it.
-/// - `stiction_ratio` 1.3, `stribeck_velocity` 0.02 rad/s: break-away friction above the
-///   Coulomb level at low speed (Stribeck), which the compensation does not model.
-/// - `friction_trial_rel_std` 10 %: friction changes between trials with temperature and
-///   lubrication; drawn once per trial, it makes trials differ from each other.
-/// - `torque_noise_std` 0.1 N·m: ripple of the joint-torque control (white, per physics step).
-/// - `disturbance_std` 0.15 N·m, `disturbance_time_constant` 2 s: a slowly varying joint
-///   torque (cable forces, torque-sensor drift, unmodelled friction), an Ornstein–Uhlenbeck
-///   process. It is what makes one revolution differ from the next; its size is chosen so that
-///   the within-cell spread of RMSE 0 − I between revolutions is of the order the paper's own
-///   F values imply with this simulation's effects (measured on seed 1: 0.10 mm and 0.19 N
-///   against 0.12–0.16 mm and 0.10–0.14 N implied; the report's statistics section recomputes
-///   both on every run). With 0.05 N·m the revolutions differ by a third of that.
-/// - `torque_sensor_offset_std` 0.1 N·m: offset of the joint-torque sensors after zeroing,
-///   drawn per trial; the inner loop regulates the sensed torque, so the joint gets the
-///   command minus the offset.
-/// - `command_delay` 1 control period: the external 200 Hz torque command reaches the joints
-///   one FRI cycle after the state it was computed from.
-/// - `torque_loop_time_constant` 2 ms: the inner joint-torque loop as a first-order lag
-///   (≈ 80 Hz bandwidth).
-/// - `joint_stiffness` 1e4 N·m/rad (joints 1–4), 5e3 (5–7): harmonic-drive elasticity of the
-///   order the LWR literature reports (Albu-Schäffer et al., IJRR 2007); modelled
-///   quasi-statically: the motor-side encoder reads the link angle plus τ_J / K_J.
-/// - `position_noise_std` 2e-5 rad (encoder), `velocity_noise_std` 4e-3 rad/s (differentiated
-///   at 200 Hz).
+/// [`PlantParams::hardware`] sizes each imperfection from the arm's own model (its effort
+/// limits and mass matrix), so that any arm gets imperfections of its own size; applications
+/// with measured values for their arm set them directly.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PlantParams {
@@ -131,19 +88,21 @@ pub struct PlantParams {
 }
 
 impl PlantParams {
-    /// The ideal plant.
-    pub fn ideal() -> Self {
+    /// The ideal plant for `model`: the controller's model is the plant's (no armature, no
+    /// friction, no noise, rigid joints).
+    pub fn ideal(model: &Model) -> Self {
+        let n = model.nv();
         Self {
             kind: PlantKind::Ideal,
-            rotor_inertia: IIWA7_REFLECTED_ROTOR_INERTIA.to_vec(),
-            rotor_fraction: 0.03,
+            rotor_inertia: vec![0.0; n],
+            rotor_fraction: 0.0,
             controller_knows_rotor: true,
             joint_offset_std: 0.0,
             link_length_std: 0.0,
             mass_rel_std: 0.0,
             com_std: 0.0,
-            coulomb: vec![0.0; 7],
-            viscous: vec![0.0; 7],
+            coulomb: vec![0.0; n],
+            viscous: vec![0.0; n],
             friction_velocity_scale: 0.01,
             friction_compensated: 0.0,
             stiction_ratio: 1.0,
@@ -161,44 +120,94 @@ impl PlantParams {
         }
     }
 
-    /// The hardware-like plant with the defaults documented on the type.
-    pub fn hardware() -> Self {
+    /// A hardware-like plant for `model`, every imperfection sized from the model (ours, none
+    /// measured on a particular arm; see [`Self::per_effort`] for the ratios):
+    /// - armature: reflected rotor inertia M_jj(q_home), 3 % of it unmodelled
+    ///   (`rotor_fraction`), which the controller does not know;
+    /// - friction per joint from its effort limit τ̄_j: Coulomb 0.5 % τ̄_j, viscous 0.2 % τ̄_j
+    ///   per rad/s, 60 % compensated, stiction 1.3× the Coulomb level, 10 % trial to trial;
+    /// - joint stiffness 60 τ̄_j per rad (τ̄_j deflects a joint by about 1°);
+    /// - torque noise and slow disturbance 0.1 % τ̄_max, torque-sensor offsets 0.06 % τ̄_max;
+    /// - kinematics and inertia: 0.1° zero offsets, 0.5 mm link lengths, 5 % masses, 5 mm CoM;
+    /// - one control period of command delay, a 2 ms torque loop, 2e-5 rad encoders and
+    ///   4e-3 rad/s velocity noise.
+    ///
+    /// Joints without an effort limit get the arm's largest; an arm without any, twice its
+    /// largest gravity torque at home (at least 10 N·m).
+    pub fn hardware(model: &Model) -> Self {
+        let n = model.nv();
+        let effort = model.effort_limits();
+        let mut data = rbd::Data::new(model);
+        let home = DVector::from_fn(n, |j, _| model.home.get(j).copied().unwrap_or(0.0));
+        rbd::crba(model, &mut data, &home);
+        let gravity = rbd::gravity(model, &mut data, &home).amax();
+        let max = effort
+            .iter()
+            .copied()
+            .filter(|e| e.is_finite())
+            .fold(0.0, f64::max);
+        let max = if max > 0.0 {
+            max
+        } else {
+            (2.0 * gravity).max(10.0)
+        };
+        let tau = |j: usize| {
+            let e = effort[j];
+            if e.is_finite() && e > 0.0 {
+                e
+            } else {
+                max
+            }
+        };
         Self {
             kind: PlantKind::Hardware,
+            rotor_inertia: (0..n).map(|j| data.mass_matrix[(j, j)]).collect(),
+            rotor_fraction: 0.03,
             controller_knows_rotor: false,
             joint_offset_std: 0.1_f64.to_radians(),
             link_length_std: 0.0005,
             mass_rel_std: 0.05,
             com_std: 0.005,
-            coulomb: vec![1.0, 1.0, 0.7, 0.7, 0.4, 0.3, 0.2],
-            viscous: vec![0.4, 0.4, 0.3, 0.3, 0.1, 0.1, 0.05],
+            coulomb: (0..n).map(|j| Self::per_effort(0.005, tau(j))).collect(),
+            viscous: (0..n).map(|j| Self::per_effort(0.002, tau(j))).collect(),
             friction_compensated: 0.6,
             stiction_ratio: 1.3,
             friction_trial_rel_std: 0.1,
-            torque_noise_std: 0.1,
-            disturbance_std: 0.15,
-            torque_sensor_offset_std: 0.1,
+            torque_noise_std: 0.001 * max,
+            disturbance_std: 0.001 * max,
+            torque_sensor_offset_std: 0.0006 * max,
             command_delay: 1,
             torque_loop_time_constant: 0.002,
-            joint_stiffness: vec![1e4, 1e4, 1e4, 1e4, 5e3, 5e3, 5e3],
+            joint_stiffness: (0..n).map(|j| Self::per_effort(60.0, tau(j))).collect(),
             position_noise_std: 2e-5,
             velocity_noise_std: 4e-3,
-            ..Self::ideal()
+            ..Self::ideal(model)
         }
     }
 
-    /// Defaults for a kind.
-    pub fn for_kind(kind: PlantKind) -> Self {
+    /// `ratio` × τ̄, the rule that sizes an imperfection from a joint's effort limit τ̄
+    /// (rounded to three significant digits so that printed configs stay readable).
+    pub fn per_effort(ratio: f64, effort: f64) -> f64 {
+        let x = ratio * effort;
+        if x == 0.0 {
+            return 0.0;
+        }
+        let scale = 10f64.powi(2 - x.abs().log10().floor() as i32);
+        (x * scale).round() / scale
+    }
+
+    /// Defaults of a kind for `model`.
+    pub fn for_kind(kind: PlantKind, model: &Model) -> Self {
         match kind {
-            PlantKind::Ideal => Self::ideal(),
-            PlantKind::Hardware => Self::hardware(),
+            PlantKind::Ideal => Self::ideal(model),
+            PlantKind::Hardware => Self::hardware(model),
         }
     }
 
     /// Checks every field for an arm of `n` joints; the message names the field, the value and
     /// the allowed range.
     pub fn validate(&self, n: usize) -> Result<(), String> {
-        let f = |name: &str, v: f64, lo: f64, hi: f64| crate::config::in_range(name, v, lo, hi);
+        let f = |name: &str, v: f64, lo: f64, hi: f64| in_range(name, v, lo, hi);
         f("plant.rotor_fraction", self.rotor_fraction, 0.0, 1.0)?;
         f("plant.joint_offset_std", self.joint_offset_std, 0.0, 0.2)?;
         f("plant.link_length_std", self.link_length_std, 0.0, 0.05)?;
@@ -415,5 +424,16 @@ fn normal(rng: &mut ChaCha8Rng, std: f64) -> f64 {
         Normal::new(0.0, std).expect("finite std").sample(rng)
     } else {
         0.0
+    }
+}
+
+/// `Ok` if `v` is finite and in [lo, hi]; else a message naming the field, value and range.
+pub fn in_range(field: &str, v: f64, lo: f64, hi: f64) -> Result<(), String> {
+    if v.is_finite() && v >= lo && v <= hi {
+        Ok(())
+    } else {
+        Err(format!(
+            "{field} = {v}: must be a finite number in [{lo}, {hi}]"
+        ))
     }
 }

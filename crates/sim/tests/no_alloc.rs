@@ -12,15 +12,14 @@ fn physics_step_does_not_allocate() {
     let nominal = rbd::builtin::iiwa7(0.06);
     let mut params = HandleParams::hardware();
     params.constrained = true;
-    let plant = Plant::new(&nominal, &PlantParams::hardware(), 1, 0);
+    let plant = Plant::new(&nominal, &PlantParams::hardware(&nominal), 1, 0);
     let frame = plant.model.frame_id("tool").unwrap();
     let q0 = rbd::builtin::iiwa7_q0();
     let mut data = rbd::Data::new(&nominal);
     rbd::forward_kinematics(&nominal, &mut data, &q0);
     let center = rbd::frame_pose(&nominal, &data, frame).translation;
     let env = InMotionHandle { params, center };
-    let mut controller = control::ControllerConfig::preset("paper-1d")
-        .unwrap()
+    let mut controller = control::ControllerConfig::generic(&nominal)
         .build(&plant.nominal)
         .unwrap();
     let mut s = Simulator::new(plant, Box::new(env), frame, 0.001, &q0, 1);

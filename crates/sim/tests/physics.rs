@@ -1,13 +1,18 @@
-//! The integrator and the physics: energy conservation, agreement with MuJoCo, static forces,
-//! the paper's basic effects in the ideal plant, determinism.
+//! The integrator and the plant: energy conservation, agreement with MuJoCo, every imperfection
+//! switchable alone.
 
 use nalgebra::DVector;
 use serde_json::Value;
 use sim::*;
 
-fn free_arm(q: &DVector<f64>, qd: &DVector<f64>) -> Simulator {
+fn free_arm(q: &DVector<f64>, qd: &DVector<f64>, armature: Option<&[f64]>) -> Simulator {
     let nominal = rbd::builtin::iiwa7(0.06);
-    let plant = Plant::new(&nominal, &PlantParams::ideal(), 0, 0);
+    let mut params = PlantParams::ideal(&nominal);
+    if let Some(a) = armature {
+        params.rotor_inertia = a.to_vec();
+        params.rotor_fraction = 1.0;
+    }
+    let plant = Plant::new(&nominal, &params, 0, 0);
     let frame = plant.model.frame_id("tool").unwrap();
     let mut s = Simulator::new(plant, Box::new(FreeSpace), frame, 0.001, q, 0);
     s.qd.copy_from(qd);
@@ -19,11 +24,22 @@ fn free_arm(q: &DVector<f64>, qd: &DVector<f64>) -> Simulator {
     s
 }
 
+fn mujoco_fixture() -> Value {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../fixtures/sim/mujoco_free_swing.json"
+    );
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+/// The iiwa7 with the MuJoCo fixture's armature (3 % of its reflected rotor inertia).
 #[test]
 fn unforced_undamped_arm_conserves_energy_over_80_s() {
     let q = rbd::builtin::iiwa7_q0();
     let qd = DVector::from_vec(vec![0.3, -0.2, 0.4, 0.1, -0.5, 0.6, -0.8]);
-    let mut s = free_arm(&q, &qd);
+    let armature = mujoco_fixture()["armature"].clone();
+    let armature: Vec<f64> = serde_json::from_value(armature).unwrap();
+    let mut s = free_arm(&q, &qd, Some(&armature));
     let e0 = s.energy();
     let mut worst: f64 = 0.0;
     for k in 0..80_000 {
@@ -40,15 +56,12 @@ fn unforced_undamped_arm_conserves_energy_over_80_s() {
 
 #[test]
 fn free_swing_matches_mujoco() {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../fixtures/sim/mujoco_free_swing.json"
-    );
-    let fx: Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let fx = mujoco_fixture();
     let v = |x: &Value| {
         DVector::from_iterator(7, x.as_array().unwrap().iter().map(|a| a.as_f64().unwrap()))
     };
-    let mut s = free_arm(&v(&fx["q0"]), &v(&fx["qd0"]));
+    let armature = v(&fx["armature"]);
+    let mut s = free_arm(&v(&fx["q0"]), &v(&fx["qd0"]), Some(armature.as_slice()));
     assert_eq!(s.plant.model.armature, v(&fx["armature"]).as_slice());
     let mut worst: f64 = 0.0;
     for (k, sample) in fx["samples"].as_array().unwrap().iter().enumerate() {
@@ -66,119 +79,15 @@ fn free_swing_matches_mujoco() {
     eprintln!("worst |Δq| vs MuJoCo over 3 s: {worst:e} rad");
 }
 
-fn condition(
-    w: &str,
-    nullspace: Nullspace,
-    constrained: bool,
-    plant: PlantKind,
-    seed: u64,
-) -> Condition {
-    Condition {
-        weighting: w.parse().unwrap(),
-        nullspace,
-        controller: ControllerKind::Standard,
-        constrained,
-        plant,
-        seed,
-        replicate: 0,
-    }
-}
-
-fn run(c: Condition) -> TrialResult {
-    let mut cfg = TrialConfig::new(c);
-    cfg.protocol.record_every = 20;
-    run_trial(&cfg, &mut |_| {}).unwrap()
-}
-
-#[test]
-fn projection_removes_the_task_conflict_that_superposition_shows() {
-    // Ideal plant, 13 s/rev, unconstrained, 1D nullspace.
-    let proj = run(condition("I", Nullspace::OneD, false, PlantKind::Ideal, 1)).summary;
-    let sup = run(condition("0", Nullspace::OneD, false, PlantKind::Ideal, 1)).summary;
-    assert_eq!(proj.rmse.len(), 4);
-    // Projection: the residual comes from the handle's 2 kg and 2 N·s/m dragged around the
-    // circle (measured 0.21 mm); superposition: the joint spring's quasi-static conflict
-    // (SPEC §8.1: about 11.5 mm).
-    assert!(
-        proj.rmse_mean < 0.5e-3,
-        "projection RMSE {} m",
-        proj.rmse_mean
-    );
-    assert!(
-        sup.rmse_mean > 10e-3 && sup.rmse_mean < 13e-3,
-        "superposition RMSE {} m",
-        sup.rmse_mean
-    );
-    for w in ["M", "B", "K"] {
-        let s = run(condition(w, Nullspace::OneD, false, PlantKind::Ideal, 1)).summary;
-        assert!(s.rmse_mean < 0.5e-3, "W={w}: {} m", s.rmse_mean);
-    }
-}
-
-#[test]
-fn held_target_gives_the_expected_normal_force() {
-    // The trial's start is the static equilibrium with the target held at φ = 0 (radius 0.1 m):
-    // its first sample is that steady state.
-    for w in ["I", "M"] {
-        let r = run(condition(w, Nullspace::OneD, true, PlantKind::Ideal, 1));
-        let first = &r.samples[0];
-        let fe = r.summary.f_expected_n;
-        assert!((fe - 20.930232558139537).abs() < 1e-9);
-        // f_expected is the rigid-coupling value; the ideal coupling's 1e6 N/m adds a third
-        // spring in series: 0.02 / (1/1800 + 1/2500 + 1/1e6) = 20.908 N, 0.1 % below it.
-        let series = 0.02 / (1.0 / 1800.0 + 1.0 / 2500.0 + 1.0 / 1e6);
-        assert!(
-            (first.normal_force - series).abs() < 1e-4 * series,
-            "W={w}: f_n = {} vs {series}",
-            first.normal_force
-        );
-        assert!((first.normal_force - fe).abs() < 0.002 * fe);
-        assert!(first.qd.iter().all(|v| v.abs() < 1e-12), "starts at rest");
-    }
-}
-
-#[test]
-fn same_seed_same_result_other_seed_other_robot() {
-    let a = run(condition(
-        "I",
-        Nullspace::OneD,
-        true,
-        PlantKind::Hardware,
-        7,
-    ));
-    let b = run(condition(
-        "I",
-        Nullspace::OneD,
-        true,
-        PlantKind::Hardware,
-        7,
-    ));
-    assert_eq!(a, b, "bit-identical");
-    let nominal = rbd::builtin::iiwa7(0.06);
-    let p7 = Plant::new(&nominal, &PlantParams::hardware(), 7, 0);
-    let p8 = Plant::new(&nominal, &PlantParams::hardware(), 8, 0);
-    assert_ne!(p7.joint_offset, p8.joint_offset);
-    assert_ne!(p7.model.inertias, p8.model.inertias);
-    assert_ne!(p7.model.joints[2].placement, p8.model.joints[2].placement);
-    let c = run(condition(
-        "I",
-        Nullspace::OneD,
-        true,
-        PlantKind::Hardware,
-        8,
-    ));
-    assert_ne!(a.summary.rmse, c.summary.rmse);
-}
-
 #[test]
 fn every_imperfection_switches_off_alone() {
     let nominal = rbd::builtin::iiwa7(0.06);
-    let mut p = PlantParams::hardware();
+    let mut p = PlantParams::hardware(&nominal);
     p.joint_offset_std = 0.0;
     let plant = Plant::new(&nominal, &p, 3, 0);
     assert!(plant.joint_offset.iter().all(|x| *x == 0.0));
     assert_ne!(plant.model.inertias, nominal.inertias);
-    let mut p = PlantParams::hardware();
+    let mut p = PlantParams::hardware(&nominal);
     p.mass_rel_std = 0.0;
     p.com_std = 0.0;
     let plant = Plant::new(&nominal, &p, 3, 0);
@@ -187,74 +96,37 @@ fn every_imperfection_switches_off_alone() {
         plant.nominal.armature.iter().all(|a| *a == 0.0),
         "the hardware controller does not know the rotor"
     );
-    let ideal = Plant::new(&nominal, &PlantParams::ideal(), 3, 0);
+    let ideal = Plant::new(&nominal, &PlantParams::ideal(&nominal), 3, 0);
     assert_eq!(ideal.model.inertias, nominal.inertias);
     assert_eq!(ideal.nominal.armature, ideal.model.armature);
 }
 
 #[test]
-fn a_diverging_trial_says_when_and_why_and_keeps_its_record() {
-    let mut cfg = TrialConfig::new(condition("I", Nullspace::OneD, false, PlantKind::Ideal, 1));
-    // A physics step far beyond RK4's stability for the 1e6 N/m coupling.
-    cfg.protocol.physics_dt = 0.005;
-    match run_trial(&cfg, &mut |_| {}) {
-        Err(TrialError::Diverged {
-            reason, partial, ..
-        }) => {
-            let msg = reason.to_string();
-            assert!(msg.contains("t = "), "{msg}");
-            assert!(!partial.samples.is_empty());
-        }
-        other => panic!("expected a divergence, got {other:?}"),
-    }
-}
-
-#[test]
-fn held_target_force_is_steady_under_the_dynamics() {
-    // The arm from q0, the target held at φ = 0 (radius 0.1 m), the constraint on, ideal plant,
-    // W = I: after the transient the normal force settles at the series-spring value.
-    let nominal = rbd::builtin::iiwa7(0.06);
-    let plant = Plant::new(&nominal, &PlantParams::ideal(), 0, 0);
-    let mut controller = control::ControllerConfig::preset("paper-1d")
-        .unwrap()
-        .build(&plant.nominal)
-        .unwrap();
-    let crank = match &controller.target {
-        control::TargetSource::Crank(c) => *c,
-        _ => unreachable!(),
-    };
-    controller.target = control::TargetSource::Fixed(crank.target(0.0));
-    let mut params = HandleParams::ideal();
-    params.constrained = true;
-    let env = InMotionHandle {
-        params,
-        center: crank.center,
-    };
-    let frame = plant.model.frame_id("tool").unwrap();
-    let q0 = rbd::builtin::iiwa7_q0();
-    let mut s = Simulator::new(plant, Box::new(env), frame, 0.001, &q0, 0);
-    // The handle starts at the end-effector, at the centre: the transient carries both out.
-    let (mut qm, mut qdm) = (DVector::zeros(7), DVector::zeros(7));
-    let mut forces = Vec::new();
-    for k in 0..2000 {
-        s.measure_joints(&mut qm, &mut qdm);
-        controller.step(&qm, &qdm, k as f64 * 0.005).unwrap();
-        s.tau_command.copy_from(&controller.command().tau);
-        for _ in 0..5 {
-            s.step().unwrap();
-        }
-        if k >= 1600 {
-            forces.push(s.reading().unwrap().normal_force);
-        }
-    }
-    let series = 0.02 / (1.0 / 1800.0 + 1.0 / 2500.0 + 1.0 / 1e6);
-    let (lo, hi) = forces
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), f| {
-            (a.min(*f), b.max(*f))
+fn hardware_imperfections_are_sized_from_the_arm() {
+    // Two arms of very different size get friction and elasticity in proportion to their
+    // effort limits, not one arm's numbers.
+    let big = rbd::builtin::iiwa7(0.06);
+    let small = rbd::builtin::planar3r();
+    let pb = PlantParams::hardware(&big);
+    let ps = PlantParams::hardware(&small);
+    assert_eq!(pb.coulomb.len(), 7);
+    assert_eq!(ps.coulomb.len(), 3);
+    pb.validate(7).unwrap();
+    ps.validate(3).unwrap();
+    for (p, m) in [(&pb, &big), (&ps, &small)] {
+        // planar3r gives no effort limits: 2 max |g(home)| or 10 N·m stands in.
+        let e = m.effort_limits().map(|e| {
+            if e.is_finite() {
+                e
+            } else {
+                p.coulomb[0] / 0.005
+            }
         });
-    assert!(
-        (lo - series).abs() < 0.01 * series && (hi - series).abs() < 0.01 * series,
-        "f_n in [{lo}, {hi}] vs {series} N"
-    );
+        for j in 0..m.nv() {
+            let ratio = p.coulomb[j] / e[j];
+            assert!((ratio - 0.005).abs() < 0.0001, "joint {j}: {ratio}");
+            assert!(p.joint_stiffness[j] > 10.0 * e[j]);
+            assert!(p.rotor_inertia[j] > 0.0);
+        }
+    }
 }

@@ -1,0 +1,58 @@
+//! A whole slow trial (2 × 3 revolutions of 13 s = 78 s simulated) and one physics step.
+//! Run: cargo bench -p sim --bench trial
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use hermus2021::crank::*;
+use nalgebra::DVector;
+use sim::*;
+use std::hint::black_box;
+
+fn bench(c: &mut Criterion) {
+    let mut g = c.benchmark_group("sim");
+    g.sample_size(10);
+    for (w, plant) in [
+        ("I", PlantKind::Ideal),
+        ("I", PlantKind::Hardware),
+        ("M", PlantKind::Hardware),
+    ] {
+        let mut cfg = TrialConfig::new(Condition {
+            weighting: w.parse().unwrap(),
+            nullspace: Nullspace::OneD,
+            controller: ControllerKind::Standard,
+            constrained: true,
+            plant,
+            seed: 1,
+            replicate: 0,
+        });
+        cfg.protocol.record_every = 0;
+        g.bench_function(format!("slow_trial_78s_W={w}_{plant:?}"), |b| {
+            b.iter(|| black_box(run_trial(&cfg, &mut |_| {}).unwrap().summary.rmse_mean))
+        });
+    }
+    g.finish();
+    let nominal = rbd::builtin::iiwa7(0.06);
+    let plant = Plant::new(&nominal, &plant::ideal(), 0, 0);
+    let frame = plant.model.frame_id("tool").unwrap();
+    let mut s = Simulator::new(
+        plant,
+        Box::new(FreeSpace),
+        frame,
+        0.001,
+        &rbd::builtin::iiwa7_q0(),
+        0,
+    );
+    s.qd.copy_from(&DVector::from_element(7, 0.1));
+    for j in s.plant.model.joints.iter_mut() {
+        j.limits.lower = f64::NEG_INFINITY;
+        j.limits.upper = f64::INFINITY;
+    }
+    c.bench_function("physics_step_rk4_1ms_free_arm", |b| {
+        b.iter(|| {
+            s.step().unwrap();
+            black_box(s.q[0])
+        })
+    });
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

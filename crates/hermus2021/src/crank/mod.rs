@@ -1,0 +1,19 @@
+//! The paper's crank-turning experiment (SPEC §2–§6) on the general simulator: the conditions of
+//! Table III, the iiwa7 plant, the FRI-like client, the start from static equilibrium and one
+//! trial of the protocol with the measures (17) and (18).
+
+mod client;
+mod condition;
+mod config;
+mod equilibrium;
+pub mod plant;
+mod trial;
+
+pub use condition::{Condition, ControllerKind, Nullspace, Weighting};
+pub use config::{
+    ClientConfig, FaultConfig, Protocol, RobotConfig, SensorNoise, TrialConfig, DEFAULT_MODEL,
+    MAX_RECORDED_SAMPLES, MAX_REVOLUTIONS, TRIAL_MODELS,
+};
+pub use equilibrium::equilibrium;
+pub use plant::IIWA7_REFLECTED_ROTOR_INERTIA;
+pub use trial::{run_trial, Measure, Sample, TrialError, TrialResult, TrialSummary};

@@ -1,0 +1,286 @@
+//! `redundancy reproduce`: the sweep, the analyses, the figures and the report, into one
+//! directory.
+
+use crate::appendix_a::{self, ModelFrequencies};
+use crate::appendix_b;
+use crate::budget;
+use crate::crank::Weighting::Identity as WI;
+use crate::crank::{ControllerKind, Nullspace};
+use crate::findings::{self, Finding, Thresholds};
+use crate::output;
+use crate::paper_figures;
+use crate::report::{report, ReportInput};
+use crate::sensitivity;
+use crate::statistics::{analyse, Design, PlantStats};
+use crate::sweep::{run_sweep, Run, SweepConfig};
+use crate::table::Table;
+use serde::Serialize;
+use sim::PlantKind;
+use std::path::PathBuf;
+
+/// Options of a reproduction.
+#[derive(Clone)]
+pub struct Options {
+    /// The sweep.
+    pub sweep: SweepConfig,
+    /// Output directory.
+    pub out: PathBuf,
+    /// The command line, for the report.
+    pub command: String,
+    /// q₀ of the Appendix B planar arm [deg].
+    pub planar_q0_deg: [f64; 3],
+    /// The verdict thresholds.
+    pub thresholds: Thresholds,
+    /// Also run the error budget and the sensitivity sweep.
+    pub sensitivity: bool,
+}
+
+/// What the reproduction produced.
+#[derive(Clone, Debug)]
+pub struct Outcome {
+    /// Trials that failed, with their errors.
+    pub failed: Vec<String>,
+    /// Wall time [s].
+    pub wall_s: f64,
+    /// Verdicts per plant: (plant, finding number, verdict, knife-edge).
+    pub verdicts: Vec<(String, usize, String, bool)>,
+}
+
+#[derive(Serialize)]
+struct PlantJson<'a> {
+    plant: &'a str,
+    findings: &'a [Finding],
+    statistics: Vec<&'a PlantStats>,
+}
+
+/// Runs everything and writes it to `opts.out`. `tick` is called per finished trial.
+pub fn reproduce(opts: &Options, tick: &(dyn Fn() + Sync)) -> Result<Outcome, String> {
+    let start = std::time::Instant::now();
+    std::fs::create_dir_all(&opts.out)
+        .map_err(|e| format!("cannot create {}: {e}", opts.out.display()))?;
+    let (runs, planar) = rayon::join(
+        || run_sweep(&opts.sweep, tick),
+        || appendix_b::run(opts.planar_q0_deg),
+    );
+    let th = &opts.thresholds;
+
+    let table = |p: PlantKind| {
+        if opts.sweep.plants.contains(&p) {
+            Table::new(&runs, p)
+        } else {
+            Table::default()
+        }
+    };
+    let (ideal, hardware) = (table(PlantKind::Ideal), table(PlantKind::Hardware));
+    let seven = findings::practice_finding(&ideal, &hardware, th);
+    let eight = findings::appendix_b_finding(planar[0].rmse_x, planar[1].rmse_x, th);
+    let mut per_plant: Vec<(PlantKind, &Table, Vec<Finding>, Vec<PlantStats>)> = Vec::new();
+    for &plant in &opts.sweep.plants {
+        let t = if plant == PlantKind::Ideal {
+            &ideal
+        } else {
+            &hardware
+        };
+        let mut fs = findings::findings(t, th);
+        fs.push(seven.clone());
+        fs.push(eight.clone());
+        // A deterministic plant gets no ANOVA: its replicates do not vary.
+        let stats = match plant {
+            PlantKind::Ideal => Vec::new(),
+            PlantKind::Hardware => {
+                let mut v = vec![analyse(t, Design::Revolutions)];
+                if opts.sweep.replicates_for(plant) >= 2 {
+                    v.push(analyse(t, Design::Trials));
+                }
+                v
+            }
+        };
+        per_plant.push((plant, t, fs, stats));
+    }
+    let frequencies = appendix_a::appendix_a(
+        &joint_path(&runs),
+        crate::crank::RobotConfig::default().tool_length,
+    );
+    let trial_frequencies = trial_frequencies(&runs, &opts.sweep.plants);
+    use rayon::prelude::*;
+    per_plant
+        .par_iter()
+        .map(|(plant, t, _, stats)| {
+            paper_figures::plant_figures(&opts.out, &runs, t, *plant, stats.first())
+        })
+        .chain(rayon::iter::once(paper_figures::figure_9(
+            &opts.out, &planar,
+        )))
+        .collect::<Result<Vec<()>, String>>()?;
+    let failed = failures(&runs);
+    let (budget, sens) = if opts.sensitivity {
+        let b = budget::error_budget(opts.sweep.seed, opts.sweep.quick, tick);
+        let mut rows = sensitivity::run(
+            &sensitivity::levels(),
+            (&ideal, &hardware),
+            th,
+            opts.sweep.seed,
+            opts.sweep.quick,
+            tick,
+        );
+        rows.extend(sensitivity::threshold_rows(
+            (&ideal, &hardware),
+            (planar[0].rmse_x, planar[1].rmse_x),
+            th,
+        ));
+        rows.extend(sensitivity::q0_rows(th));
+        sensitivity::write_csv(&opts.out.join("sensitivity.csv"), &rows)?;
+        output::write_budget(&opts.out.join("budget.csv"), &b)?;
+        (Some(b), Some(rows))
+    } else {
+        (None, None)
+    };
+    write_files(
+        opts,
+        &runs,
+        &per_plant,
+        &frequencies,
+        &trial_frequencies,
+        &planar,
+    )?;
+    let wall_s = start.elapsed().as_secs_f64();
+    let input = ReportInput {
+        command: &opts.command,
+        sweep: &opts.sweep,
+        model: crate::crank::DEFAULT_MODEL,
+        plants: per_plant
+            .iter()
+            .map(|(p, t, f, s)| (*p, *t, f.as_slice(), s.iter().collect()))
+            .collect(),
+        frequencies: &frequencies,
+        trial_frequencies: &trial_frequencies,
+        planar: &planar,
+        budget: budget.as_ref(),
+        sensitivity: sens.as_deref(),
+        thresholds: th,
+        failed: &failed,
+        fault_steps: runs
+            .iter()
+            .filter_map(|r| r.summary.as_ref())
+            .map(|s| s.fault_steps)
+            .sum(),
+        wall_s,
+    };
+    std::fs::write(opts.out.join("report.md"), report(&input)).map_err(|e| e.to_string())?;
+    let verdicts = per_plant
+        .iter()
+        .flat_map(|(p, _, fs, _)| {
+            fs.iter().map(move |f| {
+                (
+                    p.name().to_string(),
+                    f.number,
+                    f.verdict.text().to_string(),
+                    f.knife_edge,
+                )
+            })
+        })
+        .collect();
+    Ok(Outcome {
+        failed,
+        wall_s,
+        verdicts,
+    })
+}
+
+fn write_files(
+    opts: &Options,
+    runs: &[Run],
+    per_plant: &[(PlantKind, &Table, Vec<Finding>, Vec<PlantStats>)],
+    frequencies: &[ModelFrequencies],
+    trial_frequencies: &[(String, Vec<f64>)],
+    planar: &[appendix_b::PlanarRun],
+) -> Result<(), String> {
+    let dir = &opts.out;
+    output::write_conditions(&dir.join("conditions.csv"), runs)?;
+    let stats: Vec<(String, PlantStats)> = per_plant
+        .iter()
+        .flat_map(|(p, _, _, s)| s.iter().map(move |x| (p.name().to_string(), x.clone())))
+        .collect();
+    output::write_anova(&dir.join("anova.csv"), &stats)?;
+    output::write_ttests(&dir.join("ttests.csv"), &stats)?;
+    let findings: Vec<(String, Vec<Finding>)> = per_plant
+        .iter()
+        .map(|(p, _, f, _)| (p.name().to_string(), f.clone()))
+        .collect();
+    output::write_findings(&dir.join("findings.csv"), &findings)?;
+    let mut rows: Vec<(String, Vec<f64>)> = Vec::new();
+    for f in frequencies {
+        rows.push((format!("{} at q0", f.model), f.at_q0_hz.clone()));
+        rows.push((
+            format!("{} along the path", f.model),
+            f.along_path_hz.clone(),
+        ));
+    }
+    rows.extend(trial_frequencies.iter().cloned());
+    output::write_frequencies(&dir.join("frequencies.csv"), &rows)?;
+    let json = serde_json::json!({
+        "plants": per_plant.iter().map(|(p, _, f, s)| PlantJson { plant: p.name(), findings: f, statistics: s.iter().collect() }).collect::<Vec<_>>(),
+        "thresholds": opts.thresholds,
+        "appendix_a": frequencies,
+        "appendix_b": planar.iter().map(|p| serde_json::json!({"nullspace": p.nullspace, "rmse_x_m": p.rmse_x, "q0_deg": p.q0_deg})).collect::<Vec<_>>(),
+        "paper_natural_frequencies_hz": appendix_a::PAPER_FREQUENCIES,
+    });
+    std::fs::write(
+        dir.join("stats.json"),
+        serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?,
+    )
+    .map_err(|e| format!("stats.json: {e}"))
+}
+
+/// The joint path of W = I, 1D, standard, unconstrained (ideal plant if run), for Appendix A.
+fn joint_path(runs: &[Run]) -> Vec<Vec<f64>> {
+    let pick = |plant| {
+        runs.iter().find(|r| {
+            let c = &r.condition;
+            c.plant == plant
+                && c.replicate == 0
+                && c.weighting == WI
+                && c.nullspace == Nullspace::OneD
+                && c.controller == ControllerKind::Standard
+                && !c.constrained
+                && !r.series.is_empty()
+        })
+    };
+    pick(PlantKind::Ideal)
+        .or_else(|| pick(PlantKind::Hardware))
+        .map(|r| r.series.iter().map(|s| s.q.clone()).collect())
+        .unwrap_or_default()
+}
+
+/// Per plant, the natural frequencies averaged over its K_q trials (first repetitions).
+fn trial_frequencies(runs: &[Run], plants: &[PlantKind]) -> Vec<(String, Vec<f64>)> {
+    plants
+        .iter()
+        .map(|&plant| {
+            let v: Vec<&Vec<f64>> = runs
+                .iter()
+                .filter(|r| {
+                    r.condition.plant == plant
+                        && r.condition.replicate == 0
+                        && r.condition.controller != ControllerKind::Low
+                })
+                .filter_map(|r| r.summary.as_ref().map(|s| &s.natural_frequencies_hz))
+                .collect();
+            let n = v.first().map_or(0, |f| f.len());
+            let mean = (0..n)
+                .map(|i| v.iter().map(|f| f[i]).sum::<f64>() / v.len() as f64)
+                .collect();
+            (format!("{} trials (K_q)", plant.name()), mean)
+        })
+        .collect()
+}
+
+fn failures(runs: &[Run]) -> Vec<String> {
+    runs.iter()
+        .filter_map(|r| {
+            r.error
+                .as_ref()
+                .map(|e| format!("{}: {e}", r.condition.label()))
+        })
+        .collect()
+}

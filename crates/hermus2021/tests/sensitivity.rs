@@ -1,0 +1,124 @@
+//! The error budget and the sensitivity machinery on short protocols.
+
+use hermus2021::budget::{error_budget, IMPERFECTIONS};
+use hermus2021::crank::{Condition, ControllerKind, Nullspace, TrialConfig};
+use hermus2021::findings::Thresholds;
+use hermus2021::sensitivity::{self, Level};
+use hermus2021::sweep::{run_sweep, SweepConfig};
+use hermus2021::table::Table;
+use sim::PlantKind;
+use std::sync::Arc;
+
+/// Parses a CSV strictly: `rows` records, each as long as the header.
+fn strict_csv(path: &std::path::Path, rows: usize) {
+    let mut r = csv::ReaderBuilder::new()
+        .flexible(false)
+        .from_path(path)
+        .unwrap();
+    let n = r.headers().unwrap().len();
+    let recs: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
+    assert_eq!(recs.len(), rows, "{}", path.display());
+    assert!(recs.iter().all(|x| x.len() == n));
+}
+
+fn ideal_trial(constrained: bool) -> f64 {
+    let mut c = TrialConfig::new(Condition {
+        weighting: hermus2021::crank::Weighting::Identity,
+        nullspace: Nullspace::OneD,
+        controller: ControllerKind::Standard,
+        constrained,
+        plant: PlantKind::Ideal,
+        seed: 1,
+        replicate: 0,
+    });
+    c.protocol.record_every = 0;
+    c.protocol.revolutions = 2;
+    hermus2021::crank::run_trial(&c, &mut |_| {})
+        .unwrap()
+        .summary
+        .rmse_mean
+}
+
+#[test]
+fn the_budget_with_every_imperfection_off_is_the_ideal_plant() {
+    let b = error_budget(1, true, &|| {});
+    assert_eq!(b.rows.len(), 2 * IMPERFECTIONS.len());
+    for (k, none, all) in &b.totals {
+        let (none, all) = (none.unwrap(), all.unwrap());
+        let ideal = ideal_trial(*k);
+        assert!(
+            (none - ideal).abs() < 1e-9 * ideal,
+            "constrained {k}: none {none} vs ideal {ideal}"
+        );
+        assert!(
+            all > 3.0 * none,
+            "the hardware-like plant conflicts: {all} vs {none}"
+        );
+        for row in b.rows.iter().filter(|r| r.constrained == *k) {
+            let (alone, all_but) = (row.alone.unwrap(), row.all_but.unwrap());
+            assert!(
+                alone.is_finite() && all_but.is_finite(),
+                "{}",
+                row.imperfection
+            );
+        }
+    }
+    let dir = std::env::temp_dir().join(format!("redundancy-budget-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    hermus2021::output::write_budget(&dir.join("budget.csv"), &b).unwrap();
+    strict_csv(&dir.join("budget.csv"), 2 * IMPERFECTIONS.len());
+    // Friction alone is a large part of projection's conflict in this plant.
+    let friction = b
+        .rows
+        .iter()
+        .find(|r| !r.constrained && r.imperfection.starts_with("friction"))
+        .unwrap();
+    assert!(friction.alone.unwrap() > 2.0 * b.totals[0].1.unwrap());
+}
+
+#[test]
+fn a_level_reruns_the_sweep_and_reports_every_finding() {
+    let th = Thresholds::default();
+    let cfg = SweepConfig {
+        quick: true,
+        keep_series: false,
+        ..SweepConfig::new(vec![PlantKind::Ideal], 1)
+    };
+    let runs = run_sweep(&cfg, &|| {});
+    let ideal = Table::new(&runs, PlantKind::Ideal);
+    assert_eq!(ideal.len(), 60);
+    let hardware = Table::default();
+    let levels = vec![Level {
+        parameter: "tool length",
+        value: "0.15 m".into(),
+        plants: vec![PlantKind::Ideal],
+        adjust: Arc::new(|c: &mut TrialConfig| c.robot.tool_length = 0.15),
+    }];
+    let rows = sensitivity::run(&levels, (&ideal, &hardware), &th, 1, true, &|| {});
+    // Findings 1–7 on the ideal plant; 7 is undetermined without the hardware table.
+    assert_eq!(rows.len(), 7);
+    assert!(rows
+        .iter()
+        .all(|r| r.parameter == "tool length" && r.plant == "ideal"));
+    assert_eq!(rows[6].verdict, "undetermined");
+    assert!(rows[..6]
+        .iter()
+        .all(|r| r.margin.is_some() && !r.quantity.is_empty()));
+    // The thresholds' sweep needs no simulation and moves verdicts: halving 'small' turns
+    // finding 6's first check (max |W − I| < 1.5 mm) knife-edge or failing somewhere.
+    let t = sensitivity::threshold_rows((&ideal, &ideal), (2.5, 1.0), &th);
+    assert!(t.iter().any(|r| r.parameter.contains("much larger")
+        && r.finding == 8
+        && r.value == "2 × default"
+        && r.verdict == "partly"));
+    assert!(t.iter().any(|r| r.parameter.contains("much larger")
+        && r.value == "0.5 × default"
+        && r.verdict == "holds"));
+    let dir = std::env::temp_dir().join(format!("redundancy-sens-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    sensitivity::write_csv(&dir.join("sensitivity.csv"), &rows).unwrap();
+    strict_csv(&dir.join("sensitivity.csv"), 7);
+    let q = sensitivity::q0_rows(&th);
+    assert_eq!(q.len(), 12);
+    assert!(q.iter().all(|r| r.finding == 8 && r.margin.is_some()));
+}

@@ -106,7 +106,7 @@ pub fn config(a: &RunArgs) -> Result<TrialConfig> {
             w.parse().map_err(|e| anyhow::anyhow!("--weighting: {e}"))?;
         cfg.condition.weighting = w;
         if let Some(c) = &mut cfg.controller {
-            c.projector.weighting = control::WeightingSpec::Name(w.name().into());
+            c.projector.weighting = control::WeightingSpec::Name(w);
         }
     }
     if let Some(n) = &a.nullspace {

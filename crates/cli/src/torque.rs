@@ -58,7 +58,7 @@ pub fn load_config(
     if preset == "generic" {
         return Ok(ControllerConfig::generic(model));
     }
-    ControllerConfig::preset(preset).context("--preset")
+    hermus2021::table2::preset(preset).context("--preset")
 }
 
 fn fmt(v: &DVector<f64>) -> String {
@@ -76,10 +76,13 @@ pub fn run(a: &TorqueArgs) -> Result<()> {
         &model,
     )?;
     if let Some(f) = &a.frame {
-        cfg.task.frame = f.clone();
+        cfg.task.frame = Some(f.clone());
     }
     if let Some(w) = &a.weighting {
-        cfg.projector.weighting = WeightingSpec::Name(w.clone());
+        cfg.projector.weighting = WeightingSpec::Name(
+            w.parse()
+                .map_err(|e: String| anyhow::anyhow!("--weighting: {e}"))?,
+        );
     }
     if !a.t.is_finite() {
         anyhow::bail!("--t: {} is not a finite time", a.t);

@@ -78,7 +78,10 @@ fn presets_configs_and_errors() {
     let (ok, _, err) = run(&["torque", "--preset", "paper-9d"]);
     assert!(!ok && err.contains("unknown preset"), "{err}");
     let (ok, _, err) = run(&["torque", "--weighting", "X"]);
-    assert!(!ok && err.contains("unknown weighting"), "{err}");
+    assert!(
+        !ok && err.contains("--weighting: \"X\" is not 0, I, M, B or K"),
+        "{err}"
+    );
     let (ok, _, err) = run(&["torque", "--q", "0,0"]);
     assert!(!ok && err.contains("expected 7 values"), "{err}");
     // at the singular stretched pose the fallback is reported

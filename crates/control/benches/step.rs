@@ -15,10 +15,13 @@ fn bench(c: &mut Criterion) {
         .collect();
     let qd = DVector::from_element(7, 0.05);
     let mut g = c.benchmark_group("controller_step");
-    for (preset, dim) in [("paper-1d", "1d"), ("paper-4d", "4d")] {
+    for (dims, dim) in [(6, "1d"), (3, "4d")] {
         for w in ["0", "I", "M", "B", "K"] {
-            let mut cfg = ControllerConfig::preset(preset).unwrap();
-            cfg.projector.weighting = WeightingSpec::Name(w.into());
+            // The generic controller on the 6D pose (1D nullspace) or the translation (4D).
+            let mut cfg = ControllerConfig::generic(&model);
+            cfg.task.directions.truncate(dims);
+            cfg.task.stiffness.truncate(dims);
+            cfg.projector.weighting = WeightingSpec::Name(w.parse().unwrap());
             let mut ctl = cfg.build(&model).unwrap();
             let mut k = 0;
             g.bench_function(format!("{dim}_W={w}"), |b| {

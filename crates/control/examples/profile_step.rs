@@ -5,8 +5,8 @@ use nalgebra::DVector;
 fn main() {
     let w = std::env::args().nth(1).unwrap_or_else(|| "M".into());
     let model = rbd::builtin::iiwa7(0.06);
-    let mut cfg = ControllerConfig::preset("paper-1d").unwrap();
-    cfg.projector.weighting = WeightingSpec::Name(w);
+    let mut cfg = ControllerConfig::generic(&model);
+    cfg.projector.weighting = WeightingSpec::Name(w.parse().expect("a weighting: 0, I, M, B or K"));
     let mut c = cfg.build(&model).unwrap();
     let q0 = rbd::builtin::iiwa7_q0();
     let qd = DVector::from_element(7, 0.05);

@@ -1,14 +1,14 @@
-//! The controller as data: a TOML/serde description, the paper's presets (Table II), and
-//! validation whose errors name the field and the value.
+//! The controller as data: a TOML/serde description, one sized from any model
+//! ([`ControllerConfig::generic`]), and validation whose errors name the field and the value.
 
 use crate::controller::{Controller, FrictionCompensation, TargetSource};
 use crate::impedance::{damping_from_ratio, JointImpedance, TaskImpedance};
 use crate::projector::{
     Projector, WeightingError, WeightingMatrix, DEFAULT_MIN_RECIPROCAL_CONDITION,
 };
-use crate::trajectory::CrankTrajectory;
-use nalgebra::{DMatrix, DVector, Vector6};
-use rbd::{Data, Directions, Model, Reference};
+use crate::trajectory::{downward_orientation, Path, Trajectory};
+use nalgebra::{DMatrix, DVector, Vector3, Vector6};
+use rbd::{Data, Directions, Model, Pose, Reference};
 use serde::{Deserialize, Serialize};
 
 /// The full controller description.
@@ -37,9 +37,9 @@ pub struct ControllerConfig {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TaskConfig {
-    /// Frame name.
-    #[serde(default = "default_frame")]
-    pub frame: String,
+    /// Frame name; default the tip of the model's longest chain ([`Model::tip_frame`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub frame: Option<String>,
     /// Controlled directions, any of x, y, z, rx, ry, rz.
     pub directions: Vec<String>,
     /// Stiffness per direction [N/m or N·m/rad].
@@ -86,7 +86,7 @@ pub struct ProjectorConfig {
 impl Default for ProjectorConfig {
     fn default() -> Self {
         Self {
-            weighting: WeightingSpec::Name("I".into()),
+            weighting: WeightingSpec::Name(Weighting::Identity),
             min_reciprocal_condition: DEFAULT_MIN_RECIPROCAL_CONDITION,
         }
     }
@@ -94,12 +94,92 @@ impl Default for ProjectorConfig {
 
 /// A weighting matrix by name or by value.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(untagged)]
+#[serde(untagged, try_from = "RawWeighting")]
 pub enum WeightingSpec {
     /// 0, I, M, B or K.
-    Name(String),
+    Name(Weighting),
     /// A user matrix, by rows.
     Matrix(Vec<Vec<f64>>),
+}
+
+/// What a file may hold for a weighting, before the name is checked.
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum RawWeighting {
+    Name(String),
+    Matrix(Vec<Vec<f64>>),
+}
+
+impl TryFrom<RawWeighting> for WeightingSpec {
+    type Error = String;
+    fn try_from(raw: RawWeighting) -> Result<Self, String> {
+        match raw {
+            RawWeighting::Name(s) => s
+                .parse()
+                .map(WeightingSpec::Name)
+                .map_err(|e| format!("{e} (or a matrix, by rows)")),
+            RawWeighting::Matrix(m) => Ok(WeightingSpec::Matrix(m)),
+        }
+    }
+}
+
+/// A weighting matrix by name (Table I), one spelling: "0" (superposition, W⁻¹ = 0),
+/// "I", "M" (the mass matrix), "B" (the joint damping B_q), "K" (the joint stiffness K_q).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+pub enum Weighting {
+    /// W⁻¹ = 0: superposition, N = I.
+    #[serde(rename = "0")]
+    Zero,
+    /// W = I.
+    #[serde(rename = "I")]
+    Identity,
+    /// W = M(q).
+    #[serde(rename = "M")]
+    Mass,
+    /// W = B_q.
+    #[serde(rename = "B")]
+    Damping,
+    /// W = K_q.
+    #[serde(rename = "K")]
+    Stiffness,
+}
+
+impl Weighting {
+    /// All five, in the paper's order.
+    pub const ALL: [Weighting; 5] = [
+        Weighting::Zero,
+        Weighting::Identity,
+        Weighting::Mass,
+        Weighting::Damping,
+        Weighting::Stiffness,
+    ];
+
+    /// Its one spelling: 0, I, M, B or K.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Weighting::Zero => "0",
+            Weighting::Identity => "I",
+            Weighting::Mass => "M",
+            Weighting::Damping => "B",
+            Weighting::Stiffness => "K",
+        }
+    }
+}
+
+impl std::fmt::Display for Weighting {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for Weighting {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        Weighting::ALL
+            .into_iter()
+            .find(|w| w.name() == s)
+            .ok_or_else(|| format!("\"{s}\" is not 0, I, M, B or K"))
+    }
 }
 
 /// Gravity and friction compensation.
@@ -147,28 +227,330 @@ pub struct LimitsConfig {
     pub torque_rate: Option<f64>,
 }
 
-/// The crank trajectory: circle of `radius` about the frame's position at q₀, period `period`.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+/// The target's trajectory ([`Trajectory`]): a `kind` and the keys of that kind, each
+/// offset from the task frame's position at the rest pose. A key of another kind is refused.
+///
+/// ```toml
+/// [trajectory]
+/// kind = "circle"        # circle (default) | line | minimum_jerk | hold | waypoints
+/// radius = 0.1           # circle [m]
+/// period = 13.0          # circle: one revolution; line: out and back [s]
+/// plane = "xy"           # circle: xy (default), yz or zx of the base frame
+/// ```
+#[derive(Clone, Debug, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TrajectoryConfig {
-    /// Radius [m].
-    pub radius: f64,
-    /// Period [s].
-    pub period: f64,
+    /// The kind of path; default circle.
+    #[serde(default)]
+    pub kind: TrajectoryKind,
+    /// circle: radius [m]; default 0.1.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub radius: Option<f64>,
+    /// circle: period of a revolution; line: of an out-and-back [s]; default 13.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub period: Option<f64>,
+    /// circle: the plane, `xy` (default), `yz` or `zx` of the base frame, turning from its first
+    /// axis towards its second.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub plane: Option<String>,
+    /// circle: centred at the frame's rest position, starting a radius away along the plane's
+    /// first axis (the crank), instead of passing through it; default false.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub centered_at_rest: Option<bool>,
+    /// line, minimum_jerk: the far end's offset from the rest position [m].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub displacement: Option<[f64; 3]>,
+    /// minimum_jerk: duration [s].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub duration: Option<f64>,
+    /// waypoints: a CSV file with the header `t_s,dx_m,dy_m,dz_m` (offsets from the rest
+    /// position; t from 0, increasing).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub file: Option<String>,
+    /// waypoints: the same rows inline, `[[t_s, dx_m, dy_m, dz_m], …]`, instead of a file.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub points: Option<Vec<[f64; 4]>>,
+    /// Orientation target: `initial` (the frame's at the rest pose; default) or `down` (z axis
+    /// straight down, x the horizontal projection of the frame's x axis).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub orientation: Option<String>,
 }
 
-impl Default for TrajectoryConfig {
-    fn default() -> Self {
-        Self {
-            radius: 0.1,
-            period: 13.0,
+/// The kinds of [`TrajectoryConfig`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TrajectoryKind {
+    /// [`Path::Circle`].
+    #[default]
+    Circle,
+    /// [`Path::Line`].
+    Line,
+    /// [`Path::MinimumJerk`].
+    MinimumJerk,
+    /// [`Path::Hold`].
+    Hold,
+    /// [`Path::Waypoints`].
+    Waypoints,
+}
+
+impl TrajectoryConfig {
+    /// The circle's radius [m].
+    pub fn radius(&self) -> f64 {
+        self.radius.unwrap_or(0.1)
+    }
+
+    /// The circle's or line's period [s].
+    pub fn period(&self) -> f64 {
+        self.period.unwrap_or(13.0)
+    }
+
+    /// The trajectory from the frame's pose at the rest pose; errors name the key.
+    pub fn build(&self, at_rest: &Pose) -> Result<Trajectory, ConfigError> {
+        use TrajectoryKind as K;
+        let kind = self.kind;
+        let allowed: &[&str] = match kind {
+            K::Circle => &["radius", "period", "plane", "centered_at_rest"],
+            K::Line => &["displacement", "period"],
+            K::MinimumJerk => &["displacement", "duration"],
+            K::Hold => &[],
+            K::Waypoints => &["file", "points"],
+        };
+        let given = [
+            ("radius", self.radius.is_some()),
+            ("period", self.period.is_some()),
+            ("plane", self.plane.is_some()),
+            ("centered_at_rest", self.centered_at_rest.is_some()),
+            ("displacement", self.displacement.is_some()),
+            ("duration", self.duration.is_some()),
+            ("file", self.file.is_some()),
+            ("points", self.points.is_some()),
+        ];
+        if let Some((key, _)) = given.iter().find(|(k, g)| *g && !allowed.contains(k)) {
+            return Err(bad(
+                format!("trajectory.{key}"),
+                "(given)",
+                format!(
+                    "not a key of kind {kind:?}; its keys are: {}",
+                    if allowed.is_empty() {
+                        "none".to_string()
+                    } else {
+                        allowed.join(", ")
+                    }
+                ),
+            ));
         }
+        let orientation = match self.orientation.as_deref() {
+            None | Some("initial") => at_rest.rotation,
+            Some("down") => downward_orientation(&at_rest.rotation),
+            Some(other) => {
+                return Err(bad(
+                    "trajectory.orientation",
+                    format!("\"{other}\""),
+                    "expected initial or down",
+                ))
+            }
+        };
+        let p0 = at_rest.translation;
+        let positive = |key: &str, v: f64| {
+            if v.is_finite() && v > 0.0 {
+                Ok(v)
+            } else {
+                Err(bad(format!("trajectory.{key}"), v, "must be positive"))
+            }
+        };
+        let displacement = || -> Result<Vector3<f64>, ConfigError> {
+            let d = self.displacement.ok_or_else(|| {
+                bad(
+                    "trajectory.displacement",
+                    "(missing)",
+                    "give [dx, dy, dz] in m",
+                )
+            })?;
+            if d.iter().any(|x| !x.is_finite() || x.abs() > 10.0) {
+                return Err(bad(
+                    "trajectory.displacement",
+                    format!("{d:?}"),
+                    "must be finite, at most 10 m",
+                ));
+            }
+            Ok(Vector3::from(d))
+        };
+        let path = match kind {
+            K::Hold => Path::Hold { point: p0 },
+            K::Circle => {
+                let radius = self.radius();
+                if !(radius.is_finite() && (0.0..=10.0).contains(&radius)) {
+                    return Err(bad("trajectory.radius", radius, "must be in [0, 10] m"));
+                }
+                let period = positive("period", self.period())?;
+                let (u, v) = match self.plane.as_deref() {
+                    None | Some("xy") => (Vector3::x(), Vector3::y()),
+                    Some("yz") => (Vector3::y(), Vector3::z()),
+                    Some("zx") => (Vector3::z(), Vector3::x()),
+                    Some(other) => {
+                        return Err(bad(
+                            "trajectory.plane",
+                            format!("\"{other}\""),
+                            "expected xy, yz or zx",
+                        ))
+                    }
+                };
+                let center = if self.centered_at_rest.unwrap_or(false) {
+                    p0
+                } else {
+                    p0 - u * radius
+                };
+                Path::Circle {
+                    center,
+                    radius,
+                    period,
+                    u,
+                    v,
+                }
+            }
+            K::Line => Path::Line {
+                start: p0,
+                displacement: displacement()?,
+                period: positive("period", self.period())?,
+            },
+            K::MinimumJerk => Path::MinimumJerk {
+                start: p0,
+                displacement: displacement()?,
+                duration: positive(
+                    "duration",
+                    self.duration.ok_or_else(|| {
+                        bad("trajectory.duration", "(missing)", "give the duration in s")
+                    })?,
+                )?,
+            },
+            K::Waypoints => {
+                let rows = match (&self.file, &self.points) {
+                    (Some(f), None) => read_waypoints(f)?,
+                    (None, Some(p)) => p.clone(),
+                    _ => {
+                        return Err(bad(
+                            "trajectory.file",
+                            "(missing or doubled)",
+                            "give exactly one of trajectory.file and trajectory.points",
+                        ))
+                    }
+                };
+                waypoints(
+                    p0,
+                    &rows,
+                    self.file.as_deref().unwrap_or("trajectory.points"),
+                )?
+            }
+        };
+        Ok(Trajectory { path, orientation })
     }
 }
 
-fn default_frame() -> String {
-    "tool".into()
+/// The most waypoints a trajectory may have.
+pub const MAX_WAYPOINTS: usize = 1_000_000;
+
+fn read_waypoints(path: &str) -> Result<Vec<[f64; 4]>, ConfigError> {
+    let field = "trajectory.file";
+    let mut reader = csv::Reader::from_path(path)
+        .map_err(|e| bad(field, format!("\"{path}\""), format!("cannot read: {e}")))?;
+    let header = reader
+        .headers()
+        .map_err(|e| bad(field, format!("\"{path}\""), e.to_string()))?
+        .clone();
+    let expected = ["t_s", "dx_m", "dy_m", "dz_m"];
+    if header.iter().map(str::trim).ne(expected) {
+        return Err(bad(
+            field,
+            format!("\"{path}\""),
+            format!(
+                "line 1: header is \"{}\", expected \"{}\"",
+                header.iter().collect::<Vec<_>>().join(","),
+                expected.join(",")
+            ),
+        ));
+    }
+    let mut rows = Vec::new();
+    for (i, record) in reader.records().enumerate() {
+        let line = i + 2;
+        let record =
+            record.map_err(|e| bad(field, format!("\"{path}\""), format!("line {line}: {e}")))?;
+        if rows.len() >= MAX_WAYPOINTS {
+            return Err(bad(
+                field,
+                format!("\"{path}\""),
+                format!("more than {MAX_WAYPOINTS} waypoints"),
+            ));
+        }
+        let mut row = [0.0; 4];
+        for (k, cell) in record.iter().enumerate() {
+            if k >= 4 {
+                return Err(bad(
+                    field,
+                    format!("\"{path}\""),
+                    format!("line {line}: more than 4 columns"),
+                ));
+            }
+            row[k] = cell.trim().parse().map_err(|_| {
+                bad(
+                    field,
+                    format!("\"{path}\""),
+                    format!(
+                        "line {line}, column {}: \"{cell}\" is not a number",
+                        expected[k]
+                    ),
+                )
+            })?;
+        }
+        if record.len() < 4 {
+            return Err(bad(
+                field,
+                format!("\"{path}\""),
+                format!("line {line}: fewer than 4 columns"),
+            ));
+        }
+        rows.push(row);
+    }
+    Ok(rows)
 }
+
+fn waypoints(p0: Vector3<f64>, rows: &[[f64; 4]], source: &str) -> Result<Path, ConfigError> {
+    let field = "trajectory.waypoints";
+    if rows.len() < 2 {
+        return Err(bad(field, source, "needs at least two waypoints"));
+    }
+    for (i, r) in rows.iter().enumerate() {
+        if r.iter().any(|x| !x.is_finite()) {
+            return Err(bad(
+                field,
+                source,
+                format!("waypoint {i}: {r:?} is not finite"),
+            ));
+        }
+        if i == 0 && r[0] != 0.0 {
+            return Err(bad(
+                field,
+                source,
+                format!("waypoint 0: t = {} s, must be 0", r[0]),
+            ));
+        }
+        if i > 0 && r[0] <= rows[i - 1][0] {
+            return Err(bad(
+                field,
+                source,
+                format!("waypoint {i}: t = {} s does not increase", r[0]),
+            ));
+        }
+    }
+    Ok(Path::Waypoints {
+        start: p0,
+        times: rows.iter().map(|r| r[0]).collect(),
+        offsets: rows
+            .iter()
+            .map(|r| Vector3::new(r[1], r[2], r[3]))
+            .collect(),
+    })
+}
+
 fn default_rho0() -> f64 {
     DEFAULT_MIN_RECIPROCAL_CONDITION
 }
@@ -188,7 +570,7 @@ pub struct ConfigError {
     pub problem: String,
 }
 
-fn bad(
+pub(crate) fn bad(
     field: impl Into<String>,
     value: impl std::fmt::Display,
     problem: impl Into<String>,
@@ -200,60 +582,13 @@ fn bad(
     }
 }
 
-/// The names of the built-in presets (Table II).
-pub const PRESETS: [&str; 4] = ["paper-1d", "paper-4d", "paper-1d-low", "paper-4d-low"];
-
-const KX: [f64; 6] = [1800.0, 1800.0, 2000.0, 260.0, 260.0, 100.0];
-const BX: [f64; 6] = [43.3, 31.68, 37.19, 3.0, 3.4, 1.6];
-const KQ: [f64; 7] = [10.0, 10.0, 10.0, 10.0, 5.0, 5.0, 1.0];
-const BQ: [f64; 7] = [2.5, 3.6, 2.1, 2.1, 0.3, 0.2, 0.1];
-
 impl ControllerConfig {
-    /// A preset of Table II: `paper-1d` (6D task, 1D nullspace), `paper-4d` (translation
-    /// only, 4D nullspace), and their low-stiffness versions (0.1 K_q, √0.1 B_q for 1D; 0.3 K_q,
-    /// √0.3 B_q for 4D). Weighting W = I, period 13 s.
-    pub fn preset(name: &str) -> Result<Self, ConfigError> {
-        let (dims, scale) = match name {
-            "paper-1d" => (6, 1.0),
-            "paper-4d" => (3, 1.0),
-            "paper-1d-low" => (6, 0.1),
-            "paper-4d-low" => (3, 0.3),
-            other => {
-                return Err(bad(
-                    "preset",
-                    other,
-                    format!("unknown preset; expected one of {}", PRESETS.join(", ")),
-                ))
-            }
-        };
-        let names = ["x", "y", "z", "rx", "ry", "rz"];
-        Ok(Self {
-            task: TaskConfig {
-                frame: default_frame(),
-                directions: names[..dims].iter().map(|s| s.to_string()).collect(),
-                stiffness: KX[..dims].to_vec(),
-                damping: Some(BX[..dims].to_vec()),
-                damping_ratio: None,
-                track_target_velocity: false,
-            },
-            joint: JointConfig {
-                stiffness: KQ.iter().map(|k| k * scale).collect(),
-                damping: Some(BQ.iter().map(|b| b * f64::sqrt(scale)).collect()),
-                damping_ratio: None,
-                rest_deg: None,
-            },
-            projector: ProjectorConfig::default(),
-            compensation: CompensationConfig::default(),
-            limits: LimitsConfig::default(),
-            trajectory: TrajectoryConfig::default(),
-        })
-    }
-
     /// A controller for any arm, sized from its model at its home configuration: Task 1 on the
     /// tip of the longest chain ([`Model::tip_frame`]) in the directions the arm can move there
     /// (translation first, at most n), 500 N/m and 50 N·m/rad, damping ratio 0.7 through the
     /// task inertia (12); Task 2 with k_j = (2π · 0.5 Hz)² M_jj(q_home) — each joint alone would
-    /// swing at 0.5 Hz — and damping ratio 0.7 (13); W = I; a 0.1 m, 13 s circle.
+    /// swing at 0.5 Hz — and damping ratio 0.7 (13); W = I; a 0.1 m, 13 s circle through the
+    /// rest position in the base x–y plane.
     pub fn generic(model: &Model) -> Self {
         let names = ["x", "y", "z", "rx", "ry", "rz"];
         let home = default_rest(model);
@@ -270,7 +605,7 @@ impl ControllerConfig {
         let omega = 2.0 * std::f64::consts::PI * 0.5;
         Self {
             task: TaskConfig {
-                frame: model.frames[frame].name.clone(),
+                frame: Some(model.frames[frame].name.clone()),
                 directions: movable.iter().map(|&r| names[r].to_string()).collect(),
                 stiffness: movable
                     .iter()
@@ -304,19 +639,12 @@ impl ControllerConfig {
     pub fn weighting(&self, n: usize) -> Result<WeightingMatrix, ConfigError> {
         let field = "projector.weighting";
         Ok(match &self.projector.weighting {
-            WeightingSpec::Name(s) => match s.as_str() {
-                "0" => WeightingMatrix::Superposition,
-                "I" => WeightingMatrix::Identity,
-                "M" => WeightingMatrix::MassMatrix,
-                "B" | "Bq" => WeightingMatrix::JointDamping,
-                "K" | "Kq" => WeightingMatrix::JointStiffness,
-                other => {
-                    return Err(bad(
-                        field,
-                        format!("\"{other}\""),
-                        "unknown weighting; expected 0, I, M, B, K or a matrix",
-                    ))
-                }
+            WeightingSpec::Name(w) => match w {
+                Weighting::Zero => WeightingMatrix::Superposition,
+                Weighting::Identity => WeightingMatrix::Identity,
+                Weighting::Mass => WeightingMatrix::MassMatrix,
+                Weighting::Damping => WeightingMatrix::JointDamping,
+                Weighting::Stiffness => WeightingMatrix::JointStiffness,
             },
             WeightingSpec::Matrix(rows) => {
                 if rows.len() != n || rows.iter().any(|r| r.len() != n) {
@@ -334,13 +662,12 @@ impl ControllerConfig {
     /// Validates against `model` and builds the controller.
     pub fn build(&self, model: &Model) -> Result<Controller, ConfigError> {
         let n = model.nv();
-        let frame = model.frame_id(&self.task.frame).map_err(|e| {
-            bad(
-                "task.frame",
-                format!("\"{}\"", self.task.frame),
-                e.to_string(),
-            )
-        })?;
+        let frame = match &self.task.frame {
+            Some(name) => model
+                .frame_id(name)
+                .map_err(|e| bad("task.frame", format!("\"{name}\""), e.to_string()))?,
+            None => model.tip_frame(),
+        };
         let mut rows = Vec::new();
         for (i, d) in self.task.directions.iter().enumerate() {
             let r = match d.as_str() {
@@ -447,17 +774,7 @@ impl ControllerConfig {
             ));
         }
         projector.min_reciprocal_condition = rho0;
-        let tr = &self.trajectory;
-        if !(tr.radius.is_finite() && tr.radius >= 0.0) {
-            return Err(bad(
-                "trajectory.radius",
-                tr.radius,
-                "must be a non-negative number",
-            ));
-        }
-        if !(tr.period.is_finite() && tr.period > 0.0) {
-            return Err(bad("trajectory.period", tr.period, "must be positive"));
-        }
+        let trajectory = self.trajectory.build(&pose_q0)?;
         let mut stiffness = Vector6::zeros();
         let mut damping = Vector6::zeros();
         for (i, &r) in rows.iter().enumerate() {
@@ -476,7 +793,7 @@ impl ControllerConfig {
             damping: DVector::from_vec(bq),
             rest,
         };
-        let target = TargetSource::Crank(CrankTrajectory::new(&pose_q0, tr.radius, tr.period));
+        let target = TargetSource::Trajectory(trajectory);
         let mut c = Controller::new(model.clone(), task, joint, target, projector);
         c.gravity_compensation = self.compensation.gravity;
         if let Some(f) = &self.compensation.friction {

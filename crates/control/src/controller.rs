@@ -3,7 +3,7 @@
 
 use crate::impedance::{JointImpedance, Target, TaskImpedance};
 use crate::projector::{Projector, ProjectorStatus};
-use crate::trajectory::CrankTrajectory;
+use crate::trajectory::Trajectory;
 use nalgebra::{DMatrix, DVector, Vector6};
 use rbd::{Data, Model, Pose, Reference};
 
@@ -33,8 +33,8 @@ impl FrictionCompensation {
 pub enum TargetSource {
     /// A constant target.
     Fixed(Target),
-    /// The crank trajectory.
-    Crank(CrankTrajectory),
+    /// A trajectory.
+    Trajectory(Trajectory),
 }
 
 impl TargetSource {
@@ -42,7 +42,7 @@ impl TargetSource {
     pub fn at(&self, t: f64) -> Target {
         match self {
             Self::Fixed(x) => *x,
-            Self::Crank(c) => c.target(t),
+            Self::Trajectory(c) => c.target(t),
         }
     }
 }

@@ -1,11 +1,12 @@
 //! # control — composable impedance controllers for redundant arms
 //!
-//! The controllers of Hermus et al., *Exploiting Redundancy to Facilitate Physical Interaction*
-//! (T-RO 2021): task-space spring-dampers on a frame, (9) and (10), and a joint-space one (14),
-//! combined by superposition (7) or by nullspace projection (3), (5), (16) with any weighting
-//! matrix of Table I, plus a priority [`Stack`] of three or more levels. The [`Controller`]
-//! turns a measured state into a finite, saturated torque; its description is data
-//! ([`ControllerConfig`], TOML). No simulation here; nothing allocates in a step.
+//! Task-space spring-dampers on a frame and a joint-space one, combined by superposition or by
+//! nullspace projection with any weighting matrix (0, I, M, B_q, K_q or a user's), plus a
+//! priority [`Stack`] of three or more levels; the target moves along a [`Trajectory`]. The
+//! [`Controller`] turns a measured state into a finite, saturated torque; its description is
+//! data ([`ControllerConfig`], TOML), sized from any model when not given. No simulation here;
+//! nothing allocates in a step. Equation numbers refer to Hermus et al., *Exploiting Redundancy
+//! to Facilitate Physical Interaction* (T-RO 2021), whose notation this crate follows.
 
 mod config;
 mod controller;
@@ -16,7 +17,8 @@ mod trajectory;
 
 pub use config::{
     default_rest, CompensationConfig, ConfigError, ControllerConfig, FrictionConfig, JointConfig,
-    LimitsConfig, ProjectorConfig, TaskConfig, TrajectoryConfig, WeightingSpec, PRESETS,
+    LimitsConfig, ProjectorConfig, TaskConfig, TrajectoryConfig, TrajectoryKind, Weighting,
+    WeightingSpec, MAX_WAYPOINTS,
 };
 pub use controller::{Command, ControlError, Controller, FrictionCompensation, TargetSource};
 pub use impedance::{damping_from_ratio, JointImpedance, Target, TaskImpedance};
@@ -25,4 +27,4 @@ pub use projector::{
 };
 pub use rbd::spatial::rotation_vector;
 pub use stack::{Level, Stack, StackMethod};
-pub use trajectory::{downward_orientation, CrankTrajectory};
+pub use trajectory::{downward_orientation, Path, Trajectory};

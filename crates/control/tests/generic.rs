@@ -9,7 +9,7 @@ fn generic_gains_follow_the_model() {
     let mut planar = rbd::builtin::planar3r();
     planar.home = vec![0.3, 0.8, 0.6];
     let c = ControllerConfig::generic(&planar);
-    assert_eq!(c.task.frame, "tip");
+    assert_eq!(c.task.frame.as_deref(), Some("tip"));
     assert_eq!(c.task.directions, ["x", "y", "rz"]);
     let mut data = rbd::Data::new(&planar);
     let m = rbd::crba(&planar, &mut data, &DVector::from_vec(planar.home.clone())).clone();
@@ -23,7 +23,7 @@ fn generic_gains_follow_the_model() {
     assert!(ctl.command().tau.iter().all(|x| x.is_finite()));
     let iiwa = rbd::builtin::iiwa7_explicit(0.06);
     let c = ControllerConfig::generic(&iiwa);
-    assert_eq!(c.task.frame, "tool");
+    assert_eq!(c.task.frame.as_deref(), Some("tool"));
     assert_eq!(c.task.directions.len(), 6);
     // At the paper's q₀ the joint spring sized from M is of the order of Table II's K_q.
     assert!(

@@ -4,6 +4,8 @@ use alloc_counter::allocations;
 use control::*;
 use nalgebra::DVector;
 
+mod common;
+
 #[global_allocator]
 static GLOBAL: alloc_counter::Counting = alloc_counter::Counting;
 
@@ -12,10 +14,10 @@ fn controller_step_does_not_allocate() {
     let model = rbd::builtin::iiwa7(0.06);
     let q = rbd::builtin::iiwa7_q0();
     let qd = DVector::from_element(7, 0.1);
-    for preset in PRESETS {
+    for preset in [6, 3] {
         for w in ["0", "I", "M", "B", "K"] {
-            let mut cfg = ControllerConfig::preset(preset).unwrap();
-            cfg.projector.weighting = WeightingSpec::Name(w.into());
+            let mut cfg = common::config(&model, preset);
+            cfg.projector.weighting = WeightingSpec::Name(w.parse().unwrap());
             cfg.limits.torque_rate = Some(1e4);
             cfg.compensation.friction = Some(FrictionConfig {
                 coulomb: vec![0.5; 7],
@@ -33,7 +35,7 @@ fn controller_step_does_not_allocate() {
             c.step(&bad, &qd, 1.0).unwrap_err();
             c.step(&singular, &qd, 1.1).unwrap(); // damped fallback
             let n = allocations() - before;
-            assert_eq!(n, 0, "{preset} W={w}: {n} allocations");
+            assert_eq!(n, 0, "{preset}D task W={w}: {n} allocations");
         }
     }
 }

@@ -6,6 +6,8 @@ use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
 use proptest::prelude::*;
 use rbd::{Data, Directions, Reference};
 
+mod common;
+
 fn weightings() -> Vec<WeightingMatrix> {
     let b = DMatrix::from_fn(7, 7, |i, j| ((i * 3 + j * 5) % 7) as f64 * 0.1);
     vec![
@@ -150,10 +152,10 @@ fn rotational_spring_at_small_angles_is_k_times_the_angle_and_pulls_back() {
 #[test]
 fn singular_configuration_gives_finite_torques_and_reports_the_fallback() {
     let model = rbd::builtin::iiwa7(0.06);
-    for preset in ["paper-1d", "paper-4d"] {
+    for (preset, dims) in [("6D task", 6), ("3D task", 3)] {
         for w in ["I", "M", "B", "K"] {
-            let mut cfg = ControllerConfig::preset(preset).unwrap();
-            cfg.projector.weighting = WeightingSpec::Name(w.into());
+            let mut cfg = common::config(&model, dims);
+            cfg.projector.weighting = WeightingSpec::Name(w.parse().unwrap());
             let mut c = cfg.build(&model).unwrap();
             // Stretched straight up: A1, A3, A5, A7 collinear, the arm at its workspace boundary.
             let q = DVector::zeros(7);
@@ -186,10 +188,7 @@ fn singular_configuration_gives_finite_torques_and_reports_the_fallback() {
 #[test]
 fn non_finite_input_gives_the_safe_torque() {
     let model = rbd::builtin::iiwa7(0.06);
-    let mut c = ControllerConfig::preset("paper-1d")
-        .unwrap()
-        .build(&model)
-        .unwrap();
+    let mut c = common::config(&model, 6).build(&model).unwrap();
     let q = rbd::builtin::iiwa7_q0();
     c.step(&q, &DVector::zeros(7), 1.0).unwrap();
     let g = c.command().tau_gravity.clone();
@@ -212,7 +211,7 @@ fn non_finite_input_gives_the_safe_torque() {
 #[test]
 fn torques_saturate_at_the_limits_and_the_rate_limit_holds() {
     let model = rbd::builtin::iiwa7(0.06);
-    let mut cfg = ControllerConfig::preset("paper-1d").unwrap();
+    let mut cfg = common::config(&model, 6);
     cfg.limits.torque_rate = Some(100.0);
     let mut c = cfg.build(&model).unwrap();
     let q = rbd::builtin::iiwa7_q0();
@@ -227,10 +226,7 @@ fn torques_saturate_at_the_limits_and_the_rate_limit_holds() {
         assert!((cmd.tau[j] - first[j]).abs() <= 100.0 * 0.005 + 1e-12);
         assert!(cmd.tau[j].abs() <= model.joints[j].limits.effort);
     }
-    let mut c = ControllerConfig::preset("paper-1d")
-        .unwrap()
-        .build(&model)
-        .unwrap();
+    let mut c = common::config(&model, 6).build(&model).unwrap();
     c.step(&q, &qd, 0.0).unwrap();
     for j in 0..7 {
         assert!(c.command().tau[j].abs() <= model.joints[j].limits.effort);
@@ -241,7 +237,7 @@ fn torques_saturate_at_the_limits_and_the_rate_limit_holds() {
 #[test]
 fn config_errors_name_the_field_and_the_value() {
     let model = rbd::builtin::iiwa7(0.06);
-    let base = ControllerConfig::preset("paper-1d").unwrap();
+    let base = common::config(&model, 6);
     let mut cases: Vec<(ControllerConfig, &str)> = Vec::new();
     let mut c = base.clone();
     c.task.stiffness[2] = -5.0;
@@ -250,7 +246,7 @@ fn config_errors_name_the_field_and_the_value() {
     c.joint.stiffness.pop();
     cases.push((c, "joint.stiffness"));
     let mut c = base.clone();
-    c.task.frame = "hand".into();
+    c.task.frame = Some("hand".into());
     cases.push((c, "task.frame = \"hand\": unknown frame"));
     let mut c = base.clone();
     c.projector.weighting = WeightingSpec::Matrix(vec![vec![0.0; 7]; 7]);
@@ -262,9 +258,6 @@ fn config_errors_name_the_field_and_the_value() {
     c.projector.weighting = WeightingSpec::Matrix(w);
     cases.push((c, "not symmetric"));
     let mut c = base.clone();
-    c.projector.weighting = WeightingSpec::Name("Q".into());
-    cases.push((c, "projector.weighting = \"Q\": unknown weighting"));
-    let mut c = base.clone();
     c.task.directions[5] = "yaw".into();
     cases.push((c, "task.directions[5] = \"yaw\""));
     for (cfg, want) in cases {
@@ -275,31 +268,9 @@ fn config_errors_name_the_field_and_the_value() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("line"), "{e}");
-    assert!(ControllerConfig::preset("paper-2d")
-        .unwrap_err()
-        .to_string()
-        .contains("unknown preset"));
-}
-
-#[test]
-fn presets_round_trip_through_toml_and_damping_ratios_are_physical() {
-    for p in PRESETS {
-        let cfg = ControllerConfig::preset(p).unwrap();
-        let text = toml::to_string(&cfg).unwrap();
-        assert_eq!(ControllerConfig::from_toml(&text).unwrap(), cfg);
-    }
-    // The paper chose Table II's B_q for ζ ≈ 0.32–0.42 and B_θ for ζ ≈ 0.4 (12), (13): with
-    // damping_ratio the builder lands in the same range on this model's M(q0) and Λ.
-    let model = rbd::builtin::iiwa7(0.06);
-    let mut cfg = ControllerConfig::preset("paper-1d").unwrap();
-    cfg.task.damping = None;
-    cfg.task.damping_ratio = Some(0.4);
-    cfg.joint.damping = None;
-    cfg.joint.damping_ratio = Some(0.37);
-    let c = cfg.build(&model).unwrap();
-    assert!(c.task.damping.iter().all(|b| b.is_finite() && *b > 0.0));
-    let bq = &c.joint.damping;
-    for j in 0..7 {
-        assert!(bq[j] > 0.0 && bq[j] < 10.0, "b_q[{j}] = {}", bq[j]);
-    }
+    let text = toml::to_string(&base).unwrap();
+    assert!(text.contains("weighting = \"I\""), "{text}");
+    let e = ControllerConfig::from_toml(&text.replace("weighting = \"I\"", "weighting = \"Q\""));
+    let e = e.unwrap_err().to_string();
+    assert!(e.contains("\"Q\" is not 0, I, M, B or K"), "{e}");
 }

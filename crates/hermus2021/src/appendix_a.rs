@@ -22,7 +22,7 @@ pub struct ModelFrequencies {
 
 /// Table II's K_q [N·m/rad].
 fn kq() -> nalgebra::DMatrix<f64> {
-    let c = control::ControllerConfig::preset("paper-1d").expect("preset");
+    let c = crate::table2::preset("paper-1d").expect("preset");
     nalgebra::DMatrix::from_diagonal(&nalgebra::DVector::from_vec(c.joint.stiffness))
 }
 

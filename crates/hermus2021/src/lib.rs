@@ -22,4 +22,5 @@ pub mod stats;
 pub mod study;
 pub mod sweep;
 pub mod table;
+pub mod table2;
 pub mod verdict;

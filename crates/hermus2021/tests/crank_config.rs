@@ -133,13 +133,13 @@ fn a_given_controller_is_used_as_given_and_must_agree_with_the_condition() {
         assert!(e.contains(field), "{e}");
     };
     refused(
-        |x| x.controller.as_mut().unwrap().trajectory.period = 13.0,
+        |x| x.controller.as_mut().unwrap().trajectory.period = Some(13.0),
         "controller.trajectory.period = 13",
     );
     refused(
         |x| {
             x.controller.as_mut().unwrap().projector.weighting =
-                control::WeightingSpec::Name("M".into())
+                control::WeightingSpec::Name(Weighting::Mass)
         },
         "controller.projector.weighting = \"M\"",
     );

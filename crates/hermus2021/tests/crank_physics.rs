@@ -132,21 +132,22 @@ fn held_target_force_is_steady_under_the_dynamics() {
     // W = I: after the transient the normal force settles at the series-spring value.
     let nominal = rbd::builtin::iiwa7(0.06);
     let plant = Plant::new(&nominal, &plant::ideal(), 0, 0);
-    let mut controller = control::ControllerConfig::preset("paper-1d")
+    let mut controller = hermus2021::table2::preset("paper-1d")
         .unwrap()
         .build(&plant.nominal)
         .unwrap();
     let crank = match &controller.target {
-        control::TargetSource::Crank(c) => *c,
+        control::TargetSource::Trajectory(c) => c.clone(),
         _ => unreachable!(),
+    };
+    let center = match crank.path {
+        control::Path::Circle { center, .. } => center,
+        _ => unreachable!("the crank is a circle"),
     };
     controller.target = control::TargetSource::Fixed(crank.target(0.0));
     let mut params = HandleParams::ideal();
     params.constrained = true;
-    let env = InMotionHandle {
-        params,
-        center: crank.center,
-    };
+    let env = InMotionHandle { params, center };
     let frame = plant.model.frame_id("tool").unwrap();
     let q0 = rbd::builtin::iiwa7_q0();
     let mut s = Simulator::new(plant, Box::new(env), frame, 0.001, &q0, 0);

@@ -1,7 +1,7 @@
 //! The factors of one trial of Table III: weighting, nullspace, controller, constraint, plant,
 //! and which robot and which repetition it is.
 
-use control::{ControllerConfig, WeightingSpec};
+use control::{ControllerConfig, Weighting, WeightingSpec};
 use serde::{Deserialize, Serialize};
 use sim::PlantKind;
 
@@ -66,65 +66,6 @@ impl ControllerKind {
     }
 }
 
-/// The weighting matrix of a condition (Table I), one spelling: "0" (superposition, W⁻¹ = 0),
-/// "I", "M" (the mass matrix), "B" (the joint damping B_q), "K" (the joint stiffness K_q).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
-pub enum Weighting {
-    /// W⁻¹ = 0: superposition, N = I.
-    #[serde(rename = "0")]
-    Zero,
-    /// W = I.
-    #[serde(rename = "I")]
-    Identity,
-    /// W = M(q).
-    #[serde(rename = "M")]
-    Mass,
-    /// W = B_q.
-    #[serde(rename = "B")]
-    Damping,
-    /// W = K_q.
-    #[serde(rename = "K")]
-    Stiffness,
-}
-
-impl Weighting {
-    /// All five, in the paper's order.
-    pub const ALL: [Weighting; 5] = [
-        Weighting::Zero,
-        Weighting::Identity,
-        Weighting::Mass,
-        Weighting::Damping,
-        Weighting::Stiffness,
-    ];
-
-    /// Its one spelling: 0, I, M, B or K.
-    pub fn name(&self) -> &'static str {
-        match self {
-            Weighting::Zero => "0",
-            Weighting::Identity => "I",
-            Weighting::Mass => "M",
-            Weighting::Damping => "B",
-            Weighting::Stiffness => "K",
-        }
-    }
-}
-
-impl std::fmt::Display for Weighting {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl std::str::FromStr for Weighting {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
-        Weighting::ALL
-            .into_iter()
-            .find(|w| w.name() == s)
-            .ok_or_else(|| format!("\"{s}\" is not 0, I, M, B or K"))
-    }
-}
-
 /// One cell of Table III, plus the plant, the robot (its seed) and the repetition.
 #[derive(Clone, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -182,9 +123,9 @@ impl Condition {
             (Nullspace::OneD, _) => "paper-1d",
             (Nullspace::FourD, _) => "paper-4d",
         };
-        let mut c = ControllerConfig::preset(preset).expect("built-in preset");
-        c.projector.weighting = WeightingSpec::Name(self.weighting.name().into());
-        c.trajectory.period = self.controller.period();
+        let mut c = crate::table2::preset(preset).expect("built-in preset");
+        c.projector.weighting = WeightingSpec::Name(self.weighting);
+        c.trajectory.period = Some(self.controller.period());
         c.joint.rest_deg = Some(rbd::builtin::IIWA7_Q0_DEG.to_vec());
         c
     }

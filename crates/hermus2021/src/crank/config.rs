@@ -226,7 +226,7 @@ impl TrialConfig {
         let c = self.controller_config();
         let kx = c.task.stiffness[0];
         let kc = self.handle.constraint_stiffness;
-        (c.trajectory.radius - self.handle.constraint_radius) * kx * kc / (kx + kc)
+        (c.trajectory.radius() - self.handle.constraint_radius) * kx * kc / (kx + kc)
     }
 
     /// Checks every field for an arm of `n` joints.
@@ -299,7 +299,7 @@ impl TrialConfig {
             ));
         }
         if p.record_every > 0 {
-            let period = self.controller_config().trajectory.period;
+            let period = self.controller_config().trajectory.period();
             let steps = (p.motions * p.revolutions) as f64 * period / p.control_dt;
             let recorded = steps / p.record_every as f64;
             if recorded > MAX_RECORDED_SAMPLES as f64 {
@@ -324,11 +324,7 @@ impl TrialConfig {
         let hint =
             "change the condition to match, or drop [controller] to use the condition's preset";
         let w = match &ctl.projector.weighting {
-            WeightingSpec::Name(s) => match s.as_str() {
-                "Bq" => "B".to_string(),
-                "Kq" => "K".to_string(),
-                s => s.to_string(),
-            },
+            WeightingSpec::Name(w) => w.name().to_string(),
             WeightingSpec::Matrix(_) => "(matrix)".into(),
         };
         if w != cond.weighting.name() {
@@ -350,10 +346,10 @@ impl TrialConfig {
             ));
         }
         let period = cond.controller.period();
-        if ctl.trajectory.period != period {
+        if ctl.trajectory.period() != period {
             return Err(format!(
                 "controller.trajectory.period = {} but condition.controller = {} runs at {period} s/rev: {hint}",
-                ctl.trajectory.period,
+                ctl.trajectory.period(),
                 cond.controller.name()
             ));
         }

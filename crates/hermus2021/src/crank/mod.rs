@@ -9,11 +9,12 @@ mod equilibrium;
 pub mod plant;
 mod trial;
 
-pub use condition::{Condition, ControllerKind, Nullspace, Weighting};
+pub use condition::{Condition, ControllerKind, Nullspace};
 pub use config::{
     ClientConfig, FaultConfig, Protocol, RobotConfig, SensorNoise, TrialConfig, DEFAULT_MODEL,
     MAX_RECORDED_SAMPLES, MAX_REVOLUTIONS, TRIAL_MODELS,
 };
+pub use control::Weighting;
 pub use equilibrium::equilibrium;
 pub use plant::IIWA7_REFLECTED_ROTOR_INERTIA;
 pub use trial::{run_trial, Measure, Sample, TrialError, TrialResult, TrialSummary};

@@ -154,7 +154,7 @@ pub fn run_trial(
         .model
         .frame_id("tool")
         .map_err(|e| TrialError::Config(e.to_string()))?;
-    let period = ccfg.trajectory.period;
+    let period = ccfg.trajectory.period();
     // The experimenter puts the InMotion's centre under the real end-effector with the arm at
     // rest where it measures q₀ (its zero offsets and, under gravity, its elastic deflection
     // g/K between), the controller's circle is about where its model puts that point.
@@ -186,7 +186,7 @@ pub fn run_trial(
     } else {
         Measure::PositionM
     };
-    let radius = ccfg.trajectory.radius;
+    let radius = ccfg.trajectory.radius();
     let steps = (p.revolutions as f64 * period / p.control_dt).round() as usize;
     let mut tally = Tally {
         squares: vec![(0.0, 0); p.revolutions * p.motions],

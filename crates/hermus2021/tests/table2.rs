@@ -1,4 +1,4 @@
-//! The paper's torques for every W and both nullspace dimensions agree with an independent
+//! Table II's presets: their torques for every W and both nullspace dimensions agree with an independent
 //! implementation on Pinocchio (fixtures/control/iiwa7_torques.json).
 
 use control::*;
@@ -23,8 +23,8 @@ fn torques_agree_with_pinocchio_reference() {
     let mut checked = 0;
     for (preset, dim) in [("paper-1d", "1d"), ("paper-4d", "4d")] {
         for w in ["0", "I", "M", "B", "K"] {
-            let mut cfg = ControllerConfig::preset(preset).unwrap();
-            cfg.projector.weighting = WeightingSpec::Name(w.into());
+            let mut cfg = hermus2021::table2::preset(preset).unwrap();
+            cfg.projector.weighting = WeightingSpec::Name(w.parse().unwrap());
             let mut c = cfg.build(&model).unwrap();
             for (k, case) in cases.iter().enumerate() {
                 c.step(
@@ -52,4 +52,38 @@ fn torques_agree_with_pinocchio_reference() {
         }
     }
     assert_eq!(checked, 10 * cases.len());
+}
+
+#[test]
+fn presets_round_trip_through_toml_and_damping_ratios_are_physical() {
+    for p in hermus2021::table2::PRESETS {
+        let cfg = hermus2021::table2::preset(p).unwrap();
+        let text = toml::to_string(&cfg).unwrap();
+        assert_eq!(ControllerConfig::from_toml(&text).unwrap(), cfg);
+    }
+    // The paper chose Table II's B_q for ζ ≈ 0.32–0.42 and B_θ for ζ ≈ 0.4 (12), (13): with
+    // damping_ratio the builder lands in the same range on this model's M(q0) and Λ.
+    let model = rbd::builtin::iiwa7(0.06);
+    let mut cfg = hermus2021::table2::preset("paper-1d").unwrap();
+    cfg.task.damping = None;
+    cfg.task.damping_ratio = Some(0.4);
+    cfg.joint.damping = None;
+    cfg.joint.damping_ratio = Some(0.37);
+    let c = cfg.build(&model).unwrap();
+    assert!(c.task.damping.iter().all(|b| b.is_finite() && *b > 0.0));
+    let bq = &c.joint.damping;
+    for j in 0..7 {
+        assert!(bq[j] > 0.0 && bq[j] < 10.0, "b_q[{j}] = {}", bq[j]);
+    }
+}
+
+#[test]
+fn an_unknown_preset_is_named_with_the_known_ones() {
+    let e = hermus2021::table2::preset("paper-2d")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("unknown preset") && e.contains("paper-4d-low"),
+        "{e}"
+    );
 }

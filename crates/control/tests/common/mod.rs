@@ -1,0 +1,11 @@
+//! The controller the tests use: the generic one of the model, on its first `dims` directions.
+
+use control::ControllerConfig;
+
+/// [`ControllerConfig::generic`] with the task cut to its first `dims` directions.
+pub fn config(model: &rbd::Model, dims: usize) -> ControllerConfig {
+    let mut c = ControllerConfig::generic(model);
+    c.task.directions.truncate(dims);
+    c.task.stiffness.truncate(dims);
+    c
+}

@@ -8,6 +8,7 @@ mod reproduce;
 mod run;
 mod study;
 mod torque;
+mod trial;
 
 use clap::{Parser, Subcommand};
 

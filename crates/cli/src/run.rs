@@ -1,4 +1,5 @@
-//! `redundancy run`: one trial of the crank experiment.
+//! `redundancy run`: one trial of the paper's crank experiment, or (see [`crate::trial`]) of any
+//! controller on any arm.
 
 use anyhow::{bail, Context, Result};
 use clap::Args;
@@ -15,43 +16,56 @@ use std::path::{Path, PathBuf};
 pub struct RunArgs {
     /// Weighting matrix: 0 (superposition), I, M, B or K. Default I.
     #[arg(long)]
-    weighting: Option<String>,
+    pub(crate) weighting: Option<String>,
     /// Nullspace dimension: 1d (6D task) or 4d (translation only). Default 1d.
     #[arg(long)]
-    nullspace: Option<String>,
+    pub(crate) nullspace: Option<String>,
     /// Controller: standard (Kq, 13 s/rev), fast (Kq, 4 s/rev), low (Kq,low, 13 s/rev).
     #[arg(long)]
-    controller: Option<String>,
+    pub(crate) controller: Option<String>,
     /// Render the circular constraint (measure the force instead of the position).
     #[arg(long)]
-    constrained: bool,
+    pub(crate) constrained: bool,
     /// Plant: ideal or hardware (with its default imperfections, coupling and noise). Default hardware.
     #[arg(long)]
-    plant: Option<String>,
+    pub(crate) plant: Option<String>,
     /// Seed of the robot's errors. Default 1.
     #[arg(long)]
-    seed: Option<u64>,
+    pub(crate) seed: Option<u64>,
     /// Repetition of the trial (draws its friction level, sensor offsets and noise). Default 0.
     #[arg(long)]
-    replicate: Option<u32>,
-    /// Robot: iiwa7-explicit (the paper's authors' parameters, default) or iiwa7 (lbr-stack).
+    pub(crate) replicate: Option<u32>,
+    /// Robot: iiwa7-explicit (the paper's authors' parameters, default) or iiwa7 (lbr-stack)
+    /// for the crank; any other built-in or a URDF file runs the general trial on it.
     #[arg(long)]
-    model: Option<String>,
+    pub(crate) model: Option<String>,
+    /// General trial: what the task frame touches: free, handle, plane or spring (default free).
+    #[arg(long)]
+    pub(crate) environment: Option<String>,
+    /// General trial: the target's path: circle, line, minimum_jerk or hold (default circle).
+    #[arg(long)]
+    pub(crate) trajectory: Option<String>,
+    /// General trial: simulated time [s] (default 13).
+    #[arg(long)]
+    pub(crate) duration: Option<f64>,
+    /// General trial: the task frame (default the tip of the longest chain).
+    #[arg(long)]
+    pub(crate) frame: Option<String>,
     /// Distance from the flange to the end-effector point [m]. Default 0.06.
     #[arg(long)]
-    tool_length: Option<f64>,
+    pub(crate) tool_length: Option<f64>,
     /// Full trial configuration (TOML, as printed by --print-config); flags override it.
     #[arg(long)]
-    config: Option<PathBuf>,
+    pub(crate) config: Option<PathBuf>,
     /// Output directory for series.csv and summary.json.
     #[arg(long, default_value = "out/run")]
-    out: PathBuf,
+    pub(crate) out: PathBuf,
     /// Print the summary as JSON.
     #[arg(long)]
-    json: bool,
+    pub(crate) json: bool,
     /// Print the full configuration (with the flags applied, the controller resolved) and exit.
     #[arg(long)]
-    print_config: bool,
+    pub(crate) print_config: bool,
 }
 
 fn parse_nullspace(s: &str) -> Result<Nullspace> {
@@ -217,6 +231,9 @@ pub fn progress_bar(len: u64, what: &str) -> ProgressBar {
 
 /// Runs `run`.
 pub fn run(a: &RunArgs) -> Result<()> {
+    if crate::trial::wanted(a)? {
+        return crate::trial::run(a);
+    }
     let mut cfg = config(a)?;
     if a.print_config {
         cfg.controller = Some(cfg.controller_config());

@@ -10,6 +10,7 @@ use crate::trajectory::{downward_orientation, Path, Trajectory};
 use nalgebra::{DMatrix, DVector, Vector3, Vector6};
 use rbd::{Data, Directions, Model, Pose, Reference};
 use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
 
 /// The full controller description.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -585,15 +586,25 @@ pub(crate) fn bad(
 impl ControllerConfig {
     /// A controller for any arm, sized from its model at its home configuration: Task 1 on the
     /// tip of the longest chain ([`Model::tip_frame`]) in the directions the arm can move there
-    /// (translation first, at most n), 500 N/m and 50 N·m/rad, damping ratio 0.7 through the
-    /// task inertia (12); Task 2 with k_j = (2π · 0.5 Hz)² M_jj(q_home) — each joint alone would
-    /// swing at 0.5 Hz — and damping ratio 0.7 (13); W = I; a 0.1 m, 13 s circle through the
-    /// rest position in the base x–y plane.
+    /// (translation first, at most n), Task 2 on every joint, each spring-damper sized to swing
+    /// at its own frequency with damping ratio ζ = 0.7 on the inertia it moves when it moves
+    /// alone: a_i = (J M⁻¹ Jᵀ)_ii for direction i, (M⁻¹)_jj for joint j, and
+    /// k = ω² / a, b = 2 ζ ω / a, with ω = 2π · 5 Hz for the task and 2π · 0.5 Hz for the
+    /// joints; W = I; a 0.1 m, 13 s circle through the rest position in the base x–y plane.
+    ///
+    /// Sizing by frequency on the mobility a (not by a fixed N/m, nor by the diagonal of Λ or
+    /// M, which overstate how light a coupled wrist is) bounds every closed-loop mode of the
+    /// task below 5√m Hz and its damping rate, so a 200 Hz loop stays stable on any arm. All
+    /// numbers are ours.
     pub fn generic(model: &Model) -> Self {
+        Self::generic_at(model, model.tip_frame())
+    }
+
+    /// [`Self::generic`] on the frame with index `frame`.
+    pub fn generic_at(model: &Model, frame: usize) -> Self {
         let names = ["x", "y", "z", "rx", "ry", "rz"];
         let home = default_rest(model);
         let mut data = Data::new(model);
-        let frame = model.tip_frame();
         rbd::forward_kinematics(model, &mut data, &home);
         rbd::frame_jacobian(model, &mut data, frame, Reference::Base);
         let scale = data.jacobian.abs().max().max(1e-12);
@@ -602,25 +613,45 @@ impl ControllerConfig {
             .take(model.nv())
             .collect();
         rbd::crba_from_kinematics(model, &mut data);
-        let omega = 2.0 * std::f64::consts::PI * 0.5;
+        // 1 / (J M⁻¹ Jᵀ)_ii and 1 / (M⁻¹)_jj: the inertia each direction and each joint has
+        // when it moves alone and the rest of the arm follows freely; the fixed gains of an
+        // earlier version (500 N/m, 50 N·m/rad) where M is not positive definite (build
+        // reports it).
+        let minv = data.mass_matrix.clone().cholesky().map(|c| c.inverse());
+        let mobility = |row: &DVector<f64>| {
+            minv.as_ref()
+                .map(|m| row.dot(&(m * row)))
+                .filter(|x| x.is_finite() && *x > 0.0)
+        };
+        let (zeta, task_omega, joint_omega) = (0.7, 2.0 * PI * 5.0, 2.0 * PI * 0.5);
+        let (kx, bx): (Vec<f64>, Vec<f64>) = movable
+            .iter()
+            .map(|&r| match mobility(&data.jacobian.row(r).transpose()) {
+                Some(a) => (task_omega * task_omega / a, 2.0 * zeta * task_omega / a),
+                None if r < 3 => (500.0, 40.0),
+                None => (50.0, 4.0),
+            })
+            .unzip();
+        let (kq, bq): (Vec<f64>, Vec<f64>) = (0..model.nv())
+            .map(|j| {
+                let a = mobility(&DVector::from_fn(model.nv(), |i, _| (i == j) as u8 as f64))
+                    .unwrap_or(1.0 / data.mass_matrix[(j, j)].max(1e-6));
+                (joint_omega * joint_omega / a, 2.0 * zeta * joint_omega / a)
+            })
+            .unzip();
         Self {
             task: TaskConfig {
                 frame: Some(model.frames[frame].name.clone()),
                 directions: movable.iter().map(|&r| names[r].to_string()).collect(),
-                stiffness: movable
-                    .iter()
-                    .map(|&r| if r < 3 { 500.0 } else { 50.0 })
-                    .collect(),
-                damping: None,
-                damping_ratio: Some(0.7),
+                stiffness: kx,
+                damping: Some(bx),
+                damping_ratio: None,
                 track_target_velocity: false,
             },
             joint: JointConfig {
-                stiffness: (0..model.nv())
-                    .map(|j| omega * omega * data.mass_matrix[(j, j)].max(1e-6))
-                    .collect(),
-                damping: None,
-                damping_ratio: Some(0.7),
+                stiffness: kq,
+                damping: Some(bq),
+                damping_ratio: None,
                 rest_deg: None,
             },
             projector: ProjectorConfig::default(),

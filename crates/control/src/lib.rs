@@ -9,6 +9,7 @@
 //! to Facilitate Physical Interaction* (T-RO 2021), whose notation this crate follows.
 
 mod config;
+mod conflict;
 mod controller;
 mod impedance;
 mod projector;
@@ -20,6 +21,7 @@ pub use config::{
     LimitsConfig, ProjectorConfig, TaskConfig, TrajectoryConfig, TrajectoryKind, Weighting,
     WeightingSpec, MAX_WAYPOINTS,
 };
+pub use conflict::conflict_power;
 pub use controller::{Command, ControlError, Controller, FrictionCompensation, TargetSource};
 pub use impedance::{damping_from_ratio, JointImpedance, Target, TaskImpedance};
 pub use projector::{

@@ -13,9 +13,25 @@ fn generic_gains_follow_the_model() {
     assert_eq!(c.task.directions, ["x", "y", "rz"]);
     let mut data = rbd::Data::new(&planar);
     let m = rbd::crba(&planar, &mut data, &DVector::from_vec(planar.home.clone())).clone();
-    let w2 = (2.0 * std::f64::consts::PI * 0.5_f64).powi(2);
+    let minv = m.clone().try_inverse().unwrap();
+    let w = 2.0 * std::f64::consts::PI * 0.5;
+    let damping = c.joint.damping.as_ref().unwrap();
     for j in 0..3 {
-        assert!((c.joint.stiffness[j] - w2 * m[(j, j)]).abs() < 1e-12);
+        // k = ω² / (M⁻¹)_jj and b = 2 ζ ω / (M⁻¹)_jj: joint j alone, the others free, swings at
+        // 0.5 Hz with ζ = 0.7.
+        assert!((c.joint.stiffness[j] * minv[(j, j)] - w * w).abs() < 1e-9);
+        assert!((damping[j] * minv[(j, j)] - 1.4 * w).abs() < 1e-9);
+    }
+    // The task directions likewise at 5 Hz on their mobility (J M⁻¹ Jᵀ)_ii.
+    rbd::forward_kinematics(&planar, &mut data, &DVector::from_vec(planar.home.clone()));
+    let frame = planar.frame_id("tip").unwrap();
+    rbd::frame_jacobian(&planar, &mut data, frame, rbd::Reference::Base);
+    let jac = data.jacobian.clone();
+    let wt = 2.0 * std::f64::consts::PI * 5.0;
+    for (i, r) in [0usize, 1, 5].into_iter().enumerate() {
+        let row = jac.row(r).transpose();
+        let a = row.dot(&(&minv * &row));
+        assert!((c.task.stiffness[i] * a - wt * wt).abs() < 1e-6 * wt * wt, "{i}");
     }
     let mut ctl = c.build(&planar).unwrap();
     let q = DVector::from_vec(vec![0.35, 0.7, 0.65]);

@@ -56,8 +56,8 @@ pub struct Data {
     pub task_inertia: DMatrix<f64>,
     /// Workspace: the Cholesky factor of J M⁻¹ Jᵀ.
     pub(crate) task_cholesky: DMatrix<f64>,
-    /// Workspace n × 6 (M⁻¹ Jᵀ).
-    pub(crate) minv_jt: DMatrix<f64>,
+    /// M⁻¹ Jᵀ on the task rows (first m columns), left by [`crate::task_inertia`].
+    pub minv_jt: DMatrix<f64>,
     /// Workspace of the O(n²) M⁻¹: the bias forces of all unit torques, 6 × n per body.
     pub(crate) minv_force: Vec<f64>,
     /// … and the accelerations, 6 × n per body.

@@ -97,7 +97,9 @@ pub struct Model {
     /// What the loader accepted but a user should know (e.g. a slightly negative inertia).
     pub warnings: Vec<String>,
     /// The configuration the model's maker calls home [rad or m] (Pinocchio keeps it among
-    /// its reference configurations): zeros from a URDF; a built-in model may set its own.
+    /// its reference configurations). From a URDF: zero for each joint where zero is inside
+    /// its limits by a tenth of its range, the middle of its range otherwise; a built-in model
+    /// may set its own.
     pub home: Vec<f64>,
 }
 

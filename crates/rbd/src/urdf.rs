@@ -291,7 +291,22 @@ impl Builder<'_> {
             });
         }
         model.armature = vec![0.0; model.joints.len()];
-        model.home = vec![0.0; model.joints.len()];
+        // Zero where it is well inside the limits, else the middle of the range (the Panda's
+        // elbow and wrist: −1.57, 1.87 rad).
+        model.home = model
+            .joints
+            .iter()
+            .map(|j| {
+                let (lo, hi) = (j.limits.lower, j.limits.upper);
+                let margin = 0.1 * (hi - lo);
+                if !(lo.is_finite() && hi.is_finite()) || (lo + margin..=hi - margin).contains(&0.0)
+                {
+                    0.0
+                } else {
+                    0.5 * (lo + hi)
+                }
+            })
+            .collect();
         if model.joints.is_empty() {
             return Err(ModelError::NoJoints { file });
         }

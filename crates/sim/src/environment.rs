@@ -327,3 +327,75 @@ mod tests {
         assert!(on.norm() < 1e-12);
     }
 }
+
+/// A stiff plane, one-sided: where the end-effector point is behind it by d = (p − x)·n > 0 it
+/// pushes back along the outward normal n with max(0, k d − b ẋ·n) (no pull, Hunt–Crossley-free
+/// linear contact). Stateless.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Plane {
+    /// A point of the plane [m].
+    pub point: Vector3<f64>,
+    /// Outward unit normal (the side the arm is on).
+    pub normal: Vector3<f64>,
+    /// Contact stiffness k [N/m].
+    pub stiffness: f64,
+    /// Contact damping b [N·s/m].
+    pub damping: f64,
+}
+
+impl Plane {
+    /// Penetration d = (p − x)·n [m] (positive: in contact).
+    pub fn penetration(&self, x: &Vector3<f64>) -> f64 {
+        (self.point - x).dot(&self.normal)
+    }
+}
+
+impl Environment for Plane {
+    fn state_len(&self) -> usize {
+        0
+    }
+    fn initial_state(&self, _: &EndEffector, _: &mut [f64]) {}
+    fn evaluate(&self, ee: &EndEffector, _: &[f64], _: &mut [f64]) -> Wrench {
+        let d = self.penetration(&ee.position);
+        if d <= 0.0 {
+            return Wrench::default();
+        }
+        let f = (self.stiffness * d - self.damping * ee.velocity.dot(&self.normal)).max(0.0);
+        Wrench {
+            force: self.normal * f,
+            moment: Vector3::zeros(),
+        }
+    }
+    fn energy(&self, ee: &EndEffector, _: &[f64]) -> f64 {
+        let d = self.penetration(&ee.position).max(0.0);
+        0.5 * self.stiffness * d * d
+    }
+}
+
+/// A spring-damper from the end-effector point to a fixed anchor:
+/// F = −k (x − a) − b ẋ. Stateless.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Spring {
+    /// Anchor a [m].
+    pub anchor: Vector3<f64>,
+    /// Stiffness k [N/m].
+    pub stiffness: f64,
+    /// Damping b [N·s/m].
+    pub damping: f64,
+}
+
+impl Environment for Spring {
+    fn state_len(&self) -> usize {
+        0
+    }
+    fn initial_state(&self, _: &EndEffector, _: &mut [f64]) {}
+    fn evaluate(&self, ee: &EndEffector, _: &[f64], _: &mut [f64]) -> Wrench {
+        Wrench {
+            force: -(ee.position - self.anchor) * self.stiffness - ee.velocity * self.damping,
+            moment: Vector3::zeros(),
+        }
+    }
+    fn energy(&self, ee: &EndEffector, _: &[f64]) -> f64 {
+        0.5 * self.stiffness * (ee.position - self.anchor).norm_squared()
+    }
+}

@@ -6,12 +6,20 @@
 //! point), and a [`trial`](run_trial) of any controller on any arm along any trajectory,
 //! declared in TOML ([`TrialConfig`]).
 
+mod client;
 mod environment;
 mod plant;
 mod simulator;
+mod trial;
 
+pub use client::{Client, ClientConfig};
 pub use environment::{
-    EndEffector, Environment, FreeSpace, HandleParams, HandleReading, InMotionHandle, Wrench,
+    EndEffector, Environment, FreeSpace, HandleParams, HandleReading, InMotionHandle, Plane,
+    Spring, Wrench,
 };
 pub use plant::{in_range, Plant, PlantKind, PlantParams};
 pub use simulator::{end_effector, Divergence, Simulator};
+pub use trial::{
+    run_trial, EnvironmentConfig, ExpectedForce, Measures, RobotConfig, Sample, TrialConfig,
+    TrialError, TrialResult, TrialSummary, MAX_DURATION, MAX_SAMPLES,
+};

@@ -146,6 +146,12 @@ impl Simulator {
         self.env.measure(&ee, &self.s)
     }
 
+    /// The wrench the environment applies to the arm now [N, N·m] (base frame).
+    pub fn wrench(&mut self) -> Wrench {
+        let ee = self.end_effector();
+        self.env.evaluate(&ee, &self.s, &mut self.s_tmp)
+    }
+
     /// The arm's total mechanical energy T + V (true model, armature included) plus the
     /// environment's [J].
     pub fn energy(&mut self) -> f64 {

@@ -4,8 +4,8 @@
 use crate::crank::condition::{Condition, Nullspace};
 use control::{ControllerConfig, WeightingSpec};
 use serde::{Deserialize, Serialize};
-use sim::in_range;
 use sim::HandleParams;
+use sim::{in_range, ClientConfig};
 use sim::{PlantKind, PlantParams};
 
 /// The most control samples a trial may record (each ~0.4 kB): 500 000, 200 MB.
@@ -118,34 +118,6 @@ pub struct SensorNoise {
     /// 2e-5 m: a 17-bit encoder on a ≈0.4 m link; an assumption, the paper gives none.
     #[serde(default)]
     pub position_quantum: f64,
-}
-
-/// What the robot-side client does with the measurements and the command, as the authors' own
-/// FRI client does on the real arm (explicit-robotics/Explicit-FRI,
-/// `Client_Applications/*/src/MyLBRClient.cpp`). Every option is off by default: the paper
-/// does not say its controller did any of this.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ClientConfig {
-    /// q̇ by backward difference of the measured positions over one control period, instead of
-    /// the velocity sensor (MyLBRClient: `dq = (q − q_old) / dt`).
-    pub finite_difference_velocity: bool,
-    /// Send the mean of the last k commanded torques (MyLBRClient: 3; 1: off).
-    pub torque_average: usize,
-    /// Scale the last diagonal entry of the controller's M (MyLBRClient: 45; 1: off). Applied
-    /// as armature on the last joint, exact for the last joint of a serial chain, whose M_nn
-    /// does not depend on q.
-    pub last_inertia_scale: f64,
-}
-
-impl Default for ClientConfig {
-    fn default() -> Self {
-        Self {
-            finite_difference_velocity: false,
-            torque_average: 1,
-            last_inertia_scale: 1.0,
-        }
-    }
 }
 
 /// Faults injected into a trial, to show what the controller and the trial do with them.

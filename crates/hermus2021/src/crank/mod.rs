@@ -1,8 +1,7 @@
 //! The paper's crank-turning experiment (SPEC §2–§6) on the general simulator: the conditions of
-//! Table III, the iiwa7 plant, the FRI-like client, the start from static equilibrium and one
+//! Table III, the iiwa7 plant, the start from static equilibrium and one
 //! trial of the protocol with the measures (17) and (18).
 
-mod client;
 mod condition;
 mod config;
 mod equilibrium;
@@ -11,7 +10,7 @@ mod trial;
 
 pub use condition::{Condition, ControllerKind, Nullspace};
 pub use config::{
-    ClientConfig, FaultConfig, Protocol, RobotConfig, SensorNoise, TrialConfig, DEFAULT_MODEL,
+    FaultConfig, Protocol, RobotConfig, SensorNoise, TrialConfig, DEFAULT_MODEL,
     MAX_RECORDED_SAMPLES, MAX_REVOLUTIONS, TRIAL_MODELS,
 };
 pub use control::Weighting;

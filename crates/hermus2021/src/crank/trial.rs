@@ -2,7 +2,6 @@
 //! φ = 0, two motions of three revolutions, the first revolution of each discarded, and the
 //! measures (17) and (18) per revolution.
 
-use crate::crank::client::Client;
 use crate::crank::condition::Condition;
 use crate::crank::config::TrialConfig;
 use crate::crank::equilibrium::equilibrium;
@@ -10,7 +9,7 @@ use control::Controller;
 use nalgebra::{DMatrix, DVector, Vector3};
 use serde::{Deserialize, Serialize};
 use sim::Plant;
-use sim::{Divergence, Simulator};
+use sim::{Client, Divergence, Simulator};
 use sim::{EndEffector, InMotionHandle};
 
 /// What is measured: position (17) unconstrained, force (18) constrained.
@@ -147,7 +146,7 @@ pub fn run_trial(
     let plant = Plant::new(&nominal, &cfg.plant, cfg.condition.seed, trial_seed);
     let ccfg = cfg.controller_config();
     let mut controller = ccfg
-        .build(&client_model(&plant.nominal, cfg.client.last_inertia_scale))
+        .build(&cfg.client.controller_model(&plant.nominal))
         .map_err(|e| TrialError::Config(format!("controller: {e}")))?;
     controller.friction = plant.friction_compensation();
     let frame = plant
@@ -338,19 +337,6 @@ fn registered_pose(plant: &Plant, q_measured: &DVector<f64>) -> DVector<f64> {
         q = q_measured - &plant.joint_offset - g.component_mul(&plant.joint_compliance);
     }
     q
-}
-
-/// The controller's model as the client holds it: M_nn scaled by `scale` through the last
-/// joint's armature.
-fn client_model(model: &rbd::Model, scale: f64) -> rbd::Model {
-    let mut m = model.clone();
-    if scale != 1.0 {
-        let n = m.nv();
-        let mut data = rbd::Data::new(&m);
-        let mnn = rbd::crba(&m, &mut data, &DVector::zeros(n))[(n - 1, n - 1)];
-        m.armature[n - 1] += (scale - 1.0) * mnn;
-    }
-    m
 }
 
 fn quantise(x: f64, quantum: f64) -> f64 {

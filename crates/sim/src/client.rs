@@ -1,13 +1,56 @@
 //! The robot-side client between the controller and the robot, as the authors' FRI client does
-//! it (`sim::ClientConfig`): joint velocity by finite difference, moving average and one period
+//! it ([`ClientConfig`]): joint velocity by finite difference, moving average and one period
 //! of delay of the command. Preallocated: it allocates nothing per step.
 
-use crate::crank::config::ClientConfig;
 use nalgebra::DVector;
+use serde::{Deserialize, Serialize};
+
+/// What the robot-side client does with the measurements and the command, as the authors' own
+/// FRI client does on the real arm (explicit-robotics/Explicit-FRI,
+/// `Client_Applications/*/src/MyLBRClient.cpp`). Every option is off by default: the paper
+/// does not say its controller did any of this.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ClientConfig {
+    /// q̇ by backward difference of the measured positions over one control period, instead of
+    /// the velocity sensor (MyLBRClient: `dq = (q − q_old) / dt`).
+    pub finite_difference_velocity: bool,
+    /// Send the mean of the last k commanded torques (MyLBRClient: 3; 1: off).
+    pub torque_average: usize,
+    /// Scale the last diagonal entry of the controller's M (MyLBRClient: 45; 1: off). Applied
+    /// as armature on the last joint, exact for the last joint of a serial chain, whose M_nn
+    /// does not depend on q.
+    pub last_inertia_scale: f64,
+}
+
+impl Default for ClientConfig {
+    fn default() -> Self {
+        Self {
+            finite_difference_velocity: false,
+            torque_average: 1,
+            last_inertia_scale: 1.0,
+        }
+    }
+}
+
+impl ClientConfig {
+    /// The controller's model as the client holds it: M_nn scaled by `last_inertia_scale`
+    /// through the last joint's armature.
+    pub fn controller_model(&self, model: &rbd::Model) -> rbd::Model {
+        let mut m = model.clone();
+        if self.last_inertia_scale != 1.0 {
+            let n = m.nv();
+            let mut data = rbd::Data::new(&m);
+            let mnn = rbd::crba(&m, &mut data, &DVector::zeros(n))[(n - 1, n - 1)];
+            m.armature[n - 1] += (self.last_inertia_scale - 1.0) * mnn;
+        }
+        m
+    }
+}
 
 /// The robot-side client between the controller and the wire: velocity by finite difference,
 /// moving average and delay of the command. Preallocated.
-pub(crate) struct Client {
+pub struct Client {
     finite_difference: bool,
     dt: f64,
     q_prev: DVector<f64>,
@@ -17,7 +60,7 @@ pub(crate) struct Client {
 }
 
 impl Client {
-    pub(crate) fn new(cfg: &ClientConfig, n: usize, delay: usize, dt: f64) -> Self {
+    pub fn new(cfg: &ClientConfig, n: usize, delay: usize, dt: f64) -> Self {
         Self {
             finite_difference: cfg.finite_difference_velocity,
             dt,
@@ -30,7 +73,7 @@ impl Client {
 
     /// Replaces the measured q̇ by (q_k − q_{k−1}) / Δt (zero at the first step of a motion,
     /// which starts at rest).
-    pub(crate) fn velocity(&mut self, k: usize, q: &DVector<f64>, qd: &mut DVector<f64>) {
+    pub fn velocity(&mut self, k: usize, q: &DVector<f64>, qd: &mut DVector<f64>) {
         if !self.finite_difference {
             return;
         }
@@ -46,7 +89,7 @@ impl Client {
 
     /// The torque the robot receives at step k: the mean of the last commands, one period late
     /// if delayed (the current one at the start of a motion, from rest).
-    pub(crate) fn send(&mut self, k: usize, tau: &DVector<f64>, out: &mut DVector<f64>) {
+    pub fn send(&mut self, k: usize, tau: &DVector<f64>, out: &mut DVector<f64>) {
         let w = self.window.len();
         if k == 0 {
             self.window.iter_mut().for_each(|x| x.copy_from(tau));

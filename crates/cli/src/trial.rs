@@ -1,0 +1,305 @@
+//! `redundancy run` on any arm: the general trial of `sim` ([`sim::TrialConfig`]), chosen by
+//! `--model` (anything but the crank's iiwa7), by `--environment`, `--trajectory`, `--duration`
+//! or `--frame`, or by a config file without a `[condition]`.
+
+use crate::run::{progress_bar, RunArgs};
+use anyhow::{bail, Context, Result};
+use control::{ControllerConfig, TrajectoryConfig, TrajectoryKind, WeightingSpec};
+use rbd::JointType;
+use sim::{EnvironmentConfig, TrialConfig, TrialError, TrialResult};
+use std::path::Path;
+
+/// Whether these options ask for the general trial rather than the paper's crank.
+pub fn wanted(a: &RunArgs) -> Result<bool> {
+    if let Some(path) = &a.config {
+        let text = std::fs::read_to_string(path)
+            .with_context(|| format!("--config: cannot read {}", path.display()))?;
+        let table: toml::Table =
+            toml::from_str(&text).with_context(|| format!("in {}", path.display()))?;
+        return Ok(!table.contains_key("condition"));
+    }
+    let crank_model = a
+        .model
+        .as_deref()
+        .is_none_or(|m| hermus2021::crank::TRIAL_MODELS.contains(&m));
+    Ok(!crank_model
+        || a.environment.is_some()
+        || a.trajectory.is_some()
+        || a.duration.is_some()
+        || a.frame.is_some())
+}
+
+/// The general trial from the file (if any) and the flags.
+pub fn config(a: &RunArgs) -> Result<TrialConfig> {
+    for (given, flag) in [
+        (a.nullspace.is_some(), "--nullspace"),
+        (a.controller.is_some(), "--controller"),
+    ] {
+        if given {
+            bail!("{flag} chooses a condition of the paper's crank trial (Table III); this is a general trial (--model, --environment, --trajectory, --duration, --frame or a config without [condition]): set the controller in its [controller] section instead");
+        }
+    }
+    let mut cfg = match &a.config {
+        Some(path) => {
+            let text = std::fs::read_to_string(path)
+                .with_context(|| format!("--config: cannot read {}", path.display()))?;
+            let mut cfg = TrialConfig::from_toml(&text)
+                .map_err(|e| anyhow::anyhow!("in {}: {e}", path.display()))?;
+            relative_to(&mut cfg, path);
+            cfg
+        }
+        None => TrialConfig::new(
+            a.model
+                .as_deref()
+                .unwrap_or(hermus2021::crank::DEFAULT_MODEL),
+            13.0,
+        ),
+    };
+    if let Some(m) = &a.model {
+        cfg.robot.model = m.clone();
+    }
+    if let Some(l) = a.tool_length {
+        cfg.robot.tool_length = Some(l);
+    }
+    let model = cfg.robot.load().map_err(anyhow::Error::msg)?;
+    for w in &model.warnings {
+        eprintln!("warning: {w}");
+    }
+    // Flags that change the controller need it written out: the model's generic one.
+    if a.weighting.is_some() || a.trajectory.is_some() || a.frame.is_some() {
+        let c = match (&a.frame, cfg.controller.take()) {
+            (Some(f), None) => ControllerConfig::generic_at(&model, model.frame_id(f)?),
+            (Some(f), Some(mut c)) => {
+                model.frame_id(f)?;
+                c.task.frame = Some(f.clone());
+                c
+            }
+            (None, c) => c.unwrap_or_else(|| ControllerConfig::generic(&model)),
+        };
+        cfg.controller = Some(c);
+    }
+    let c = cfg.controller.as_mut();
+    if let (Some(w), Some(c)) = (&a.weighting, c) {
+        c.projector.weighting = WeightingSpec::Name(
+            w.parse()
+                .map_err(|e: String| anyhow::anyhow!("--weighting: {e}"))?,
+        );
+    }
+    if let (Some(kind), Some(c)) = (&a.trajectory, cfg.controller.as_mut()) {
+        c.trajectory = trajectory(kind)?;
+    }
+    if let Some(e) = &a.environment {
+        cfg.environment = environment(e)?;
+    }
+    if a.constrained {
+        match &mut cfg.environment {
+            EnvironmentConfig::Handle { constrained, .. } => *constrained = true,
+            other => bail!(
+                "--constrained renders the handle's circular constraint, but the environment is {}: use --environment handle",
+                other.name()
+            ),
+        }
+    }
+    if let Some(p) = &a.plant {
+        if !matches!(p.as_str(), "ideal" | "hardware") {
+            bail!("--plant: \"{p}\" is not ideal or hardware");
+        }
+        cfg.plant
+            .insert("kind".into(), toml::Value::String(p.clone()));
+    }
+    if let Some(s) = a.seed {
+        cfg.seed = s;
+    }
+    if let Some(r) = a.replicate {
+        cfg.replicate = r;
+    }
+    if let Some(d) = a.duration {
+        cfg.duration = d;
+    }
+    if cfg.record_every == 0 {
+        bail!("record_every = 0 would record nothing, and run writes series.csv: use 1 or more");
+    }
+    cfg.validate_timing().map_err(anyhow::Error::msg)?;
+    cfg.plant_params(&model).map_err(anyhow::Error::msg)?;
+    cfg.controller_config(&model)
+        .build(&model)
+        .map_err(|e| anyhow::anyhow!("controller.{e}"))?;
+    Ok(cfg)
+}
+
+/// A waypoint file named in a config is found next to the config.
+fn relative_to(cfg: &mut TrialConfig, config: &Path) {
+    let dir = config.parent().unwrap_or(Path::new("."));
+    if let Some(f) = cfg
+        .controller
+        .as_mut()
+        .and_then(|c| c.trajectory.file.as_mut())
+    {
+        if Path::new(f).is_relative() {
+            *f = dir.join(&*f).to_string_lossy().into_owned();
+        }
+    }
+    let m = &mut cfg.robot.model;
+    if rbd::builtin::by_name(m, 0.0).is_none()
+        && Path::new(m).is_relative()
+        && !Path::new(m).exists()
+    {
+        let beside = dir.join(&*m);
+        if beside.exists() {
+            *m = beside.to_string_lossy().into_owned();
+        }
+    }
+}
+
+/// `--trajectory KIND` with its defaults (ours): a 0.1 m circle in 13 s, a 0.1 m line along x
+/// out and back in 4 s, a 0.1 m minimum-jerk reach along x in 2 s, or holding still.
+fn trajectory(kind: &str) -> Result<TrajectoryConfig> {
+    let d = Some([0.1, 0.0, 0.0]);
+    Ok(match kind {
+        "circle" => TrajectoryConfig::default(),
+        "line" => TrajectoryConfig {
+            kind: TrajectoryKind::Line,
+            displacement: d,
+            period: Some(4.0),
+            ..Default::default()
+        },
+        "minimum_jerk" => TrajectoryConfig {
+            kind: TrajectoryKind::MinimumJerk,
+            displacement: d,
+            duration: Some(2.0),
+            ..Default::default()
+        },
+        "hold" => TrajectoryConfig {
+            kind: TrajectoryKind::Hold,
+            ..Default::default()
+        },
+        "waypoints" => bail!("--trajectory waypoints needs its points: give them in a config's [controller.trajectory] (file or points)"),
+        other => bail!("--trajectory: \"{other}\" is not circle, line, minimum_jerk or hold"),
+    })
+}
+
+/// `--environment KIND` with its defaults.
+fn environment(kind: &str) -> Result<EnvironmentConfig> {
+    let text = format!("kind = \"{kind}\"");
+    toml::from_str(&text).map_err(|_| {
+        anyhow::anyhow!("--environment: \"{kind}\" is not free, handle, plane or spring")
+    })
+}
+
+/// Writes the series, one column per joint named by the joint, units in every name.
+pub fn write_series(path: &Path, r: &TrialResult, model: &rbd::Model) -> Result<()> {
+    let mut w =
+        csv::Writer::from_path(path).with_context(|| format!("cannot write {}", path.display()))?;
+    let mut head: Vec<String> = vec!["t_s".into()];
+    let unit = |j: &rbd::Joint, rev: &str, pri: &str| {
+        if j.joint_type == JointType::Prismatic {
+            pri.to_string()
+        } else {
+            rev.to_string()
+        }
+    };
+    for (k, rev, pri) in [
+        ("q", "rad", "m"),
+        ("qd", "rad_s", "m_s"),
+        ("tau", "nm", "n"),
+    ] {
+        head.extend(
+            model
+                .joints
+                .iter()
+                .map(|j| format!("{k}_{}_{}", j.name, unit(j, rev, pri))),
+        );
+    }
+    for (prefix, u) in [("frame", "m"), ("target", "m"), ("force", "n")] {
+        for axis in ["x", "y", "z"] {
+            head.push(format!("{prefix}_{axis}_{u}"));
+        }
+    }
+    head.push("conflict_power_w".into());
+    w.write_record(&head)?;
+    let mut row: Vec<String> = Vec::with_capacity(head.len());
+    for s in &r.samples {
+        row.clear();
+        row.push(s.t.to_string());
+        for v in [&s.q, &s.qd, &s.tau] {
+            row.extend(v.iter().map(|x| x.to_string()));
+        }
+        for v in [&s.position, &s.target, &s.force] {
+            row.extend(v.iter().map(|x| x.to_string()));
+        }
+        row.push(s.conflict_power_w.to_string());
+        w.write_record(&row)?;
+    }
+    w.flush()?;
+    Ok(())
+}
+
+/// Runs the general trial.
+pub fn run(a: &RunArgs) -> Result<()> {
+    let mut cfg = config(a)?;
+    let model = cfg.robot.load().map_err(anyhow::Error::msg)?;
+    if a.print_config {
+        cfg.controller = Some(cfg.controller_config(&model));
+        print!("{}", toml::to_string(&cfg)?);
+        return Ok(());
+    }
+    std::fs::create_dir_all(&a.out)
+        .with_context(|| format!("--out: cannot create {}", a.out.display()))?;
+    let pb = progress_bar(1000, &model.name);
+    let outcome = sim::run_trial(&cfg, &mut |f| pb.set_position((f * 1000.0) as u64));
+    pb.finish_and_clear();
+    let (result, error) = match outcome {
+        Ok(r) => (r, None),
+        Err(TrialError::Diverged { reason, partial }) => {
+            (*partial, Some(format!("diverged: {reason}")))
+        }
+        Err(e) => return Err(e.into()),
+    };
+    write_series(&a.out.join("series.csv"), &result, &model)?;
+    let mut summary = serde_json::to_value(&result.summary)?;
+    summary["error"] = serde_json::json!(error);
+    let text = serde_json::to_string_pretty(&summary)?;
+    std::fs::write(a.out.join("summary.json"), &text)?;
+    if a.json {
+        println!("{text}");
+    } else {
+        let s = &result.summary;
+        let m = &s.measures;
+        let mm = |x: Option<f64>| x.map_or("—".into(), |x| format!("{:.3} mm", 1e3 * x));
+        println!(
+            "{} ({} joints), frame {}, {} environment, {} plant, W = {}, nullspace {}",
+            s.model,
+            s.joints.len(),
+            s.frame,
+            s.environment,
+            s.plant,
+            s.weighting,
+            s.nullspace_dimension
+        );
+        println!(
+            "task error RMSE {} (peak {}); force error RMSE {}; joint error RMSE {:.3}°",
+            mm(m.task_rmse_m),
+            mm(m.task_peak_m),
+            m.force_rmse_n.map_or("—".into(), |x| format!("{x:.3} N")),
+            m.joint_rmse_rad.to_degrees()
+        );
+        println!(
+            "conflict ∫|P| {:.4} J, ∫P {:.4} J; peak |τ|/τ̄ {:.2}; damped {} / saturated {} / faults {} of {} steps",
+            m.conflict_energy_j,
+            m.conflict_work_j,
+            m.peak_torque_ratio,
+            s.damped_steps,
+            s.saturated_steps,
+            s.fault_steps,
+            s.control_steps
+        );
+        println!("wrote {}/series.csv and summary.json", a.out.display());
+    }
+    if let Some(e) = error {
+        bail!(
+            "the trial failed: {e} (the record up to then is in {})",
+            a.out.display()
+        );
+    }
+    Ok(())
+}

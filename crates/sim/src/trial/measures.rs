@@ -1,0 +1,322 @@
+//! The measures of a trial, accumulated per control step without allocating.
+
+use super::config::EnvironmentConfig;
+use crate::environment::HandleReading;
+use control::Controller;
+use nalgebra::{DMatrix, DVector, Vector3};
+use rbd::{Data, Directions, Reference};
+use serde::{Deserialize, Serialize};
+
+/// What a trial measured after `settle` (None where it does not apply).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Measures {
+    /// RMS of |x₀ − x| over the controlled translations [m].
+    pub task_rmse_m: Option<f64>,
+    /// Its largest value [m].
+    pub task_peak_m: Option<f64>,
+    /// RMS of the rotation error over the controlled rotations [rad].
+    pub task_rotation_rmse_rad: Option<f64>,
+    /// RMS of the force error against the series-spring expectation [N].
+    pub force_rmse_n: Option<f64>,
+    /// Mean magnitude of the environment's force on the arm [N].
+    pub mean_force_n: Option<f64>,
+    /// RMS of |q − q_rest| [rad].
+    pub joint_rmse_rad: f64,
+    /// ∫ |P_conf| dt [J].
+    pub conflict_energy_j: f64,
+    /// ∫ P_conf dt [J].
+    pub conflict_work_j: f64,
+    /// Control steps where P_conf was undefined (a singular task or M) and counted as 0.
+    pub conflict_undefined_steps: usize,
+    /// Largest |τ_j| / τ̄_j of the command.
+    pub peak_torque_ratio: f64,
+}
+
+/// What force the task spring alone would give, in series with the environment.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ExpectedForce {
+    /// No force to expect (free space, the unconstrained handle).
+    None,
+    /// A spring of stiffness k to `anchor`: per controlled axis i, −k k_x,i /(k + k_x,i) (x₀ − a).
+    Spring {
+        /// a [m].
+        anchor: Vector3<f64>,
+        /// Series stiffness per axis (0: uncontrolled) [N/m].
+        series: Vector3<f64>,
+    },
+    /// A plane through `point` with normal n: k k_n /(k + k_n) max(0, (p − x₀)·n).
+    Plane {
+        /// p [m].
+        point: Vector3<f64>,
+        /// n.
+        normal: Vector3<f64>,
+        /// k k_n /(k + k_n) [N/m].
+        series: f64,
+    },
+    /// The circular constraint about `center`: f_n = k_x k_c /(k_x + k_c) (r₀ − R).
+    Circle {
+        /// Centre [m].
+        center: Vector3<f64>,
+        /// R [m].
+        radius: f64,
+        /// k_x k_c /(k_x + k_c) [N/m].
+        series: f64,
+    },
+}
+
+impl ExpectedForce {
+    /// The expectation for `env` and the controller's task stiffness.
+    pub fn new(
+        env: &EnvironmentConfig,
+        controller: &Controller,
+        rest: Vector3<f64>,
+        center: Option<Vector3<f64>>,
+    ) -> Self {
+        let kx = Vector3::from_fn(|i, _| {
+            if controller.task.directions.rows().any(|r| r == i) {
+                controller.task.stiffness[i]
+            } else {
+                0.0
+            }
+        });
+        let series = |a: f64, b: f64| if a + b > 0.0 { a * b / (a + b) } else { 0.0 };
+        match env {
+            EnvironmentConfig::Free => Self::None,
+            EnvironmentConfig::Handle {
+                constrained,
+                params,
+            } => {
+                if !constrained {
+                    return Self::None;
+                }
+                let p = params.clone().unwrap_or_else(crate::HandleParams::ideal);
+                Self::Circle {
+                    center: center.unwrap_or(rest),
+                    radius: p.constraint_radius,
+                    series: series(kx.x, p.constraint_stiffness),
+                }
+            }
+            EnvironmentConfig::Spring {
+                anchor, stiffness, ..
+            } => Self::Spring {
+                anchor: rest + Vector3::from(*anchor),
+                series: kx.map(|k| series(k, *stiffness)),
+            },
+            EnvironmentConfig::Plane {
+                offset,
+                normal,
+                stiffness,
+                ..
+            } => {
+                let n = Vector3::from(*normal)
+                    .try_normalize(1e-9)
+                    .unwrap_or(Vector3::z());
+                let kn = n.component_mul(&n).dot(&kx);
+                Self::Plane {
+                    point: rest + Vector3::from(*offset),
+                    normal: n,
+                    series: series(kn, *stiffness),
+                }
+            }
+        }
+    }
+
+    /// The force error at target x₀, environment force `force` on the arm and (handle) the
+    /// sensors' reading; None where nothing is expected.
+    fn error(
+        &self,
+        target: &Vector3<f64>,
+        force: &Vector3<f64>,
+        reading: Option<&HandleReading>,
+    ) -> Option<f64> {
+        match self {
+            Self::None => None,
+            Self::Spring { anchor, series } => {
+                let mut e2 = 0.0;
+                for i in 0..3 {
+                    if series[i] > 0.0 {
+                        let want = -series[i] * (target[i] - anchor[i]);
+                        e2 += (force[i] - want).powi(2);
+                    }
+                }
+                Some(e2.sqrt())
+            }
+            Self::Plane {
+                point,
+                normal,
+                series,
+            } => {
+                let want = series * (point - target).dot(normal).max(0.0);
+                Some(force.dot(normal) - want)
+            }
+            Self::Circle {
+                center,
+                radius,
+                series,
+            } => {
+                let r0 = ((target.x - center.x).powi(2) + (target.y - center.y).powi(2)).sqrt();
+                let want = series * (r0 - radius);
+                reading.map(|r| want - r.normal_force)
+            }
+        }
+    }
+}
+
+/// Sums over the kept control steps, with the buffers of the conflict power.
+pub(crate) struct Accumulator {
+    dt: f64,
+    data: Data,
+    jacobian: DMatrix<f64>,
+    translation: bool,
+    rotation: bool,
+    kept: usize,
+    task2: f64,
+    task_peak: f64,
+    rot2: f64,
+    force2: f64,
+    forced: usize,
+    force_sum: f64,
+    joint2: f64,
+    conflict_abs: f64,
+    conflict: f64,
+    peak_torque: f64,
+    conflict_undefined: usize,
+}
+
+impl Accumulator {
+    pub(crate) fn new(controller: &Controller, dt: f64) -> Self {
+        let model = controller.model();
+        let dirs = controller.task.directions;
+        let translation = dirs.rows().any(|r| r < 3);
+        let rotation = dirs.rows().any(|r| r >= 3);
+        Self {
+            dt,
+            data: Data::new(model),
+            jacobian: DMatrix::zeros(6, model.nv()),
+            translation,
+            rotation,
+            kept: 0,
+            task2: 0.0,
+            task_peak: 0.0,
+            rot2: 0.0,
+            force2: 0.0,
+            forced: 0,
+            force_sum: 0.0,
+            joint2: 0.0,
+            conflict_abs: 0.0,
+            conflict: 0.0,
+            peak_torque: 0.0,
+            conflict_undefined: 0,
+        }
+    }
+
+    /// Adds one control step (if `keep`); returns its conflict power [W].
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn add(
+        &mut self,
+        keep: bool,
+        controller: &mut Controller,
+        position: &Vector3<f64>,
+        force: &Vector3<f64>,
+        reading: Option<&HandleReading>,
+        expected: &ExpectedForce,
+        qm: &DVector<f64>,
+        qdm: &DVector<f64>,
+        q_true: &DVector<f64>,
+    ) -> f64 {
+        let dirs: Directions = controller.task.directions;
+        let frame = controller.task.frame;
+        let power = self.conflict_power(controller, frame, dirs, qm, qdm);
+        if !keep {
+            return power;
+        }
+        let cmd = controller.command();
+        let target = cmd.target;
+        let mut e2 = 0.0;
+        let mut r2 = 0.0;
+        let rot = control::rotation_vector(&(target.orientation * cmd.pose.rotation.transpose()));
+        for r in dirs.rows() {
+            if r < 3 {
+                e2 += (target.position[r] - position[r]).powi(2);
+            } else {
+                r2 += rot[r - 3].powi(2);
+            }
+        }
+        self.kept += 1;
+        self.task2 += e2;
+        self.task_peak = self.task_peak.max(e2.sqrt());
+        self.rot2 += r2;
+        if let Some(e) = expected.error(&target.position, force, reading) {
+            self.force2 += e * e;
+            self.forced += 1;
+        }
+        self.force_sum += force.norm();
+        self.joint2 += (q_true - &controller.joint.rest).norm_squared();
+        self.conflict_abs += power.abs() * self.dt;
+        self.conflict += power * self.dt;
+        let limit = &controller.torque_limit;
+        for j in 0..cmd.tau.len() {
+            self.peak_torque = self.peak_torque.max(cmd.tau[j].abs() / limit[j]);
+        }
+        power
+    }
+
+    fn conflict_power(
+        &mut self,
+        controller: &Controller,
+        frame: usize,
+        dirs: Directions,
+        qm: &DVector<f64>,
+        qdm: &DVector<f64>,
+    ) -> f64 {
+        let model = controller.model();
+        if qm.iter().chain(qdm.iter()).any(|x| !x.is_finite()) {
+            return 0.0;
+        }
+        rbd::forward_kinematics(model, &mut self.data, qm);
+        rbd::frame_jacobian(model, &mut self.data, frame, Reference::Base);
+        self.jacobian.copy_from(&self.data.jacobian);
+        rbd::crba_from_kinematics(model, &mut self.data);
+        let tau2 = &controller.command().tau_joint_projected;
+        let p = rbd::factor_mass_matrix(&mut self.data).ok().and_then(|_| {
+            control::conflict_power(&mut self.data, &self.jacobian, dirs, qdm, tau2).ok()
+        });
+        match p {
+            Some(p) if p.is_finite() => p,
+            _ => {
+                // A singular task: no Λ to pair with; counted as no conflict, and said.
+                self.conflict_undefined += 1;
+                0.0
+            }
+        }
+    }
+
+    pub(crate) fn finish(&self) -> Measures {
+        let k = self.kept.max(1) as f64;
+        let some = |x: f64| (self.kept > 0).then_some(x);
+        Measures {
+            task_rmse_m: if self.translation {
+                some((self.task2 / k).sqrt())
+            } else {
+                None
+            },
+            task_peak_m: if self.translation {
+                some(self.task_peak)
+            } else {
+                None
+            },
+            task_rotation_rmse_rad: if self.rotation {
+                some((self.rot2 / k).sqrt())
+            } else {
+                None
+            },
+            force_rmse_n: (self.forced > 0).then(|| (self.force2 / self.forced as f64).sqrt()),
+            mean_force_n: some(self.force_sum / k),
+            joint_rmse_rad: (self.joint2 / k).sqrt(),
+            conflict_energy_j: self.conflict_abs,
+            conflict_work_j: self.conflict,
+            conflict_undefined_steps: self.conflict_undefined,
+            peak_torque_ratio: self.peak_torque,
+        }
+    }
+}

@@ -40,14 +40,7 @@ pub fn config(a: &RunArgs) -> Result<TrialConfig> {
         }
     }
     let mut cfg = match &a.config {
-        Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .with_context(|| format!("--config: cannot read {}", path.display()))?;
-            let mut cfg = TrialConfig::from_toml(&text)
-                .map_err(|e| anyhow::anyhow!("in {}: {e}", path.display()))?;
-            relative_to(&mut cfg, path);
-            cfg
-        }
+        Some(path) => TrialConfig::from_file(path).map_err(|e| anyhow::anyhow!("--config: {e}"))?,
         None => TrialConfig::new(
             a.model
                 .as_deref()
@@ -125,30 +118,6 @@ pub fn config(a: &RunArgs) -> Result<TrialConfig> {
         .build(&model)
         .map_err(|e| anyhow::anyhow!("controller.{e}"))?;
     Ok(cfg)
-}
-
-/// A waypoint file named in a config is found next to the config.
-fn relative_to(cfg: &mut TrialConfig, config: &Path) {
-    let dir = config.parent().unwrap_or(Path::new("."));
-    if let Some(f) = cfg
-        .controller
-        .as_mut()
-        .and_then(|c| c.trajectory.file.as_mut())
-    {
-        if Path::new(f).is_relative() {
-            *f = dir.join(&*f).to_string_lossy().into_owned();
-        }
-    }
-    let m = &mut cfg.robot.model;
-    if rbd::builtin::by_name(m, 0.0).is_none()
-        && Path::new(m).is_relative()
-        && !Path::new(m).exists()
-    {
-        let beside = dir.join(&*m);
-        if beside.exists() {
-            *m = beside.to_string_lossy().into_owned();
-        }
-    }
 }
 
 /// `--trajectory KIND` with its defaults (ours): a 0.1 m circle in 13 s, a 0.1 m line along x

@@ -583,14 +583,20 @@ pub(crate) fn bad(
     }
 }
 
+/// The fastest a generic joint spring may swing alone [rad/s] (10 Hz: a 200 Hz loop has 20
+/// samples per period).
+const JOINT_OMEGA_MAX: f64 = 2.0 * PI * 10.0;
+
 impl ControllerConfig {
     /// A controller for any arm, sized from its model at its home configuration: Task 1 on the
     /// tip of the longest chain ([`Model::tip_frame`]) in the directions the arm can move there
     /// (translation first, at most n), Task 2 on every joint, each spring-damper sized to swing
     /// at its own frequency with damping ratio ζ = 0.7 on the inertia it moves when it moves
     /// alone: a_i = (J M⁻¹ Jᵀ)_ii for direction i, (M⁻¹)_jj for joint j, and
-    /// k = ω² / a, b = 2 ζ ω / a, with ω = 2π · 5 Hz for the task and 2π · 0.5 Hz for the
-    /// joints; W = I; a 0.1 m, 13 s circle through the rest position in the base x–y plane.
+    /// k = ω² / a, b = 2 ζ √(k a) / a, with ω = 2π · 5 Hz for the task and 2π · 0.5 Hz for the
+    /// joints — a joint spring at least 0.01 τ̄_j N·m/rad (τ̄_j its effort limit), so that a
+    /// light wrist is not left to drift, but never faster than 10 Hz; W = I; a 0.1 m, 13 s
+    /// circle through the rest position in the base x–y plane.
     ///
     /// Sizing by frequency on the mobility a (not by a fixed N/m, nor by the diagonal of Λ or
     /// M, which overstate how light a coupled wrist is) bounds every closed-loop mode of the
@@ -632,11 +638,20 @@ impl ControllerConfig {
                 None => (50.0, 4.0),
             })
             .unzip();
+        let effort = model.effort_limits();
         let (kq, bq): (Vec<f64>, Vec<f64>) = (0..model.nv())
             .map(|j| {
                 let a = mobility(&DVector::from_fn(model.nv(), |i, _| (i == j) as u8 as f64))
                     .unwrap_or(1.0 / data.mass_matrix[(j, j)].max(1e-6));
-                (joint_omega * joint_omega / a, 2.0 * zeta * joint_omega / a)
+                let floor = if effort[j].is_finite() {
+                    0.01 * effort[j]
+                } else {
+                    0.0
+                };
+                let k = (joint_omega * joint_omega / a)
+                    .max(floor)
+                    .min(JOINT_OMEGA_MAX * JOINT_OMEGA_MAX / a);
+                (k, 2.0 * zeta * (k * a).sqrt() / a)
             })
             .unzip();
         Self {

@@ -21,6 +21,7 @@ fn generic_gains_follow_the_model() {
         // 0.5 Hz with ζ = 0.7.
         assert!((c.joint.stiffness[j] * minv[(j, j)] - w * w).abs() < 1e-9);
         assert!((damping[j] * minv[(j, j)] - 1.4 * w).abs() < 1e-9);
+        // planar3r gives no effort limits: no floor applies.
     }
     // The task directions likewise at 5 Hz on their mobility (J M⁻¹ Jᵀ)_ii.
     rbd::forward_kinematics(&planar, &mut data, &DVector::from_vec(planar.home.clone()));
@@ -31,7 +32,10 @@ fn generic_gains_follow_the_model() {
     for (i, r) in [0usize, 1, 5].into_iter().enumerate() {
         let row = jac.row(r).transpose();
         let a = row.dot(&(&minv * &row));
-        assert!((c.task.stiffness[i] * a - wt * wt).abs() < 1e-6 * wt * wt, "{i}");
+        assert!(
+            (c.task.stiffness[i] * a - wt * wt).abs() < 1e-6 * wt * wt,
+            "{i}"
+        );
     }
     let mut ctl = c.build(&planar).unwrap();
     let q = DVector::from_vec(vec![0.35, 0.7, 0.65]);
@@ -48,4 +52,10 @@ fn generic_gains_follow_the_model() {
         c.joint.stiffness
     );
     c.build(&iiwa).unwrap();
+    // The iiwa7's light wrist gets the floor 0.01 τ̄_j (40 N·m → 0.4 N·m/rad) or more.
+    assert!(
+        c.joint.stiffness[6] >= 0.4 - 1e-12,
+        "{:?}",
+        c.joint.stiffness
+    );
 }

@@ -4,7 +4,7 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use hermus2021::crank::*;
 use nalgebra::DVector;
-use sim::*;
+use sim::{FreeSpace, Plant, PlantKind, Simulator};
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {

@@ -1,6 +1,6 @@
 //! Runs one trial and prints its summary: `cargo run --release -p hermus2021 --example one_trial -- I 1d standard ideal [constrained]`.
 use hermus2021::crank::*;
-use sim::*;
+use sim::PlantKind;
 
 fn main() {
     let a: Vec<String> = std::env::args().collect();

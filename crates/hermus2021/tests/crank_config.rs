@@ -2,7 +2,7 @@
 //! naming it), and bad values are refused with the field, the value and the range.
 
 use hermus2021::crank::*;
-use sim::*;
+use sim::{HandleParams, PlantKind, PlantParams};
 
 fn short(w: &str, plant: PlantKind, constrained: bool) -> TrialConfig {
     let mut c = TrialConfig::new(Condition {

@@ -3,7 +3,7 @@
 
 use hermus2021::crank::*;
 use nalgebra::DVector;
-use sim::*;
+use sim::{HandleParams, InMotionHandle, Plant, PlantKind, Simulator};
 
 fn condition(
     w: &str,

@@ -121,13 +121,15 @@ impl PlantParams {
     }
 
     /// A hardware-like plant for `model`, every imperfection sized from the model (ours, none
-    /// measured on a particular arm; see [`Self::per_effort`] for the ratios):
-    /// - armature: reflected rotor inertia M_jj(q_home), 3 % of it unmodelled
-    ///   (`rotor_fraction`), which the controller does not know;
-    /// - friction per joint from its effort limit τ̄_j: Coulomb 0.5 % τ̄_j, viscous 0.2 % τ̄_j
-    ///   per rad/s, 60 % compensated, stiction 1.3× the Coulomb level, 10 % trial to trial;
+    /// measured on a particular arm; see [`Self::per_effort`] for the rounding), τ̄_j the
+    /// joint's effort limit and τ̄_min the weakest joint's:
+    /// - reflected rotor inertia 0.01 s² τ̄_j (the iiwa7's is 0.01–0.035 s² τ̄_j), 3 % of it left
+    ///   as armature the controller does not know (`rotor_fraction`: a torque loop hides most);
+    /// - friction: Coulomb 0.5 % τ̄_j, viscous 0.2 % τ̄_j per rad/s, 60 % compensated, stiction
+    ///   1.3× the Coulomb level, 10 % trial to trial;
     /// - joint stiffness 60 τ̄_j per rad (τ̄_j deflects a joint by about 1°);
-    /// - torque noise and slow disturbance 0.1 % τ̄_max, torque-sensor offsets 0.06 % τ̄_max;
+    /// - torque noise and slow disturbance 0.1 % τ̄_min, torque-sensor offsets 0.06 % τ̄_min
+    ///   (one level for all joints, from the weakest, so that no wrist is swamped);
     /// - kinematics and inertia: 0.1° zero offsets, 0.5 mm link lengths, 5 % masses, 5 mm CoM;
     /// - one control period of command delay, a 2 ms torque loop, 2e-5 rad encoders and
     ///   4e-3 rad/s velocity noise.
@@ -139,7 +141,6 @@ impl PlantParams {
         let effort = model.effort_limits();
         let mut data = rbd::Data::new(model);
         let home = DVector::from_fn(n, |j, _| model.home.get(j).copied().unwrap_or(0.0));
-        rbd::crba(model, &mut data, &home);
         let gravity = rbd::gravity(model, &mut data, &home).amax();
         let max = effort
             .iter()
@@ -159,9 +160,10 @@ impl PlantParams {
                 max
             }
         };
+        let min = (0..n).map(tau).fold(f64::INFINITY, f64::min);
         Self {
             kind: PlantKind::Hardware,
-            rotor_inertia: (0..n).map(|j| data.mass_matrix[(j, j)]).collect(),
+            rotor_inertia: (0..n).map(|j| Self::per_effort(0.01, tau(j))).collect(),
             rotor_fraction: 0.03,
             controller_knows_rotor: false,
             joint_offset_std: 0.1_f64.to_radians(),
@@ -173,9 +175,9 @@ impl PlantParams {
             friction_compensated: 0.6,
             stiction_ratio: 1.3,
             friction_trial_rel_std: 0.1,
-            torque_noise_std: 0.001 * max,
-            disturbance_std: 0.001 * max,
-            torque_sensor_offset_std: 0.0006 * max,
+            torque_noise_std: Self::per_effort(0.001, min),
+            disturbance_std: Self::per_effort(0.001, min),
+            torque_sensor_offset_std: Self::per_effort(0.0006, min),
             command_delay: 1,
             torque_loop_time_constant: 0.002,
             joint_stiffness: (0..n).map(|j| Self::per_effort(60.0, tau(j))).collect(),

@@ -320,6 +320,32 @@ impl TrialConfig {
         toml::from_str(text).map_err(|e| e.to_string())
     }
 
+    /// Reads a TOML file; a URDF or waypoint file named relative to it is found next to it
+    /// (unless it exists relative to the working directory).
+    pub fn from_file(path: &std::path::Path) -> Result<Self, String> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        let mut cfg = Self::from_toml(&text).map_err(|e| format!("in {}: {e}", path.display()))?;
+        let dir = path.parent().unwrap_or(std::path::Path::new("."));
+        let beside = |f: &mut String| {
+            let p = std::path::Path::new(f.as_str());
+            if p.is_relative() && !p.exists() && dir.join(p).exists() {
+                *f = dir.join(p).to_string_lossy().into_owned();
+            }
+        };
+        if rbd::builtin::by_name(&cfg.robot.model, 0.0).is_none() {
+            beside(&mut cfg.robot.model);
+        }
+        if let Some(f) = cfg
+            .controller
+            .as_mut()
+            .and_then(|c| c.trajectory.file.as_mut())
+        {
+            beside(f);
+        }
+        Ok(cfg)
+    }
+
     /// The plant kind (`plant.kind`, default ideal).
     pub fn plant_kind(&self) -> Result<PlantKind, String> {
         match self.plant.get("kind") {

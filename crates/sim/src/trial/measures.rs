@@ -251,7 +251,10 @@ impl Accumulator {
             self.forced += 1;
         }
         self.force_sum += force.norm();
-        self.joint2 += (q_true - &controller.joint.rest).norm_squared();
+        let rest = &controller.joint.rest;
+        self.joint2 += (0..rest.len())
+            .map(|j| (q_true[j] - rest[j]).powi(2))
+            .sum::<f64>();
         self.conflict_abs += power.abs() * self.dt;
         self.conflict += power * self.dt;
         let limit = &controller.torque_limit;

@@ -1,0 +1,237 @@
+//! The general trial on three arms from URDF files (a 7-joint Panda-like arm, a 6-joint
+//! UR5-like arm, a 15-joint two-armed tree), in free space and against a constraint, with
+//! superposition and projection: finite, within the torque limits, deterministic, and in the
+//! order the theory predicts.
+
+use sim::*;
+use std::path::PathBuf;
+
+fn example(name: &str) -> TrialConfig {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples")
+        .join(name)
+        .join(format!("{name}.toml"));
+    TrialConfig::from_file(&path).unwrap()
+}
+
+/// (name, the example with `weighting`, free or constrained, ideal plant, half a revolution).
+fn variant(name: &str, weighting: &str, constrained: bool) -> TrialConfig {
+    let mut c = example(name);
+    let model = c.robot.load().unwrap();
+    let mut ctl = c.controller_config(&model);
+    ctl.projector.weighting = control::WeightingSpec::Name(weighting.parse().unwrap());
+    if name == "ur5" {
+        // The example's minimum-jerk reach; the others turn their circle.
+        c.duration = 3.0;
+    } else {
+        c.duration = 6.5;
+    }
+    c.controller = Some(ctl);
+    c.plant = toml::Table::new();
+    c.environment = match (constrained, name) {
+        (false, _) => EnvironmentConfig::Free,
+        (true, "ur5") => c.environment.clone(),
+        (true, _) => EnvironmentConfig::Handle {
+            constrained: true,
+            params: None,
+        },
+    };
+    c
+}
+
+fn check_finite_and_limited(r: &TrialResult, model: &rbd::Model, what: &str) {
+    let m = &r.summary.measures;
+    for x in [m.task_rmse_m, m.task_peak_m, m.force_rmse_n, m.mean_force_n]
+        .into_iter()
+        .flatten()
+        .chain([m.joint_rmse_rad, m.conflict_energy_j, m.conflict_work_j])
+    {
+        assert!(x.is_finite(), "{what}: {m:?}");
+    }
+    assert!(m.peak_torque_ratio <= 1.0 + 1e-12, "{what}: {m:?}");
+    let limit = model.effort_limits();
+    for s in &r.samples {
+        assert!(s.q.iter().chain(&s.qd).chain(&s.tau).all(|x| x.is_finite()));
+        for (t, l) in s.tau.iter().zip(limit.iter()) {
+            assert!(t.abs() <= *l + 1e-9, "{what}: |τ| = {t} > {l}");
+        }
+    }
+    assert_eq!(r.summary.fault_steps, 0, "{what}");
+}
+
+#[test]
+fn three_urdf_arms_free_and_constrained_projection_beats_superposition() {
+    for (name, joints, nullspace) in [("panda", 7, 1), ("ur5", 6, 1), ("dual_panda", 15, 9)] {
+        for constrained in [false, true] {
+            let mut rmse = Vec::new();
+            for w in ["0", "I", "M"] {
+                let cfg = variant(name, w, constrained);
+                let model = cfg.robot.load().unwrap();
+                assert_eq!(model.nv(), joints);
+                let r = run_trial(&cfg, &mut |_| {}).unwrap();
+                let what = format!("{name} W={w} constrained={constrained}");
+                check_finite_and_limited(&r, &model, &what);
+                let s = &r.summary;
+                assert_eq!(s.nullspace_dimension, nullspace, "{what}");
+                assert_eq!(s.joints.len(), joints);
+                let m = &s.measures;
+                let measure = if constrained {
+                    m.force_rmse_n.unwrap()
+                } else {
+                    m.task_rmse_m.unwrap()
+                };
+                eprintln!(
+                    "{what}: {measure:.5} (task {:.2} mm)",
+                    1e3 * m.task_rmse_m.unwrap()
+                );
+                rmse.push(measure);
+                if w == "M" {
+                    // W = M is dynamically consistent: the joint level does no work on the task.
+                    assert!(
+                        m.conflict_energy_j < 1e-6 * (1.0 + m.conflict_energy_j),
+                        "{what}: ∫|P_conf| = {}",
+                        m.conflict_energy_j
+                    );
+                }
+            }
+            // Projection (I, M) removes the joint spring's pull on the task: its error is at
+            // most superposition's (with 1 % for the integration's noise).
+            let what = format!("{name} constrained={constrained}: 0, I, M = {rmse:?}");
+            assert!(rmse[1] <= rmse[0] * 1.01, "{what}");
+            assert!(rmse[2] <= rmse[0] * 1.01, "{what}");
+        }
+    }
+}
+
+#[test]
+fn same_seed_same_trial_other_seed_other_robot() {
+    let mut c = example("panda");
+    c.duration = 2.0;
+    c.plant.insert("kind".into(), "hardware".into());
+    let a = run_trial(&c, &mut |_| {}).unwrap();
+    let b = run_trial(&c, &mut |_| {}).unwrap();
+    assert_eq!(a, b, "bit-identical");
+    c.seed = 2;
+    let d = run_trial(&c, &mut |_| {}).unwrap();
+    assert_ne!(a.summary.measures, d.summary.measures);
+    c.seed = 1;
+    c.replicate = 1;
+    let e = run_trial(&c, &mut |_| {}).unwrap();
+    assert_ne!(a.summary.measures, e.summary.measures);
+}
+
+#[test]
+fn every_key_changes_the_trial_and_bad_ones_are_named() {
+    let mut base = example("panda");
+    base.duration = 1.0;
+    let run = |c: &TrialConfig| run_trial(c, &mut |_| {}).unwrap().summary.measures;
+    let reference = run(&base);
+    let mut c = base.clone();
+    c.plant.insert(
+        "coulomb".into(),
+        toml::Value::try_from(vec![2.0; 7]).unwrap(),
+    );
+    assert_ne!(run(&c), reference, "plant.coulomb");
+    let mut c = base.clone();
+    c.settle = 0.5;
+    assert_ne!(run(&c), reference, "settle");
+    let mut c = base.clone();
+    c.client.finite_difference_velocity = true;
+    assert_ne!(run(&c), reference, "client.finite_difference_velocity");
+    let mut c = base.clone();
+    c.robot.home_deg = Some(vec![0.0, -40.0, 0.0, -130.0, 0.0, 90.0, 45.0]);
+    c.controller = None;
+    assert_ne!(run(&c), reference, "robot.home_deg");
+
+    let refused = |c: &TrialConfig, want: &str| {
+        let e = run_trial(c, &mut |_| {}).unwrap_err().to_string();
+        assert!(e.contains(want), "{e}\nwanted: {want}");
+    };
+    let mut c = base.clone();
+    c.plant.insert("colomb".into(), 1.0.into());
+    refused(&c, "plant.colomb: no such key");
+    let mut c = base.clone();
+    c.plant.insert("kind".into(), "real".into());
+    refused(&c, "plant.kind");
+    let mut c = base.clone();
+    c.robot.home_deg = Some(vec![0.0; 3]);
+    refused(&c, "robot.home_deg has 3 values: expected 7");
+    let mut c = base.clone();
+    c.robot.home_deg = Some(vec![0.0; 7]);
+    refused(
+        &c,
+        "robot.home_deg[3] = 0: joint panda_joint4 must stay within its limits",
+    );
+    let mut c = base.clone();
+    c.robot.model = "no/such/arm.urdf".into();
+    refused(&c, "neither a built-in model");
+    let mut c = base.clone();
+    c.control_dt = 0.0025;
+    c.physics_dt = 0.001;
+    refused(&c, "not a multiple of physics_dt");
+    let mut c = base.clone();
+    let mut ctl = c.controller.clone().unwrap();
+    ctl.trajectory.displacement = Some([0.1, 0.0, 0.0]);
+    c.controller = Some(ctl);
+    refused(&c, "trajectory.displacement");
+    let e = TrialConfig::from_toml(
+        "duration = 1\n[robot]\nmodel = \"planar3r\"\n[environment]\nkind = \"wall\"\n",
+    )
+    .unwrap_err();
+    assert!(e.contains("wall"), "{e}");
+}
+
+#[test]
+fn every_trajectory_and_environment_runs_on_a_built_in_arm() {
+    let kinds = [
+        "kind = \"circle\"\nradius = 0.05\nperiod = 4.0\nplane = \"zx\"",
+        "kind = \"line\"\ndisplacement = [0.05, 0.0, 0.02]\nperiod = 2.0",
+        "kind = \"minimum_jerk\"\ndisplacement = [0.0, 0.05, 0.0]\nduration = 1.0",
+        "kind = \"hold\"",
+        "kind = \"waypoints\"\npoints = [[0, 0, 0, 0], [1, 0.03, 0, 0], [2, 0.03, 0.03, 0]]",
+    ];
+    let envs = [
+        "kind = \"free\"",
+        "kind = \"handle\"\nconstrained = true",
+        "kind = \"plane\"\noffset = [0.0, 0.0, 0.01]",
+        "kind = \"spring\"\nanchor = [0.02, 0.0, 0.0]\nstiffness = 300.0",
+    ];
+    let model = rbd::builtin::iiwa7_explicit(0.06);
+    let generic = toml::to_string(&control::ControllerConfig::generic(&model)).unwrap();
+    let generic: toml::Table = toml::from_str(&generic).unwrap();
+    for tr in kinds {
+        for env in envs {
+            let text = format!(
+                "duration = 2.0\n[robot]\nmodel = \"iiwa7-explicit\"\n[environment]\n{env}\n"
+            );
+            let mut c = TrialConfig::from_toml(&text).unwrap();
+            let mut ctl = generic.clone();
+            ctl.insert(
+                "trajectory".into(),
+                toml::from_str::<toml::Value>(tr).unwrap(),
+            );
+            c.controller = Some(toml::Value::Table(ctl).try_into().unwrap());
+            let r = run_trial(&c, &mut |_| {}).unwrap_or_else(|e| panic!("{tr} / {env}: {e}"));
+            check_finite_and_limited(&r, &model, &format!("{tr} / {env}"));
+            let m = &r.summary.measures;
+            assert_eq!(m.force_rmse_n.is_some(), env != "kind = \"free\"", "{env}");
+            // Every path moves the target by what it declares.
+            let first = r.samples.first().unwrap().target;
+            let moved = r
+                .samples
+                .iter()
+                .map(|s| {
+                    (0..3)
+                        .map(|i| (s.target[i] - first[i]).powi(2))
+                        .sum::<f64>()
+                        .sqrt()
+                })
+                .fold(0.0, f64::max);
+            if tr.contains("hold") {
+                assert_eq!(moved, 0.0);
+            } else {
+                assert!(moved > 0.02, "{tr}: the target moved {moved} m");
+            }
+        }
+    }
+}

@@ -21,6 +21,9 @@ fn bench(c: &mut Criterion) {
             let mut cfg = ControllerConfig::generic(&model);
             cfg.task.directions.truncate(dims);
             cfg.task.stiffness.truncate(dims);
+            if let Some(b) = cfg.task.damping.as_mut() {
+                b.truncate(dims);
+            }
             cfg.projector.weighting = WeightingSpec::Name(w.parse().unwrap());
             let mut ctl = cfg.build(&model).unwrap();
             let mut k = 0;

@@ -7,5 +7,8 @@ pub fn config(model: &rbd::Model, dims: usize) -> ControllerConfig {
     let mut c = ControllerConfig::generic(model);
     c.task.directions.truncate(dims);
     c.task.stiffness.truncate(dims);
+    if let Some(b) = c.task.damping.as_mut() {
+        b.truncate(dims);
+    }
     c
 }

@@ -4,9 +4,10 @@
 use crate::run::progress_bar;
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand};
-use hermus2021::figures::{self, Bar, BarPanel, Group, Panel};
-use hermus2021::study::{self, Study};
-use std::path::PathBuf;
+use hermus2021::study::Crank;
+use std::path::{Path, PathBuf};
+use study::trials::Trials;
+use study::{analysis, Experiment, Study};
 
 /// Options of `study`.
 #[derive(Args, Debug)]
@@ -14,7 +15,8 @@ use std::path::PathBuf;
 pub struct StudyArgs {
     #[command(subcommand)]
     command: Option<StudyCommand>,
-    /// The study file (TOML; see the `hermus2021::study` docs for its keys).
+    /// The study file (TOML: a `[trial]` base for any arm, see `study::grid`; a `[condition]`
+    /// base for the paper's crank trial, see `hermus2021::study`).
     file: Option<PathBuf>,
     /// Output directory.
     #[arg(long, default_value = "out/study")]
@@ -58,10 +60,11 @@ fn parse_shard(s: &str) -> Result<(usize, usize)> {
     Ok((i, n))
 }
 
-/// Runs `study`.
+/// Runs `study`: a file with a `[condition]` base studies the paper's crank trial, one with a
+/// `[trial]` base the general trial of any arm.
 pub fn run(a: &StudyArgs) -> Result<()> {
     if let Some(StudyCommand::Merge { shards, out }) = &a.command {
-        let n = study::merge(shards, out).map_err(anyhow::Error::msg)?;
+        let n = study::table::merge(shards, out).map_err(anyhow::Error::msg)?;
         println!(
             "merged {n} trials from {} shards into {}/study.csv",
             shards.len(),
@@ -74,8 +77,19 @@ pub fn run(a: &StudyArgs) -> Result<()> {
     };
     let text =
         std::fs::read_to_string(file).with_context(|| format!("cannot read {}", file.display()))?;
-    let s = Study::from_toml(&text).map_err(|e| anyhow::anyhow!("{}: {e}", file.display()))?;
-    let mut points = s.points().map_err(anyhow::Error::msg)?;
+    let table: toml::Table =
+        toml::from_str(&text).with_context(|| format!("in {}", file.display()))?;
+    if table.contains_key("condition") {
+        run_with(a, file, &text, &Crank::default())
+    } else {
+        let dir = file.parent().unwrap_or(Path::new(".")).to_path_buf();
+        run_with(a, file, &text, &Trials { dir })
+    }
+}
+
+fn run_with<E: Experiment>(a: &StudyArgs, file: &Path, text: &str, e: &E) -> Result<()> {
+    let s = Study::from_toml(text, e).map_err(|x| anyhow::anyhow!("{}: {x}", file.display()))?;
+    let mut points = s.points(e).map_err(anyhow::Error::msg)?;
     if a.list {
         println!("trial,replicate,{}", s.factors.join(","));
         for p in &points {
@@ -92,126 +106,54 @@ pub fn run(a: &StudyArgs) -> Result<()> {
         .with_context(|| format!("--out: cannot create {}", a.out.display()))?;
     let pb = progress_bar(points.len() as u64, "study");
     let start = std::time::Instant::now();
-    let runs = study::run(&points, &|| pb.inc(1));
+    let outcomes = e.run(points.iter().map(|p| p.config.clone()).collect(), &|| {
+        pb.inc(1)
+    });
     pb.finish_and_clear();
-    let header = study::header(&s.factors);
-    study::write_csv(
+    let header = study::table::header(e, &s.factors);
+    study::table::write_csv(
         &a.out.join("study.csv"),
         &header,
-        &study::rows(&points, &runs),
+        &study::table::rows(e, &points, &outcomes),
     )
     .map_err(anyhow::Error::msg)?;
-    let anova = if a.shard.is_none() {
-        study::anova(&s, &points, &runs)
+    // A shard is a slice: its ANOVA and plots would describe part of the grid.
+    let whole = a.shard.is_none();
+    let anova = if whole {
+        analysis::anova(&s, e, &points, &outcomes)
     } else {
         None
     };
-    let json = serde_json::json!({
-        "factors": s.factors,
-        "replicates": s.file.replicates,
-        "trials": points.iter().zip(&runs).map(|(p, r)| serde_json::json!({
-            "trial": p.index, "replicate": p.replicate, "levels": p.levels,
-            "summary": r.summary, "error": r.error,
-        })).collect::<Vec<_>>(),
-        "anova": anova.as_ref().map(|x| match x { Ok(t) => serde_json::json!({"factors": s.file.anova, "table": t}), Err(e) => serde_json::json!({"error": e}) }),
-    });
+    let json = analysis::json(&s, e, &points, &outcomes, anova.as_ref());
     std::fs::write(
         a.out.join("study.json"),
         serde_json::to_string_pretty(&json)?,
     )?;
-    if a.shard.is_none() {
-        plots(&a.out, &s, &points, &runs).map_err(anyhow::Error::msg)?;
+    if whole {
+        analysis::plots(&a.out, &s, e, &points, &outcomes).map_err(anyhow::Error::msg)?;
     }
-    let failed = runs.iter().filter(|r| r.error.is_some()).count();
+    let failed = outcomes.iter().filter(|o| e.failed(o)).count();
     println!(
         "{} of {total} trials in {:.1} s ({failed} failed); wrote {}/study.csv and study.json",
         points.len(),
         start.elapsed().as_secs_f64(),
         a.out.display()
     );
-    if let Some(Ok(t)) = &anova {
-        for (name, x) in [
-            (&s.file.anova[0], t.a),
-            (&s.file.anova[1], t.b),
-            (&"interaction".to_string(), t.interaction),
-        ] {
-            println!(
-                "ANOVA {name}: F({}, {}) = {:.2}, p = {:.2e}, partial η² = {:.3}",
-                x.df, x.df_error, x.f, x.p, x.partial_eta_squared
-            );
-        }
-    } else if let Some(Err(e)) = &anova {
-        eprintln!("no ANOVA: {e}");
-    }
-    Ok(())
-}
-
-/// One figure per factor: the mean RMSE at each level, position and force apart.
-fn plots(
-    dir: &std::path::Path,
-    s: &Study,
-    points: &[study::Point],
-    runs: &[hermus2021::sweep::Run],
-) -> Result<(), String> {
-    for (fi, factor) in s.factors.iter().enumerate() {
-        let mut panels = Vec::new();
-        for (measure, unit, k) in [
-            (hermus2021::crank::Measure::PositionM, "mm", 1e3),
-            (hermus2021::crank::Measure::ForceN, "N", 1.0),
-        ] {
-            let groups: Vec<Group> = s.levels[fi]
-                .iter()
-                .map(|lv| {
-                    let level = match lv {
-                        toml::Value::String(x) => x.clone(),
-                        other => other.to_string(),
-                    };
-                    let v: Vec<f64> = points
-                        .iter()
-                        .zip(runs)
-                        .filter(|(p, _)| p.levels[fi] == level)
-                        .filter_map(|(_, r)| r.summary.as_ref())
-                        .filter(|x| x.measure == measure)
-                        .map(|x| x.rmse_mean * k)
-                        .collect();
-                    let m = v.iter().sum::<f64>() / v.len().max(1) as f64;
-                    Group {
-                        label: level.clone(),
-                        bars: vec![Bar {
-                            label: format!("mean RMSE [{unit}]"),
-                            value: if v.is_empty() { f64::NAN } else { m },
-                            err: 0.0,
-                            mark: None,
-                            color: 1,
-                        }],
-                    }
-                })
-                .collect();
-            if groups.iter().any(|g| g.bars[0].value.is_finite()) {
-                panels.push(Panel::Bars(BarPanel {
-                    title: format!(
-                        "{} trials",
-                        if k == 1.0 {
-                            "constrained"
-                        } else {
-                            "unconstrained"
-                        }
-                    ),
-                    y_label: format!("RMSE [{unit}]"),
-                    groups,
-                }));
+    match &anova {
+        Some(Ok((m, t))) => {
+            for (name, x) in [
+                (&s.anova[0], t.a),
+                (&s.anova[1], t.b),
+                (&"interaction".to_string(), t.interaction),
+            ] {
+                println!(
+                    "ANOVA of {m}, {name}: F({}, {}) = {:.2}, p = {:.2e}, partial η² = {:.3}",
+                    x.df, x.df_error, x.f, x.p, x.partial_eta_squared
+                );
             }
         }
-        if !panels.is_empty() {
-            let cols = panels.len();
-            figures::save(
-                dir,
-                &format!("study_{}", factor.replace('.', "_")),
-                &format!("Mean RMSE against {factor}"),
-                &panels,
-                cols,
-            )?;
-        }
+        Some(Err(x)) => eprintln!("no ANOVA: {x}"),
+        None => {}
     }
     Ok(())
 }

@@ -22,7 +22,7 @@ fn a_grid_runs_in_shards_that_merge_into_exactly_one_run() {
     assert!(ok, "{err}");
     assert!(out.contains("12 of 12 trials"), "{out}");
     assert!(
-        err.contains("mix position"),
+        err.contains("no measure every trial has"),
         "no ANOVA over mixed measures: {err}"
     );
     let mut r = csv::ReaderBuilder::new()
@@ -157,4 +157,103 @@ fn bad_study_files_are_refused_naming_the_problem() {
     }
     let (ok, _, err) = run(&["study", FILE, "--shard", "3/3"]);
     assert!(!ok && err.contains("--shard"), "{err}");
+}
+
+const PANDA_STUDY: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../../examples/studies/panda-weighting.toml"
+);
+
+/// `study FILE --out DIR [extra]`, its stdout.
+fn study(file: &str, out: &std::path::Path, extra: &[&str]) -> String {
+    let mut a = vec!["study", file, "--out", out.to_str().unwrap()];
+    a.extend_from_slice(extra);
+    let (ok, stdout, err) = run(&a);
+    assert!(ok, "{err}");
+    stdout
+}
+
+#[test]
+fn a_study_of_general_trials_on_a_urdf_arm_shards_merges_and_equals_run() {
+    let one = tmp("panda-one");
+    let out = study(PANDA_STUDY, &one, &[]);
+    assert!(
+        out.contains("12 of 12 trials") && out.contains("ANOVA of task_rmse_mm"),
+        "{out}"
+    );
+    let mut r = csv::Reader::from_path(one.join("study.csv")).unwrap();
+    let head = r.headers().unwrap().clone();
+    assert_eq!(&head[2], "controller.projector.weighting");
+    assert!(head.iter().any(|h| h == "conflict_energy_j"));
+    let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
+    assert_eq!(rows.len(), 12, "one row per trial");
+    assert!(one.join("study_environment_kind.png").exists());
+    let names: Vec<String> = (0..3)
+        .map(|i| {
+            let d = tmp(&format!("panda-shard{i}"));
+            study(PANDA_STUDY, &d, &["--shard", &format!("{i}/3")]);
+            d.to_str().unwrap().to_string()
+        })
+        .collect();
+    let merged = tmp("panda-merged");
+    let mut a = vec!["study", "merge", "--out", merged.to_str().unwrap()];
+    a.extend(names.iter().map(String::as_str));
+    let (ok, _, err) = run(&a);
+    assert!(ok, "{err}");
+    assert_eq!(
+        std::fs::read(merged.join("study.csv")).unwrap(),
+        std::fs::read(one.join("study.csv")).unwrap(),
+        "byte for byte"
+    );
+    // Trial 0 (W = 0, free, ideal) is `run` of the same configuration.
+    let cfg = one.join("trial0.toml");
+    let urdf = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/panda/panda.urdf"
+    );
+    std::fs::write(
+        &cfg,
+        format!("duration = 3.0\n[robot]\nmodel = \"{urdf}\"\nhome_deg = [0.0, -45.0, 0.0, -135.0, 0.0, 90.0, 45.0]\n[environment]\nkind = \"free\"\n[plant]\nkind = \"ideal\"\n"),
+    )
+    .unwrap();
+    let (ok, stdout, err) = run(&[
+        "run",
+        "--json",
+        "--config",
+        cfg.to_str().unwrap(),
+        "--weighting",
+        "0",
+        "--out",
+        one.join("run").to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    assert_eq!(&rows[0][2], "0");
+    assert_eq!(&rows[0][3], "free");
+    assert_eq!(&rows[0][4], "ideal");
+    let got: f64 = rows[0][6].parse().unwrap();
+    assert_eq!(got, v["task_rmse_m"].as_f64().unwrap() * 1e3, "bit for bit");
+}
+
+#[test]
+fn the_reproduction_is_one_study_file() {
+    // The grid reproduce runs is studies/hermus2021.toml: 60 conditions × (1 ideal + 2
+    // hardware repetitions), the ideal plant's second repetition left out (deterministic).
+    let (ok, out, err) = run(&[
+        "study",
+        concat!(env!("CARGO_MANIFEST_DIR"), "/../../studies/hermus2021.toml"),
+        "--list",
+    ]);
+    assert!(ok, "{err}");
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines.len(), 1 + 180, "{}", lines[0]);
+    assert_eq!(lines.iter().filter(|l| l.contains(",ideal,")).count(), 60);
+    assert_eq!(
+        hermus2021::study::REPRODUCTION,
+        std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../studies/hermus2021.toml"
+        ))
+        .unwrap()
+    );
 }

@@ -7,13 +7,13 @@ use crate::crank::Weighting::{
     Damping as WB, Identity as WI, Mass as WM, Stiffness as WK, Zero as W0,
 };
 use crate::crank::{ControllerKind, Nullspace};
-use crate::figures::{self, Bar, BarPanel, Group, Line, LinePanel, Panel};
 use crate::statistics::{constraint_name, gap_test_name, weighting_test_name, PlantStats};
-use crate::stats::stars;
 use crate::sweep::{Run, CONTROLLERS, NULLSPACES, WEIGHTINGS};
 use crate::table::Table;
 use sim::PlantKind;
 use std::path::Path;
+use study::figures::{self, Bar, BarPanel, Group, Line, LinePanel, Panel};
+use study::stats::stars;
 
 /// (file stem without the plant, the paper's figure, what it shows).
 pub const FIGURES: [(&str, &str, &str); 7] = [

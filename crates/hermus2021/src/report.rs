@@ -13,11 +13,11 @@ use crate::sensitivity::Row;
 use crate::statistics::{
     constraint_name, implied_spread, within_spread, Design, PlantStats, PAPER_F_GAP,
 };
-use crate::stats::stars;
 use crate::sweep::{SweepConfig, CONTROLLERS, NULLSPACES, WEIGHTINGS};
 use crate::table::Table;
 use sim::PlantKind;
 use std::fmt::Write as _;
+use study::stats::stars;
 
 /// Everything the report shows.
 pub struct ReportInput<'a> {

@@ -12,11 +12,13 @@ use crate::paper_figures;
 use crate::report::{report, ReportInput};
 use crate::sensitivity;
 use crate::statistics::{analyse, Design, PlantStats};
-use crate::sweep::{run_sweep, Run, SweepConfig};
+use crate::study::{Crank, REPRODUCTION};
+use crate::sweep::{Run, SweepConfig, CONTROLLERS, NULLSPACES, WEIGHTINGS};
 use crate::table::Table;
 use serde::Serialize;
 use sim::PlantKind;
 use std::path::PathBuf;
+use study::{Experiment, Study};
 
 /// Options of a reproduction.
 #[derive(Clone)]
@@ -53,15 +55,62 @@ struct PlantJson<'a> {
     statistics: Vec<&'a PlantStats>,
 }
 
+/// The reproduction's trials: the grid of `studies/hermus2021.toml` ([`REPRODUCTION`]) with
+/// the sweep's plants as the levels of `condition.plant`, its replicates and its seed, built as
+/// the sweep builds them; in the sweep's order (plant, replicate, constrained, controller,
+/// nullspace, weighting).
+pub fn trials(sweep: &SweepConfig, tick: &(dyn Fn() + Sync)) -> Result<Vec<Run>, String> {
+    let crank = Crank {
+        sweep: sweep.clone(),
+    };
+    let mut s = Study::from_toml(REPRODUCTION, &crank)
+        .map_err(|e| format!("studies/hermus2021.toml: {e}"))?;
+    s.replicates = sweep.replicates.max(1);
+    let plant = s
+        .factors
+        .iter()
+        .position(|f| f == "condition.plant")
+        .ok_or("studies/hermus2021.toml: no condition.plant factor")?;
+    s.levels[plant] = sweep
+        .plants
+        .iter()
+        .map(|p| toml::Value::String(p.name().into()))
+        .collect();
+    s.set.push((
+        "condition.seed".into(),
+        toml::Value::Integer(sweep.seed as i64),
+    ));
+    let points = s.points(&crank)?;
+    let mut runs = crank.run(points.into_iter().map(|p| p.config).collect(), tick);
+    runs.sort_by_key(|r| {
+        let c = &r.condition;
+        (
+            at(&sweep.plants, c.plant),
+            c.replicate,
+            c.constrained,
+            at(&CONTROLLERS, c.controller),
+            at(&NULLSPACES, c.nullspace),
+            at(&WEIGHTINGS, c.weighting),
+        )
+    });
+    Ok(runs)
+}
+
+/// The index of `x` in `v` (sorting key).
+fn at<T: PartialEq>(v: &[T], x: T) -> usize {
+    v.iter().position(|y| *y == x).unwrap_or(usize::MAX)
+}
+
 /// Runs everything and writes it to `opts.out`. `tick` is called per finished trial.
 pub fn reproduce(opts: &Options, tick: &(dyn Fn() + Sync)) -> Result<Outcome, String> {
     let start = std::time::Instant::now();
     std::fs::create_dir_all(&opts.out)
         .map_err(|e| format!("cannot create {}: {e}", opts.out.display()))?;
     let (runs, planar) = rayon::join(
-        || run_sweep(&opts.sweep, tick),
+        || trials(&opts.sweep, tick),
         || appendix_b::run(opts.planar_q0_deg),
     );
+    let runs = runs?;
     let th = &opts.thresholds;
 
     let table = |p: PlantKind| {

@@ -6,10 +6,10 @@ use crate::crank::Weighting::{
     Damping as WB, Identity as WI, Mass as WM, Stiffness as WK, Zero as W0,
 };
 use crate::crank::{ControllerKind, Nullspace, Weighting};
-use crate::stats::{one_sample_t, two_sample_t, two_way_anova, TTest, TwoWayAnova};
 use crate::sweep::{CONTROLLERS, NULLSPACES};
 use crate::table::Table;
 use serde::Serialize;
+use study::stats::{one_sample_t, two_sample_t, two_way_anova, TTest, TwoWayAnova};
 
 /// "constrained" or "unconstrained".
 pub fn constraint_name(c: bool) -> &'static str {

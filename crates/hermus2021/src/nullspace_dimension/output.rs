@@ -5,8 +5,8 @@ use super::{
     mean, stats, threshold_dimension, threshold_dimension_by, Method, Row, FRANKA_LAMBDA, SMALL_M,
     SMALL_N,
 };
-use crate::figures::{self, Line, LinePanel, Panel};
 use std::path::Path;
+use study::figures::{self, Line, LinePanel, Panel};
 
 /// `nullspace.csv`, the figure and `nullspace.md` into `dir`.
 pub fn write(dir: &Path, rows: &[Row], command: &str) -> Result<(), String> {

@@ -326,24 +326,29 @@ impl TrialConfig {
         let text = std::fs::read_to_string(path)
             .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
         let mut cfg = Self::from_toml(&text).map_err(|e| format!("in {}: {e}", path.display()))?;
-        let dir = path.parent().unwrap_or(std::path::Path::new("."));
+        cfg.resolve_paths(path.parent().unwrap_or(std::path::Path::new(".")));
+        Ok(cfg)
+    }
+
+    /// Finds a URDF or waypoint file named relative to `dir` there, unless it exists relative
+    /// to the working directory.
+    pub fn resolve_paths(&mut self, dir: &std::path::Path) {
         let beside = |f: &mut String| {
             let p = std::path::Path::new(f.as_str());
             if p.is_relative() && !p.exists() && dir.join(p).exists() {
                 *f = dir.join(p).to_string_lossy().into_owned();
             }
         };
-        if rbd::builtin::by_name(&cfg.robot.model, 0.0).is_none() {
-            beside(&mut cfg.robot.model);
+        if rbd::builtin::by_name(&self.robot.model, 0.0).is_none() {
+            beside(&mut self.robot.model);
         }
-        if let Some(f) = cfg
+        if let Some(f) = self
             .controller
             .as_mut()
             .and_then(|c| c.trajectory.file.as_mut())
         {
             beside(f);
         }
-        Ok(cfg)
     }
 
     /// The plant kind (`plant.kind`, default ideal).

@@ -1,7 +1,7 @@
 //! The statistics against statsmodels and scipy (fixtures/stats/reference.json).
 
-use hermus2021::stats::*;
 use serde_json::Value;
+use study::stats::*;
 
 fn f(v: &Value) -> f64 {
     v.as_f64().unwrap()

@@ -1,0 +1,56 @@
+//! # study — declared studies of trials
+//!
+//! A study file names a base configuration, fixed changes and factors by config path
+//! ([`Study`]); the grid runs in parallel (or one deterministic shard of it, for a cluster),
+//! and writes a tidy table with units in its column names ([`table`]), its two-way ANOVA and
+//! one plot per factor and measure ([`analysis`]). What a trial is comes from an
+//! [`Experiment`]: [`trials::Trials`] runs the general trials of `sim` on any arm; an
+//! application (the paper's crank experiment) implements its own. Also here: the statistics
+//! ([`stats`]) and the figure toolkit ([`figures`]) they use.
+
+pub mod analysis;
+pub mod figures;
+pub mod grid;
+pub mod stats;
+pub mod table;
+pub mod trials;
+
+pub use grid::{set_path, shard, text, Point, Study, MAX_TRIALS};
+
+/// What a trial of a study is: how a grid point becomes a configuration, how configurations
+/// run, and what of their outcomes goes into the table.
+pub trait Experiment: Sync {
+    /// A trial's configuration.
+    type Config: Clone + Send + Sync;
+    /// A trial's outcome.
+    type Outcome: Send;
+
+    /// The study file's section holding the base configuration.
+    fn section(&self) -> &'static str;
+    /// The configuration of a grid point: the base, then `settings` (path, value) in order,
+    /// repetition `replicate`; errors name the path.
+    fn config(
+        &self,
+        base: &toml::Value,
+        settings: &[(&str, &toml::Value)],
+        replicate: u32,
+    ) -> Result<Self::Config, String>;
+    /// Whether repetitions of `config` can differ (false for a deterministic plant: the grid
+    /// then runs only its first).
+    fn varies(&self, config: &Self::Config) -> bool;
+    /// Runs the configurations (in parallel), outcomes in the order given; `tick` once per
+    /// finished trial, from any thread.
+    fn run(&self, configs: Vec<Self::Config>, tick: &(dyn Fn() + Sync)) -> Vec<Self::Outcome>;
+    /// The table's measure columns, units in the names.
+    fn columns(&self) -> Vec<String>;
+    /// An outcome's rows of those columns, as text ("" where a measure does not apply).
+    fn rows(&self, outcome: &Self::Outcome) -> Vec<Vec<String>>;
+    /// An outcome's trial-level values by column name (for the ANOVA and the plots).
+    fn values(&self, outcome: &Self::Outcome) -> Vec<(String, f64)>;
+    /// An outcome for `study.json`: its summary and error.
+    fn json(&self, outcome: &Self::Outcome) -> serde_json::Value;
+    /// Whether the trial failed.
+    fn failed(&self, outcome: &Self::Outcome) -> bool;
+    /// The measures the ANOVA takes when the file names none: the first every trial has.
+    fn default_measures(&self) -> Vec<String>;
+}

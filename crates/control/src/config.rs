@@ -29,7 +29,7 @@ pub struct ControllerConfig {
     /// Limits.
     #[serde(default)]
     pub limits: LimitsConfig,
-    /// The crank trajectory of the target.
+    /// The target's trajectory.
     #[serde(default)]
     pub trajectory: TrajectoryConfig,
 }

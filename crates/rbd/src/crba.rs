@@ -25,13 +25,17 @@ pub fn crba_from_kinematics<'d>(model: &Model, data: &'d mut Data) -> &'d DMatri
     let m = data.mass_matrix.as_mut_slice();
     for i in 0..n {
         let f = data.composite[i].apply(&data.motion_subspace[i]);
-        m[i * n + i] = data.motion_subspace[i].dot(&f) + model.armature[i];
-        let mut k = model.joints[i].parent;
-        while let Some(j) = k {
-            let mij = data.motion_subspace[j].dot(&f);
+        let f = [f.lin.x, f.lin.y, f.lin.z, f.ang.x, f.ang.y, f.ang.z];
+        let dot = |s: &Motion| {
+            (s.lin.x * f[0] + s.ang.x * f[3])
+                + (s.lin.y * f[1] + s.ang.y * f[4])
+                + (s.lin.z * f[2] + s.ang.z * f[5])
+        };
+        m[i * n + i] = dot(&data.motion_subspace[i]) + model.armature[i];
+        for &j in &data.support[data.support_start[i]..data.support_start[i + 1]] {
+            let mij = dot(&data.motion_subspace[j]);
             m[j * n + i] = mij;
             m[i * n + j] = mij;
-            k = model.joints[j].parent;
         }
     }
     &data.mass_matrix
@@ -39,13 +43,17 @@ pub fn crba_from_kinematics<'d>(model: &Model, data: &'d mut Data) -> &'d DMatri
 
 fn composite_inertias(model: &Model, data: &mut Data) {
     for i in 0..model.nv() {
-        data.inertia[i] = SpatialInertia::from_body(&model.inertias[i], &data.body_poses[i]);
-        data.composite[i] = data.inertia[i];
+        // Both stores from registers: copying `inertia[i]` right after storing it stalls on
+        // store-to-load forwarding (a third of CRBA's time before).
+        let body = SpatialInertia::from_body(&model.inertias[i], &data.body_poses[i]);
+        data.inertia[i] = body;
+        data.composite[i] = body;
     }
     for i in (0..model.nv()).rev() {
         if let Some(p) = model.joints[i].parent {
-            let ci = data.composite[i];
-            data.composite[p].add_assign(&ci);
+            // p < i (parents come first): split to borrow both without a copy.
+            let (head, tail) = data.composite.split_at_mut(i);
+            head[p].add_assign(&tail[0]);
         }
     }
 }

@@ -24,6 +24,11 @@ pub struct Data {
     pub inertia: Vec<SpatialInertia>,
     /// Composite inertias Iᶜᵢ (CRBA).
     pub composite: Vec<SpatialInertia>,
+    /// The joints supporting each joint (its ancestors, nearest first), flattened: those of
+    /// joint i are `support[support_start[i]..support_start[i + 1]]`. A flat list read in order
+    /// instead of chasing parent links (a dependent load per step) in CRBA's O(n²) loop.
+    pub(crate) support: Vec<usize>,
+    pub(crate) support_start: Vec<usize>,
     /// Articulated-body inertias Iᴬᵢ (ABA).
     pub articulated: Vec<Matrix6<f64>>,
     /// Articulated bias forces pᴬᵢ (ABA).
@@ -74,7 +79,19 @@ impl Data {
         let n = model.nv();
         let nf = model.frames.len();
         let (subtree_end, depth_first) = crate::minv::subtrees(model);
+        let mut support = Vec::new();
+        let mut support_start = vec![0];
+        for i in 0..n {
+            let mut k = model.joints[i].parent;
+            while let Some(j) = k {
+                support.push(j);
+                k = model.joints[j].parent;
+            }
+            support_start.push(support.len());
+        }
         Self {
+            support,
+            support_start,
             body_poses: vec![Pose::identity(); n],
             frame_poses: vec![Pose::identity(); nf],
             motion_subspace: vec![Motion::zeros(); n],

@@ -51,9 +51,9 @@ pub fn minv_articulated(model: &Model, data: &mut Data) -> Option<()> {
         // uᵢⱼ / Dᵢ for j in the subtree, kept in row i of M⁻¹ until the forward pass; Pᵢ[:, i]
         // is zero (no descendant feels τᵢ), the other columns were set by the children.
         minv[i * n + i] = inv_d;
-        for j in i + 1..end[i] {
-            let p = &pf[stride * i + 6 * j..stride * i + 6 * j + 6];
-            let sp: f64 = s.iter().zip(p).map(|(a, b)| a * b).sum();
+        let own = pf[stride * i + 6 * (i + 1)..stride * i + 6 * end[i]].chunks_exact(6);
+        for (j, p) in (i + 1..end[i]).zip(own) {
+            let sp = s[0] * p[0] + s[1] * p[1] + s[2] * p[2] + s[3] * p[3] + s[4] * p[4] + s[5] * p[5];
             minv[j * n + i] = -sp * inv_d;
         }
         if let Some(par) = model.joints[i].parent {
@@ -73,10 +73,12 @@ pub fn minv_articulated(model: &Model, data: &mut Data) -> Option<()> {
             for r in 0..6 {
                 parent[6 * i + r] = u[r] * k;
             }
-            for j in i + 1..end[i] {
+            let rows = parent[6 * (i + 1)..6 * end[i]].chunks_exact_mut(6);
+            let from = child[6 * (i + 1)..6 * end[i]].chunks_exact(6);
+            for ((j, out), c) in (i + 1..end[i]).zip(rows).zip(from) {
                 let k = minv[j * n + i];
                 for r in 0..6 {
-                    parent[6 * j + r] = child[6 * j + r] + u[r] * k;
+                    out[r] = c[r] + u[r] * k;
                 }
             }
         }
@@ -85,24 +87,37 @@ pub fn minv_articulated(model: &Model, data: &mut Data) -> Option<()> {
         let s = data.motion_subspace[i].to_vector();
         let u = data.u_force[i].to_vector();
         let inv_d = data.d[i];
-        let parent = model.joints[i].parent;
         let (lo, hi) = af.split_at_mut(stride * i);
-        let a_i = &mut hi[..stride];
-        for j in i..n {
-            let own = if j < end[i] { minv[j * n + i] } else { 0.0 };
-            let (x, ap) = match parent {
-                Some(p) => {
-                    let ap = &lo[stride * p + 6 * j..stride * p + 6 * j + 6];
-                    let ua: f64 = u.iter().zip(ap).map(|(a, b)| a * b).sum();
-                    (own - ua * inv_d, Some(ap))
+        // Columns j ≥ i of Aᵢ, zipped with the parent's: no bounds checks, no branch per j.
+        let a_i = hi[6 * i..stride].chunks_exact_mut(6);
+        match model.joints[i].parent {
+            Some(p) => {
+                let a_p = lo[stride * p + 6 * i..stride * p + stride].chunks_exact(6);
+                for ((j, out), ap) in (i..n).zip(a_i).zip(a_p) {
+                    let own = if j < end[i] { minv[j * n + i] } else { 0.0 };
+                    let ua = u[0] * ap[0]
+                        + u[1] * ap[1]
+                        + u[2] * ap[2]
+                        + u[3] * ap[3]
+                        + u[4] * ap[4]
+                        + u[5] * ap[5];
+                    let x = own - ua * inv_d;
+                    minv[j * n + i] = x;
+                    minv[i * n + j] = x;
+                    for r in 0..6 {
+                        out[r] = ap[r] + s[r] * x;
+                    }
                 }
-                None => (own, None),
-            };
-            minv[j * n + i] = x;
-            minv[i * n + j] = x;
-            let out = &mut a_i[6 * j..6 * j + 6];
-            for r in 0..6 {
-                out[r] = ap.map_or(0.0, |a| a[r]) + s[r] * x;
+            }
+            None => {
+                for (j, out) in (i..n).zip(a_i) {
+                    let x = if j < end[i] { minv[j * n + i] } else { 0.0 };
+                    minv[j * n + i] = x;
+                    minv[i * n + j] = x;
+                    for r in 0..6 {
+                        out[r] = s[r] * x;
+                    }
+                }
             }
         }
     }

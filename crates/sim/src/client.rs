@@ -5,10 +5,9 @@
 use nalgebra::DVector;
 use serde::{Deserialize, Serialize};
 
-/// What the robot-side client does with the measurements and the command, as the authors' own
-/// FRI client does on the real arm (explicit-robotics/Explicit-FRI,
-/// `Client_Applications/*/src/MyLBRClient.cpp`). Every option is off by default: the paper
-/// does not say its controller did any of this.
+/// What the robot-side client does with the measurements and the command, as a real client can
+/// (e.g. explicit-robotics/Explicit-FRI, `Client_Applications/*/src/MyLBRClient.cpp`, on a KUKA
+/// iiwa). Every option is off by default.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ClientConfig {

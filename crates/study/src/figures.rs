@@ -1,4 +1,4 @@
-//! The figures of the paper's Figs. 3–9, as SVG and PNG (plotters, with an embedded DejaVu Sans
+//! Line and bar figures as SVG and PNG (plotters, with an embedded DejaVu Sans
 //! so the PNGs need no system fonts).
 
 use plotters::coord::Shift;

@@ -1,4 +1,4 @@
-//! Statistics of the paper's analysis (§II-E): balanced two-way ANOVA with replication, and
+//! Statistics: balanced two-way ANOVA with replication (as Hermus et al. 2021, §II-E), and
 //! one- and two-sample t-tests (Student and Welch). No simulation here. Distributions: statrs.
 
 use serde::Serialize;

@@ -7,7 +7,7 @@
 //! - force error: the environment's force against what the task spring alone would give in
 //!   series with the environment, on the controlled translations: a spring to a point,
 //!   F = −k k_x /(k + k_x) (x₀ − a) per axis; a plane, f_n = k k_n /(k + k_n) max(0, (p − x₀)·n)
-//!   with k_n = Σ n_i² k_x,i; the constrained handle, the paper's f_n = k_x k_c /(k_x + k_c)
+//!   with k_n = Σ n_i² k_x,i; the constrained handle, f_n = k_x k_c /(k_x + k_c)
 //!   (r₀ − R);
 //! - the joint impedance's own error, RMS of |q − q_rest| [rad];
 //! - the conflict power P_conf = ẋᵀ Λ J M⁻¹ τ₂ of the joint level's (projected) torque through

@@ -37,6 +37,29 @@ fn bench(c: &mut Criterion) {
         }
     }
     g.finish();
+    // One step of the generic controller (6D task on the tip) on generated spatial chains.
+    let mut g = c.benchmark_group("chain_step");
+    for n in [7usize, 15, 30, 60] {
+        let model = rbd::load_urdf_str(&rbd::builtin::spatial_chain_urdf(n), "chain").unwrap();
+        let qs: Vec<DVector<f64>> = (0..32)
+            .map(|k| DVector::from_fn(n, |j, _| 0.3 + 0.01 * ((k * n + j) as f64).sin()))
+            .collect();
+        let qd = DVector::from_element(n, 0.05);
+        for w in ["I", "M"] {
+            let mut cfg = ControllerConfig::generic(&model);
+            cfg.projector.weighting = WeightingSpec::Name(w.parse().unwrap());
+            let mut ctl = cfg.build(&model).unwrap();
+            let mut k = 0;
+            g.bench_function(format!("W={w}/{n}"), |b| {
+                b.iter(|| {
+                    k = (k + 1) % 32;
+                    ctl.step(black_box(&qs[k]), &qd, k as f64 * 0.005).unwrap();
+                    black_box(ctl.command().tau[0]);
+                })
+            });
+        }
+    }
+    g.finish();
 }
 
 criterion_group! {

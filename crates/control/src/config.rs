@@ -6,19 +6,21 @@ use crate::impedance::{damping_from_ratio, JointImpedance, TaskImpedance};
 use crate::projector::{
     Projector, WeightingError, WeightingMatrix, DEFAULT_MIN_RECIPROCAL_CONDITION,
 };
+use crate::sizing;
 use crate::trajectory::{downward_orientation, Path, Trajectory};
 use nalgebra::{DMatrix, DVector, Vector3, Vector6};
 use rbd::{Data, Directions, Model, Pose, Reference};
 use serde::{Deserialize, Serialize};
-use std::f64::consts::PI;
 
 /// The full controller description.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ControllerConfig {
-    /// Task 1.
+    /// Task 1; left out: the directions the frame can move in, sized from the model.
+    #[serde(default)]
     pub task: TaskConfig,
-    /// Task 2.
+    /// Task 2; left out: sized from the model.
+    #[serde(default)]
     pub joint: JointConfig,
     /// Composition.
     #[serde(default)]
@@ -35,15 +37,19 @@ pub struct ControllerConfig {
 }
 
 /// Task 1: a task impedance on a frame.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TaskConfig {
     /// Frame name; default the tip of the model's longest chain ([`Model::tip_frame`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub frame: Option<String>,
-    /// Controlled directions, any of x, y, z, rx, ry, rz.
+    /// Controlled directions, any of x, y, z, rx, ry, rz; none given: every direction the
+    /// frame can move in at the rest pose (translation first, at most n).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub directions: Vec<String>,
-    /// Stiffness per direction [N/m or N·m/rad].
+    /// Stiffness per direction [N/m or N·m/rad]; none given: sized from the model
+    /// ([`crate::sizing`]), with its damping unless one is given.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub stiffness: Vec<f64>,
     /// Damping per direction [N·s/m or N·m·s/rad]; or give `damping_ratio`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -57,10 +63,12 @@ pub struct TaskConfig {
 }
 
 /// Task 2: the joint impedance.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct JointConfig {
-    /// K_q diagonal [N·m/rad].
+    /// K_q diagonal [N·m/rad]; none given: sized from the model ([`crate::sizing`]), with
+    /// its damping unless one is given.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub stiffness: Vec<f64>,
     /// B_q diagonal [N·m·s/rad]; or give `damping_ratio`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -583,25 +591,12 @@ pub(crate) fn bad(
     }
 }
 
-/// The fastest a generic joint spring may swing alone [rad/s] (10 Hz: a 200 Hz loop has 20
-/// samples per period).
-const JOINT_OMEGA_MAX: f64 = 2.0 * PI * 10.0;
-
 impl ControllerConfig {
-    /// A controller for any arm, sized from its model at its home configuration: Task 1 on the
-    /// tip of the longest chain ([`Model::tip_frame`]) in the directions the arm can move there
-    /// (translation first, at most n), Task 2 on every joint, each spring-damper sized to swing
-    /// at its own frequency with damping ratio ζ = 0.7 on the inertia it moves when it moves
-    /// alone: a_i = (J M⁻¹ Jᵀ)_ii for direction i, (M⁻¹)_jj for joint j, and
-    /// k = ω² / a, b = 2 ζ √(k a) / a, with ω = 2π · 5 Hz for the task and 2π · 0.5 Hz for the
-    /// joints — a joint spring at least 0.01 τ̄_j N·m/rad (τ̄_j its effort limit), so that a
-    /// light wrist is not left to drift, but never faster than 10 Hz; W = I; a 0.1 m, 13 s
-    /// circle through the rest position in the base x–y plane.
-    ///
-    /// Sizing by frequency on the mobility a (not by a fixed N/m, nor by the diagonal of Λ or
-    /// M, which overstate how light a coupled wrist is) bounds every closed-loop mode of the
-    /// task below 5√m Hz and its damping rate, so a 200 Hz loop stays stable on any arm. All
-    /// numbers are ours.
+    /// A controller for any arm, sized from its model at its home configuration
+    /// ([`crate::sizing`]): Task 1 on the tip of the longest chain ([`Model::tip_frame`]) in
+    /// the directions the arm can move there (translation first, at most n) at 5 Hz, Task 2 on
+    /// every joint at 0.5 Hz, ζ = 0.7; W = I; a 0.1 m, 13 s circle through the rest position in
+    /// the base x–y plane. The same as a config that leaves the gains out.
     pub fn generic(model: &Model) -> Self {
         Self::generic_at(model, model.tip_frame())
     }
@@ -613,47 +608,10 @@ impl ControllerConfig {
         let mut data = Data::new(model);
         rbd::forward_kinematics(model, &mut data, &home);
         rbd::frame_jacobian(model, &mut data, frame, Reference::Base);
-        let scale = data.jacobian.abs().max().max(1e-12);
-        let movable: Vec<usize> = (0..6)
-            .filter(|&r| data.jacobian.row(r).norm() > 1e-9 * scale)
-            .take(model.nv())
-            .collect();
+        let movable = sizing::movable_rows(&data.jacobian, model.nv());
         rbd::crba_from_kinematics(model, &mut data);
-        // 1 / (J M⁻¹ Jᵀ)_ii and 1 / (M⁻¹)_jj: the inertia each direction and each joint has
-        // when it moves alone and the rest of the arm follows freely; the fixed gains of an
-        // earlier version (500 N/m, 50 N·m/rad) where M is not positive definite (build
-        // reports it).
-        let minv = data.mass_matrix.clone().cholesky().map(|c| c.inverse());
-        let mobility = |row: &DVector<f64>| {
-            minv.as_ref()
-                .map(|m| row.dot(&(m * row)))
-                .filter(|x| x.is_finite() && *x > 0.0)
-        };
-        let (zeta, task_omega, joint_omega) = (0.7, 2.0 * PI * 5.0, 2.0 * PI * 0.5);
-        let (kx, bx): (Vec<f64>, Vec<f64>) = movable
-            .iter()
-            .map(|&r| match mobility(&data.jacobian.row(r).transpose()) {
-                Some(a) => (task_omega * task_omega / a, 2.0 * zeta * task_omega / a),
-                None if r < 3 => (500.0, 40.0),
-                None => (50.0, 4.0),
-            })
-            .unzip();
-        let effort = model.effort_limits();
-        let (kq, bq): (Vec<f64>, Vec<f64>) = (0..model.nv())
-            .map(|j| {
-                let a = mobility(&DVector::from_fn(model.nv(), |i, _| (i == j) as u8 as f64))
-                    .unwrap_or(1.0 / data.mass_matrix[(j, j)].max(1e-6));
-                let floor = if effort[j].is_finite() {
-                    0.01 * effort[j]
-                } else {
-                    0.0
-                };
-                let k = (joint_omega * joint_omega / a)
-                    .max(floor)
-                    .min(JOINT_OMEGA_MAX * JOINT_OMEGA_MAX / a);
-                (k, 2.0 * zeta * (k * a).sqrt() / a)
-            })
-            .unzip();
+        let (kx, bx) = sizing::task(&data.jacobian, &data.mass_matrix, &movable);
+        let (kq, bq) = sizing::joint(model, &data.mass_matrix);
         Self {
             task: TaskConfig {
                 frame: Some(model.frames[frame].name.clone()),
@@ -740,10 +698,6 @@ impl ControllerConfig {
             }
             rows.push(r);
         }
-        let directions = Directions::from_rows(&rows)
-            .ok_or_else(|| bad("task.directions", "[]", "at least one direction is needed"))?;
-        let m = rows.len();
-        let kx = positive("task.stiffness", &self.task.stiffness, m)?;
         let rest = match &self.joint.rest_deg {
             Some(v) => DVector::from_iterator(
                 n,
@@ -753,12 +707,42 @@ impl ControllerConfig {
             ),
             None => default_rest(model),
         };
-        let kq = positive("joint.stiffness", &self.joint.stiffness, n)?;
         let mut data = Data::new(model);
         rbd::forward_kinematics(model, &mut data, &rest);
         let pose_q0 = rbd::frame_jacobian(model, &mut data, frame, Reference::Base);
         rbd::crba_from_kinematics(model, &mut data);
         rbd::factor_mass_matrix(&mut data).map_err(|e| bad("model", &model.name, e.to_string()))?;
+        // Left out: the directions the frame can move in, gains sized from the model at the
+        // rest pose (crate::sizing).
+        if rows.is_empty() {
+            rows = sizing::movable_rows(&data.jacobian, n);
+        }
+        let directions = Directions::from_rows(&rows).ok_or_else(|| {
+            bad(
+                "task.directions",
+                "[]",
+                "the frame cannot move at the rest pose",
+            )
+        })?;
+        let m = rows.len();
+        let sized_task = self.task.stiffness.is_empty();
+        let (kx, sized_bx) = if sized_task {
+            sizing::task(&data.jacobian, &data.mass_matrix, &rows)
+        } else {
+            (
+                positive("task.stiffness", &self.task.stiffness, m)?,
+                Vec::new(),
+            )
+        };
+        let sized_joint = self.joint.stiffness.is_empty();
+        let (kq, sized_bq) = if sized_joint {
+            sizing::joint(model, &data.mass_matrix)
+        } else {
+            (
+                positive("joint.stiffness", &self.joint.stiffness, n)?,
+                Vec::new(),
+            )
+        };
         let bx = match (&self.task.damping, self.task.damping_ratio) {
             (Some(b), None) => non_negative("task.damping", b, m)?,
             (None, Some(z)) => {
@@ -775,11 +759,12 @@ impl ControllerConfig {
                     .map(|i| damping_from_ratio(kx[i], lam[(i, i)], z))
                     .collect()
             }
+            (None, None) if sized_task => sized_bx,
             _ => {
                 return Err(bad(
                     "task.damping",
                     "(missing or doubled)",
-                    "give exactly one of task.damping and task.damping_ratio",
+                    "give exactly one of task.damping and task.damping_ratio (or leave out the stiffness too, to size both from the model)",
                 ))
             }
         };
@@ -791,11 +776,12 @@ impl ControllerConfig {
                     .map(|j| damping_from_ratio(kq[j], data.mass_matrix[(j, j)], z))
                     .collect()
             }
+            (None, None) if sized_joint => sized_bq,
             _ => {
                 return Err(bad(
                     "joint.damping",
                     "(missing or doubled)",
-                    "give exactly one of joint.damping and joint.damping_ratio",
+                    "give exactly one of joint.damping and joint.damping_ratio (or leave out the stiffness too, to size both from the model)",
                 ))
             }
         };

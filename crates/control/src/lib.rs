@@ -13,6 +13,7 @@ mod conflict;
 mod controller;
 mod impedance;
 mod projector;
+pub mod sizing;
 mod stack;
 mod trajectory;
 

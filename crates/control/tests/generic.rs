@@ -59,3 +59,35 @@ fn generic_gains_follow_the_model() {
         c.joint.stiffness
     );
 }
+
+#[test]
+fn a_config_that_leaves_the_gains_out_is_the_generic_controller() {
+    let mut planar = rbd::builtin::planar3r();
+    planar.home = vec![0.3, 0.8, 0.6];
+    for model in [planar, rbd::builtin::iiwa7_explicit(0.06)] {
+        let n = model.nv();
+        let q = DVector::from_fn(n, |j, _| model.home[j] + 0.05 * (j as f64 + 1.0).sin());
+        let qd = DVector::from_fn(n, |j, _| 0.1 * (j as f64).cos());
+        let mut a = ControllerConfig::generic(&model).build(&model).unwrap();
+        let empty = ControllerConfig::from_toml("[projector]\nweighting = \"I\"\n").unwrap();
+        let mut b = empty.build(&model).unwrap();
+        a.step(&q, &qd, 0.7).unwrap();
+        b.step(&q, &qd, 0.7).unwrap();
+        assert_eq!(a.command().tau, b.command().tau, "{}", model.name);
+        // Only the joint gains left out: sized, the task's as given.
+        let mut c = ControllerConfig::generic(&model);
+        c.joint.stiffness.clear();
+        c.joint.damping = None;
+        let mut c = c.build(&model).unwrap();
+        c.step(&q, &qd, 0.7).unwrap();
+        assert_eq!(a.command().tau, c.command().tau, "{}", model.name);
+    }
+    // A stiffness without its damping is still an error that says what to do.
+    let mut c = ControllerConfig::generic(&rbd::builtin::planar3r());
+    c.joint.damping = None;
+    let e = c.build(&rbd::builtin::planar3r()).unwrap_err().to_string();
+    assert!(
+        e.contains("joint.damping") && e.contains("size both"),
+        "{e}"
+    );
+}

@@ -53,7 +53,8 @@ pub fn minv_articulated(model: &Model, data: &mut Data) -> Option<()> {
         minv[i * n + i] = inv_d;
         let own = pf[stride * i + 6 * (i + 1)..stride * i + 6 * end[i]].chunks_exact(6);
         for (j, p) in (i + 1..end[i]).zip(own) {
-            let sp = s[0] * p[0] + s[1] * p[1] + s[2] * p[2] + s[3] * p[3] + s[4] * p[4] + s[5] * p[5];
+            let sp =
+                s[0] * p[0] + s[1] * p[1] + s[2] * p[2] + s[3] * p[3] + s[4] * p[4] + s[5] * p[5];
             minv[j * n + i] = -sp * inv_d;
         }
         if let Some(par) = model.joints[i].parent {

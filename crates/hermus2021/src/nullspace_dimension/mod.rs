@@ -109,6 +109,9 @@ pub struct Row {
     /// RMSE of f_expected − f_n against the circular constraint over the revolution [N]
     /// (`None` for a task that does not control both x and y, or without an equilibrium path).
     pub force_rmse_n: Option<f64>,
+    /// The largest excursion of the free path beyond a joint limit [rad] (0: within the
+    /// limits throughout; a real arm would stop there). `None` without a path.
+    pub limit_excess_rad: Option<f64>,
 }
 
 /// The circular constraint of the forceful condition: radius [m] and normal stiffness [N/m],
@@ -345,22 +348,34 @@ pub fn run_case(case: &Case, seed: u64) -> Vec<Row> {
         } else {
             None
         };
-        let row = |task_rmse_m, task_peak_m, joint_rmse_rad, conflict_energy_j| Row {
-            family: case.family.clone(),
-            n: case.n,
-            task_dims: case.rows.len(),
-            nullspace_dim: case.n - case.rows.len(),
-            method: method.name(),
-            kq_scale: case.kq_scale,
-            pose: case.pose,
-            task_rmse_m,
-            task_peak_m,
-            joint_rmse_rad,
-            conflict_energy_j,
-            force_rmse_n,
-        };
+        let excess = path
+            .iter()
+            .flat_map(|(_, q)| {
+                arm.model
+                    .joints
+                    .iter()
+                    .zip(q.iter())
+                    .map(|(j, x)| (j.limits.lower - x).max(x - j.limits.upper).max(0.0))
+            })
+            .fold(0.0, f64::max);
+        let row =
+            |task_rmse_m, task_peak_m, joint_rmse_rad, conflict_energy_j, limit_excess_rad| Row {
+                family: case.family.clone(),
+                n: case.n,
+                task_dims: case.rows.len(),
+                nullspace_dim: case.n - case.rows.len(),
+                method: method.name(),
+                kq_scale: case.kq_scale,
+                pose: case.pose,
+                task_rmse_m,
+                task_peak_m,
+                joint_rmse_rad,
+                conflict_energy_j,
+                force_rmse_n,
+                limit_excess_rad,
+            };
         if !ok {
-            out.push(row(None, None, None, None));
+            out.push(row(None, None, None, None, None));
             continue;
         }
         let (mut e2, mut peak, mut j2, mut energy) = (0.0, 0.0f64, 0.0, 0.0);
@@ -389,6 +404,7 @@ pub fn run_case(case: &Case, seed: u64) -> Vec<Row> {
             Some(peak),
             Some((j2 / s).sqrt()),
             Some(energy),
+            Some(excess),
         ));
     }
     out

@@ -26,6 +26,7 @@ pub fn write(dir: &Path, rows: &[Row], command: &str) -> Result<(), String> {
         "joint_rmse_rad",
         "conflict_energy_j",
         "task_force_rmse_n",
+        "limit_excess_rad",
     ])
     .map_err(|e| e.to_string())?;
     let f = |x: Option<f64>, k: f64| x.map_or(String::new(), |v| (v * k).to_string());
@@ -43,6 +44,7 @@ pub fn write(dir: &Path, rows: &[Row], command: &str) -> Result<(), String> {
             f(r.joint_rmse_rad, 1.0),
             f(r.conflict_energy_j, 1.0),
             f(r.force_rmse_n, 1.0),
+            f(r.limit_excess_rad, 1.0),
         ])
         .map_err(|e| e.to_string())?;
     }
@@ -161,7 +163,7 @@ fn report(rows: &[Row], families: &[String], scales: &[f64], command: &str) -> S
     use std::fmt::Write as _;
     let mut s = String::new();
     let w = &mut s;
-    let _ = writeln!(w, "# The nullspace-dimension study\n\n- command: `{command}`\n- quasi-static (see `hermus2021::nullspace_dimension`): superposition, an exact projector (any W: quasi-statically W = I and W = M give the same path, their projected joint torque vanishes at equilibrium), and franka_ros's damped pseudo-inverse (λ = {FRANKA_LAMBDA}); a 0.1 m circle about the end-effector at each rest pose; planar chains of 1 m and 1 kg with Table IV's gains, the iiwa7 (Exp[licit] model) with Table II's; K_q scaled by {scales:?}.\n- failed paths (no static equilibrium found along the circle): {}\n", rows.iter().filter(|r| r.task_rmse_m.is_none()).count());
+    let _ = writeln!(w, "# The nullspace-dimension study\n\n- command: `{command}`\n- quasi-static (see `hermus2021::nullspace_dimension`): superposition, an exact projector (any W: quasi-statically W = I and W = M give the same path, their projected joint torque vanishes at equilibrium), and franka_ros's damped pseudo-inverse (λ = {FRANKA_LAMBDA}); a 0.1 m circle about the end-effector at each rest pose; planar chains of 1 m and 1 kg with Table IV's gains, the iiwa7 (Exp[licit] model) with Table II's; K_q scaled by {scales:?}.\n- failed paths (no static equilibrium found along the circle): {}\n- paths beyond a joint limit somewhere (`limit_excess_rad` > 0 in nullspace.csv; a real arm would stop there, the quasi-static path does not): {} of {} (iiwa7: {}), the largest by {:.2} rad\n", rows.iter().filter(|r| r.task_rmse_m.is_none()).count(), rows.iter().filter(|r| r.limit_excess_rad.is_some_and(|x| x > 0.0)).count(), rows.len(), rows.iter().filter(|r| r.family.starts_with("iiwa7") && r.limit_excess_rad.is_some_and(|x| x > 0.0)).count(), rows.iter().filter_map(|r| r.limit_excess_rad).fold(0.0, f64::max));
     let _ = writeln!(w, "## The answer\n\nThe smallest nullspace dimension from which on superposition's task RMSE (mean over the rest poses) stays below the paper's 1.5 mm:\n\n| family | {} |\n|---|{}", scales.iter().map(|k| format!("K_q × {k}")).collect::<Vec<_>>().join(" | "), "---|".repeat(scales.len()));
     for fam in families {
         let cells: Vec<String> = scales

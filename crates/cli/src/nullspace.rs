@@ -44,6 +44,9 @@ pub fn run(a: &NullspaceArgs) -> Result<()> {
         .collect::<Vec<_>>()
         .join(" ");
     write(&a.out, &rows, &command).map_err(anyhow::Error::msg)?;
+    let dynamic = hermus2021::nullspace_dimension::dynamic::run(&list, a.seed);
+    hermus2021::nullspace_dimension::dynamic::write(&a.out, &dynamic)
+        .map_err(anyhow::Error::msg)?;
     println!(
         "{} cases, {} paths in {:.1} s; wrote {}/nullspace.md, nullspace.csv and fig_nullspace_dimension.png",
         list.len(),

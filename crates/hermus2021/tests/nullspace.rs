@@ -112,3 +112,54 @@ fn conflict_power_is_invariant_to_task_units_and_zero_for_the_dynamically_consis
         - js.transpose() * (&js * js.transpose()).try_inverse().unwrap() * &js;
     assert!(conflict_power(&js, &mass, &(&n_i * &tau), &qd).abs() > 1e-6);
 }
+
+#[test]
+fn the_controllers_conflict_power_agrees_with_the_studys() {
+    // control::conflict_power (the trial's, on rbd's workspace) against the study's own
+    // dense computation, on a chain and a task of two rows.
+    let model = rbd::builtin::planar_chain(5, 1.0, 1.0);
+    let mut data = rbd::Data::new(&model);
+    let q = DVector::from_vec(vec![0.3, 0.5, -0.4, 0.7, 0.2]);
+    let qd = DVector::from_vec(vec![0.1, -0.2, 0.05, 0.3, -0.1]);
+    let tau = DVector::from_vec(vec![0.5, -0.3, 0.2, 0.1, -0.4]);
+    let tip = model.frame_id("tip").unwrap();
+    rbd::compute_frame_jacobian(&model, &mut data, &q, tip, rbd::Reference::Base);
+    let jac = data.jacobian.clone();
+    let js = DMatrix::from_fn(2, 5, |i, j| jac[(i, j)]);
+    let mass = rbd::crba(&model, &mut data, &q).clone();
+    rbd::factor_mass_matrix(&mut data).unwrap();
+    let dirs = rbd::Directions::from_rows(&[0, 1]).unwrap();
+    let a = control::conflict_power(&mut data, &jac, dirs, &qd, &tau).unwrap();
+    let b = conflict_power(&js, &mass, &tau, &qd);
+    assert!((a - b).abs() < 1e-12 * b.abs().max(1.0), "{a} vs {b}");
+}
+
+#[test]
+fn under_the_dynamics_projection_beats_superposition_on_the_iiwa7_and_w_m_does_no_conflict_work() {
+    let all = cases(&[3], 1, &[1.0], true);
+    let six: Vec<_> = all
+        .into_iter()
+        .filter(|c| c.family == "iiwa7" && (c.rows.len() == 6 || c.rows.len() == 3))
+        .collect();
+    let rows = hermus2021::nullspace_dimension::dynamic::run(&six, 1);
+    assert_eq!(rows.len(), 6);
+    for dims in [6, 3] {
+        let get = |w: &str| {
+            rows.iter()
+                .find(|r| r.task_dims == dims && r.weighting == w)
+                .unwrap()
+        };
+        let (s, i, m) = (get("0"), get("I"), get("M"));
+        for r in [s, i, m] {
+            assert!(r.error.is_none(), "{r:?}");
+        }
+        let (s, i, m) = (
+            s.task_rmse_m.unwrap(),
+            i.task_rmse_m.unwrap(),
+            m.task_rmse_m.unwrap(),
+        );
+        assert!(i < s && m < s, "{dims}D: 0 {s}, I {i}, M {m}");
+        assert!(get("M").conflict_energy_j.unwrap() < 1e-6);
+        assert!(get("0").conflict_energy_j.unwrap() > 1e-3);
+    }
+}

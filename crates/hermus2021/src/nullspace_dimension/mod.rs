@@ -21,6 +21,7 @@ use rayon::prelude::*;
 use rbd::{Directions, Model, Reference};
 use serde::Serialize;
 
+pub mod dynamic;
 mod output;
 pub use output::write;
 

@@ -3,6 +3,7 @@
 
 use crate::impedance::{JointImpedance, Target, TaskImpedance};
 use crate::projector::{Projector, ProjectorStatus};
+use crate::stack::Stack;
 use crate::trajectory::Trajectory;
 use nalgebra::{DMatrix, DVector, Vector6};
 use rbd::{Data, Model, Pose, Reference};
@@ -111,6 +112,10 @@ pub struct Controller {
     pub torque_limit: DVector<f64>,
     /// Optional torque-rate limit [N·m/s], applied between steps.
     pub torque_rate_limit: Option<f64>,
+    /// Task levels between Task 1 and the joint impedance, if any: then the torque is the
+    /// stack's, Task 1, these levels and the joint impedance each projected into the nullspace
+    /// of all levels above it (augmented, with the projector's W), see [`Stack`].
+    pub stack: Option<Stack>,
     command: Command,
     jt: DMatrix<f64>,
     last_t: Option<f64>,
@@ -140,6 +145,7 @@ impl Controller {
             gravity_compensation: true,
             friction: None,
             torque_rate_limit: None,
+            stack: None,
             command: Command {
                 tau: z(),
                 tau_task: z(),
@@ -219,7 +225,19 @@ impl Controller {
         cmd.pose = pose;
         cmd.target = target;
         self.joint.torque(q, qd, &mut cmd.tau_joint);
-        if self.projector.weighting != crate::WeightingMatrix::Superposition {
+        if let Some(stack) = &mut self.stack {
+            // Task 1, the intermediate levels and the joint impedance, each in the nullspace
+            // of those above: everything below Task 1, as applied, is `tau_joint_projected`.
+            stack.torque(model, data, q, qd, t, &mut cmd.tau_joint_projected);
+            cmd.tau_joint_projected -= &cmd.tau_task;
+            cmd.projector = stack
+                .status()
+                .iter()
+                .copied()
+                .find(|s| s.is_damped())
+                .or_else(|| stack.status().first().copied())
+                .unwrap_or_default();
+        } else if self.projector.weighting != crate::WeightingMatrix::Superposition {
             if self.projector.weighting == crate::WeightingMatrix::MassMatrix {
                 rbd::crba_from_kinematics(model, data);
                 if rbd::factor_mass_matrix(data).is_err() {
@@ -246,8 +264,10 @@ impl Controller {
                 &self.joint.damping,
             );
         }
-        self.projector
-            .project(&cmd.tau_joint, &mut cmd.tau_joint_projected);
+        if self.stack.is_none() {
+            self.projector
+                .project(&cmd.tau_joint, &mut cmd.tau_joint_projected);
+        }
         if self.gravity_compensation {
             cmd.tau_gravity
                 .copy_from(rbd::gravity_from_kinematics(model, data));

@@ -16,6 +16,7 @@ mod projector;
 pub mod sizing;
 mod stack;
 mod trajectory;
+mod trajectory_config;
 
 pub use config::{
     default_rest, CompensationConfig, ConfigError, ControllerConfig, FrictionConfig, JointConfig,

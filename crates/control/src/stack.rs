@@ -86,6 +86,13 @@ impl Stack {
         })
     }
 
+    /// Sets ρ₀ of every projector's damped fallback.
+    pub fn set_min_reciprocal_condition(&mut self, rho0: f64) {
+        for p in &mut self.projectors {
+            p.min_reciprocal_condition = rho0;
+        }
+    }
+
     /// The levels, highest priority first.
     pub fn levels(&self) -> &[Level] {
         &self.levels

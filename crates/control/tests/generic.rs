@@ -91,3 +91,46 @@ fn a_config_that_leaves_the_gains_out_is_the_generic_controller() {
         "{e}"
     );
 }
+
+#[test]
+fn an_intermediate_level_is_a_three_level_stack_and_leaves_task_1_alone() {
+    // The iiwa7: Task 1 the tool's position, a level holding the elbow (link_4) where it
+    // is at the rest pose, then the joint impedance; W = M makes each level dynamically
+    // consistent with those above.
+    let model = rbd::builtin::iiwa7_explicit(0.06);
+    let text = "[task]\nframe = \"tool\"\ndirections = [\"x\", \"y\", \"z\"]\n\
+                [[levels]]\nframe = \"link_4\"\ndirections = [\"x\", \"y\"]\n\
+                [projector]\nweighting = \"M\"\n";
+    let cfg = ControllerConfig::from_toml(text).unwrap();
+    let mut three = cfg.build(&model).unwrap();
+    assert!(three.stack.is_some());
+    let mut two_cfg = cfg.clone();
+    two_cfg.levels.clear();
+    let mut two = two_cfg.build(&model).unwrap();
+    let n = 7;
+    let q = DVector::from_fn(n, |j, _| model.home[j] + 0.1 * (j as f64 + 1.0).cos());
+    let qd = DVector::from_fn(n, |j, _| 0.2 * (j as f64).sin());
+    three.step(&q, &qd, 0.3).unwrap();
+    two.step(&q, &qd, 0.3).unwrap();
+    let (a, b) = (three.command(), two.command());
+    assert!(a.tau.iter().all(|x| x.is_finite()));
+    // Task 1's own torque is the same; what differs lies below it: J M⁻¹ (τ₃ − τ₂) = 0.
+    assert_eq!(a.tau_task, b.tau_task);
+    let diff = &a.tau_joint_projected - &b.tau_joint_projected;
+    assert!(diff.norm() > 1e-6, "the level changes the torque");
+    let mut data = rbd::Data::new(&model);
+    rbd::forward_kinematics(&model, &mut data, &q);
+    let tool = model.frame_id("tool").unwrap();
+    rbd::frame_jacobian(&model, &mut data, tool, rbd::Reference::Base);
+    let jt = data.jacobian.rows(0, 3).into_owned();
+    let m = rbd::crba(&model, &mut data, &q).clone();
+    let accel = &jt * m.clone().try_inverse().unwrap() * &diff;
+    assert!(accel.norm() < 1e-9 * diff.norm(), "{accel}");
+    // An unknown frame in a level is named with its index.
+    let bad = text.replace("\"link_4\"", "\"elbow\"");
+    let e = ControllerConfig::from_toml(&bad)
+        .unwrap()
+        .build(&model)
+        .unwrap_err();
+    assert!(e.to_string().contains("levels[0].frame"), "{e}");
+}

@@ -81,3 +81,23 @@ fn stack_does_not_allocate() {
     }
     assert_eq!(allocations() - before, 0);
 }
+
+#[test]
+fn controller_step_with_an_intermediate_level_does_not_allocate() {
+    let model = rbd::builtin::iiwa7(0.06);
+    let text = "[task]\nframe = \"tool\"\ndirections = [\"x\", \"y\", \"z\"]\n\
+                [[levels]]\nframe = \"link_4\"\ndirections = [\"x\", \"y\"]\n\
+                [projector]\nweighting = \"M\"\n";
+    let mut c = ControllerConfig::from_toml(text)
+        .unwrap()
+        .build(&model)
+        .unwrap();
+    let q = rbd::builtin::iiwa7_q0();
+    let qd = DVector::from_element(7, 0.1);
+    c.step(&q, &qd, 0.0).unwrap();
+    let before = allocations();
+    for k in 1..6 {
+        c.step(&q, &qd, k as f64 * 0.005).unwrap();
+    }
+    assert_eq!(allocations() - before, 0);
+}

@@ -54,6 +54,7 @@ pub fn preset(name: &str) -> Result<ControllerConfig, ConfigError> {
             damping_ratio: None,
             rest_deg: None,
         },
+        levels: Vec::new(),
         projector: ProjectorConfig::default(),
         compensation: CompensationConfig::default(),
         limits: LimitsConfig::default(),

@@ -25,15 +25,9 @@ pub fn crba_from_kinematics<'d>(model: &Model, data: &'d mut Data) -> &'d DMatri
     let m = data.mass_matrix.as_mut_slice();
     for i in 0..n {
         let f = data.composite[i].apply(&data.motion_subspace[i]);
-        let f = [f.lin.x, f.lin.y, f.lin.z, f.ang.x, f.ang.y, f.ang.z];
-        let dot = |s: &Motion| {
-            (s.lin.x * f[0] + s.ang.x * f[3])
-                + (s.lin.y * f[1] + s.ang.y * f[4])
-                + (s.lin.z * f[2] + s.ang.z * f[5])
-        };
-        m[i * n + i] = dot(&data.motion_subspace[i]) + model.armature[i];
+        m[i * n + i] = data.motion_subspace[i].dot(&f) + model.armature[i];
         for &j in &data.support[data.support_start[i]..data.support_start[i + 1]] {
-            let mij = dot(&data.motion_subspace[j]);
+            let mij = data.motion_subspace[j].dot(&f);
             m[j * n + i] = mij;
             m[i * n + j] = mij;
         }

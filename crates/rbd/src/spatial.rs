@@ -359,24 +359,22 @@ impl SpatialInertia {
 
     /// The body inertia `i` of a body at pose `x`, expressed at the base origin:
     /// c = R c_b + p, h = m c, I_O = R I_c Rᵀ + m ([c]ᵀ[c]) = R I_c Rᵀ + (cᵀh) 1 − h cᵀ.
-    /// Only the six distinct entries of the symmetric products are computed.
     #[inline]
     pub fn from_body(i: &Inertia, x: &Pose) -> Self {
+        let c = x.act(&i.com);
         let r = &x.rotation;
-        let c = r * i.com + x.translation;
+        let ic = r * i.inertia_com * r.transpose();
         let h = c * i.mass;
+        // m [c]ᵀ[c] = m (cᵀc I − c cᵀ)
         let cc = c.dot(&h);
-        // A = R I_c, then (A Rᵀ)_pq = Σ_k A_pk R_qk for p ≤ q.
-        let a = r * i.inertia_com;
-        let e = |p: usize, q: usize| {
-            a[(p, 0)] * r[(q, 0)] + a[(p, 1)] * r[(q, 1)] + a[(p, 2)] * r[(q, 2)] - h[p] * c[q]
-        };
-        let (xx, yy, zz) = (e(0, 0) + cc, e(1, 1) + cc, e(2, 2) + cc);
-        let (xy, xz, yz) = (e(0, 1), e(0, 2), e(1, 2));
+        let mut io = ic - h * c.transpose();
+        io[(0, 0)] += cc;
+        io[(1, 1)] += cc;
+        io[(2, 2)] += cc;
         Self {
             mass: i.mass,
             h,
-            inertia_o: Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz),
+            inertia_o: io,
         }
     }
 

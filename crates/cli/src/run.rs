@@ -214,6 +214,20 @@ pub fn write_series(path: &Path, r: &TrialResult, joints: &[String]) -> Result<(
     Ok(())
 }
 
+/// Writes `summary.json` (the summary and the error, null if none) into `dir`; returns its text.
+pub fn write_summary(
+    dir: &Path,
+    summary: &impl serde::Serialize,
+    error: Option<&str>,
+) -> Result<String> {
+    let mut v = serde_json::to_value(summary)?;
+    v["error"] = serde_json::json!(error);
+    let text = serde_json::to_string_pretty(&v)?;
+    std::fs::write(dir.join("summary.json"), &text)
+        .with_context(|| format!("cannot write {}/summary.json", dir.display()))?;
+    Ok(text)
+}
+
 /// A progress bar on a terminal, nothing otherwise.
 pub fn progress_bar(len: u64, what: &str) -> ProgressBar {
     if !std::io::stderr().is_terminal() {
@@ -273,10 +287,7 @@ pub fn run(a: &RunArgs) -> Result<()> {
         .map(|j| j.name.clone())
         .collect();
     write_series(&a.out.join("series.csv"), &result, &joints)?;
-    let mut summary = serde_json::to_value(&result.summary)?;
-    summary["error"] = serde_json::json!(error);
-    let text = serde_json::to_string_pretty(&summary)?;
-    std::fs::write(a.out.join("summary.json"), &text)?;
+    let text = write_summary(&a.out, &result.summary, error.as_deref())?;
     if a.json {
         println!("{text}");
     } else {

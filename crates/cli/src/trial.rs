@@ -2,7 +2,7 @@
 //! `--model` (anything but the crank's iiwa7), by `--environment`, `--trajectory`, `--duration`
 //! or `--frame`, or by a config file without a `[condition]`.
 
-use crate::run::{progress_bar, RunArgs};
+use crate::run::{progress_bar, write_summary, RunArgs};
 use anyhow::{bail, Context, Result};
 use control::{ControllerConfig, TrajectoryConfig, TrajectoryKind, WeightingSpec};
 use rbd::JointType;
@@ -225,10 +225,7 @@ pub fn run(a: &RunArgs) -> Result<()> {
         Err(e) => return Err(e.into()),
     };
     write_series(&a.out.join("series.csv"), &result, &model)?;
-    let mut summary = serde_json::to_value(&result.summary)?;
-    summary["error"] = serde_json::json!(error);
-    let text = serde_json::to_string_pretty(&summary)?;
-    std::fs::write(a.out.join("summary.json"), &text)?;
+    let text = write_summary(&a.out, &result.summary, error.as_deref())?;
     if a.json {
         println!("{text}");
     } else {

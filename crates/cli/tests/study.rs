@@ -15,6 +15,15 @@ const FILE: &str = concat!(
     "/../../examples/studies/weighting-by-speed.toml"
 );
 
+/// `study merge --out OUT SHARDS…`, the merged table's bytes.
+fn merge(shards: &[String], out: &std::path::Path) -> Vec<u8> {
+    let mut a = vec!["study", "merge", "--out", out.to_str().unwrap()];
+    a.extend(shards.iter().map(String::as_str));
+    let (ok, _, err) = run(&a);
+    assert!(ok, "{err}");
+    std::fs::read(out.join("study.csv")).unwrap()
+}
+
 #[test]
 fn a_grid_runs_in_shards_that_merge_into_exactly_one_run() {
     let one = tmp("one");
@@ -50,16 +59,12 @@ fn a_grid_runs_in_shards_that_merge_into_exactly_one_run() {
         dirs.push(d);
     }
     let merged = tmp("merged");
-    let mut a = vec!["study", "merge", "--out", merged.to_str().unwrap()];
     let names: Vec<String> = dirs
         .iter()
         .map(|d| d.to_str().unwrap().to_string())
         .collect();
-    a.extend(names.iter().map(String::as_str));
-    let (ok, _, err) = run(&a);
-    assert!(ok, "{err}");
     assert_eq!(
-        std::fs::read(merged.join("study.csv")).unwrap(),
+        merge(&names, &merged),
         std::fs::read(one.join("study.csv")).unwrap(),
         "byte for byte"
     );
@@ -195,13 +200,8 @@ fn a_study_of_general_trials_on_a_urdf_arm_shards_merges_and_equals_run() {
             d.to_str().unwrap().to_string()
         })
         .collect();
-    let merged = tmp("panda-merged");
-    let mut a = vec!["study", "merge", "--out", merged.to_str().unwrap()];
-    a.extend(names.iter().map(String::as_str));
-    let (ok, _, err) = run(&a);
-    assert!(ok, "{err}");
     assert_eq!(
-        std::fs::read(merged.join("study.csv")).unwrap(),
+        merge(&names, &tmp("panda-merged")),
         std::fs::read(one.join("study.csv")).unwrap(),
         "byte for byte"
     );

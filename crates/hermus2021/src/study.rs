@@ -100,19 +100,9 @@ impl Experiment for Crank {
     }
 
     fn varies(&self, t: &TrialConfig) -> bool {
-        let p = &t.plant;
-        [
-            p.torque_noise_std,
-            p.disturbance_std,
-            p.friction_trial_rel_std,
-            p.torque_sensor_offset_std,
-            p.position_noise_std,
-            p.velocity_noise_std,
-            t.handle_noise.position_std,
-            t.handle_noise.force_std,
-        ]
-        .iter()
-        .any(|x| *x > 0.0)
+        t.plant.varies_between_trials()
+            || t.handle_noise.position_std > 0.0
+            || t.handle_noise.force_std > 0.0
     }
 
     fn run(&self, configs: Vec<TrialConfig>, tick: &(dyn Fn() + Sync)) -> Vec<Run> {

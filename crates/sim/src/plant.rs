@@ -198,6 +198,21 @@ impl PlantParams {
         (x * scale).round() / scale
     }
 
+    /// Whether two trials of this plant can differ (anything drawn per trial or per step is
+    /// not zero); false for a deterministic plant, whose repetitions would be identical.
+    pub fn varies_between_trials(&self) -> bool {
+        [
+            self.torque_noise_std,
+            self.disturbance_std,
+            self.friction_trial_rel_std,
+            self.torque_sensor_offset_std,
+            self.position_noise_std,
+            self.velocity_noise_std,
+        ]
+        .iter()
+        .any(|x| *x > 0.0)
+    }
+
     /// Defaults of a kind for `model`.
     pub fn for_kind(kind: PlantKind, model: &Model) -> Self {
         match kind {

@@ -25,27 +25,41 @@ pub struct Outcome {
 /// The sections a trial may leave out (their defaults are filled in when a path sets them).
 const OPTIONAL: [&str; 4] = ["controller", "plant", "environment", "client"];
 
-/// The numeric measures of a summary, by column name (units in the names).
-fn measures(s: &TrialSummary) -> Vec<(&'static str, Option<f64>)> {
+/// The measure columns of a summary, units in the names (the order of [`measures`]).
+const COLUMNS: [&str; 12] = [
+    "task_rmse_mm",
+    "task_peak_mm",
+    "task_rotation_rmse_deg",
+    "force_rmse_n",
+    "mean_force_n",
+    "joint_rmse_deg",
+    "conflict_energy_j",
+    "conflict_work_j",
+    "peak_torque_ratio",
+    "damped_steps",
+    "saturated_steps",
+    "fault_steps",
+];
+
+/// The values of [`COLUMNS`] for a summary (None where a measure does not apply).
+fn measures(s: &TrialSummary) -> [(&'static str, Option<f64>); 12] {
     let m = &s.measures;
     let mm = |x: Option<f64>| x.map(|v| 1e3 * v);
-    vec![
-        ("task_rmse_mm", mm(m.task_rmse_m)),
-        ("task_peak_mm", mm(m.task_peak_m)),
-        (
-            "task_rotation_rmse_deg",
-            m.task_rotation_rmse_rad.map(f64::to_degrees),
-        ),
-        ("force_rmse_n", m.force_rmse_n),
-        ("mean_force_n", m.mean_force_n),
-        ("joint_rmse_deg", Some(m.joint_rmse_rad.to_degrees())),
-        ("conflict_energy_j", Some(m.conflict_energy_j)),
-        ("conflict_work_j", Some(m.conflict_work_j)),
-        ("peak_torque_ratio", Some(m.peak_torque_ratio)),
-        ("damped_steps", Some(s.damped_steps as f64)),
-        ("saturated_steps", Some(s.saturated_steps as f64)),
-        ("fault_steps", Some(s.fault_steps as f64)),
-    ]
+    let values = [
+        mm(m.task_rmse_m),
+        mm(m.task_peak_m),
+        m.task_rotation_rmse_rad.map(f64::to_degrees),
+        m.force_rmse_n,
+        m.mean_force_n,
+        Some(m.joint_rmse_rad.to_degrees()),
+        Some(m.conflict_energy_j),
+        Some(m.conflict_work_j),
+        Some(m.peak_torque_ratio),
+        Some(s.damped_steps as f64),
+        Some(s.saturated_steps as f64),
+        Some(s.fault_steps as f64),
+    ];
+    std::array::from_fn(|i| (COLUMNS[i], values[i]))
 }
 
 impl Experiment for Trials {
@@ -104,19 +118,8 @@ impl Experiment for Trials {
         let Ok(model) = cfg.robot.load() else {
             return true;
         };
-        let Ok(p) = cfg.plant_params(&model) else {
-            return true;
-        };
-        [
-            p.torque_noise_std,
-            p.disturbance_std,
-            p.friction_trial_rel_std,
-            p.torque_sensor_offset_std,
-            p.position_noise_std,
-            p.velocity_noise_std,
-        ]
-        .iter()
-        .any(|x| *x > 0.0)
+        cfg.plant_params(&model)
+            .map_or(true, |p| p.varies_between_trials())
     }
 
     fn run(&self, configs: Vec<TrialConfig>, tick: &(dyn Fn() + Sync)) -> Vec<Outcome> {
@@ -144,24 +147,8 @@ impl Experiment for Trials {
     }
 
     fn columns(&self) -> Vec<String> {
-        let empty = TrialSummary {
-            model: String::new(),
-            joints: Vec::new(),
-            frame: String::new(),
-            environment: String::new(),
-            plant: String::new(),
-            weighting: String::new(),
-            nullspace_dimension: 0,
-            measures: Default::default(),
-            damped_steps: 0,
-            saturated_steps: 0,
-            fault_steps: 0,
-            control_steps: 0,
-            first_fault: None,
-            simulated_s: 0.0,
-        };
         let mut c: Vec<String> = vec!["nullspace_dimension".into()];
-        c.extend(measures(&empty).iter().map(|(k, _)| k.to_string()));
+        c.extend(COLUMNS.iter().map(|k| k.to_string()));
         c.push("error".into());
         c
     }

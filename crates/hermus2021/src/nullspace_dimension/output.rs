@@ -211,6 +211,16 @@ fn report(rows: &[Row], families: &[String], scales: &[f64], command: &str) -> S
                 let one = |x: Option<(f64, f64, f64)>, k: f64| {
                     x.map_or("failed".into(), |(a, _, _)| format!("{:.3}", a * k))
                 };
+                // The force against the circle needs a task that controls x and y (every task
+                // of two or more directions here does).
+                let controls_xy = n - d >= 2;
+                let force = |x: Option<(f64, f64, f64)>| {
+                    if controls_xy {
+                        one(x, 1.0)
+                    } else {
+                        "—".to_string()
+                    }
+                };
                 let _ = writeln!(
                     w,
                     "| {fam} | {d} | {n} | {} | {} | {} | {} / {} | {} / {} | {} / {} / {} |",
@@ -224,9 +234,9 @@ fn report(rows: &[Row], families: &[String], scales: &[f64], command: &str) -> S
                         st(Method::DampedPseudoInverse, &|r| r.conflict_energy_j),
                         1.0
                     ),
-                    one(st(Method::Superposition, &|r| r.force_rmse_n), 1.0),
-                    one(st(Method::DampedPseudoInverse, &|r| r.force_rmse_n), 1.0),
-                    one(st(Method::Projection, &|r| r.force_rmse_n), 1.0),
+                    force(st(Method::Superposition, &|r| r.force_rmse_n)),
+                    force(st(Method::DampedPseudoInverse, &|r| r.force_rmse_n)),
+                    force(st(Method::Projection, &|r| r.force_rmse_n)),
                 );
             }
         }

@@ -224,6 +224,9 @@ pub fn run(a: &RunArgs) -> Result<()> {
         }
         Err(e) => return Err(e.into()),
     };
+    for w in &result.summary.warnings {
+        eprintln!("warning: {w}");
+    }
     write_series(&a.out.join("series.csv"), &result, &model)?;
     let text = write_summary(&a.out, &result.summary, error.as_deref())?;
     if a.json {

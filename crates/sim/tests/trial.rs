@@ -235,3 +235,21 @@ fn every_trajectory_and_environment_runs_on_a_built_in_arm() {
         }
     }
 }
+
+#[test]
+fn a_rest_pose_singular_for_the_task_is_said() {
+    // planar3r at home is stretched along x: its x row vanishes, and the task asks for x.
+    let mut c = TrialConfig::new("planar3r", 0.2);
+    c.controller = Some(
+        control::ControllerConfig::from_toml("[task]\ndirections = [\"x\", \"y\"]\n").unwrap(),
+    );
+    let r = run_trial(&c, &mut |_| {}).unwrap();
+    assert!(
+        r.summary.warnings.iter().any(|w| w.contains("singular")),
+        "{:?}",
+        r.summary.warnings
+    );
+    c.robot.home_deg = Some(vec![20.0, 40.0, 30.0]);
+    let r = run_trial(&c, &mut |_| {}).unwrap();
+    assert!(r.summary.warnings.is_empty(), "{:?}", r.summary.warnings);
+}

@@ -81,6 +81,34 @@ pub struct TrialSummary {
     pub first_fault: Option<String>,
     /// Simulated time [s].
     pub simulated_s: f64,
+    /// What the trial noticed before it ran (e.g. a rest pose where the task is singular).
+    pub warnings: Vec<String>,
+}
+
+/// The reciprocal condition number of the task Jacobian at the rest pose below which a trial
+/// warns that its rest pose is (near) singular for the task (ours).
+pub const SINGULAR_REST: f64 = 1e-3;
+
+/// σ_min / σ_max of the task rows of the controller's Jacobian at q.
+fn task_conditioning(controller: &control::Controller, q: &DVector<f64>) -> f64 {
+    let model = controller.model();
+    let mut data = rbd::Data::new(model);
+    rbd::forward_kinematics(model, &mut data, q);
+    rbd::frame_jacobian(
+        model,
+        &mut data,
+        controller.task.frame,
+        rbd::Reference::Base,
+    );
+    let rows: Vec<usize> = controller.task.directions.rows().collect();
+    let j = nalgebra::DMatrix::from_fn(rows.len(), model.nv(), |i, k| data.jacobian[(rows[i], k)]);
+    let sv = j.singular_values();
+    let max = sv.max();
+    if max > 0.0 {
+        sv.min() / max
+    } else {
+        0.0
+    }
 }
 
 /// The result: summary and samples.
@@ -152,6 +180,7 @@ pub fn run_trial(
         control_steps: 0,
         first_fault: None,
         simulated_s: 0.0,
+        warnings: Vec::new(),
     };
     let mut sim = Simulator::new(plant, env, frame, cfg.physics_dt, &rest, cfg.seed ^ 0x5eed);
     let substeps = (cfg.control_dt / cfg.physics_dt).round() as usize;
@@ -167,6 +196,12 @@ pub fn run_trial(
     let mut client = Client::new(&cfg.client, n, params.command_delay, cfg.control_dt);
     let (mut qm, mut qdm) = (DVector::zeros(n), DVector::zeros(n));
     let mut head = summary_head(Measures::default());
+    let conditioning = task_conditioning(&controller, &rest);
+    if conditioning < SINGULAR_REST {
+        head.warnings.push(format!(
+            "the rest pose is singular for the task (σ_min/σ_max of its Jacobian {conditioning:.1e} < {SINGULAR_REST:.0e}): the projector falls back to its damped form and the task cannot move in every direction it names; give robot.home_deg (or controller.joint.rest_deg) away from the singularity"
+        ));
+    }
     for k in 0..steps {
         let t = k as f64 * cfg.control_dt;
         sim.measure_joints(&mut qm, &mut qdm);

@@ -361,7 +361,18 @@ impl ControllerConfig {
         let mut data = Data::new(model);
         rbd::forward_kinematics(model, &mut data, &rest);
         rbd::crba_from_kinematics(model, &mut data);
-        rbd::factor_mass_matrix(&mut data).map_err(|e| bad("model", &model.name, e.to_string()))?;
+        rbd::factor_mass_matrix(&mut data).map_err(|e| {
+            let massless = model.massless_joints();
+            let why = if massless.is_empty() {
+                e.to_string()
+            } else {
+                format!(
+                    "{e}: joints {} move no mass (no <inertial> on their links or below: a kinematics-only URDF?); the controller needs the arm's masses",
+                    massless.join(", ")
+                )
+            };
+            bad("model", &model.name, why)
+        })?;
         let (task, pose_q0) = task_impedance(&self.task, "task", model, &mut data)?;
         let sized_joint = self.joint.stiffness.is_empty();
         let (kq, sized_bq) = if sized_joint {

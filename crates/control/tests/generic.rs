@@ -134,3 +134,21 @@ fn an_intermediate_level_is_a_three_level_stack_and_leaves_task_1_alone() {
         .unwrap_err();
     assert!(e.to_string().contains("levels[0].frame"), "{e}");
 }
+
+#[test]
+fn a_kinematics_only_urdf_is_refused_naming_the_massless_joints() {
+    let urdf = r#"<robot name="bare">
+      <link name="base"/><link name="a"/><link name="b"/>
+      <joint name="j1" type="revolute"><parent link="base"/><child link="a"/>
+        <axis xyz="0 0 1"/><limit lower="-3" upper="3" effort="10" velocity="1"/></joint>
+      <joint name="j2" type="revolute"><parent link="a"/><child link="b"/>
+        <origin xyz="0.3 0 0"/><axis xyz="0 0 1"/><limit lower="-3" upper="3" effort="10" velocity="1"/></joint>
+    </robot>"#;
+    let model = rbd::load_urdf_str(urdf, "bare.urdf").unwrap();
+    assert_eq!(model.massless_joints(), ["j1", "j2"]);
+    let e = ControllerConfig::generic(&model)
+        .build(&model)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("j1, j2 move no mass"), "{e}");
+}

@@ -152,6 +152,23 @@ impl Model {
             .unwrap_or(self.frames.len() - 1)
     }
 
+    /// The joints that move no mass: nothing with mass on their body or below it (a
+    /// kinematics-only URDF without `<inertial>` elements gives all of them). Their M(q) is
+    /// singular, so no dynamics, M⁻¹ or W = M is possible on them.
+    pub fn massless_joints(&self) -> Vec<&str> {
+        let n = self.nv();
+        let mut mass: Vec<f64> = self.inertias.iter().map(|i| i.mass).collect();
+        for i in (0..n).rev() {
+            if let Some(p) = self.joints[i].parent {
+                mass[p] += mass[i];
+            }
+        }
+        (0..n)
+            .filter(|&i| (mass[i] <= 0.0 || mass[i].is_nan()) && self.armature[i] <= 0.0)
+            .map(|i| self.joints[i].name.as_str())
+            .collect()
+    }
+
     /// Adds (or, if the name exists, moves) a frame at `placement` in the frame `parent`.
     pub fn add_frame(
         &mut self,

@@ -19,6 +19,12 @@ pub fn load_urdf_file(path: impl AsRef<Path>) -> Result<Model, ModelError> {
 /// material, gazebo and transmission elements are ignored (they change neither kinematics nor
 /// dynamics); the nesting is bounded.
 pub fn load_urdf_str(text: &str, source: &str) -> Result<Model, ModelError> {
+    if text.trim().is_empty() {
+        return Err(ModelError::Malformed {
+            file: source.to_string(),
+            message: "the file is empty".into(),
+        });
+    }
     let stripped = crate::urdf_text::strip(text, source)?;
     let robot = urdf_rs::read_from_string(&stripped).map_err(|e| ModelError::Malformed {
         file: source.to_string(),

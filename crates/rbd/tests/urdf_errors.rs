@@ -35,6 +35,17 @@ fn a_valid_arm_loads() {
 }
 
 #[test]
+fn an_empty_file_says_so() {
+    for text in ["", "  \n\t "] {
+        let e = err(text);
+        assert!(
+            e.contains("bad.urdf") && e.contains("the file is empty"),
+            "{e}"
+        );
+    }
+}
+
+#[test]
 fn malformed_xml() {
     let e = err("<robot name=\"t\"><link name=\"a\"></robot>");
     assert!(e.contains("bad.urdf") && e.contains("malformed"), "{e}");

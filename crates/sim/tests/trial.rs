@@ -105,19 +105,21 @@ fn three_urdf_arms_free_and_constrained_projection_beats_superposition() {
 
 #[test]
 fn same_seed_same_trial_other_seed_other_robot() {
-    let mut c = example("panda");
-    c.duration = 2.0;
-    c.plant.insert("kind".into(), "hardware".into());
-    let a = run_trial(&c, &mut |_| {}).unwrap();
-    let b = run_trial(&c, &mut |_| {}).unwrap();
-    assert_eq!(a, b, "bit-identical");
-    c.seed = 2;
-    let d = run_trial(&c, &mut |_| {}).unwrap();
-    assert_ne!(a.summary.measures, d.summary.measures);
-    c.seed = 1;
-    c.replicate = 1;
-    let e = run_trial(&c, &mut |_| {}).unwrap();
-    assert_ne!(a.summary.measures, e.summary.measures);
+    for name in ["panda", "ur5", "dual_panda"] {
+        let mut c = example(name);
+        c.duration = 1.5;
+        c.plant.insert("kind".into(), "hardware".into());
+        let a = run_trial(&c, &mut |_| {}).unwrap();
+        let b = run_trial(&c, &mut |_| {}).unwrap();
+        assert_eq!(a, b, "{name}: bit-identical");
+        c.seed = 2;
+        let d = run_trial(&c, &mut |_| {}).unwrap();
+        assert_ne!(a.summary.measures, d.summary.measures, "{name}: seed");
+        c.seed = 1;
+        c.replicate = 1;
+        let e = run_trial(&c, &mut |_| {}).unwrap();
+        assert_ne!(a.summary.measures, e.summary.measures, "{name}: replicate");
+    }
 }
 
 #[test]

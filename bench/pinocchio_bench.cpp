@@ -56,8 +56,20 @@ int main(int argc, char** argv) {
   }, N));
   report("rnea", time_ns([&](int i) { rnea(model, data, qs[i], vs[i], as[i]); sink += data.tau[0]; }, N));
   report("crba", time_ns([&](int i) { crba(model, data, qs[i]); sink += data.M(0, 0); }, N));
+  // Pinocchio fills the upper triangle of M and M⁻¹ only; ours fill both. The same result
+  // (a full symmetric matrix, as a factorisation or a product needs it) costs the copy too.
+  report("crba_full", time_ns([&](int i) {
+    crba(model, data, qs[i]);
+    data.M.triangularView<Eigen::StrictlyLower>() = data.M.transpose().triangularView<Eigen::StrictlyLower>();
+    sink += data.M(model.nv - 1, 0);
+  }, N));
   report("aba", time_ns([&](int i) { aba(model, data, qs[i], vs[i], as[i]); sink += data.ddq[0]; }, N));
   report("minv", time_ns([&](int i) { computeMinverse(model, data, qs[i]); sink += data.Minv(0, 0); }, N));
+  report("minv_full", time_ns([&](int i) {
+    computeMinverse(model, data, qs[i]);
+    data.Minv.triangularView<Eigen::StrictlyLower>() = data.Minv.transpose().triangularView<Eigen::StrictlyLower>();
+    sink += data.Minv(model.nv - 1, 0);
+  }, N));
   report("gravity", time_ns([&](int i) { computeGeneralizedGravity(model, data, qs[i]); sink += data.g[0]; }, N));
   report("nle", time_ns([&](int i) { nonLinearEffects(model, data, qs[i], vs[i]); sink += data.nle[0]; }, N));
   return 0;

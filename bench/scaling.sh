@@ -26,7 +26,8 @@ for line in open(f"{tmp}/pinocchio.txt"):
     n, name, ns = line.split()
     pin[(name, int(n))] = float(ns)
 names = {"fk_jacobian": "fk_jacobian", "rnea": "rnea", "crba": "crba", "aba": "aba", "minv": "minv"}
-print("algorithm,n,redundancy_ns,pinocchio_ns,ratio")
+# Pinocchio fills the upper triangle of M and M⁻¹ only: *_full adds the copy to a full matrix.
+print("algorithm,n,redundancy_ns,pinocchio_ns,ratio,pinocchio_full_ns,ratio_full")
 for line in open(f"{tmp}/ours.txt"):
     m = re.match(r"test (\S+) \.\.\. bench:\s+([\d,]+) ns/iter", line)
     if not m:
@@ -36,9 +37,11 @@ for line in open(f"{tmp}/ours.txt"):
     if parts[0] == "chain" and parts[1] in names:
         name, n = parts[1], int(parts[2])
         p = pin.get((name, n))
-        print(f"{name},{n},{ns:g},{p:g},{ns / p:.2f}" if p else f"{name},{n},{ns:g},,")
+        full = pin.get((name + "_full", n))
+        tail = f",{full:g},{ns / full:.2f}" if full else ",,"
+        print((f"{name},{n},{ns:g},{p:g},{ns / p:.2f}" if p else f"{name},{n},{ns:g},,") + tail)
     elif parts[0] == "chain_step":
-        print(f"controller_step_{parts[1].replace('=', '')},{int(parts[2])},{ns:g},,")
+        print(f"controller_step_{parts[1].replace('=', '')},{int(parts[2])},{ns:g},,,,")
 PY
 cargo run --release -q -p study --example scaling_plot -- bench/scaling.csv bench/scaling
 cat bench/scaling.csv

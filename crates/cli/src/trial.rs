@@ -61,9 +61,11 @@ pub fn config(a: &RunArgs) -> Result<TrialConfig> {
     // Flags that change the controller need it written out: the model's generic one.
     if a.weighting.is_some() || a.trajectory.is_some() || a.frame.is_some() {
         let c = match (&a.frame, cfg.controller.take()) {
-            (Some(f), None) => ControllerConfig::generic_at(&model, model.frame_id(f)?),
+            (Some(f), None) => {
+                ControllerConfig::generic_at(&model, model.frame_id(f).context("--frame")?)
+            }
             (Some(f), Some(mut c)) => {
-                model.frame_id(f)?;
+                model.frame_id(f).context("--frame")?;
                 c.task.frame = Some(f.clone());
                 c
             }

@@ -54,13 +54,21 @@ pub enum ControlError {
     /// An input is NaN or infinite.
     #[error("non-finite input: {what}[{index}] = {value}")]
     NonFiniteInput {
+        /// The input or result.
         what: &'static str,
+        /// The row or entry.
         index: usize,
+        /// The value.
         value: f64,
     },
     /// A computed torque was not finite.
     #[error("non-finite torque in {what}[{index}]")]
-    NonFiniteResult { what: &'static str, index: usize },
+    NonFiniteResult {
+        /// The input or result.
+        what: &'static str,
+        /// The row or entry.
+        index: usize,
+    },
 }
 
 /// The command and its parts from the last step [N·m].

@@ -8,6 +8,8 @@
 //! nothing allocates in a step. Equation numbers refer to Hermus et al., *Exploiting Redundancy
 //! to Facilitate Physical Interaction* (T-RO 2021), whose notation this crate follows.
 
+#![warn(missing_docs)]
+
 mod config;
 mod conflict;
 mod controller;

@@ -92,13 +92,34 @@ pub const DEFAULT_MIN_RECIPROCAL_CONDITION: f64 = 1e-8;
 pub enum WeightingError {
     /// Wrong size.
     #[error("W must be {n}×{n}, got {rows}×{cols}")]
-    Shape { n: usize, rows: usize, cols: usize },
+    Shape {
+        /// The number of joints.
+        n: usize,
+        /// Rows given.
+        rows: usize,
+        /// Columns given.
+        cols: usize,
+    },
     /// Not symmetric.
     #[error("W is not symmetric: W[{i}][{j}] = {a} but W[{j}][{i}] = {b}")]
-    NotSymmetric { i: usize, j: usize, a: f64, b: f64 },
+    NotSymmetric {
+        /// Row.
+        i: usize,
+        /// Column.
+        j: usize,
+        /// W[i][j].
+        a: f64,
+        /// W[j][i].
+        b: f64,
+    },
     /// Not positive definite.
     #[error("W is not positive definite (Cholesky pivot {index} is {pivot:e})")]
-    NotPositiveDefinite { index: usize, pivot: f64 },
+    NotPositiveDefinite {
+        /// The row or entry.
+        index: usize,
+        /// The pivot's value.
+        pivot: f64,
+    },
 }
 
 impl Projector {

@@ -5,6 +5,8 @@
 //! Appendices A and B, the findings as rules derived from the paper's own sentences, the
 //! error budget and the sensitivity to what the paper does not give, the figures and a report.
 
+#![warn(missing_docs)]
+
 pub mod appendix_a;
 pub mod appendix_b;
 pub mod budget;

@@ -27,73 +27,136 @@ impl std::fmt::Display for Location {
 pub enum ModelError {
     /// The file could not be read.
     #[error("cannot read URDF file {path}: {message}")]
-    Io { path: String, message: String },
+    Io {
+        /// The file.
+        path: String,
+        /// What is wrong.
+        message: String,
+    },
     /// The XML is malformed or does not have URDF's structure.
     #[error("{file}: malformed URDF: {message}")]
-    Malformed { file: String, message: String },
+    Malformed {
+        /// The file.
+        file: String,
+        /// What is wrong.
+        message: String,
+    },
     /// A joint names a link that does not exist.
     #[error("{at}: {field} link \"{link}\" does not exist")]
     UnknownLink {
+        /// Where in the file.
         at: Box<Location>,
+        /// The field or attribute.
         field: &'static str,
+        /// The link named.
         link: String,
     },
     /// Two links or two joints share a name.
     #[error("{at}: the name \"{name}\" is used twice")]
-    DuplicateName { at: Box<Location>, name: String },
+    DuplicateName {
+        /// Where in the file.
+        at: Box<Location>,
+        /// The name.
+        name: String,
+    },
     /// A link is the child of two joints: the joints close a loop.
     #[error("{at}: link \"{link}\" is the child of both joints \"{first}\" and \"{second}\": kinematic loops are not supported")]
     MultipleParents {
+        /// Where in the file.
         at: Box<Location>,
+        /// The link named.
         link: String,
+        /// The first joint.
         first: String,
+        /// The second joint.
         second: String,
     },
     /// More than one link has no parent joint.
     #[error("{file}: more than one root link: {roots:?} (a model must be one tree)")]
-    MultipleRoots { file: String, roots: Vec<String> },
+    MultipleRoots {
+        /// The file.
+        file: String,
+        /// The links without a parent.
+        roots: Vec<String>,
+    },
     /// Every link has a parent: the joints form a loop.
     #[error("{file}: no root link: every link is a child, so the joints form a loop")]
-    NoRoot { file: String },
+    NoRoot {
+        /// The file.
+        file: String,
+    },
     /// Links that the root cannot reach: they sit on a loop.
     #[error("{file}: links {links:?} are not reachable from the root \"{root}\": their joints form a loop")]
     Loop {
+        /// The file.
         file: String,
+        /// The root link.
         root: String,
+        /// The links the root cannot reach.
         links: Vec<String>,
     },
     /// A joint type this crate does not model.
     #[error("{at}: joint type \"{joint_type}\" is not supported (supported: revolute, continuous, prismatic, fixed)")]
     UnsupportedJoint {
+        /// Where in the file.
         at: Box<Location>,
+        /// The type as written.
         joint_type: String,
     },
     /// A number is NaN or infinite.
     #[error("{at}: {field} = {value} is not a finite number")]
     NonFinite {
+        /// Where in the file.
         at: Box<Location>,
+        /// The field or attribute.
         field: String,
+        /// The value.
         value: f64,
     },
     /// A link has a negative mass.
     #[error("{at}: mass = {value} is negative")]
-    NegativeMass { at: Box<Location>, value: f64 },
+    NegativeMass {
+        /// Where in the file.
+        at: Box<Location>,
+        /// The value.
+        value: f64,
+    },
     /// An inertia tensor is not positive semi-definite.
     #[error("{at}: inertia tensor is not positive semi-definite (eigenvalues {eigenvalues:?})")]
     InertiaNotPsd {
+        /// Where in the file.
         at: Box<Location>,
+        /// The tensor's eigenvalues [kg·m²].
         eigenvalues: [f64; 3],
     },
     /// A joint axis of zero length.
     #[error("{at}: axis xyz = {axis:?} has zero length")]
-    ZeroAxis { at: Box<Location>, axis: [f64; 3] },
+    ZeroAxis {
+        /// Where in the file.
+        at: Box<Location>,
+        /// The axis as written.
+        axis: [f64; 3],
+    },
     /// Joint limits that are inverted or negative.
     #[error("{at}: invalid limit: {message}")]
-    BadLimit { at: Box<Location>, message: String },
+    BadLimit {
+        /// Where in the file.
+        at: Box<Location>,
+        /// What is wrong.
+        message: String,
+    },
     /// A frame name the model does not have.
     #[error("unknown frame \"{name}\"; the model has: {available}")]
-    UnknownFrame { name: String, available: String },
+    UnknownFrame {
+        /// The name.
+        name: String,
+        /// The frames the model has.
+        available: String,
+    },
     /// A model with no moving joint.
     #[error("{file}: the model has no revolute, continuous or prismatic joint")]
-    NoJoints { file: String },
+    NoJoints {
+        /// The file.
+        file: String,
+    },
 }

@@ -10,6 +10,8 @@
 //! Conventions: spatial vectors in base coordinates at the base origin, motion (v, ω), force
 //! (f, n); Jacobian rows (v, ω) of the frame origin, as Pinocchio's `LOCAL_WORLD_ALIGNED`.
 
+#![warn(missing_docs)]
+
 mod aba;
 pub mod builtin;
 mod crba;

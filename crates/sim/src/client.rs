@@ -59,6 +59,8 @@ pub struct Client {
 }
 
 impl Client {
+    /// A client for `n` joints: `delay` control periods (0 or 1) of command delay, control
+    /// period `dt` [s].
     pub fn new(cfg: &ClientConfig, n: usize, delay: usize, dt: f64) -> Self {
         Self {
             finite_difference: cfg.finite_difference_velocity,

@@ -6,6 +6,8 @@
 //! point), and a [`trial`](run_trial) of any controller on any arm along any trajectory,
 //! declared in TOML ([`TrialConfig`]).
 
+#![warn(missing_docs)]
+
 mod client;
 mod environment;
 mod plant;

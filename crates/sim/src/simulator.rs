@@ -20,18 +20,34 @@ use rbd::{Data, Reference};
 pub enum Divergence {
     /// The state became NaN or infinite.
     #[error("non-finite state at t = {t:.4} s")]
-    NonFinite { t: f64 },
+    NonFinite {
+        /// Time [s].
+        t: f64,
+    },
     /// The arm's kinetic energy exceeded the bound.
     #[error("energy blow-up at t = {t:.4} s: kinetic energy {energy:.3e} J exceeds {limit:.3e} J")]
-    Energy { t: f64, energy: f64, limit: f64 },
+    Energy {
+        /// Time [s].
+        t: f64,
+        /// The kinetic energy [J].
+        energy: f64,
+        /// The bound [J].
+        limit: f64,
+    },
     /// A joint left its position range.
     #[error("joint {joint} ({name}) at {value_deg:.2}° left its range [{lower_deg:.1}°, {upper_deg:.1}°] at t = {t:.4} s")]
     JointLimit {
+        /// Time [s].
         t: f64,
+        /// The joint index.
         joint: usize,
+        /// The name.
         name: String,
+        /// Its position [deg].
         value_deg: f64,
+        /// The lower limit [deg].
         lower_deg: f64,
+        /// The upper limit [deg].
         upper_deg: f64,
     },
 }

@@ -8,6 +8,8 @@
 //! application (the paper's crank experiment) implements its own. Also here: the statistics
 //! ([`stats`]) and the figure toolkit ([`figures`]) they use.
 
+#![warn(missing_docs)]
+
 pub mod analysis;
 pub mod figures;
 pub mod grid;

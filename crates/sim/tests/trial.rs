@@ -61,7 +61,8 @@ fn check_finite_and_limited(r: &TrialResult, model: &rbd::Model, what: &str) {
 
 #[test]
 fn three_urdf_arms_free_and_constrained_projection_beats_superposition() {
-    for (name, joints, nullspace) in [("panda", 7, 1), ("ur5", 6, 1), ("dual_panda", 15, 9)] {
+    // The tree's example holds its left hand as a second level: 15 − 6 − 6 = 3 left.
+    for (name, joints, nullspace) in [("panda", 7, 1), ("ur5", 6, 1), ("dual_panda", 15, 3)] {
         for constrained in [false, true] {
             let mut rmse = Vec::new();
             for w in ["0", "I", "M"] {

@@ -64,7 +64,7 @@ pub struct TrialSummary {
     pub plant: String,
     /// The weighting matrix (its symbol).
     pub weighting: String,
-    /// Nullspace dimension n − m.
+    /// Nullspace dimension left to the joint impedance: n minus the rows of every task level.
     pub nullspace_dimension: usize,
     /// The measures.
     #[serde(flatten)]
@@ -108,6 +108,21 @@ fn task_conditioning(controller: &control::Controller, q: &DVector<f64>) -> f64 
         sv.min() / max
     } else {
         0.0
+    }
+}
+
+/// The task rows above the joint impedance: Task 1's, and those of every intermediate level.
+fn task_rows(controller: &control::Controller) -> usize {
+    match &controller.stack {
+        Some(stack) => stack
+            .levels()
+            .iter()
+            .map(|l| match l {
+                control::Level::Task(t, _) => t.directions.len(),
+                control::Level::Joint(_) => 0,
+            })
+            .sum(),
+        None => controller.task.directions.len(),
     }
 }
 
@@ -172,7 +187,7 @@ pub fn run_trial(
         environment: cfg.environment.name().into(),
         plant: params.kind.name().into(),
         weighting: controller.projector.weighting.symbol().into(),
-        nullspace_dimension: n.saturating_sub(controller.task.directions.len()),
+        nullspace_dimension: n.saturating_sub(task_rows(&controller)),
         measures,
         damped_steps: 0,
         saturated_steps: 0,

@@ -256,3 +256,183 @@ fn a_rest_pose_singular_for_the_task_is_said() {
     let r = run_trial(&c, &mut |_| {}).unwrap();
     assert!(r.summary.warnings.is_empty(), "{:?}", r.summary.warnings);
 }
+
+#[test]
+fn every_trajectory_and_environment_key_changes_the_trial() {
+    // Each edit against its base, on the iiwa7 with the generic controller: the measures move.
+    let base = |tr: &str, env: &str| {
+        let text =
+            format!("duration = 1.5\n[robot]\nmodel = \"iiwa7-explicit\"\n[controller.trajectory]\n{tr}\n[environment]\n{env}\n");
+        TrialConfig::from_toml(&text).unwrap()
+    };
+    let run = |c: &TrialConfig| run_trial(c, &mut |_| {}).unwrap().summary.measures;
+    let circle = "kind = \"circle\"\nradius = 0.05\nperiod = 3.0";
+    let pairs: Vec<(&str, TrialConfig, TrialConfig)> = vec![
+        (
+            "trajectory.radius",
+            base(circle, "kind = \"free\""),
+            base(
+                "kind = \"circle\"\nradius = 0.08\nperiod = 3.0",
+                "kind = \"free\"",
+            ),
+        ),
+        (
+            "trajectory.period",
+            base(circle, "kind = \"free\""),
+            base(
+                "kind = \"circle\"\nradius = 0.05\nperiod = 2.0",
+                "kind = \"free\"",
+            ),
+        ),
+        (
+            "trajectory.plane",
+            base(circle, "kind = \"free\""),
+            base(&format!("{circle}\nplane = \"yz\""), "kind = \"free\""),
+        ),
+        (
+            "trajectory.centered_at_rest",
+            base(circle, "kind = \"free\""),
+            base(
+                &format!("{circle}\ncentered_at_rest = true"),
+                "kind = \"free\"",
+            ),
+        ),
+        (
+            "trajectory.orientation",
+            base(circle, "kind = \"free\""),
+            base(
+                &format!("{circle}\norientation = \"down\""),
+                "kind = \"free\"",
+            ),
+        ),
+        (
+            "trajectory.displacement",
+            base(
+                "kind = \"line\"\ndisplacement = [0.05, 0, 0]\nperiod = 2.0",
+                "kind = \"free\"",
+            ),
+            base(
+                "kind = \"line\"\ndisplacement = [0, 0.05, 0]\nperiod = 2.0",
+                "kind = \"free\"",
+            ),
+        ),
+        (
+            "trajectory.duration",
+            base(
+                "kind = \"minimum_jerk\"\ndisplacement = [0.05, 0, 0]\nduration = 1.0",
+                "kind = \"free\"",
+            ),
+            base(
+                "kind = \"minimum_jerk\"\ndisplacement = [0.05, 0, 0]\nduration = 0.5",
+                "kind = \"free\"",
+            ),
+        ),
+        (
+            "trajectory.points",
+            base(
+                "kind = \"waypoints\"\npoints = [[0, 0, 0, 0], [1, 0.03, 0, 0]]",
+                "kind = \"free\"",
+            ),
+            base(
+                "kind = \"waypoints\"\npoints = [[0, 0, 0, 0], [1, 0, 0.03, 0]]",
+                "kind = \"free\"",
+            ),
+        ),
+        (
+            "environment.constrained",
+            base(circle, "kind = \"handle\""),
+            base(circle, "kind = \"handle\"\nconstrained = true"),
+        ),
+        (
+            "environment.offset",
+            base(circle, "kind = \"plane\""),
+            base(circle, "kind = \"plane\"\noffset = [0, 0, 0.01]"),
+        ),
+        (
+            "environment.normal",
+            base(circle, "kind = \"plane\"\noffset = [0, 0, 0.01]"),
+            base(
+                circle,
+                "kind = \"plane\"\noffset = [0, 0, 0.01]\nnormal = [0, 0.2, 1]",
+            ),
+        ),
+        (
+            "environment.stiffness (plane)",
+            base(circle, "kind = \"plane\"\noffset = [0, 0, 0.01]"),
+            base(
+                circle,
+                "kind = \"plane\"\noffset = [0, 0, 0.01]\nstiffness = 5000.0",
+            ),
+        ),
+        (
+            "environment.damping (plane)",
+            base(circle, "kind = \"plane\"\noffset = [0, 0, 0.01]"),
+            base(
+                circle,
+                "kind = \"plane\"\noffset = [0, 0, 0.01]\ndamping = 400.0",
+            ),
+        ),
+        (
+            "environment.anchor",
+            base(circle, "kind = \"spring\""),
+            base(circle, "kind = \"spring\"\nanchor = [0.02, 0, 0]"),
+        ),
+        (
+            "environment.stiffness (spring)",
+            base(circle, "kind = \"spring\""),
+            base(circle, "kind = \"spring\"\nstiffness = 100.0"),
+        ),
+        (
+            "environment.damping (spring)",
+            base(circle, "kind = \"spring\""),
+            base(circle, "kind = \"spring\"\ndamping = 80.0"),
+        ),
+    ];
+    for (key, a, b) in pairs {
+        assert_ne!(run(&a), run(&b), "{key} changed nothing");
+    }
+}
+
+#[test]
+fn the_robot_and_timing_keys_change_the_trial() {
+    let mut base = TrialConfig::new("iiwa7-explicit", 1.0);
+    base.record_every = 1;
+    let run = |c: &TrialConfig| run_trial(c, &mut |_| {}).unwrap();
+    let r0 = run(&base);
+    let mut c = base.clone();
+    c.robot.tool_length = Some(0.15);
+    assert_ne!(
+        run(&c).summary.measures,
+        r0.summary.measures,
+        "robot.tool_length"
+    );
+    let mut c = base.clone();
+    c.physics_dt = 0.0005;
+    assert_ne!(run(&c).summary.measures, r0.summary.measures, "physics_dt");
+    let mut c = base.clone();
+    c.control_dt = 0.002;
+    assert_ne!(run(&c).summary.measures, r0.summary.measures, "control_dt");
+    let mut c = base.clone();
+    c.record_every = 10;
+    let r = run(&c);
+    assert_eq!(r.summary, r0.summary, "recording changes nothing measured");
+    assert_eq!(r.samples.len(), r0.samples.len().div_ceil(10));
+    let mut c = base.clone();
+    c.environment = EnvironmentConfig::Handle {
+        constrained: true,
+        params: Some(HandleParams {
+            constraint_stiffness: 1000.0,
+            ..HandleParams::ideal()
+        }),
+    };
+    let mut d = c.clone();
+    d.environment = EnvironmentConfig::Handle {
+        constrained: true,
+        params: None,
+    };
+    assert_ne!(
+        run(&c).summary.measures,
+        run(&d).summary.measures,
+        "environment.params"
+    );
+}

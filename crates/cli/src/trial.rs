@@ -29,8 +29,8 @@ pub fn wanted(a: &RunArgs) -> Result<bool> {
         || a.frame.is_some())
 }
 
-/// The general trial from the file (if any) and the flags.
-pub fn config(a: &RunArgs) -> Result<TrialConfig> {
+/// The general trial from the file (if any) and the flags, and its robot's model.
+pub fn config(a: &RunArgs) -> Result<(TrialConfig, rbd::Model)> {
     for (given, flag) in [
         (a.nullspace.is_some(), "--nullspace"),
         (a.controller.is_some(), "--controller"),
@@ -119,7 +119,7 @@ pub fn config(a: &RunArgs) -> Result<TrialConfig> {
     cfg.controller_config(&model)
         .build(&model)
         .map_err(|e| anyhow::anyhow!("controller.{e}"))?;
-    Ok(cfg)
+    Ok((cfg, model))
 }
 
 /// `--trajectory KIND` with its defaults (ours): a 0.1 m circle in 13 s, a 0.1 m line along x
@@ -207,8 +207,7 @@ pub fn write_series(path: &Path, r: &TrialResult, model: &rbd::Model) -> Result<
 
 /// Runs the general trial.
 pub fn run(a: &RunArgs) -> Result<()> {
-    let mut cfg = config(a)?;
-    let model = cfg.robot.load().map_err(anyhow::Error::msg)?;
+    let (mut cfg, model) = config(a)?;
     if a.print_config {
         cfg.controller = Some(cfg.controller_config(&model));
         print!("{}", toml::to_string(&cfg)?);

@@ -91,7 +91,12 @@ impl PlantParams {
     /// The ideal plant for `model`: the controller's model is the plant's (no armature, no
     /// friction, no noise, rigid joints).
     pub fn ideal(model: &Model) -> Self {
-        let n = model.nv();
+        Self::perfect(model.nv())
+    }
+
+    /// A plant of `n` joints without any imperfection: no armature, friction, noise, delay or
+    /// elasticity (the base that [`Self::ideal`] and an application's own plants start from).
+    pub fn perfect(n: usize) -> Self {
         Self {
             kind: PlantKind::Ideal,
             rotor_inertia: vec![0.0; n],

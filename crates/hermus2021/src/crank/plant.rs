@@ -53,30 +53,9 @@ pub const IIWA7_REFLECTED_ROTOR_INERTIA: [f64; 7] = [
 /// The ideal plant of the crank trial: the iiwa7 with its armature known to the controller.
 pub fn ideal() -> PlantParams {
     PlantParams {
-        kind: PlantKind::Ideal,
         rotor_inertia: IIWA7_REFLECTED_ROTOR_INERTIA.to_vec(),
         rotor_fraction: 0.03,
-        controller_knows_rotor: true,
-        joint_offset_std: 0.0,
-        link_length_std: 0.0,
-        mass_rel_std: 0.0,
-        com_std: 0.0,
-        coulomb: vec![0.0; 7],
-        viscous: vec![0.0; 7],
-        friction_velocity_scale: 0.01,
-        friction_compensated: 0.0,
-        stiction_ratio: 1.0,
-        stribeck_velocity: 0.02,
-        friction_trial_rel_std: 0.0,
-        torque_noise_std: 0.0,
-        disturbance_std: 0.0,
-        disturbance_time_constant: 2.0,
-        torque_sensor_offset_std: 0.0,
-        command_delay: 0,
-        torque_loop_time_constant: 0.0,
-        joint_stiffness: Vec::new(),
-        position_noise_std: 0.0,
-        velocity_noise_std: 0.0,
+        ..PlantParams::perfect(7)
     }
 }
 

@@ -7,7 +7,7 @@ use clap::{Args, Subcommand};
 use hermus2021::study::Crank;
 use std::path::{Path, PathBuf};
 use study::trials::Trials;
-use study::{analysis, Experiment, Study};
+use study::{Experiment, Study};
 
 /// Options of `study`.
 #[derive(Args, Debug)]
@@ -89,57 +89,29 @@ pub fn run(a: &StudyArgs) -> Result<()> {
 
 fn run_with<E: Experiment>(a: &StudyArgs, file: &Path, text: &str, e: &E) -> Result<()> {
     let s = Study::from_toml(text, e).map_err(|x| anyhow::anyhow!("{}: {x}", file.display()))?;
-    let mut points = s.points(e).map_err(anyhow::Error::msg)?;
     if a.list {
+        let points = s.points(e).map_err(anyhow::Error::msg)?;
         println!("trial,replicate,{}", s.factors.join(","));
         for p in &points {
             println!("{},{},{}", p.index, p.replicate, p.levels.join(","));
         }
         return Ok(());
     }
-    let total = points.len();
-    if let Some(sh) = &a.shard {
-        let (i, n) = parse_shard(sh)?;
-        points = study::shard(points, i, n);
-    }
-    std::fs::create_dir_all(&a.out)
-        .with_context(|| format!("--out: cannot create {}", a.out.display()))?;
-    let pb = progress_bar(points.len() as u64, "study");
-    let start = std::time::Instant::now();
-    let outcomes = e.run(points.iter().map(|p| p.config.clone()).collect(), &|| {
-        pb.inc(1)
-    });
+    let shard = a.shard.as_deref().map(parse_shard).transpose()?;
+    let points = study::run::points(&s, e, shard).map_err(anyhow::Error::msg)?;
+    let pb = progress_bar(points.0.len() as u64, "study");
+    let r = study::run::run_points(&s, e, points, shard.is_none(), &a.out, &|| pb.inc(1))
+        .map_err(anyhow::Error::msg)?;
     pb.finish_and_clear();
-    let header = study::table::header(e, &s.factors);
-    study::table::write_csv(
-        &a.out.join("study.csv"),
-        &header,
-        &study::table::rows(e, &points, &outcomes),
-    )
-    .map_err(anyhow::Error::msg)?;
-    // A shard is a slice: its ANOVA and plots would describe part of the grid.
-    let whole = a.shard.is_none();
-    let anova = if whole {
-        analysis::anova(&s, e, &points, &outcomes)
-    } else {
-        None
-    };
-    let json = analysis::json(&s, e, &points, &outcomes, anova.as_ref());
-    std::fs::write(
-        a.out.join("study.json"),
-        serde_json::to_string_pretty(&json)?,
-    )?;
-    if whole {
-        analysis::plots(&a.out, &s, e, &points, &outcomes).map_err(anyhow::Error::msg)?;
-    }
-    let failed = outcomes.iter().filter(|o| e.failed(o)).count();
     println!(
-        "{} of {total} trials in {:.1} s ({failed} failed); wrote {}/study.csv and study.json",
-        points.len(),
-        start.elapsed().as_secs_f64(),
+        "{} of {} trials in {:.1} s ({} failed); wrote {}/study.csv and study.json",
+        r.trials,
+        r.total,
+        r.wall_s,
+        r.failed,
         a.out.display()
     );
-    match &anova {
+    match &r.anova {
         Some(Ok((m, t))) => {
             for (name, x) in [
                 (&s.anova[0], t.a),

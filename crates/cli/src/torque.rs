@@ -1,11 +1,10 @@
 //! `redundancy torque`: the commanded torque and its parts at one state.
 
-use crate::args::{rows, RobotArgs, StateArgs};
+use crate::args::{RobotArgs, StateArgs};
 use anyhow::{Context, Result};
 use clap::Args;
-use control::{ControllerConfig, WeightingSpec};
+use control::{ControllerConfig, StepReport, WeightingSpec};
 use nalgebra::DVector;
-use serde_json::json;
 
 /// Options of `torque`.
 #[derive(Args, Debug)]
@@ -90,31 +89,13 @@ pub fn run(a: &TorqueArgs) -> Result<()> {
     let mut controller = cfg.build(&model)?;
     let (q, qd) = a.state.state(&model)?;
     controller.step(&q, &qd, a.t)?;
-    let c = controller.command().clone();
-    let n = controller.nullspace_projector().clone();
-    let weighting = controller.projector.weighting.symbol();
     if a.json {
-        let out = json!({
-            "q": q.as_slice(),
-            "qd": qd.as_slice(),
-            "t": a.t,
-            "weighting": weighting,
-            "tau": c.tau.as_slice(),
-            "tau_task": c.tau_task.as_slice(),
-            "tau_joint": c.tau_joint.as_slice(),
-            "tau_joint_projected": c.tau_joint_projected.as_slice(),
-            "tau_gravity": c.tau_gravity.as_slice(),
-            "nullspace_projector": rows(&n),
-            "target_position": c.target.position.as_slice(),
-            "frame_position": c.pose.translation.as_slice(),
-            "wrench": c.wrench.as_slice(),
-            "saturated": c.saturated,
-            "projector_reciprocal_condition": c.projector.reciprocal_condition,
-            "projector_damping": c.projector.damping,
-        });
+        let out = StepReport::new(&mut controller, &q, &qd, a.t);
         println!("{}", serde_json::to_string_pretty(&out)?);
         return Ok(());
     }
+    let c = controller.command().clone();
+    let weighting = controller.projector.weighting.symbol();
     println!(
         "W = {weighting}, t = {} s, target x0 = {:?} m",
         a.t,

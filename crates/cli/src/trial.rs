@@ -5,7 +5,6 @@
 use crate::run::{progress_bar, write_summary, RunArgs};
 use anyhow::{bail, Context, Result};
 use control::{ControllerConfig, TrajectoryConfig, TrajectoryKind, WeightingSpec};
-use rbd::JointType;
 use sim::{EnvironmentConfig, TrialConfig, TrialError, TrialResult};
 use std::path::Path;
 
@@ -157,48 +156,17 @@ fn environment(kind: &str) -> Result<EnvironmentConfig> {
     })
 }
 
-/// Writes the series, one column per joint named by the joint, units in every name.
+/// Writes the series, one column per joint named by the joint, units in every name
+/// ([`sim::series_columns`]).
 pub fn write_series(path: &Path, r: &TrialResult, model: &rbd::Model) -> Result<()> {
     let mut w =
         csv::Writer::from_path(path).with_context(|| format!("cannot write {}", path.display()))?;
-    let mut head: Vec<String> = vec!["t_s".into()];
-    let unit = |j: &rbd::Joint, rev: &str, pri: &str| {
-        if j.joint_type == JointType::Prismatic {
-            pri.to_string()
-        } else {
-            rev.to_string()
-        }
-    };
-    for (k, rev, pri) in [
-        ("q", "rad", "m"),
-        ("qd", "rad_s", "m_s"),
-        ("tau", "nm", "n"),
-    ] {
-        head.extend(
-            model
-                .joints
-                .iter()
-                .map(|j| format!("{k}_{}_{}", j.name, unit(j, rev, pri))),
-        );
-    }
-    for (prefix, u) in [("frame", "m"), ("target", "m"), ("force", "n")] {
-        for axis in ["x", "y", "z"] {
-            head.push(format!("{prefix}_{axis}_{u}"));
-        }
-    }
-    head.push("conflict_power_w".into());
+    let head = sim::series_columns(model);
     w.write_record(&head)?;
     let mut row: Vec<String> = Vec::with_capacity(head.len());
     for s in &r.samples {
         row.clear();
-        row.push(s.t.to_string());
-        for v in [&s.q, &s.qd, &s.tau] {
-            row.extend(v.iter().map(|x| x.to_string()));
-        }
-        for v in [&s.position, &s.target, &s.force] {
-            row.extend(v.iter().map(|x| x.to_string()));
-        }
-        row.push(s.conflict_power_w.to_string());
+        row.extend(s.values().map(|x| x.to_string()));
         w.write_record(&row)?;
     }
     w.flush()?;

@@ -15,6 +15,7 @@ mod conflict;
 mod controller;
 mod impedance;
 mod projector;
+mod report;
 pub mod sizing;
 mod stack;
 mod trajectory;
@@ -32,5 +33,6 @@ pub use projector::{
     Projector, ProjectorStatus, WeightingError, WeightingMatrix, DEFAULT_MIN_RECIPROCAL_CONDITION,
 };
 pub use rbd::spatial::rotation_vector;
+pub use report::StepReport;
 pub use stack::{Level, Stack, StackMethod};
 pub use trajectory::{downward_orientation, Path, Trajectory};

@@ -13,6 +13,7 @@
 pub mod analysis;
 pub mod figures;
 pub mod grid;
+pub mod run;
 pub mod stats;
 pub mod table;
 pub mod trials;

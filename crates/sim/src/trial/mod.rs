@@ -15,9 +15,11 @@
 
 mod config;
 mod measures;
+mod series;
 
 pub use config::{EnvironmentConfig, RobotConfig, TrialConfig, MAX_DURATION};
 pub use measures::{ExpectedForce, Measures};
+pub use series::series_columns;
 
 use crate::client::Client;
 use crate::plant::Plant;

@@ -1,0 +1,97 @@
+//! A study run end to end: the grid (or one shard of it) through the experiment, then
+//! everything a run writes into one directory.
+
+use crate::stats::TwoWayAnova;
+use crate::{analysis, table, Experiment, Point, Study};
+use std::path::Path;
+
+/// What a run wrote and found.
+#[derive(Debug)]
+pub struct StudyRun {
+    /// Trials run (those of the shard).
+    pub trials: usize,
+    /// Trials in the whole grid.
+    pub total: usize,
+    /// Trials that failed.
+    pub failed: usize,
+    /// Wall time of the trials [s].
+    pub wall_s: f64,
+    /// `study.csv`'s header.
+    pub header: Vec<String>,
+    /// `study.csv`'s rows.
+    pub rows: Vec<Vec<String>>,
+    /// `study.json`.
+    pub json: serde_json::Value,
+    /// The ANOVA (whole grids with two `anova` factors only).
+    pub anova: Option<Result<(String, TwoWayAnova), String>>,
+}
+
+/// Runs `study` of `experiment` — shard `i` of `n` when given (every n-th trial from the
+/// i-th) — and writes `study.csv` and `study.json` into `out`, and for a whole grid the
+/// figures; `tick` once per finished trial.
+pub fn run<E: Experiment>(
+    study: &Study,
+    experiment: &E,
+    shard: Option<(usize, usize)>,
+    out: &Path,
+    tick: &(dyn Fn() + Sync),
+) -> Result<StudyRun, String> {
+    let points = points(study, experiment, shard)?;
+    run_points(study, experiment, points, shard.is_none(), out, tick)
+}
+
+/// The points of the grid, or of shard `i` of `n`, and the grid's size.
+pub fn points<E: Experiment>(
+    study: &Study,
+    experiment: &E,
+    shard: Option<(usize, usize)>,
+) -> Result<(Vec<Point<E::Config>>, usize), String> {
+    let points = study.points(experiment)?;
+    let total = points.len();
+    match shard {
+        Some((i, n)) if n == 0 || i >= n => Err(format!("shard {i}/{n}: needs 0 ≤ i < N")),
+        Some((i, n)) => Ok((crate::shard(points, i, n), total)),
+        None => Ok((points, total)),
+    }
+}
+
+/// [`run`] on given points (of a grid of `total`); `whole` when they are the whole grid.
+pub fn run_points<E: Experiment>(
+    study: &Study,
+    experiment: &E,
+    (points, total): (Vec<Point<E::Config>>, usize),
+    whole: bool,
+    out: &Path,
+    tick: &(dyn Fn() + Sync),
+) -> Result<StudyRun, String> {
+    std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+    let start = std::time::Instant::now();
+    let outcomes = experiment.run(points.iter().map(|p| p.config.clone()).collect(), tick);
+    let wall_s = start.elapsed().as_secs_f64();
+    let header = table::header(experiment, &study.factors);
+    let rows = table::rows(experiment, &points, &outcomes);
+    table::write_csv(&out.join("study.csv"), &header, &rows)?;
+    // A shard is a slice: its ANOVA and plots would describe part of the grid.
+    let anova = if whole {
+        analysis::anova(study, experiment, &points, &outcomes)
+    } else {
+        None
+    };
+    let json = analysis::json(study, experiment, &points, &outcomes, anova.as_ref());
+    let text = serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?;
+    std::fs::write(out.join("study.json"), text)
+        .map_err(|e| format!("cannot write {}/study.json: {e}", out.display()))?;
+    if whole {
+        analysis::plots(out, study, experiment, &points, &outcomes)?;
+    }
+    Ok(StudyRun {
+        trials: points.len(),
+        total,
+        failed: outcomes.iter().filter(|o| experiment.failed(o)).count(),
+        wall_s,
+        header,
+        rows,
+        json,
+        anova,
+    })
+}

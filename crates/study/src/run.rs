@@ -40,12 +40,15 @@ pub fn run<E: Experiment>(
     run_points(study, experiment, points, shard.is_none(), out, tick)
 }
 
+/// Points of a grid, and the whole grid's size.
+pub type Points<C> = (Vec<Point<C>>, usize);
+
 /// The points of the grid, or of shard `i` of `n`, and the grid's size.
 pub fn points<E: Experiment>(
     study: &Study,
     experiment: &E,
     shard: Option<(usize, usize)>,
-) -> Result<(Vec<Point<E::Config>>, usize), String> {
+) -> Result<Points<E::Config>, String> {
     let points = study.points(experiment)?;
     let total = points.len();
     match shard {
@@ -59,7 +62,7 @@ pub fn points<E: Experiment>(
 pub fn run_points<E: Experiment>(
     study: &Study,
     experiment: &E,
-    (points, total): (Vec<Point<E::Config>>, usize),
+    (points, total): Points<E::Config>,
     whole: bool,
     out: &Path,
     tick: &(dyn Fn() + Sync),

@@ -3,16 +3,11 @@
 use crate::run::progress_bar;
 use anyhow::{bail, Context, Result};
 use clap::Args;
-use hermus2021::findings::Thresholds;
 use hermus2021::reproduce::{reproduce, Options};
-use hermus2021::sweep::SweepConfig;
-use sim::PlantKind;
 use std::path::PathBuf;
 
 /// The most worker threads `--jobs` may ask for.
 pub const MAX_JOBS: usize = 256;
-/// The most trials per condition `--replicates` may ask for.
-pub const MAX_REPLICATES: u32 = 50;
 
 /// Options of `reproduce`.
 #[derive(Args, Debug)]
@@ -46,12 +41,6 @@ pub struct ReproduceArgs {
 
 /// Runs `reproduce`.
 pub fn run(a: &ReproduceArgs) -> Result<()> {
-    let plants = match a.plant.as_str() {
-        "ideal" => vec![PlantKind::Ideal],
-        "hardware" => vec![PlantKind::Hardware],
-        "both" => vec![PlantKind::Ideal, PlantKind::Hardware],
-        other => bail!("--plant: \"{other}\" is not ideal, hardware or both"),
-    };
     match a.jobs {
         Some(0) => bail!("--jobs: must be at least 1"),
         Some(j) if j > MAX_JOBS => {
@@ -59,36 +48,25 @@ pub fn run(a: &ReproduceArgs) -> Result<()> {
         }
         _ => {}
     }
-    if a.replicates == 0 || a.replicates > MAX_REPLICATES {
-        bail!(
-            "--replicates: {} must be between 1 and {MAX_REPLICATES}",
-            a.replicates
-        );
+    let command = std::iter::once("redundancy".to_string())
+        .chain(std::env::args().skip(1))
+        .collect::<Vec<_>>()
+        .join(" ");
+    let mut opts = Options::new(
+        &a.plant,
+        a.replicates,
+        a.seed,
+        a.quick,
+        a.sensitivity,
+        a.out.clone(),
+        command,
+    )
+    .map_err(|e| anyhow::anyhow!("--{e}"))?;
+    if let Some(t) = &a.planar_q0 {
+        let v = crate::args::numbers("--planar-q0", t, 3)?;
+        opts.planar_q0_deg = [v[0], v[1], v[2]];
     }
-    let planar_q0_deg = match &a.planar_q0 {
-        Some(t) => {
-            let v = crate::args::numbers("--planar-q0", t, 3)?;
-            [v[0], v[1], v[2]]
-        }
-        None => hermus2021::appendix_b::Q0_DEG,
-    };
-    let sweep = SweepConfig {
-        seed: a.seed,
-        quick: a.quick,
-        ..SweepConfig::new(plants, a.replicates)
-    };
-    let trials = hermus2021::sweep::jobs(&sweep).len();
-    let opts = Options {
-        planar_q0_deg,
-        sweep,
-        out: a.out.clone(),
-        command: std::iter::once("redundancy".to_string())
-            .chain(std::env::args().skip(1))
-            .collect::<Vec<_>>()
-            .join(" "),
-        thresholds: Thresholds::default(),
-        sensitivity: a.sensitivity,
-    };
+    let trials = opts.trials();
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(a.jobs.unwrap_or(0))
         .build()

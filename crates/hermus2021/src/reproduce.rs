@@ -37,6 +37,53 @@ pub struct Options {
     pub sensitivity: bool,
 }
 
+/// The most trials per condition a reproduction may ask for.
+pub const MAX_REPLICATES: u32 = 50;
+
+impl Options {
+    /// The options of `redundancy reproduce`, checked: `plant` ideal, hardware or both,
+    /// 1 ≤ `replicates` ≤ [`MAX_REPLICATES`]; the rest as in [`SweepConfig::new`]; `command`
+    /// is printed in the report.
+    pub fn new(
+        plant: &str,
+        replicates: u32,
+        seed: u64,
+        quick: bool,
+        sensitivity: bool,
+        out: PathBuf,
+        command: String,
+    ) -> Result<Self, String> {
+        let plants = match plant {
+            "ideal" => vec![PlantKind::Ideal],
+            "hardware" => vec![PlantKind::Hardware],
+            "both" => vec![PlantKind::Ideal, PlantKind::Hardware],
+            other => return Err(format!("plant: \"{other}\" is not ideal, hardware or both")),
+        };
+        if replicates == 0 || replicates > MAX_REPLICATES {
+            return Err(format!(
+                "replicates: {replicates} must be between 1 and {MAX_REPLICATES}"
+            ));
+        }
+        Ok(Self {
+            sweep: SweepConfig {
+                seed,
+                quick,
+                ..SweepConfig::new(plants, replicates)
+            },
+            out,
+            command,
+            planar_q0_deg: appendix_b::Q0_DEG,
+            thresholds: Thresholds::default(),
+            sensitivity,
+        })
+    }
+
+    /// The number of trials of the sweep (without the sensitivity runs).
+    pub fn trials(&self) -> usize {
+        crate::sweep::jobs(&self.sweep).len()
+    }
+}
+
 /// What the reproduction produced.
 #[derive(Clone, Debug)]
 pub struct Outcome {

@@ -10,6 +10,7 @@
 
 mod client;
 mod environment;
+pub mod interrupt;
 mod plant;
 mod simulator;
 mod trial;

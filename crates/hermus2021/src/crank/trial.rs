@@ -120,6 +120,9 @@ pub enum TrialError {
         /// What was recorded.
         partial: Box<TrialResult>,
     },
+    /// A stop was requested ([`sim::interrupt`]).
+    #[error("interrupted in motion {0}")]
+    Interrupted(usize),
     /// The simulation diverged.
     #[error("motion {motion}: {reason}")]
     Diverged {
@@ -297,6 +300,9 @@ pub fn run_trial(
                 }
             }
             if k % 200 == 0 {
+                if sim::interrupt::requested() {
+                    return Err(TrialError::Interrupted(motion));
+                }
                 progress((motion * steps + k) as f64 / total);
             }
         }

@@ -143,6 +143,9 @@ pub enum TrialError {
     /// The configuration is invalid.
     #[error("invalid configuration: {0}")]
     Config(String),
+    /// A stop was requested ([`crate::interrupt`]).
+    #[error("interrupted at t = {0:.3} s")]
+    Interrupted(f64),
     /// The simulation diverged.
     #[error("{reason}")]
     Diverged {
@@ -277,6 +280,9 @@ pub fn run_trial(
             }
         }
         if k % 200 == 0 {
+            if crate::interrupt::requested() {
+                return Err(TrialError::Interrupted(t));
+            }
             progress(k as f64 / steps as f64);
         }
     }

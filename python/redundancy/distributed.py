@@ -1,0 +1,92 @@
+"""Studies over many processes or machines: the grid is cut into deterministic shards (every
+n-th trial from the i-th, as ``redundancy study --shard i/n``), each shard runs as one task,
+returns its ``study.csv`` as text, and the driver merges them into exactly the table one
+process writes (``merge_study``). A shard's trials are the same wherever they run (the seed is
+in the configuration), so the merge is byte-identical to a single run.
+
+Ray (``pip install "redundancy[ray]"``)::
+
+    import ray, redundancy
+    ray.init()                      # or ray.init(address="auto") on a cluster
+    r = redundancy.run_study("studies/weighting-by-speed.toml", executor="ray", shards=64)
+
+On a multi-node cluster every node needs the package installed (``pip install ./python``, or
+a ``runtime_env``); the driver writes the merged ``study.csv`` into ``out`` on its own disk.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from typing import Any, List, Optional, Tuple
+
+from . import StudyResult, _native
+
+
+def _shard(study: Any, i: int, n: int) -> Tuple[int, str, dict]:
+    """Runs shard i of n in a scratch directory; returns (i, study.csv text, study.json)."""
+    with tempfile.TemporaryDirectory(prefix=f"redundancy-shard-{i}-") as d:
+        r = _native.run_study(study, d, (i, n))
+        with open(os.path.join(d, "study.csv"), encoding="utf-8") as f:
+            return i, f.read(), r["json"]
+
+
+def _ray_map(fn, items: List[Tuple[Any, int, int]]):
+    import ray
+
+    if not ray.is_initialized():
+        ray.init()
+    task = ray.remote(fn)
+    return ray.get([task.remote(*x) for x in items])
+
+
+def _workers(executor: Any) -> int:
+    if executor == "ray":
+        import ray
+
+        if not ray.is_initialized():
+            ray.init()
+        return max(1, int(ray.cluster_resources().get("CPU", 1)))
+    return max(1, int(getattr(executor, "_max_workers", os.cpu_count() or 1)))
+
+
+def run_distributed(study: Any, out: str, executor: Any, shards: Optional[int]) -> StudyResult:
+    """``run_study(..., executor=...)``: see the module's doc."""
+    if isinstance(study, str) and study.endswith(".toml") and "\n" not in study:
+        # Workers may not share the driver's disk or working directory: send the text, with the
+        # file's relative paths made absolute (the native side resolves them for files only).
+        study_arg: Any = os.path.abspath(study)
+    else:
+        study_arg = study
+    n = shards if shards is not None else 2 * _workers(executor)
+    if n < 1:
+        raise ValueError(f"shards: {n} must be at least 1")
+    items = [(study_arg, i, n) for i in range(n)]
+    if executor == "ray":
+        results = _ray_map(_shard, items)
+    else:
+        results = list(executor.map(_shard, *zip(*items)))
+    os.makedirs(out, exist_ok=True)
+    with tempfile.TemporaryDirectory(prefix="redundancy-merge-") as scratch:
+        dirs = []
+        for i, csv_text, _ in sorted(results, key=lambda r: r[0]):
+            d = os.path.join(scratch, f"shard-{i}")
+            os.makedirs(d)
+            with open(os.path.join(d, "study.csv"), "w", encoding="utf-8", newline="") as f:
+                f.write(csv_text)
+            dirs.append(d)
+        total = _native.merge_study(dirs, out)
+    import csv
+
+    with open(os.path.join(out, "study.csv"), encoding="utf-8", newline="") as f:
+        table = list(csv.reader(f))
+    trials = sorted(
+        (t for _, _, j in results for t in j["trials"]), key=lambda t: (t["trial"], t["replicate"])
+    )
+    json = dict(results[0][2]) if results else {}
+    json["trials"] = trials
+    failed = sum(1 for t in trials if t.get("error") is not None)
+    return StudyResult(
+        header=table[0], rows=table[1:], json=json, trials=total, total=total,
+        failed=failed, wall_s=float("nan"), out=out,
+    )

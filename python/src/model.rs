@@ -1,0 +1,566 @@
+//! `Model` and `Data` and the rigid-body algorithms as plain functions
+//! `algorithm(model, data, q, ...)`, as in Pinocchio; every array float64.
+
+use crate::convert::{matrix, matrix_arg, matrix_fn, read_vector, square_size, vector};
+use crate::errors::model_error;
+use numpy::{PyArray1, PyArray2};
+use pyo3::exceptions::{PyFileNotFoundError, PyValueError};
+use pyo3::prelude::*;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::Arc;
+
+static NEXT_ID: AtomicU64 = AtomicU64::new(1);
+
+/// A robot model: joints, bodies, frames, limits (constant; see `Data` for the workspace).
+#[pyclass(module = "redundancy", frozen)]
+pub struct Model {
+    pub(crate) inner: Arc<rbd::Model>,
+    /// What it was loaded from: a built-in name or a URDF's path.
+    pub(crate) spec: String,
+    id: u64,
+}
+
+impl Model {
+    pub(crate) fn wrap(inner: rbd::Model, spec: String) -> Self {
+        Self {
+            inner: Arc::new(inner),
+            spec,
+            id: NEXT_ID.fetch_add(1, Ordering::Relaxed),
+        }
+    }
+
+    /// The index of a frame given by name or index.
+    pub(crate) fn frame(&self, frame: &Bound<'_, PyAny>) -> PyResult<usize> {
+        if let Ok(name) = frame.extract::<String>() {
+            return self.inner.frame_id(&name).map_err(model_error);
+        }
+        match frame.extract::<usize>() {
+            Ok(i) if i < self.inner.frames.len() => Ok(i),
+            _ => Err(PyValueError::new_err(format!(
+                "frame: {} is neither a frame name nor an index below {}",
+                frame.repr().map(|r| r.to_string()).unwrap_or_default(),
+                self.inner.frames.len()
+            ))),
+        }
+    }
+}
+
+/// Loads a built-in model or a URDF file, as `--model` does.
+pub(crate) fn load(spec: &str, tool_length: f64) -> PyResult<rbd::Model> {
+    if !(tool_length.is_finite() && (0.0..=0.5).contains(&tool_length)) {
+        return Err(PyValueError::new_err(format!(
+            "tool_length: {tool_length} must be a finite length in [0, 0.5] m"
+        )));
+    }
+    if let Some(m) = rbd::builtin::by_name(spec, tool_length) {
+        return Ok(m);
+    }
+    if !std::path::Path::new(spec).exists() {
+        return Err(PyFileNotFoundError::new_err(format!(
+            "\"{spec}\" is neither a built-in robot ({}) nor an existing URDF file",
+            rbd::builtin::NAMES.join(", ")
+        )));
+    }
+    rbd::load_urdf_file(spec).map_err(model_error)
+}
+
+fn limits(m: &rbd::Model, f: impl Fn(&rbd::JointLimits) -> f64) -> Vec<f64> {
+    m.joints.iter().map(|j| f(&j.limits)).collect()
+}
+
+#[pymethods]
+impl Model {
+    /// A built-in model (`iiwa7`, `iiwa7-explicit`, `planar3r`) or a URDF file.
+    #[new]
+    #[pyo3(signature = (name = "iiwa7", tool_length = rbd::builtin::DEFAULT_TOOL_LENGTH))]
+    fn new(name: &str, tool_length: f64) -> PyResult<Self> {
+        Ok(Self::wrap(load(name, tool_length)?, name.to_string()))
+    }
+
+    /// A model from a URDF file.
+    #[staticmethod]
+    fn from_urdf(path: std::path::PathBuf) -> PyResult<Self> {
+        if !path.exists() {
+            return Err(PyFileNotFoundError::new_err(format!(
+                "no URDF file at \"{}\"",
+                path.display()
+            )));
+        }
+        Ok(Self::wrap(
+            rbd::load_urdf_file(&path).map_err(model_error)?,
+            path.display().to_string(),
+        ))
+    }
+
+    /// A model from URDF text; `source` names it in errors.
+    #[staticmethod]
+    #[pyo3(signature = (text, source = "<string>"))]
+    fn from_urdf_string(text: &str, source: &str) -> PyResult<Self> {
+        Ok(Self::wrap(
+            rbd::load_urdf_str(text, source).map_err(model_error)?,
+            source.to_string(),
+        ))
+    }
+
+    /// A new workspace for this model (Pinocchio's `model.createData()`).
+    fn create_data(slf: &Bound<'_, Self>) -> Data {
+        Data::for_model(slf.get())
+    }
+
+    /// The model's name.
+    #[getter]
+    fn name(&self) -> String {
+        self.inner.name.clone()
+    }
+    /// Degrees of freedom (= len q = len v).
+    #[getter]
+    fn nv(&self) -> usize {
+        self.inner.nv()
+    }
+    /// Configuration size (= nv: revolute and prismatic joints only).
+    #[getter]
+    fn nq(&self) -> usize {
+        self.inner.nv()
+    }
+    /// The joints' names, in the order of q.
+    #[getter]
+    fn joint_names(&self) -> Vec<String> {
+        self.inner.joints.iter().map(|j| j.name.clone()).collect()
+    }
+    /// The frames' names (links, fixed frames, built-in tool frames), by index.
+    #[getter]
+    fn frame_names(&self) -> Vec<String> {
+        self.inner.frames.iter().map(|f| f.name.clone()).collect()
+    }
+    /// The tip of the longest chain (the default task frame).
+    #[getter]
+    fn tip_frame(&self) -> String {
+        self.inner.frames[self.inner.tip_frame()].name.clone()
+    }
+    /// Lower joint limits [rad or m].
+    #[getter]
+    fn lower_limits<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vector(py, &limits(&self.inner, |l| l.lower))
+    }
+    /// Upper joint limits [rad or m].
+    #[getter]
+    fn upper_limits<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vector(py, &limits(&self.inner, |l| l.upper))
+    }
+    /// Velocity limits [rad/s or m/s].
+    #[getter]
+    fn velocity_limits<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vector(py, &limits(&self.inner, |l| l.velocity))
+    }
+    /// Effort limits τ̄ [N·m or N].
+    #[getter]
+    fn effort_limits<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vector(py, &limits(&self.inner, |l| l.effort))
+    }
+    /// The home configuration (the paper's q₀ on the built-in iiwa7).
+    #[getter]
+    fn home<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vector(py, control::default_rest(&self.inner).as_slice())
+    }
+    /// Gravity in the base frame [m/s²].
+    #[getter]
+    fn gravity<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vector(py, self.inner.gravity.as_slice())
+    }
+    /// Total mass [kg].
+    #[getter]
+    fn mass(&self) -> f64 {
+        self.inner.mass()
+    }
+    /// What the loader noticed (e.g. joints without limits).
+    #[getter]
+    fn warnings(&self) -> Vec<String> {
+        self.inner.warnings.clone()
+    }
+    /// The index of the frame called `name`.
+    fn frame_id(&self, name: &str) -> PyResult<usize> {
+        self.inner.frame_id(name).map_err(model_error)
+    }
+    fn __repr__(&self) -> String {
+        format!(
+            "Model(name={:?}, nv={}, joints={:?})",
+            self.inner.name,
+            self.inner.nv(),
+            self.joint_names()
+        )
+    }
+}
+
+/// The workspace of the algorithms for one model, preallocated: calls on it allocate nothing
+/// in Rust (their results are new NumPy arrays).
+#[pyclass(module = "redundancy")]
+pub struct Data {
+    data: rbd::Data,
+    model_id: u64,
+    q: nalgebra::DVector<f64>,
+    v: nalgebra::DVector<f64>,
+    a: nalgebra::DVector<f64>,
+}
+
+impl Data {
+    fn for_model(m: &Model) -> Self {
+        let n = m.inner.nv();
+        Self {
+            data: rbd::Data::new(&m.inner),
+            model_id: m.id,
+            q: nalgebra::DVector::zeros(n),
+            v: nalgebra::DVector::zeros(n),
+            a: nalgebra::DVector::zeros(n),
+        }
+    }
+
+    fn check(&self, model: &Model) -> PyResult<()> {
+        if self.model_id != model.id {
+            return Err(PyValueError::new_err(
+                "data: this workspace was made for another model; use model.create_data()",
+            ));
+        }
+        Ok(())
+    }
+
+    /// Checks the model and reads q (and v, a when given).
+    fn load(
+        &mut self,
+        model: &Model,
+        q: &Bound<'_, PyAny>,
+        v: Option<(&str, &Bound<'_, PyAny>)>,
+        a: Option<(&str, &Bound<'_, PyAny>)>,
+    ) -> PyResult<()> {
+        self.check(model)?;
+        read_vector("q", q, &mut self.q, "one value per joint")?;
+        if let Some((name, v)) = v {
+            read_vector(name, v, &mut self.v, "one value per joint")?;
+        }
+        if let Some((name, a)) = a {
+            read_vector(name, a, &mut self.a, "one value per joint")?;
+        }
+        Ok(())
+    }
+}
+
+#[pymethods]
+impl Data {
+    /// A workspace for `model` (the same as `model.create_data()`).
+    #[new]
+    fn new(model: PyRef<'_, Model>) -> Self {
+        Self::for_model(&model)
+    }
+}
+
+fn reference(name: &str) -> PyResult<rbd::Reference> {
+    match name.to_ascii_lowercase().as_str() {
+        "world_aligned" | "local_world_aligned" | "base" => Ok(rbd::Reference::Base),
+        "local" => Ok(rbd::Reference::Local),
+        other => Err(PyValueError::new_err(format!(
+            "reference: \"{other}\" is not \"world_aligned\" (Pinocchio's LOCAL_WORLD_ALIGNED) or \"local\""
+        ))),
+    }
+}
+
+/// Task directions by name: all, translation, rotation, or a list of x, y, z, rx, ry, rz.
+pub(crate) fn directions(obj: &Bound<'_, PyAny>) -> PyResult<rbd::Directions> {
+    const NAMES: [&str; 6] = ["x", "y", "z", "rx", "ry", "rz"];
+    if let Ok(s) = obj.extract::<String>() {
+        return match s.as_str() {
+            "all" => Ok(rbd::Directions::ALL),
+            "translation" => Ok(rbd::Directions::TRANSLATION),
+            "rotation" => Ok(rbd::Directions::ROTATION),
+            other => Err(PyValueError::new_err(format!(
+                "directions: \"{other}\" is not all, translation, rotation or a list of x, y, z, rx, ry, rz"
+            ))),
+        };
+    }
+    let names: Vec<String> = obj.extract().map_err(|_| {
+        PyValueError::new_err(
+            "directions: expected \"all\", \"translation\", \"rotation\" or a list of names",
+        )
+    })?;
+    let rows = names
+        .iter()
+        .map(|n| {
+            NAMES.iter().position(|x| x == n).ok_or_else(|| {
+                PyValueError::new_err(format!(
+                    "directions: \"{n}\" is not one of x, y, z, rx, ry, rz"
+                ))
+            })
+        })
+        .collect::<PyResult<Vec<usize>>>()?;
+    rbd::Directions::from_rows(&rows)
+        .ok_or_else(|| PyValueError::new_err("directions: the list is empty"))
+}
+
+/// The pose of `frame` at q as a 4 × 4 homogeneous matrix (Pinocchio's
+/// `updateFramePlacement(...).homogeneous`).
+#[pyfunction]
+pub fn frame_pose<'py>(
+    py: Python<'py>,
+    model: PyRef<'_, Model>,
+    mut data: PyRefMut<'_, Data>,
+    q: &Bound<'py, PyAny>,
+    frame: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let f = model.frame(frame)?;
+    let d = &mut *data;
+    d.load(&model, q, None, None)?;
+    rbd::forward_kinematics(&model.inner, &mut d.data, &d.q);
+    let p = rbd::frame_pose(&model.inner, &d.data, f);
+    let mut h = nalgebra::DMatrix::<f64>::identity(4, 4);
+    h.view_mut((0, 0), (3, 3)).copy_from(&p.rotation);
+    h.view_mut((0, 3), (3, 1)).copy_from(&p.translation);
+    Ok(matrix(py, &h, 4, 4))
+}
+
+/// The 6 × nv Jacobian of `frame`'s origin at q, rows (v, ω): in base axes
+/// (`"world_aligned"`, Pinocchio's LOCAL_WORLD_ALIGNED) or the frame's (`"local"`).
+#[pyfunction]
+#[pyo3(signature = (model, data, q, frame, reference = "world_aligned"))]
+pub fn frame_jacobian<'py>(
+    py: Python<'py>,
+    model: PyRef<'_, Model>,
+    mut data: PyRefMut<'_, Data>,
+    q: &Bound<'py, PyAny>,
+    frame: &Bound<'py, PyAny>,
+    reference: &str,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let (f, r) = (model.frame(frame)?, self::reference(reference)?);
+    let d = &mut *data;
+    d.load(&model, q, None, None)?;
+    rbd::forward_kinematics(&model.inner, &mut d.data, &d.q);
+    rbd::frame_jacobian(&model.inner, &mut d.data, f, r);
+    Ok(matrix(py, &d.data.jacobian, 6, model.inner.nv()))
+}
+
+/// J̇(q, v) v of `frame` in base axes: the classical acceleration (linear, angular) of its
+/// origin at zero joint acceleration, without gravity.
+#[pyfunction]
+pub fn frame_jdot_qdot<'py>(
+    py: Python<'py>,
+    model: PyRef<'_, Model>,
+    mut data: PyRefMut<'_, Data>,
+    q: &Bound<'py, PyAny>,
+    v: &Bound<'py, PyAny>,
+    frame: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let f = model.frame(frame)?;
+    let d = &mut *data;
+    d.load(&model, q, Some(("v", v)), None)?;
+    let x = rbd::frame_jdot_qdot(&model.inner, &mut d.data, &d.q, &d.v, f);
+    Ok(vector(py, x.as_slice()))
+}
+
+/// Inverse dynamics τ = M(q) a + C(q, v) v + g(q) (Featherstone's RNEA).
+#[pyfunction]
+pub fn rnea<'py>(
+    py: Python<'py>,
+    model: PyRef<'_, Model>,
+    mut data: PyRefMut<'_, Data>,
+    q: &Bound<'py, PyAny>,
+    v: &Bound<'py, PyAny>,
+    a: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let d = &mut *data;
+    d.load(&model, q, Some(("v", v)), Some(("a", a)))?;
+    Ok(vector(
+        py,
+        rbd::rnea(&model.inner, &mut d.data, &d.q, &d.v, &d.a).as_slice(),
+    ))
+}
+
+/// The gravity torque g(q) (Pinocchio's `computeGeneralizedGravity`).
+#[pyfunction]
+pub fn gravity<'py>(
+    py: Python<'py>,
+    model: PyRef<'_, Model>,
+    mut data: PyRefMut<'_, Data>,
+    q: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let d = &mut *data;
+    d.load(&model, q, None, None)?;
+    Ok(vector(
+        py,
+        rbd::gravity(&model.inner, &mut d.data, &d.q).as_slice(),
+    ))
+}
+
+/// C(q, v) v + g(q) (Pinocchio's `nonLinearEffects`).
+#[pyfunction]
+pub fn nonlinear_effects<'py>(
+    py: Python<'py>,
+    model: PyRef<'_, Model>,
+    mut data: PyRefMut<'_, Data>,
+    q: &Bound<'py, PyAny>,
+    v: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let d = &mut *data;
+    d.load(&model, q, Some(("v", v)), None)?;
+    Ok(vector(
+        py,
+        rbd::nonlinear_effects(&model.inner, &mut d.data, &d.q, &d.v).as_slice(),
+    ))
+}
+
+/// The Coriolis and centrifugal torque C(q, v) v.
+#[pyfunction]
+pub fn coriolis_torque<'py>(
+    py: Python<'py>,
+    model: PyRef<'_, Model>,
+    mut data: PyRefMut<'_, Data>,
+    q: &Bound<'py, PyAny>,
+    v: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let d = &mut *data;
+    d.load(&model, q, Some(("v", v)), None)?;
+    Ok(vector(
+        py,
+        rbd::coriolis_torque(&model.inner, &mut d.data, &d.q, &d.v).as_slice(),
+    ))
+}
+
+/// The Coriolis matrix C(q, v), Ṁ − 2C skew-symmetric (Pinocchio's `computeCoriolisMatrix`).
+#[pyfunction]
+pub fn coriolis_matrix<'py>(
+    py: Python<'py>,
+    model: PyRef<'_, Model>,
+    mut data: PyRefMut<'_, Data>,
+    q: &Bound<'py, PyAny>,
+    v: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let d = &mut *data;
+    d.load(&model, q, Some(("v", v)), None)?;
+    let n = model.inner.nv();
+    Ok(matrix(
+        py,
+        rbd::coriolis_matrix(&model.inner, &mut d.data, &d.q, &d.v),
+        n,
+        n,
+    ))
+}
+
+/// The joint-space inertia M(q), full and symmetric, armature included (CRBA; Pinocchio's
+/// `crba` fills only the upper triangle).
+#[pyfunction]
+pub fn crba<'py>(
+    py: Python<'py>,
+    model: PyRef<'_, Model>,
+    mut data: PyRefMut<'_, Data>,
+    q: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let d = &mut *data;
+    d.load(&model, q, None, None)?;
+    let n = model.inner.nv();
+    Ok(matrix(py, rbd::crba(&model.inner, &mut d.data, &d.q), n, n))
+}
+
+/// Forward dynamics a = M⁻¹ (τ − C v − g) (Featherstone's ABA).
+#[pyfunction]
+pub fn aba<'py>(
+    py: Python<'py>,
+    model: PyRef<'_, Model>,
+    mut data: PyRefMut<'_, Data>,
+    q: &Bound<'py, PyAny>,
+    v: &Bound<'py, PyAny>,
+    tau: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let d = &mut *data;
+    d.load(&model, q, Some(("v", v)), Some(("tau", tau)))?;
+    Ok(vector(
+        py,
+        rbd::aba(&model.inner, &mut d.data, &d.q, &d.v, &d.a).as_slice(),
+    ))
+}
+
+/// M(q)⁻¹ (Pinocchio's `computeMinverse`, full and symmetric).
+#[pyfunction]
+pub fn minv<'py>(
+    py: Python<'py>,
+    model: PyRef<'_, Model>,
+    mut data: PyRefMut<'_, Data>,
+    q: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let d = &mut *data;
+    d.load(&model, q, None, None)?;
+    let n = model.inner.nv();
+    let m = rbd::minv(&model.inner, &mut d.data, &d.q).map_err(model_error)?;
+    Ok(matrix(py, m, n, n))
+}
+
+/// The task-space inertia Λ = (J M⁻¹ Jᵀ)⁻¹ of `frame` in `directions` (base axes).
+#[pyfunction]
+#[pyo3(signature = (model, data, q, frame, directions = None))]
+pub fn task_inertia<'py>(
+    py: Python<'py>,
+    model: PyRef<'_, Model>,
+    mut data: PyRefMut<'_, Data>,
+    q: &Bound<'py, PyAny>,
+    frame: &Bound<'py, PyAny>,
+    directions: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let f = model.frame(frame)?;
+    let dirs = directions
+        .map(self::directions)
+        .transpose()?
+        .unwrap_or(rbd::Directions::ALL);
+    let d = &mut *data;
+    d.load(&model, q, None, None)?;
+    let m = &model.inner;
+    rbd::forward_kinematics(m, &mut d.data, &d.q);
+    rbd::frame_jacobian(m, &mut d.data, f, rbd::Reference::Base);
+    rbd::crba_from_kinematics(m, &mut d.data);
+    rbd::factor_mass_matrix(&mut d.data).map_err(model_error)?;
+    // The Jacobian is read while Λ is written: a swap keeps both without a copy.
+    let jac = std::mem::replace(&mut d.data.jacobian, nalgebra::DMatrix::zeros(0, 0));
+    let m = dirs.len();
+    let lam =
+        rbd::task_inertia(&mut d.data, &jac, dirs).map(|l| matrix_fn(py, m, m, |i, j| l[(i, j)]));
+    d.data.jacobian = jac;
+    lam.map_err(|e| {
+        PyValueError::new_err(format!(
+            "task_inertia: J M⁻¹ Jᵀ is singular in these directions at this q (the Jacobian loses rank): {e}"
+        ))
+    })
+}
+
+/// Kinetic energy ½ vᵀ M(q) v [J].
+#[pyfunction]
+pub fn kinetic_energy(
+    model: PyRef<'_, Model>,
+    mut data: PyRefMut<'_, Data>,
+    q: &Bound<'_, PyAny>,
+    v: &Bound<'_, PyAny>,
+) -> PyResult<f64> {
+    let d = &mut *data;
+    d.load(&model, q, Some(("v", v)), None)?;
+    Ok(rbd::kinetic_energy(&model.inner, &mut d.data, &d.q, &d.v))
+}
+
+/// Potential energy in gravity [J].
+#[pyfunction]
+pub fn potential_energy(
+    model: PyRef<'_, Model>,
+    mut data: PyRefMut<'_, Data>,
+    q: &Bound<'_, PyAny>,
+) -> PyResult<f64> {
+    let d = &mut *data;
+    d.load(&model, q, None, None)?;
+    Ok(rbd::potential_energy(&model.inner, &mut d.data, &d.q))
+}
+
+/// Natural frequencies [Hz], ascending, of M⁻¹K: K a = ω² M a (the paper's Appendix A).
+#[pyfunction]
+pub fn natural_frequencies<'py>(
+    py: Python<'py>,
+    mass: &Bound<'py, PyAny>,
+    stiffness: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let n = square_size("mass", mass)?;
+    let m = matrix_arg("mass", mass, n, "square")?;
+    let k = matrix_arg("stiffness", stiffness, n, "the size of mass")?;
+    let f = rbd::natural_frequencies(&m, &k)
+        .ok_or_else(|| PyValueError::new_err("mass: not symmetric positive definite"))?;
+    Ok(vector(py, &f))
+}

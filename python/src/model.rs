@@ -6,6 +6,7 @@ use crate::errors::model_error;
 use numpy::{PyArray1, PyArray2};
 use pyo3::exceptions::{PyFileNotFoundError, PyValueError};
 use pyo3::prelude::*;
+use pyo3::types::{PyBytes, PyInt, PyString};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Arc;
 
@@ -29,13 +30,25 @@ impl Model {
         }
     }
 
-    /// The index of a frame given by name or index.
+    /// The index of a frame given by name or index (allocates nothing in Rust: under the
+    /// 3.9 stable ABI a name is read through its UTF-8 bytes).
     pub(crate) fn frame(&self, frame: &Bound<'_, PyAny>) -> PyResult<usize> {
-        if let Ok(name) = frame.extract::<String>() {
-            return self.inner.frame_id(&name).map_err(model_error);
+        let by_name = with_str(frame, |name| {
+            match self.inner.frames.iter().position(|f| f.name == name) {
+                Some(i) => Ok(i),
+                None => Err(model_error(self.inner.frame_id(name).unwrap_err())),
+            }
+        })?;
+        if let Some(i) = by_name {
+            return Ok(i);
         }
-        match frame.extract::<usize>() {
-            Ok(i) if i < self.inner.frames.len() => Ok(i),
+        let index = if frame.cast::<PyInt>().is_ok() {
+            frame.extract::<usize>().ok()
+        } else {
+            None
+        };
+        match index {
+            Some(i) if i < self.inner.frames.len() => Ok(i),
             _ => Err(PyValueError::new_err(format!(
                 "frame: {} is neither a frame name nor an index below {}",
                 frame.repr().map(|r| r.to_string()).unwrap_or_default(),
@@ -43,6 +56,25 @@ impl Model {
             ))),
         }
     }
+}
+
+/// `f` of the text of `obj` if it is a str (None otherwise), without a Rust allocation: under
+/// the 3.9 stable ABI a str is read through its UTF-8 bytes.
+pub(crate) fn with_str<R>(
+    obj: &Bound<'_, PyAny>,
+    f: impl FnOnce(&str) -> PyResult<R>,
+) -> PyResult<Option<R>> {
+    let Ok(s) = obj.cast::<PyString>() else {
+        return Ok(None);
+    };
+    // SAFETY: `s` is a str; the call returns a new reference, or NULL with an exception set.
+    let bytes = unsafe {
+        Bound::from_owned_ptr_or_err(obj.py(), pyo3::ffi::PyUnicode_AsUTF8String(s.as_ptr()))?
+    };
+    let bytes = bytes.cast::<PyBytes>()?;
+    let text =
+        std::str::from_utf8(bytes.as_bytes()).map_err(|e| PyValueError::new_err(e.to_string()))?;
+    f(text).map(Some)
 }
 
 /// Loads a built-in model or a URDF file, as `--model` does.
@@ -252,14 +284,27 @@ impl Data {
     }
 }
 
-fn reference(name: &str) -> PyResult<rbd::Reference> {
-    match name.to_ascii_lowercase().as_str() {
-        "world_aligned" | "local_world_aligned" | "base" => Ok(rbd::Reference::Base),
-        "local" => Ok(rbd::Reference::Local),
-        other => Err(PyValueError::new_err(format!(
-            "reference: \"{other}\" is not \"world_aligned\" (Pinocchio's LOCAL_WORLD_ALIGNED) or \"local\""
-        ))),
-    }
+fn reference(name: Option<&Bound<'_, PyAny>>) -> PyResult<rbd::Reference> {
+    let Some(name) = name else {
+        return Ok(rbd::Reference::Base);
+    };
+    let bad = || {
+        PyValueError::new_err(format!(
+            "reference: {} is not \"world_aligned\" (Pinocchio's LOCAL_WORLD_ALIGNED) or \"local\"",
+            name.repr().map(|r| r.to_string()).unwrap_or_default()
+        ))
+    };
+    with_str(name, |s| {
+        if s.eq_ignore_ascii_case("world_aligned") || s.eq_ignore_ascii_case("local_world_aligned")
+        {
+            Ok(rbd::Reference::Base)
+        } else if s.eq_ignore_ascii_case("local") {
+            Ok(rbd::Reference::Local)
+        } else {
+            Err(bad())
+        }
+    })?
+    .ok_or_else(bad)
 }
 
 /// Task directions by name: all, translation, rotation, or a list of x, y, z, rx, ry, rz.
@@ -309,23 +354,25 @@ pub fn frame_pose<'py>(
     d.load(&model, q, None, None)?;
     rbd::forward_kinematics(&model.inner, &mut d.data, &d.q);
     let p = rbd::frame_pose(&model.inner, &d.data, f);
-    let mut h = nalgebra::DMatrix::<f64>::identity(4, 4);
-    h.view_mut((0, 0), (3, 3)).copy_from(&p.rotation);
-    h.view_mut((0, 3), (3, 1)).copy_from(&p.translation);
-    Ok(matrix(py, &h, 4, 4))
+    Ok(matrix_fn(py, 4, 4, |i, j| match (i, j) {
+        (3, 3) => 1.0,
+        (3, _) => 0.0,
+        (_, 3) => p.translation[i],
+        _ => p.rotation[(i, j)],
+    }))
 }
 
 /// The 6 × nv Jacobian of `frame`'s origin at q, rows (v, ω): in base axes
 /// (`"world_aligned"`, Pinocchio's LOCAL_WORLD_ALIGNED) or the frame's (`"local"`).
 #[pyfunction]
-#[pyo3(signature = (model, data, q, frame, reference = "world_aligned"))]
+#[pyo3(signature = (model, data, q, frame, reference = None))]
 pub fn frame_jacobian<'py>(
     py: Python<'py>,
     model: PyRef<'_, Model>,
     mut data: PyRefMut<'_, Data>,
     q: &Bound<'py, PyAny>,
     frame: &Bound<'py, PyAny>,
-    reference: &str,
+    reference: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let (f, r) = (model.frame(frame)?, self::reference(reference)?);
     let d = &mut *data;

@@ -25,6 +25,7 @@ from ._native import (
     coriolis_matrix,
     coriolis_torque,
     crba,
+    forward_kinematics,
     frame_jacobian,
     frame_jdot_qdot,
     frame_pose,
@@ -44,7 +45,7 @@ __version__ = _native.__version__
 
 __all__ = [
     "Model", "Data", "Controller",
-    "frame_pose", "frame_jacobian", "frame_jdot_qdot", "rnea", "gravity", "nonlinear_effects",
+    "forward_kinematics", "frame_pose", "frame_jacobian", "frame_jdot_qdot", "rnea", "gravity", "nonlinear_effects",
     "coriolis_torque", "coriolis_matrix", "crba", "aba", "minv", "task_inertia",
     "kinetic_energy", "potential_energy", "natural_frequencies",
     "run_trial", "run_study", "merge_study", "reproduce", "TrialResult", "StudyResult",

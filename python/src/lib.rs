@@ -25,6 +25,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<controller::Controller>()?;
     m.add_function(wrap_pyfunction!(rust_allocations, m)?)?;
     for f in [
+        wrap_pyfunction!(model::forward_kinematics, m)?,
         wrap_pyfunction!(model::frame_pose, m)?,
         wrap_pyfunction!(model::frame_jacobian, m)?,
         wrap_pyfunction!(model::frame_jdot_qdot, m)?,

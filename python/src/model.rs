@@ -339,6 +339,37 @@ pub(crate) fn directions(obj: &Bound<'_, PyAny>) -> PyResult<rbd::Directions> {
         .ok_or_else(|| PyValueError::new_err("directions: the list is empty"))
 }
 
+/// Forward kinematics: the pose of every frame at q (`model.frame_names` order) as an
+/// (n_frames, 4, 4) array of homogeneous matrices (Pinocchio's `forwardKinematics` +
+/// `updateFramePlacements`, `data.oMf`).
+#[pyfunction]
+pub fn forward_kinematics<'py>(
+    py: Python<'py>,
+    model: PyRef<'_, Model>,
+    mut data: PyRefMut<'_, Data>,
+    q: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, numpy::PyArray3<f64>>> {
+    let d = &mut *data;
+    d.load(&model, q, None, None)?;
+    let m = &model.inner;
+    rbd::forward_kinematics(m, &mut d.data, &d.q);
+    let out = numpy::PyArray3::<f64>::zeros(py, [m.frames.len(), 4, 4], false);
+    // SAFETY: a new array that no one else has seen yet.
+    let s =
+        unsafe { numpy::PyArrayMethods::as_slice_mut(&out) }.expect("a new array is contiguous");
+    for (f, h) in s.chunks_exact_mut(16).enumerate() {
+        let p = rbd::frame_pose(m, &d.data, f);
+        for i in 0..3 {
+            for j in 0..3 {
+                h[4 * i + j] = p.rotation[(i, j)];
+            }
+            h[4 * i + 3] = p.translation[i];
+        }
+        h[15] = 1.0;
+    }
+    Ok(out)
+}
+
 /// The pose of `frame` at q as a 4 × 4 homogeneous matrix (Pinocchio's
 /// `updateFramePlacement(...).homogeneous`).
 #[pyfunction]

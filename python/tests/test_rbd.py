@@ -33,8 +33,10 @@ def test_agrees_with_pinocchio(name):
     assert len(fx["states"]) >= 20
     for s, st in enumerate(fx["states"]):
         q, v, a, tau = arr(st["q"]), arr(st["v"]), arr(st["a"]), arr(st["tau"])
+        poses = r.forward_kinematics(model, data, q)
         for frame, pose in st["frames"].items():
             h = r.frame_pose(model, data, q, frame)
+            assert np.array_equal(poses[model.frame_id(frame)], h)
             close(f"{s} {frame} position", h[:3, 3], arr(pose["position"]))
             close(f"{s} {frame} rotation", h[:3, :3], arr(pose["rotation"]))
         close(f"{s} J base", r.frame_jacobian(model, data, q, tool), arr(st["jacobian_base"]))
@@ -117,6 +119,7 @@ def test_a_loop_of_calls_allocates_nothing_in_rust():
         lambda: r.nonlinear_effects(model, data, q, v),
         lambda: r.frame_jacobian(model, data, q, "tool"),
         lambda: r.frame_pose(model, data, q, "tool"),
+        lambda: r.forward_kinematics(model, data, q),
         lambda: r.frame_jdot_qdot(model, data, q, v, "tool"),
         lambda: r.task_inertia(model, data, q, "tool"),
     ]
@@ -128,3 +131,18 @@ def test_a_loop_of_calls_allocates_nothing_in_rust():
         for _ in range(200):
             call()
         assert r.rust_allocations() - before == 0, call
+
+
+def test_the_stubs_and_docs_cover_the_native_module():
+    import ast
+
+    import redundancy._native as native
+
+    tree = ast.parse((ROOT / "python" / "redundancy" / "_native.pyi").read_text())
+    stubbed = {n.name for n in tree.body if isinstance(n, (ast.FunctionDef, ast.ClassDef))}
+    public = {n for n in dir(native) if not n.startswith("_")}
+    assert public == stubbed, public ^ stubbed
+    for name in public:
+        assert getattr(native, name).__doc__, name
+    for name in ("crba", "rnea", "aba", "minv", "run_trial", "run_study", "reproduce"):
+        assert getattr(r, name).__doc__

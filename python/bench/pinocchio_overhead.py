@@ -83,7 +83,11 @@ def main():
             f"{np.__version__}, Python {platform.python_version()}, redundancy {r.__version__} built by "
             "`pip install ./python`): time per call from Python including the argument checks and the "
             f"new result array, best of {a.repeat} interleaved batches of {per_batch * len(states)} calls "
-            "over 64 random states. The goal: at most Pinocchio's time per call.\n\n" + text + "\n"
+            "over 64 random states. The goal: at most Pinocchio's time per call. Both sides pay Python's "
+            "call, the conversion of q (ours: checked for dtype, shape, contiguity and finiteness, then "
+            "copied into the preallocated `Data`) and a new result array; the algorithms alone are in the "
+            "sections above (criterion, e.g. our CRBA 321 ns). Ours returns the full M and M⁻¹, "
+            "Pinocchio's binding the upper triangle.\n\n" + text + "\n"
         )
         pattern = re.compile(r"## Python call overhead against Pinocchio's binding — issue 10\n.*?(?=\n## |\Z)", re.S)
         body = pattern.sub(section.rstrip("\n") + "\n", body) if pattern.search(body) else body.replace("## Machine", section + "\n## Machine")

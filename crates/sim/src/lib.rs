@@ -23,6 +23,7 @@ pub use environment::{
 pub use plant::{in_range, Plant, PlantKind, PlantParams};
 pub use simulator::{end_effector, Divergence, Simulator};
 pub use trial::{
-    run_trial, series_columns, EnvironmentConfig, ExpectedForce, Measures, RobotConfig, Sample,
-    TrialConfig, TrialError, TrialResult, TrialSummary, MAX_DURATION, MAX_SAMPLES,
+    run_trial, series_columns, setup, Accumulator, EnvironmentConfig, ExpectedForce, Measures,
+    RobotConfig, Sample, TrialConfig, TrialError, TrialResult, TrialSetup, TrialSummary,
+    MAX_DURATION, MAX_SAMPLES,
 };

@@ -162,8 +162,9 @@ impl ExpectedForce {
     }
 }
 
-/// Sums over the kept control steps, with the buffers of the conflict power.
-pub(crate) struct Accumulator {
+/// The trial's measures summed over the kept control steps, with the buffers of the conflict
+/// power (preallocated: [`add`](Self::add) allocates nothing).
+pub struct Accumulator {
     dt: f64,
     data: Data,
     jacobian: DMatrix<f64>,
@@ -184,7 +185,8 @@ pub(crate) struct Accumulator {
 }
 
 impl Accumulator {
-    pub(crate) fn new(controller: &Controller, dt: f64) -> Self {
+    /// For `controller`'s task at control period `dt` [s].
+    pub fn new(controller: &Controller, dt: f64) -> Self {
         let model = controller.model();
         let dirs = controller.task.directions;
         let translation = dirs.rows().any(|r| r < 3);
@@ -210,9 +212,11 @@ impl Accumulator {
         }
     }
 
-    /// Adds one control step (if `keep`); returns its conflict power [W].
+    /// Adds one control step (if `keep`): the controller after its step at the measured
+    /// (q, q̇) `qm`, `qdm`, the frame's `position` and the environment's `force` on the arm, the
+    /// handle's `reading` if any, and the true q; returns the step's conflict power [W].
     #[allow(clippy::too_many_arguments)]
-    pub(crate) fn add(
+    pub fn add(
         &mut self,
         keep: bool,
         controller: &mut Controller,
@@ -294,7 +298,8 @@ impl Accumulator {
         }
     }
 
-    pub(crate) fn finish(&self) -> Measures {
+    /// The measures so far.
+    pub fn finish(&self) -> Measures {
         let k = self.kept.max(1) as f64;
         let some = |x: f64| (self.kept > 0).then_some(x);
         Measures {

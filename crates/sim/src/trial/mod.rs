@@ -18,7 +18,7 @@ mod measures;
 mod series;
 
 pub use config::{EnvironmentConfig, RobotConfig, TrialConfig, MAX_DURATION};
-pub use measures::{ExpectedForce, Measures};
+pub use measures::{Accumulator, ExpectedForce, Measures};
 pub use series::series_columns;
 
 use crate::client::Client;
@@ -156,11 +156,31 @@ pub enum TrialError {
     },
 }
 
-/// Runs one trial; `progress(fraction)` is called now and then.
-pub fn run_trial(
-    cfg: &TrialConfig,
-    progress: &mut dyn FnMut(f64),
-) -> Result<TrialResult, TrialError> {
+/// Everything a trial runs, built from its configuration: the controller (with the plant's
+/// friction compensation), the simulator with its environment, the FRI-like client, the
+/// expected force and the summary's head (with its warnings). Shared by [`run_trial`] and by
+/// loops that put a wire between the controller and the plant.
+pub struct TrialSetup {
+    /// The controller, on the client's model of the robot.
+    pub controller: control::Controller,
+    /// The plant and its environment, at the rest pose, at rest.
+    pub sim: Simulator,
+    /// The robot-side client (velocity filter, torque averaging, command delay).
+    pub client: Client,
+    /// What the environment's force should be.
+    pub expected: ExpectedForce,
+    /// The summary without measures and counts.
+    pub head: TrialSummary,
+    /// Physics steps per control step.
+    pub substeps: usize,
+    /// Control steps in the trial.
+    pub steps: usize,
+    /// The robot's nominal model.
+    pub nominal: rbd::Model,
+}
+
+/// Builds a trial's [`TrialSetup`] (checks the configuration).
+pub fn setup(cfg: &TrialConfig) -> Result<TrialSetup, TrialError> {
     let bad = TrialError::Config;
     cfg.validate_timing().map_err(bad)?;
     let nominal = cfg.robot.load().map_err(bad)?;
@@ -185,7 +205,7 @@ pub fn run_trial(
     };
     let env = cfg.environment.build(at_rest, center).map_err(bad)?;
     let expected = ExpectedForce::new(&cfg.environment, &controller, at_rest, center);
-    let summary_head = |measures| TrialSummary {
+    let mut head = TrialSummary {
         model: nominal.name.clone(),
         joints: nominal.joints.iter().map(|j| j.name.clone()).collect(),
         frame: nominal.frames[frame].name.clone(),
@@ -193,7 +213,7 @@ pub fn run_trial(
         plant: params.kind.name().into(),
         weighting: controller.projector.weighting.symbol().into(),
         nullspace_dimension: n.saturating_sub(task_rows(&controller)),
-        measures,
+        measures: Measures::default(),
         damped_steps: 0,
         saturated_steps: 0,
         fault_steps: 0,
@@ -202,9 +222,42 @@ pub fn run_trial(
         simulated_s: 0.0,
         warnings: Vec::new(),
     };
-    let mut sim = Simulator::new(plant, env, frame, cfg.physics_dt, &rest, cfg.seed ^ 0x5eed);
-    let substeps = (cfg.control_dt / cfg.physics_dt).round() as usize;
-    let steps = (cfg.duration / cfg.control_dt).round() as usize;
+    let conditioning = task_conditioning(&controller, &rest);
+    if conditioning < SINGULAR_REST {
+        head.warnings.push(format!(
+            "the rest pose is singular for the task (σ_min/σ_max of its Jacobian {conditioning:.1e} < {SINGULAR_REST:.0e}): the projector falls back to its damped form and the task cannot move in every direction it names; give robot.home_deg (or controller.joint.rest_deg) away from the singularity"
+        ));
+    }
+    let sim = Simulator::new(plant, env, frame, cfg.physics_dt, &rest, cfg.seed ^ 0x5eed);
+    let client = Client::new(&cfg.client, n, params.command_delay, cfg.control_dt);
+    Ok(TrialSetup {
+        controller,
+        sim,
+        client,
+        expected,
+        head,
+        substeps: (cfg.control_dt / cfg.physics_dt).round() as usize,
+        steps: (cfg.duration / cfg.control_dt).round() as usize,
+        nominal,
+    })
+}
+
+/// Runs one trial; `progress(fraction)` is called now and then.
+pub fn run_trial(
+    cfg: &TrialConfig,
+    progress: &mut dyn FnMut(f64),
+) -> Result<TrialResult, TrialError> {
+    let TrialSetup {
+        mut controller,
+        mut sim,
+        mut client,
+        expected,
+        mut head,
+        substeps,
+        steps,
+        nominal,
+    } = setup(cfg)?;
+    let n = nominal.nv();
     let recorded = steps.checked_div(cfg.record_every).map_or(0, |c| c + 1);
     if recorded > MAX_SAMPLES {
         return Err(TrialError::Config(format!(
@@ -213,15 +266,7 @@ pub fn run_trial(
     }
     let mut samples = Vec::with_capacity(recorded);
     let mut measures = measures::Accumulator::new(&controller, cfg.control_dt);
-    let mut client = Client::new(&cfg.client, n, params.command_delay, cfg.control_dt);
     let (mut qm, mut qdm) = (DVector::zeros(n), DVector::zeros(n));
-    let mut head = summary_head(Measures::default());
-    let conditioning = task_conditioning(&controller, &rest);
-    if conditioning < SINGULAR_REST {
-        head.warnings.push(format!(
-            "the rest pose is singular for the task (σ_min/σ_max of its Jacobian {conditioning:.1e} < {SINGULAR_REST:.0e}): the projector falls back to its damped form and the task cannot move in every direction it names; give robot.home_deg (or controller.joint.rest_deg) away from the singularity"
-        ));
-    }
     for k in 0..steps {
         let t = k as f64 * cfg.control_dt;
         sim.measure_joints(&mut qm, &mut qdm);

@@ -5,6 +5,7 @@ mod args;
 mod inspect;
 mod nullspace;
 mod reproduce;
+mod robot;
 mod run;
 mod study;
 mod torque;
@@ -40,6 +41,12 @@ enum Command {
     /// A grid of trials declared by config path (factors, levels, replicates), in shards if
     /// asked; `study merge` joins the shards.
     Study(study::StudyArgs),
+    /// A simulated robot behind the UDP wire protocol on 127.0.0.1, stepping in real time,
+    /// with fault injection (`--faults FILE`).
+    RobotSim(robot::RobotSimArgs),
+    /// The controller in a real-time loop against a robot (`--robot udp://HOST:PORT` or sim):
+    /// watchdog, rate limiting, latency summary and series.csv.
+    Control(robot::ControlArgs),
 }
 
 fn main() {
@@ -58,6 +65,8 @@ fn main() {
         Command::Reproduce(a) => reproduce::run(a),
         Command::NullspaceDimension(a) => nullspace::run(a),
         Command::Study(a) => study::run(a),
+        Command::RobotSim(a) => robot::robot_sim(a),
+        Command::Control(a) => robot::control(a),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

@@ -1,0 +1,260 @@
+//! `redundancy robot-sim` (a simulated robot behind the wire protocol) and `redundancy
+//! control` (the controller in a real-time loop against a robot).
+
+use anyhow::{bail, Context, Result};
+use clap::Args;
+use robot::{
+    ControlLoop, Faults, Injector, RobotSim, ServerConfig, SimRobot, TorqueRobot, UdpRobot,
+};
+use sim::{EnvironmentConfig, TrialConfig};
+use std::net::SocketAddr;
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+use std::time::Duration;
+
+/// The trial options both commands share: the same file on both sides gives the same trial.
+#[derive(Args, Debug)]
+pub struct TrialArgs {
+    /// A trial config (as `run --config`): robot, plant and environment for robot-sim, the
+    /// controller for control. Give both commands the same file.
+    #[arg(long)]
+    config: Option<PathBuf>,
+    /// Robot (built-in or URDF) when no --config is given.
+    #[arg(long, default_value = "iiwa7")]
+    model: String,
+    /// Control period: 1ms, 2ms or 5ms (default: the config's control_dt, else 5ms).
+    #[arg(long)]
+    period: Option<String>,
+}
+
+impl TrialArgs {
+    fn config(&self, duration: f64) -> Result<TrialConfig> {
+        let mut cfg = match &self.config {
+            Some(p) => TrialConfig::from_file(p).map_err(|e| anyhow::anyhow!("--config: {e}"))?,
+            None => TrialConfig::new(&self.model, duration),
+        };
+        if let Some(p) = &self.period {
+            cfg.control_dt = match p.as_str() {
+                "1ms" => 0.001,
+                "2ms" => 0.002,
+                "5ms" => 0.005,
+                other => bail!("--period: \"{other}\" is not 1ms, 2ms or 5ms"),
+            };
+            cfg.physics_dt = cfg.physics_dt.min(cfg.control_dt);
+        }
+        if ![0.001, 0.002, 0.005].contains(&cfg.control_dt) {
+            bail!(
+                "control_dt = {} s: the wire runs at 1, 2 or 5 ms (--period)",
+                cfg.control_dt
+            );
+        }
+        cfg.validate_timing().map_err(anyhow::Error::msg)?;
+        Ok(cfg)
+    }
+}
+
+fn stop_on_ctrl_c() -> Arc<AtomicBool> {
+    let stop = Arc::new(AtomicBool::new(false));
+    STOP.get_or_init(|| stop.clone());
+    extern "C" fn on_signal(_: libc::c_int) {
+        if let Some(s) = STOP.get() {
+            s.store(true, Ordering::SeqCst);
+        }
+    }
+    // SAFETY: the handler only stores to an atomic.
+    unsafe {
+        libc::signal(libc::SIGINT, on_signal as *const () as libc::sighandler_t);
+        libc::signal(libc::SIGTERM, on_signal as *const () as libc::sighandler_t);
+    }
+    stop
+}
+
+static STOP: std::sync::OnceLock<Arc<AtomicBool>> = std::sync::OnceLock::new();
+
+/// Options of `robot-sim`.
+#[derive(Args, Debug)]
+pub struct RobotSimArgs {
+    #[command(flatten)]
+    trial: TrialArgs,
+    /// UDP port on 127.0.0.1 (0: any, printed).
+    #[arg(long, default_value_t = 30200)]
+    port: u16,
+    /// Fault injection file (TOML; see `robot::faults`).
+    #[arg(long)]
+    faults: Option<PathBuf>,
+    /// Plant: ideal or hardware (overrides the config).
+    #[arg(long)]
+    plant: Option<String>,
+    /// Environment: free, handle (with its circular constraint), plane or spring.
+    #[arg(long)]
+    environment: Option<String>,
+    /// Stop after this much robot time once a client connected [s] (default: at Ctrl-C).
+    #[arg(long)]
+    duration: Option<f64>,
+}
+
+/// Runs `robot-sim`.
+pub fn robot_sim(a: &RobotSimArgs) -> Result<()> {
+    let mut cfg = a.trial.config(a.duration.unwrap_or(sim::MAX_DURATION))?;
+    if let Some(p) = &a.plant {
+        if !matches!(p.as_str(), "ideal" | "hardware") {
+            bail!("--plant: \"{p}\" is not ideal or hardware");
+        }
+        cfg.plant
+            .insert("kind".into(), toml::Value::String(p.clone()));
+    }
+    if let Some(e) = &a.environment {
+        let (kind, constrained) = match e.as_str() {
+            "handle" => ("handle", true),
+            k => (k, false),
+        };
+        let text = format!("kind = \"{kind}\"");
+        cfg.environment = toml::from_str(&text).map_err(|_| {
+            anyhow::anyhow!("--environment: \"{e}\" is not free, handle, plane or spring")
+        })?;
+        if let EnvironmentConfig::Handle { constrained: c, .. } = &mut cfg.environment {
+            *c = constrained;
+        }
+    }
+    let faults = match &a.faults {
+        Some(p) => Faults::from_file(p).map_err(|e| anyhow::anyhow!("--faults: {e}"))?,
+        None => Faults::default(),
+    };
+    let arm = robot::SimulatedArm::new(&cfg).map_err(anyhow::Error::msg)?;
+    let period = Duration::from_secs_f64(cfg.control_dt);
+    let mut scfg = ServerConfig::new(period);
+    scfg.duration = a.duration;
+    let addr: SocketAddr = ([127, 0, 0, 1], a.port).into();
+    let mut server = RobotSim::bind(addr, arm, scfg, Injector::new(faults))
+        .with_context(|| format!("--port: cannot bind {addr}"))?;
+    eprintln!(
+        "robot-sim: {} on udp://{} every {} ms; waiting for a client (Ctrl-C stops)",
+        cfg.robot.model,
+        server.local_addr()?,
+        1e3 * cfg.control_dt
+    );
+    let stop = stop_on_ctrl_c();
+    let s = server.run(&stop).map_err(anyhow::Error::msg)?;
+    println!(
+        "{}",
+        serde_json::to_string_pretty(&serde_json::json!({
+            "periods": s.periods, "states_sent": s.states_sent, "commands_applied": s.commands_applied,
+            "commands_late": s.commands_late, "commands_missing": s.commands_missing,
+            "commands_duplicated": s.commands_duplicated, "malformed": s.malformed,
+            "hold_periods": s.hold_periods, "injected": s.injected,
+            "mean_round_trip_us": s.mean_round_trip_us,
+        }))?
+    );
+    Ok(())
+}
+
+/// Options of `control`.
+#[derive(Args, Debug)]
+pub struct ControlArgs {
+    /// The robot: udp://HOST:PORT (a robot-sim or a robot speaking the protocol) or sim (the
+    /// in-process simulator, no clock).
+    #[arg(long)]
+    robot: String,
+    #[command(flatten)]
+    trial: TrialArgs,
+    /// Robot time to run [s] (default: the config's duration, else 10 s).
+    #[arg(long)]
+    duration: Option<f64>,
+    /// Output directory for series.csv and summary.json.
+    #[arg(long, default_value = "out/control")]
+    out: PathBuf,
+    /// Do not ask for mlockall and SCHED_FIFO.
+    #[arg(long)]
+    no_realtime: bool,
+    /// Print the summary as JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+/// Runs `control`.
+pub fn control(a: &ControlArgs) -> Result<()> {
+    let mut cfg = a.trial.config(a.duration.unwrap_or(10.0))?;
+    if let Some(d) = a.duration {
+        if !(d.is_finite() && d > 0.0 && d <= sim::MAX_DURATION) {
+            bail!("--duration: {d} must be in (0, {}] s", sim::MAX_DURATION);
+        }
+        cfg.duration = d;
+    }
+    let steps = (cfg.duration / cfg.control_dt).round() as usize + 2;
+    let mut lp = ControlLoop::new(&cfg, steps).map_err(anyhow::Error::msg)?;
+    let n = lp.controller().model().nv();
+    let mut robot: Box<dyn TorqueRobot> = if a.robot == "sim" {
+        Box::new(SimRobot::new(
+            robot::SimulatedArm::new(&cfg).map_err(anyhow::Error::msg)?,
+        ))
+    } else if let Some(addr) = a.robot.strip_prefix("udp://") {
+        let addr: SocketAddr = addr
+            .parse()
+            .with_context(|| format!("--robot: \"{addr}\" is not HOST:PORT"))?;
+        Box::new(UdpRobot::connect(addr, n)?)
+    } else {
+        bail!("--robot: \"{}\" is not udp://HOST:PORT or sim", a.robot);
+    };
+    let note = if a.no_realtime {
+        "real-time not asked (--no-realtime)".to_string()
+    } else {
+        robot::realtime::enable(80).note()
+    };
+    eprintln!(
+        "control: {} joints, {} ms period; {note}",
+        n,
+        1e3 * cfg.control_dt
+    );
+    let stop = stop_on_ctrl_c();
+    let mut idle = std::time::Instant::now();
+    while lp.summary.robot_time_s + 0.5 * cfg.control_dt < cfg.duration - cfg.control_dt
+        && !stop.load(Ordering::Relaxed)
+    {
+        if lp.step(robot.as_mut())? {
+            idle = std::time::Instant::now();
+        } else if idle.elapsed() > Duration::from_secs(5) {
+            eprintln!("control: no state for 5 s; giving up");
+            break;
+        }
+    }
+    drop(robot);
+    let summary = lp.finish().clone();
+    std::fs::create_dir_all(&a.out)
+        .with_context(|| format!("--out: cannot create {}", a.out.display()))?;
+    let path = a.out.join("series.csv");
+    let mut w = csv::Writer::from_path(&path)
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    w.write_record(sim::series_columns(lp.controller().model()))?;
+    for row in lp.log() {
+        w.write_record(row.iter().map(|x| x.to_string()))?;
+    }
+    w.flush()?;
+    let mut v = serde_json::to_value(&summary)?;
+    v["realtime"] = serde_json::json!(note);
+    let text = serde_json::to_string_pretty(&v)?;
+    std::fs::write(a.out.join("summary.json"), &text)?;
+    if a.json {
+        println!("{text}");
+    } else {
+        let l = &summary.latency;
+        println!(
+            "{} states, {} commands; latency p50 {:.0} µs, p99 {:.0} µs, p99.9 {:.0} µs, max {:.0} µs ({} over the {} ms period)",
+            summary.states, summary.commands, l.p50_us, l.p99_us, l.p999_us, l.max_us,
+            summary.deadline_misses, 1e3 * summary.period_s
+        );
+        println!(
+            "lost {}, malformed {}, duplicates {}, reordered {}, rejected {} non-finite / {} out of range / {} stale; watchdog trips {}, recoveries {}",
+            summary.lost, summary.malformed, summary.duplicates, summary.reordered,
+            summary.rejected_non_finite, summary.rejected_out_of_range, summary.stale,
+            summary.watchdog_trips, summary.recoveries
+        );
+        let mm = |x: Option<f64>| x.map_or("—".into(), |x| format!("{:.3} mm", 1e3 * x));
+        println!(
+            "task error RMSE {}; wrote {}/series.csv and summary.json",
+            mm(summary.measures.task_rmse_m),
+            a.out.display()
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,149 @@
+//! The simulated arm behind both the in-process backend and `robot-sim`: a trial's plant and
+//! environment ([`sim::setup`]), its measured state as a [`State`], and the robot's own
+//! safety layer, which holds a position with its own joint impedance when commands stop.
+
+use crate::protocol::{Command, Mode, Session, State, MAX_JOINTS};
+use nalgebra::{DMatrix, DVector};
+use sim::{Simulator, TrialConfig};
+
+/// A simulated torque-controlled arm, stepped one control period at a time.
+pub struct SimulatedArm {
+    sim: Simulator,
+    substeps: usize,
+    dt: f64,
+    k: u64,
+    n: usize,
+    qm: DVector<f64>,
+    qdm: DVector<f64>,
+    model: rbd::Model,
+    data: rbd::Data,
+    jacobian: DMatrix<f64>,
+    hold_stiffness: Vec<f64>,
+    hold_damping: Vec<f64>,
+    q_hold: DVector<f64>,
+    started: bool,
+    /// Whether the last period applied a client's torque (else the robot's hold).
+    pub commanded: bool,
+}
+
+impl SimulatedArm {
+    /// The arm of trial `cfg`: its plant, environment, seeds and periods.
+    pub fn new(cfg: &TrialConfig) -> Result<Self, String> {
+        let s = sim::setup(cfg).map_err(|e| e.to_string())?;
+        let n = s.nominal.nv();
+        if n > MAX_JOINTS {
+            return Err(format!(
+                "{} has {n} joints; the wire carries at most {MAX_JOINTS}",
+                s.nominal.name
+            ));
+        }
+        let model = s.nominal.clone();
+        let mut data = rbd::Data::new(&model);
+        let rest = s.controller.joint.rest.clone();
+        let mass = rbd::crba(&model, &mut data, &rest).clone();
+        // The robot's own safety layer (ours): the generic joint impedance sized from its model.
+        let (hold_stiffness, hold_damping) = control::sizing::joint(&model, &mass);
+        Ok(Self {
+            sim: s.sim,
+            substeps: s.substeps,
+            dt: cfg.control_dt,
+            k: 0,
+            n,
+            qm: DVector::zeros(n),
+            qdm: DVector::zeros(n),
+            jacobian: DMatrix::zeros(6, n),
+            data,
+            model,
+            hold_stiffness,
+            hold_damping,
+            q_hold: rest,
+            started: false,
+            commanded: false,
+        })
+    }
+
+    /// Joints n.
+    pub fn joints(&self) -> usize {
+        self.n
+    }
+
+    /// The control period [s].
+    pub fn period(&self) -> f64 {
+        self.dt
+    }
+
+    /// Periods stepped so far.
+    pub fn periods(&self) -> u64 {
+        self.k
+    }
+
+    /// The measured state now (sequence = periods stepped, time = k · period).
+    pub fn state(&mut self, session: Session, out: &mut State) {
+        self.sim.measure_joints(&mut self.qm, &mut self.qdm);
+        let n = self.n;
+        out.sequence = self.k;
+        out.joints = n;
+        out.time_s = self.k as f64 * self.dt;
+        out.session = session;
+        out.q[..n].copy_from_slice(self.qm.as_slice());
+        out.qd[..n].copy_from_slice(self.qdm.as_slice());
+        out.tau_measured[..n].copy_from_slice(self.sim.tau_command.as_slice());
+        let w = self.sim.wrench();
+        out.wrench_external[..3].copy_from_slice(w.force.as_slice());
+        out.wrench_external[3..].copy_from_slice(w.moment.as_slice());
+        rbd::forward_kinematics(&self.model, &mut self.data, &self.sim.q);
+        rbd::frame_jacobian(
+            &self.model,
+            &mut self.data,
+            self.sim.frame,
+            rbd::Reference::Base,
+        );
+        self.jacobian.copy_from(&self.data.jacobian);
+        for j in 0..n {
+            out.tau_external[j] = (0..6)
+                .map(|r| self.jacobian[(r, j)] * out.wrench_external[r])
+                .sum();
+        }
+    }
+
+    /// Sets the torque for the next period: the command's, or (None, or a hold command) the
+    /// robot's own joint impedance at the last position to hold, with gravity compensation.
+    pub fn apply(&mut self, command: Option<&Command>) {
+        let n = self.n;
+        match command {
+            Some(c) if c.mode == Mode::Torque => {
+                self.sim
+                    .tau_command
+                    .as_mut_slice()
+                    .copy_from_slice(&c.tau[..n]);
+                self.q_hold.as_mut_slice().copy_from_slice(&c.q_hold[..n]);
+                if !self.started {
+                    self.sim.settle_actuators();
+                    self.started = true;
+                }
+                self.commanded = true;
+            }
+            other => {
+                if let Some(c) = other {
+                    self.q_hold.as_mut_slice().copy_from_slice(&c.q_hold[..n]);
+                }
+                let g = rbd::gravity(&self.model, &mut self.data, &self.qm);
+                for j in 0..n {
+                    self.sim.tau_command[j] = g[j]
+                        + self.hold_stiffness[j] * (self.q_hold[j] - self.qm[j])
+                        - self.hold_damping[j] * self.qdm[j];
+                }
+                self.commanded = false;
+            }
+        }
+    }
+
+    /// Integrates one control period.
+    pub fn advance(&mut self) -> Result<(), String> {
+        for _ in 0..self.substeps {
+            self.sim.step().map_err(|e| e.to_string())?;
+        }
+        self.k += 1;
+        Ok(())
+    }
+}

@@ -1,0 +1,466 @@
+//! The controller in a real-time loop against any [`TorqueRobot`]: every state is checked
+//! before it reaches the controller (sequence, clock, finite, in range), a watchdog trips when
+//! no valid state came for `watchdog_periods` periods and ramps the command to a safe one
+//! (gravity compensation with joint damping at the last valid state), and recovers after
+//! `recover_periods` valid states; every command is rate-limited and saturated. Everything is
+//! preallocated in [`ControlLoop::new`]: [`ControlLoop::step`] allocates nothing.
+
+use crate::protocol::{Command, Mode, Session, State};
+use crate::robot::{RobotError, TorqueRobot};
+use crate::stats::Latency;
+use nalgebra::DVector;
+use serde::Serialize;
+use sim::{Accumulator, ExpectedForce, Measures, TrialConfig};
+use std::time::{Duration, Instant};
+
+/// The loop's safety settings (every value ours; the paper's loop ran inside KUKA's FRI).
+#[derive(Clone, Debug, PartialEq)]
+pub struct LoopConfig {
+    /// Periods without a valid state after which the watchdog trips.
+    pub watchdog_periods: u32,
+    /// Consecutive valid states after a trip before the controller takes over again.
+    pub recover_periods: u32,
+    /// Time to ramp between the controller's and the safe command [s].
+    pub ramp_s: f64,
+    /// Largest change of a joint's torque per second [N·m/s]; default 10 τ̄ per second
+    /// (τ̄ in 0.1 s), or the controller's `limits.torque_rate`.
+    pub torque_rate: Vec<f64>,
+    /// Joint damping of the safe command [N·m·s/rad]; default the generic joint impedance's.
+    pub safe_damping: Vec<f64>,
+    /// How far outside its limits a measured joint position is still accepted [rad or m].
+    pub range_margin: f64,
+    /// Largest accepted |q̇| per joint: 2 × the velocity limit.
+    pub velocity_bound: Vec<f64>,
+}
+
+impl LoopConfig {
+    /// The defaults for `controller`'s model.
+    pub fn new(controller: &control::Controller) -> Self {
+        let m = controller.model();
+        let effort = m.effort_limits();
+        let rate = controller
+            .torque_rate_limit
+            .map(|r| vec![r; m.nv()])
+            .unwrap_or_else(|| effort.iter().map(|e| 10.0 * e).collect());
+        let mut data = rbd::Data::new(m);
+        let mass = rbd::crba(m, &mut data, &controller.joint.rest).clone();
+        let (_, damping) = control::sizing::joint(m, &mass);
+        Self {
+            watchdog_periods: 3,
+            recover_periods: 10,
+            ramp_s: 0.1,
+            torque_rate: rate,
+            safe_damping: damping,
+            range_margin: 0.2,
+            velocity_bound: m
+                .joints
+                .iter()
+                .map(|j| {
+                    let v = j.limits.velocity;
+                    if v.is_finite() && v > 0.0 {
+                        2.0 * v
+                    } else {
+                        100.0
+                    }
+                })
+                .collect(),
+        }
+    }
+}
+
+/// What the loop saw, did and measured.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct LoopSummary {
+    /// States received and valid.
+    pub states: u64,
+    /// Commands sent.
+    pub commands: u64,
+    /// States missing in the sequence.
+    pub lost: u64,
+    /// Datagrams dropped as malformed (bad length, magic, version, checksum, joints).
+    pub malformed: u64,
+    /// States received twice.
+    pub duplicates: u64,
+    /// States older than one already received.
+    pub reordered: u64,
+    /// States with a non-finite value.
+    pub rejected_non_finite: u64,
+    /// States with a joint position or velocity out of range.
+    pub rejected_out_of_range: u64,
+    /// States whose clock did not advance.
+    pub stale: u64,
+    /// Watchdog trips.
+    pub watchdog_trips: u64,
+    /// Recoveries after a trip.
+    pub recoveries: u64,
+    /// Longest time from the last valid state to a trip [ms].
+    pub max_detection_ms: f64,
+    /// Commands sent while the safe command had any weight.
+    pub safe_commands: u64,
+    /// Commands where the rate limit acted.
+    pub rate_limited: u64,
+    /// Commands where a joint hit its torque limit.
+    pub saturated: u64,
+    /// Controller steps that faulted (their safe torque was used).
+    pub controller_faults: u64,
+    /// Loop latency, state received → command sent.
+    pub latency: Latency,
+    /// Commands sent later than one period after their state.
+    pub deadline_misses: u64,
+    /// The control period [s].
+    pub period_s: f64,
+    /// The robot's clock at the last valid state [s].
+    pub robot_time_s: f64,
+    /// The robot's session at the last valid state.
+    pub session: &'static str,
+    /// The trial's measures over the valid states after `settle` (the frame's position from
+    /// the measured q; the force from the robot's external-wrench estimate).
+    pub measures: Measures,
+}
+
+/// The loop: controller, checks, watchdog and log, preallocated.
+pub struct ControlLoop {
+    controller: control::Controller,
+    client: sim::Client,
+    expected: ExpectedForce,
+    measures: Accumulator,
+    cfg: LoopConfig,
+    period: f64,
+    settle: f64,
+    n: usize,
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+    limit: Vec<f64>,
+    data: rbd::Data,
+    state: State,
+    command: Command,
+    q: DVector<f64>,
+    qd: DVector<f64>,
+    q_valid: DVector<f64>,
+    qd_valid: DVector<f64>,
+    sent: DVector<f64>,
+    tau: Vec<f64>,
+    last_tau: Vec<f64>,
+    sent_any: bool,
+    seen: Option<u64>,
+    last_time: f64,
+    last_valid: Option<Instant>,
+    invalid_streak: u32,
+    valid_streak: u32,
+    tripped: bool,
+    alpha: f64,
+    latencies: Vec<f64>,
+    log: Vec<f64>,
+    width: usize,
+    /// The summary so far.
+    pub summary: LoopSummary,
+}
+
+impl ControlLoop {
+    /// The loop of trial `cfg`'s controller (built as [`sim::run_trial`] builds it), for at
+    /// most `max_steps` logged steps.
+    pub fn new(cfg: &TrialConfig, max_steps: usize) -> Result<Self, String> {
+        let s = sim::setup(cfg).map_err(|e| e.to_string())?;
+        let controller = s.controller;
+        let loop_cfg = LoopConfig::new(&controller);
+        let m = controller.model();
+        let n = m.nv();
+        if n > crate::protocol::MAX_JOINTS {
+            return Err(format!(
+                "{n} joints: the wire carries at most {}",
+                crate::protocol::MAX_JOINTS
+            ));
+        }
+        let width = sim::series_columns(m).len();
+        let measures = Accumulator::new(&controller, cfg.control_dt);
+        Ok(Self {
+            lower: m.joints.iter().map(|j| j.limits.lower).collect(),
+            upper: m.joints.iter().map(|j| j.limits.upper).collect(),
+            limit: controller.torque_limit.iter().copied().collect(),
+            data: rbd::Data::new(m),
+            client: s.client,
+            expected: s.expected,
+            measures,
+            cfg: loop_cfg,
+            period: cfg.control_dt,
+            settle: cfg.settle,
+            n,
+            state: State::default(),
+            command: Command {
+                joints: n,
+                ..Command::default()
+            },
+            q: DVector::zeros(n),
+            qd: DVector::zeros(n),
+            q_valid: controller.joint.rest.clone(),
+            qd_valid: DVector::zeros(n),
+            sent: DVector::zeros(n),
+            tau: vec![0.0; n],
+            last_tau: vec![0.0; n],
+            sent_any: false,
+            seen: None,
+            last_time: f64::NEG_INFINITY,
+            last_valid: None,
+            invalid_streak: 0,
+            valid_streak: 0,
+            tripped: false,
+            alpha: 1.0,
+            latencies: Vec::with_capacity(max_steps),
+            log: Vec::with_capacity(max_steps * width),
+            width,
+            controller,
+            summary: LoopSummary {
+                period_s: cfg.control_dt,
+                ..LoopSummary::default()
+            },
+        })
+    }
+
+    /// Replaces the safety settings.
+    pub fn set_config(&mut self, cfg: LoopConfig) {
+        self.cfg = cfg;
+    }
+
+    /// The controller.
+    pub fn controller(&self) -> &control::Controller {
+        &self.controller
+    }
+
+    /// The last command sent.
+    pub fn last_command(&self) -> &Command {
+        &self.command
+    }
+
+    /// The series logged so far: rows of [`sim::series_columns`] of the controller's model.
+    pub fn log(&self) -> impl Iterator<Item = &[f64]> {
+        self.log.chunks_exact(self.width)
+    }
+
+    fn trip(&mut self) {
+        if !self.tripped {
+            self.tripped = true;
+            self.valid_streak = 0;
+            self.summary.watchdog_trips += 1;
+            if let Some(t) = self.last_valid {
+                let ms = t.elapsed().as_secs_f64() * 1e3;
+                self.summary.max_detection_ms = self.summary.max_detection_ms.max(ms);
+            }
+        }
+    }
+
+    /// Whether the received state is valid; counts why not.
+    fn check(&mut self) -> bool {
+        let s = &self.state;
+        let n = self.n;
+        let finite = s.q[..n]
+            .iter()
+            .chain(&s.qd[..n])
+            .chain(&s.tau_measured[..n])
+            .chain(&s.wrench_external)
+            .all(|x| x.is_finite())
+            && s.time_s.is_finite();
+        if !finite {
+            self.summary.rejected_non_finite += 1;
+            return false;
+        }
+        let m = self.cfg.range_margin;
+        let in_range = (0..n).all(|j| {
+            s.q[j] >= self.lower[j] - m
+                && s.q[j] <= self.upper[j] + m
+                && s.qd[j].abs() <= self.cfg.velocity_bound[j]
+        });
+        if !in_range {
+            self.summary.rejected_out_of_range += 1;
+            return false;
+        }
+        if s.time_s <= self.last_time {
+            self.summary.stale += 1;
+            return false;
+        }
+        true
+    }
+
+    /// One iteration: waits up to one period for a state, answers it. Returns whether a state
+    /// came. Allocates nothing.
+    pub fn step(&mut self, robot: &mut dyn TorqueRobot) -> Result<bool, RobotError> {
+        let timeout = Duration::from_secs_f64(self.period);
+        if !robot.read(timeout, &mut self.state)? {
+            let w = self.period * self.cfg.watchdog_periods as f64;
+            if self
+                .last_valid
+                .is_some_and(|t| t.elapsed().as_secs_f64() >= w)
+            {
+                self.trip();
+            }
+            self.summary.malformed = robot.malformed();
+            return Ok(false);
+        }
+        let received = Instant::now();
+        self.summary.malformed = robot.malformed();
+        let seq = self.state.sequence;
+        match self.seen {
+            Some(last) if seq == last => {
+                self.summary.duplicates += 1;
+                return Ok(true);
+            }
+            Some(last) if seq < last => {
+                self.summary.reordered += 1;
+                self.summary.lost = self.summary.lost.saturating_sub(1);
+                return Ok(true);
+            }
+            Some(last) => self.summary.lost += seq - last - 1,
+            None => {}
+        }
+        self.seen = Some(seq);
+        let valid = self.check();
+        let n = self.n;
+        if valid {
+            self.invalid_streak = 0;
+            self.last_time = self.state.time_s;
+            self.last_valid = Some(received);
+            self.summary.states += 1;
+            self.summary.robot_time_s = self.state.time_s;
+            self.q.as_mut_slice().copy_from_slice(&self.state.q[..n]);
+            self.qd.as_mut_slice().copy_from_slice(&self.state.qd[..n]);
+            let k = seq as usize;
+            self.client.velocity(k, &self.q, &mut self.qd);
+            self.q_valid.copy_from(&self.q);
+            self.qd_valid.copy_from(&self.qd);
+            if self.tripped {
+                self.valid_streak += 1;
+                if self.valid_streak >= self.cfg.recover_periods {
+                    self.tripped = false;
+                    self.summary.recoveries += 1;
+                    self.controller.reset();
+                }
+            }
+            let t = self.state.time_s;
+            if self.controller.step(&self.q, &self.qd, t).is_err() {
+                self.summary.controller_faults += 1;
+            }
+            // The FRI-like client's averaging and delay, as in the in-process trial.
+            self.client
+                .send(k, &self.controller.command().tau, &mut self.sent);
+            self.tau.copy_from_slice(self.sent.as_slice());
+            self.summary.session = match self.state.session {
+                Session::Idle => "idle",
+                Session::Monitoring => "monitoring",
+                Session::Commanding => "commanding",
+            };
+        } else {
+            self.invalid_streak += 1;
+            if self.invalid_streak >= self.cfg.watchdog_periods {
+                self.trip();
+            }
+        }
+        // Blend towards the safe command while tripped (or invalid), back when recovered.
+        let target = if self.tripped || !valid { 0.0 } else { 1.0 };
+        let da = self.period / self.cfg.ramp_s.max(self.period);
+        self.alpha = if target > self.alpha {
+            (self.alpha + da).min(1.0)
+        } else if target < self.alpha {
+            (self.alpha - da).max(0.0)
+        } else {
+            target
+        };
+        let g = rbd::gravity(self.controller.model(), &mut self.data, &self.q_valid);
+        let mut limited = false;
+        let mut saturated = false;
+        for j in 0..n {
+            let safe = g[j] - self.cfg.safe_damping[j] * self.qd_valid[j];
+            let ctrl = if valid { self.tau[j] } else { self.last_tau[j] };
+            let mut x = self.alpha * ctrl + (1.0 - self.alpha) * safe;
+            if !x.is_finite() {
+                x = if safe.is_finite() { safe } else { 0.0 };
+            }
+            if self.sent_any {
+                let step = self.cfg.torque_rate[j] * self.period;
+                let d = x - self.last_tau[j];
+                if d.abs() > step {
+                    x = self.last_tau[j] + step.copysign(d);
+                    limited = true;
+                }
+            }
+            if x.abs() > self.limit[j] {
+                x = self.limit[j].copysign(x);
+                saturated = true;
+            }
+            self.command.tau[j] = x;
+            self.command.q_hold[j] = self.q_valid[j];
+        }
+        self.last_tau[..n].copy_from_slice(&self.command.tau[..n]);
+        self.command.sequence = seq;
+        self.command.joints = n;
+        self.command.mode = Mode::Torque;
+        robot.write(&self.command)?;
+        let latency = received.elapsed().as_secs_f64();
+        self.sent_any = true;
+        self.summary.commands += 1;
+        self.summary.rate_limited += limited as u64;
+        self.summary.saturated += saturated as u64;
+        self.summary.safe_commands += (self.alpha < 1.0) as u64;
+        self.summary.deadline_misses += (latency > self.period) as u64;
+        if self.latencies.len() < self.latencies.capacity() {
+            self.latencies.push(latency);
+        }
+        if valid {
+            let t = self.state.time_s;
+            let pos = self.controller.command().pose.translation;
+            let force = nalgebra::Vector3::new(
+                self.state.wrench_external[0],
+                self.state.wrench_external[1],
+                self.state.wrench_external[2],
+            );
+            let power = self.measures.add(
+                t >= self.settle,
+                &mut self.controller,
+                &pos,
+                &force,
+                None,
+                &self.expected,
+                &self.q,
+                &self.qd_valid,
+                &self.q,
+            );
+            if self.log.len() + self.width <= self.log.capacity() {
+                let target = self.controller.command().target.position;
+                self.log.push(t);
+                self.log.extend_from_slice(&self.state.q[..n]);
+                self.log.extend_from_slice(&self.state.qd[..n]);
+                self.log.extend_from_slice(&self.command.tau[..n]);
+                self.log.extend_from_slice(pos.as_slice());
+                self.log.extend_from_slice(target.as_slice());
+                self.log.extend_from_slice(force.as_slice());
+                self.log.push(power);
+            }
+        }
+        Ok(true)
+    }
+
+    /// Runs until the robot's clock reaches `duration` [s], or no state came for `give_up`.
+    pub fn run(
+        &mut self,
+        robot: &mut dyn TorqueRobot,
+        duration: f64,
+        give_up: Duration,
+    ) -> Result<&LoopSummary, RobotError> {
+        let mut idle_since = Instant::now();
+        while self.summary.robot_time_s + 0.5 * self.period < duration - self.period {
+            if self.step(robot)? {
+                idle_since = Instant::now();
+            } else if idle_since.elapsed() > give_up {
+                break;
+            }
+        }
+        Ok(self.finish())
+    }
+
+    /// The summary with the latency percentiles and the measures.
+    pub fn finish(&mut self) -> &LoopSummary {
+        let mut l = std::mem::take(&mut self.latencies);
+        self.summary.latency = Latency::of(&mut l);
+        self.latencies = l;
+        self.summary.measures = self.measures.finish();
+        &self.summary
+    }
+}

@@ -208,7 +208,7 @@ pub fn control(a: &ControlArgs) -> Result<()> {
     );
     let stop = stop_on_ctrl_c();
     let mut idle = std::time::Instant::now();
-    while lp.summary.robot_time_s + 0.5 * cfg.control_dt < cfg.duration - cfg.control_dt
+    while lp.summary.robot_time_s < cfg.duration - 1.5 * cfg.control_dt
         && !stop.load(Ordering::Relaxed)
     {
         if lp.step(robot.as_mut())? {

@@ -445,7 +445,7 @@ impl ControlLoop {
         give_up: Duration,
     ) -> Result<&LoopSummary, RobotError> {
         let mut idle_since = Instant::now();
-        while self.summary.robot_time_s + 0.5 * self.period < duration - self.period {
+        while self.summary.robot_time_s < duration - 1.5 * self.period {
             if self.step(robot)? {
                 idle_since = Instant::now();
             } else if idle_since.elapsed() > give_up {

@@ -18,6 +18,7 @@ pub mod control_loop;
 pub mod faults;
 #[cfg(feature = "franka")]
 pub mod franka;
+mod net;
 pub mod protocol;
 pub mod realtime;
 mod robot;

@@ -89,8 +89,10 @@ impl RobotSim {
         cfg: ServerConfig,
         injector: Injector,
     ) -> std::io::Result<Self> {
+        let socket = UdpSocket::bind(addr)?;
+        socket.set_nonblocking(true)?;
         Ok(Self {
-            socket: UdpSocket::bind(addr)?,
+            socket,
             arm,
             cfg,
             injector,
@@ -122,9 +124,8 @@ impl RobotSim {
 
     /// Waits for a client's hello (until `stop`); false if stopped first.
     fn wait_for_client(&mut self, stop: &AtomicBool) -> std::io::Result<bool> {
-        self.socket
-            .set_read_timeout(Some(Duration::from_millis(50)))?;
         while !stop.load(Ordering::Relaxed) {
+            crate::net::wait_readable(&self.socket, Duration::from_millis(50))?;
             if let Ok((len, from)) = self.socket.recv_from(&mut self.buf) {
                 match protocol::peek(&self.buf[..len]) {
                     Ok((Kind::Hello, _, n)) if n == self.arm.joints() => {
@@ -200,7 +201,7 @@ impl RobotSim {
             let dropped = inj(self, FaultKind::Drop).is_some();
             let delay = inj(self, FaultKind::Delay);
             let duplicate = inj(self, FaultKind::Duplicate).is_some();
-            let reorder = inj(self, FaultKind::Reorder).is_some();
+            let reorder = self.held.is_none() && inj(self, FaultKind::Reorder).is_some();
             let corrupt = inj(self, FaultKind::Corrupt).is_some();
             let sent_at = Instant::now();
             if !stopped && !dropped {
@@ -310,14 +311,13 @@ impl RobotSim {
             if now >= deadline {
                 return Ok(false);
             }
-            let wait = until
-                .saturating_duration_since(now)
-                .max(Duration::from_micros(50));
-            self.socket
-                .set_read_timeout(Some(wait))
-                .map_err(|e| e.to_string())?;
             let (len, from) = match self.socket.recv_from(&mut self.buf) {
                 Ok(x) => x,
+                Err(e) if e.kind() == std::io::ErrorKind::WouldBlock => {
+                    crate::net::wait_readable(&self.socket, until.saturating_duration_since(now))
+                        .map_err(|e| e.to_string())?;
+                    continue;
+                }
                 Err(_) => continue,
             };
             let t = k as f64 * self.arm.period();

@@ -26,6 +26,7 @@ impl UdpRobot {
         };
         let socket = UdpSocket::bind(local)?;
         socket.connect(addr)?;
+        socket.set_nonblocking(true)?;
         let mut r = Self {
             socket,
             joints,
@@ -57,16 +58,11 @@ impl TorqueRobot for UdpRobot {
             if left.is_zero() {
                 return Ok(false);
             }
-            self.socket.set_read_timeout(Some(left))?;
             let len = match self.socket.recv(&mut self.buf) {
                 Ok(len) => len,
-                Err(e)
-                    if matches!(
-                        e.kind(),
-                        std::io::ErrorKind::WouldBlock | std::io::ErrorKind::TimedOut
-                    ) =>
-                {
-                    return Ok(false)
+                Err(e) if e.kind() == std::io::ErrorKind::WouldBlock => {
+                    crate::net::wait_readable(&self.socket, left)?;
+                    continue;
                 }
                 // A robot not (yet) listening: ICMP port unreachable on loopback.
                 Err(e) if e.kind() == std::io::ErrorKind::ConnectionRefused => continue,

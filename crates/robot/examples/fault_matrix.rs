@@ -3,9 +3,7 @@
 //! made of it. `cargo run --release -p robot --example fault_matrix` prints a Markdown table.
 
 use robot::faults::{Direction, Fault, FaultKind, Faults};
-use robot::{ControlLoop, Injector, LoopConfig, RobotSim, ServerConfig, SimulatedArm, UdpRobot};
-use std::sync::atomic::AtomicBool;
-use std::sync::Arc;
+use robot::{ControlLoop, LoopConfig, ServerConfig, UdpRobot};
 use std::time::{Duration, Instant};
 
 fn main() {
@@ -33,19 +31,9 @@ fn main() {
         };
         let mut cfg = sim::TrialConfig::new("iiwa7", 3.0);
         cfg.control_dt = 0.002;
-        let arm = SimulatedArm::new(&cfg).unwrap();
         let mut scfg = ServerConfig::new(Duration::from_millis(2));
         scfg.duration = Some(cfg.duration);
-        let mut server = RobotSim::bind(
-            "127.0.0.1:0".parse().unwrap(),
-            arm,
-            scfg,
-            Injector::new(faults),
-        )
-        .unwrap();
-        let addr = server.local_addr().unwrap();
-        let stop = Arc::new(AtomicBool::new(false));
-        let handle = std::thread::spawn(move || server.run(&stop).unwrap());
+        let (addr, handle) = robot::spawn_local(&cfg, faults, scfg).unwrap();
         let mut lp = ControlLoop::new(&cfg, 2000).unwrap();
         let limits = lp.controller().model().effort_limits();
         let rate_limit = LoopConfig::new(lp.controller()).torque_rate;
@@ -71,7 +59,7 @@ fn main() {
             }
         }
         drop(robot);
-        let s = handle.join().unwrap();
+        let s = handle.join().unwrap().unwrap();
         let c = lp.finish().clone();
         let injected = s.injected.get(kind.name()).copied().unwrap_or(0);
         let counted = match kind {

@@ -32,6 +32,6 @@ pub use control_loop::{ControlLoop, LoopConfig, LoopSummary};
 pub use faults::{Fault, FaultKind, Faults, Injector};
 pub use protocol::{Command, Mode, Quality, Session, State, MAX_JOINTS};
 pub use robot::{RobotError, TorqueRobot};
-pub use server::{RobotSim, ServerConfig, ServerSummary};
+pub use server::{spawn_local, RobotSim, ServerConfig, ServerSummary};
 pub use sim_robot::SimRobot;
 pub use udp::UdpRobot;

@@ -379,6 +379,33 @@ impl RobotSim {
     }
 }
 
+/// A simulated robot for trial `cfg` on a free loopback port, in its own thread, running until
+/// `server.duration` after its client's hello: its address and the thread, which returns the
+/// summary.
+pub fn spawn_local(
+    cfg: &sim::TrialConfig,
+    faults: crate::Faults,
+    server: ServerConfig,
+) -> Result<
+    (
+        SocketAddr,
+        std::thread::JoinHandle<Result<ServerSummary, String>>,
+    ),
+    String,
+> {
+    let arm = SimulatedArm::new(cfg)?;
+    let mut robot = RobotSim::bind(
+        ([127, 0, 0, 1], 0).into(),
+        arm,
+        server,
+        Injector::new(faults),
+    )
+    .map_err(|e| e.to_string())?;
+    let addr = robot.local_addr().map_err(|e| e.to_string())?;
+    let stop = AtomicBool::new(false);
+    Ok((addr, std::thread::spawn(move || robot.run(&stop))))
+}
+
 /// The reported quality from the last periods' misses and mean round trip.
 fn quality(misses: u32, of: usize, rtt_us: f64, period_s: f64) -> Quality {
     let miss = misses as f64 / of.max(1) as f64;

@@ -3,13 +3,8 @@
 //! with finite torques within the torque and rate limits.
 
 use robot::faults::{Direction, Fault, FaultKind, Faults};
-use robot::{
-    ControlLoop, Injector, RobotSim, ServerConfig, ServerSummary, SimulatedArm, TorqueRobot,
-    UdpRobot,
-};
+use robot::{ControlLoop, ServerConfig, ServerSummary, TorqueRobot, UdpRobot};
 use sim::TrialConfig;
-use std::sync::atomic::AtomicBool;
-use std::sync::Arc;
 use std::time::Duration;
 
 fn trial(duration: f64, period: f64) -> TrialConfig {
@@ -25,24 +20,16 @@ fn spawn_robot(
     faults: Faults,
     timeout: Option<Duration>,
 ) -> (std::net::SocketAddr, std::thread::JoinHandle<ServerSummary>) {
-    let arm = SimulatedArm::new(cfg).unwrap();
-    let period = Duration::from_secs_f64(cfg.control_dt);
-    let mut scfg = ServerConfig::new(period);
+    let mut scfg = ServerConfig::new(Duration::from_secs_f64(cfg.control_dt));
     scfg.duration = Some(cfg.duration);
     if let Some(t) = timeout {
         scfg.command_timeout = t;
     }
-    let mut server = RobotSim::bind(
-        "127.0.0.1:0".parse().unwrap(),
-        arm,
-        scfg,
-        Injector::new(faults),
+    let (addr, handle) = robot::spawn_local(cfg, faults, scfg).unwrap();
+    (
+        addr,
+        std::thread::spawn(move || handle.join().unwrap().unwrap()),
     )
-    .unwrap();
-    let addr = server.local_addr().unwrap();
-    let stop = Arc::new(AtomicBool::new(false));
-    let handle = std::thread::spawn(move || server.run(&stop).unwrap());
-    (addr, handle)
 }
 
 /// Runs the loop against the robot, checking every command; returns the loop.

@@ -90,7 +90,7 @@ pub struct RobotSimArgs {
     #[arg(long)]
     environment: Option<String>,
     /// Stop after this much robot time once a client connected [s] (default: at Ctrl-C).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     duration: Option<f64>,
 }
 
@@ -159,7 +159,7 @@ pub struct ControlArgs {
     #[command(flatten)]
     trial: TrialArgs,
     /// Robot time to run [s] (default: the config's duration, else 10 s).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     duration: Option<f64>,
     /// Output directory for series.csv and summary.json.
     #[arg(long, default_value = "out/control")]
@@ -234,6 +234,13 @@ pub fn control(a: &ControlArgs) -> Result<()> {
     v["realtime"] = serde_json::json!(note);
     let text = serde_json::to_string_pretty(&v)?;
     std::fs::write(a.out.join("summary.json"), &text)?;
+    if summary.states == 0 {
+        bail!(
+            "no valid state came from {} (is robot-sim running there, for a robot with {n} joints?); wrote {}/summary.json",
+            a.robot,
+            a.out.display()
+        );
+    }
     if a.json {
         println!("{text}");
     } else {

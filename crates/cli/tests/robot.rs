@@ -164,6 +164,27 @@ fn bad_robot_arguments_are_named() {
             vec!["robot-sim", "--faults", "/no/such.toml"],
             "--faults: cannot read",
         ),
+        (
+            vec!["robot-sim", "--duration", "-1"],
+            "duration = -1: must be a finite number",
+        ),
+        (
+            vec!["control", "--robot", "sim", "--duration", "nan"],
+            "duration = NaN: must be a finite number",
+        ),
+        (
+            vec![
+                "control",
+                "--robot",
+                "udp://127.0.0.1:9",
+                "--duration",
+                "0.5",
+                "--no-realtime",
+                "--out",
+                "/tmp/redundancy-no-robot",
+            ],
+            "no valid state came from udp://127.0.0.1:9",
+        ),
     ] {
         let (ok, _, err) = common::run(&args);
         assert!(!ok && err.contains(words), "{args:?}: {err}");

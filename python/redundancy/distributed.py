@@ -1,7 +1,7 @@
 """Studies over many processes or machines: the grid is cut into deterministic shards (every
 n-th trial from the i-th, as ``redundancy study --shard i/n``), each shard runs as one task,
 returns its ``study.csv`` as text, and the driver merges them into exactly the table one
-process writes (``merge_study``). A shard's trials are the same wherever they run (the seed is
+process writes (``merge_study``: the table, ``study.json`` with the ANOVA, the figures). A shard's trials are the same wherever they run (the seed is
 in the configuration), so the merge is byte-identical to a single run.
 
 Ray (``pip install "redundancy[ray]"``)::
@@ -18,17 +18,21 @@ from __future__ import annotations
 
 import os
 import tempfile
+import time
 from typing import Any, List, Optional, Tuple
 
 from . import StudyResult, _native
 
 
-def _shard(study: Any, i: int, n: int) -> Tuple[int, str, dict]:
-    """Runs shard i of n in a scratch directory; returns (i, study.csv text, study.json)."""
+def _shard(study: Any, i: int, n: int) -> Tuple[int, str, str]:
+    """Runs shard i of n in a scratch directory; returns (i, study.csv text, study.json text)."""
     with tempfile.TemporaryDirectory(prefix=f"redundancy-shard-{i}-") as d:
-        r = _native.run_study(study, d, (i, n))
-        with open(os.path.join(d, "study.csv"), encoding="utf-8") as f:
-            return i, f.read(), r["json"]
+        _native.run_study(study, d, (i, n))
+        texts = []
+        for name in ("study.csv", "study.json"):
+            with open(os.path.join(d, name), encoding="utf-8", newline="") as f:
+                texts.append(f.read())
+        return i, texts[0], texts[1]
 
 
 def _ray_map(fn, items: List[Tuple[Any, int, int]]):
@@ -58,6 +62,7 @@ def run_distributed(study: Any, out: str, executor: Any, shards: Optional[int]) 
         study_arg: Any = os.path.abspath(study)
     else:
         study_arg = study
+    start = time.monotonic()
     n = shards if shards is not None else 2 * _workers(executor)
     if n < 1:
         raise ValueError(f"shards: {n} must be at least 1")
@@ -69,24 +74,23 @@ def run_distributed(study: Any, out: str, executor: Any, shards: Optional[int]) 
     os.makedirs(out, exist_ok=True)
     with tempfile.TemporaryDirectory(prefix="redundancy-merge-") as scratch:
         dirs = []
-        for i, csv_text, _ in sorted(results, key=lambda r: r[0]):
+        for i, csv_text, json_text in sorted(results, key=lambda r: r[0]):
             d = os.path.join(scratch, f"shard-{i}")
             os.makedirs(d)
-            with open(os.path.join(d, "study.csv"), "w", encoding="utf-8", newline="") as f:
-                f.write(csv_text)
+            for name, text in (("study.csv", csv_text), ("study.json", json_text)):
+                with open(os.path.join(d, name), "w", encoding="utf-8", newline="") as f:
+                    f.write(text)
             dirs.append(d)
         total = _native.merge_study(dirs, out)
     import csv
+    import json
 
     with open(os.path.join(out, "study.csv"), encoding="utf-8", newline="") as f:
         table = list(csv.reader(f))
-    trials = sorted(
-        (t for _, _, j in results for t in j["trials"]), key=lambda t: (t["trial"], t["replicate"])
-    )
-    json = dict(results[0][2]) if results else {}
-    json["trials"] = trials
-    failed = sum(1 for t in trials if t.get("error") is not None)
+    with open(os.path.join(out, "study.json"), encoding="utf-8") as f:
+        merged = json.load(f)
+    failed = sum(1 for t in merged["trials"] if t.get("error") is not None)
     return StudyResult(
-        header=table[0], rows=table[1:], json=json, trials=total, total=total,
-        failed=failed, wall_s=float("nan"), out=out,
+        header=table[0], rows=table[1:], json=merged, trials=total, total=total,
+        failed=failed, wall_s=time.monotonic() - start, out=out,
     )

@@ -122,8 +122,15 @@ pub fn run_study<'py>(
     shard: Option<(usize, usize)>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let (text, dir) = config_text(study, |t| Ok::<_, String>(t.to_string()))?;
-    let table: toml::Table = toml::from_str(&text).map_err(|e| config_error(e.to_string()))?;
-    if table.contains_key("condition") {
+    let dir = dir.map(|d| {
+        let d = if d.as_os_str().is_empty() {
+            PathBuf::from(".")
+        } else {
+            d
+        };
+        d.canonicalize().unwrap_or(d)
+    });
+    if is_crank(&text)? {
         study_run(py, &text, &hermus2021::study::Crank::default(), shard, &out)
     } else {
         let dir = dir.unwrap_or_else(|| PathBuf::from("."));
@@ -131,11 +138,38 @@ pub fn run_study<'py>(
     }
 }
 
-/// `merge_study(shards, out)`: joins shard directories' study.csv into what one run writes;
-/// returns the number of trials.
+fn is_crank(text: &str) -> PyResult<bool> {
+    let table: toml::Table = toml::from_str(text).map_err(|e| config_error(e.to_string()))?;
+    Ok(table.contains_key("condition"))
+}
+
+fn merge_with<E: study::Experiment>(
+    text: &str,
+    shards: &[PathBuf],
+    out: &Path,
+    e: &E,
+) -> PyResult<usize> {
+    let s = study::Study::from_toml(text, e).map_err(config_error)?;
+    Ok(study::run::merge(&s, e, shards, out)
+        .map_err(config_error)?
+        .trials)
+}
+
+/// `merge_study(shards, out)`: joins shard directories into exactly what one run of the whole
+/// grid writes (study.csv, study.json with the ANOVA, the figures), as `redundancy study
+/// merge`; returns the number of trials.
 #[pyfunction]
 pub fn merge_study(shards: Vec<PathBuf>, out: PathBuf) -> PyResult<usize> {
-    study::table::merge(&shards, &out).map_err(config_error)
+    let first = shards
+        .first()
+        .ok_or_else(|| PyValueError::new_err("shards: give at least one directory"))?;
+    let (text, dir) = study::run::source(first).map_err(config_error)?;
+    if is_crank(&text)? {
+        merge_with(&text, &shards, &out, &hermus2021::study::Crank::default())
+    } else {
+        let dir = dir.unwrap_or_else(|| PathBuf::from("."));
+        merge_with(&text, &shards, &out, &study::trials::Trials { dir })
+    }
 }
 
 /// `reproduce(...)`: the paper's reproduction into `out` (as `redundancy reproduce`). Returns

@@ -84,6 +84,7 @@ def test_a_study_equals_the_cli_and_the_shards_merge_into_it(cli, tmp_path):
     assert sum(s.trials for s in shards) == 12
     assert r.merge_study([tmp_path / f"s{i}" for i in range(3)], tmp_path / "merged") == 12
     assert (tmp_path / "merged" / "study.csv").read_bytes() == want
+    assert (tmp_path / "merged" / "study.json").read_bytes() == (tmp_path / "py" / "study.json").read_bytes()
     # spawn: the Rust thread pool does not survive a fork.
     spawn = multiprocessing.get_context("spawn")
     with concurrent.futures.ProcessPoolExecutor(2, mp_context=spawn) as ex:
@@ -100,8 +101,10 @@ def test_a_study_on_a_local_ray_cluster_equals_one_process(tmp_path):
         res = r.run_study(STUDY, out=tmp_path / "ray", executor="ray", shards=4)
     finally:
         ray.shutdown()
-    assert (tmp_path / "ray" / "study.csv").read_bytes() == (tmp_path / "one" / "study.csv").read_bytes()
+    for name in ("study.csv", "study.json", "study_environment_kind.png"):
+        assert (tmp_path / "ray" / name).read_bytes() == (tmp_path / "one" / name).read_bytes(), name
     assert res.trials == 12 and res.failed == 0
+    assert res.json["anova"]["measure"] == "task_rmse_mm"
 
 
 def test_reproduce_equals_the_cli(cli, tmp_path):

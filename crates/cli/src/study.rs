@@ -64,9 +64,17 @@ fn parse_shard(s: &str) -> Result<(usize, usize)> {
 /// `[trial]` base the general trial of any arm.
 pub fn run(a: &StudyArgs) -> Result<()> {
     if let Some(StudyCommand::Merge { shards, out }) = &a.command {
-        let n = study::table::merge(shards, out).map_err(anyhow::Error::msg)?;
+        let first = shards.first().context("give the shards' directories")?;
+        let (text, dir) = study::run::source(first).map_err(anyhow::Error::msg)?;
+        let r = if is_crank(&text)? {
+            merge_with(&text, shards, out, &Crank::default())?
+        } else {
+            let dir = dir.unwrap_or_else(|| PathBuf::from("."));
+            merge_with(&text, shards, out, &Trials { dir })?
+        };
         println!(
-            "merged {n} trials from {} shards into {}/study.csv",
+            "merged {} trials from {} shards into {}/study.csv and study.json (with the ANOVA and figures of the whole grid)",
+            r.trials,
             shards.len(),
             out.display()
         );
@@ -77,14 +85,39 @@ pub fn run(a: &StudyArgs) -> Result<()> {
     };
     let text =
         std::fs::read_to_string(file).with_context(|| format!("cannot read {}", file.display()))?;
-    let table: toml::Table =
-        toml::from_str(&text).with_context(|| format!("in {}", file.display()))?;
-    if table.contains_key("condition") {
+    if is_crank(&text).with_context(|| format!("in {}", file.display()))? {
         run_with(a, file, &text, &Crank::default())
     } else {
-        let dir = file.parent().unwrap_or(Path::new(".")).to_path_buf();
-        run_with(a, file, &text, &Trials { dir })
+        run_with(a, file, &text, &Trials { dir: dir_of(file) })
     }
+}
+
+/// Whether a study file's base is the paper's crank (`[condition]`) rather than a general
+/// trial (`[trial]`).
+fn is_crank(text: &str) -> Result<bool> {
+    let table: toml::Table = toml::from_str(text)?;
+    Ok(table.contains_key("condition"))
+}
+
+/// The directory of a study file, absolute (it is recorded in study.json for the merge).
+fn dir_of(file: &Path) -> PathBuf {
+    let dir = file.parent().unwrap_or(Path::new("."));
+    let dir = if dir.as_os_str().is_empty() {
+        Path::new(".")
+    } else {
+        dir
+    };
+    dir.canonicalize().unwrap_or_else(|_| dir.to_path_buf())
+}
+
+fn merge_with<E: Experiment>(
+    text: &str,
+    shards: &[PathBuf],
+    out: &Path,
+    e: &E,
+) -> Result<study::run::StudyRun> {
+    let s = Study::from_toml(text, e).map_err(anyhow::Error::msg)?;
+    study::run::merge(&s, e, shards, out).map_err(anyhow::Error::msg)
 }
 
 fn run_with<E: Experiment>(a: &StudyArgs, file: &Path, text: &str, e: &E) -> Result<()> {

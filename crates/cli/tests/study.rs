@@ -68,6 +68,11 @@ fn a_grid_runs_in_shards_that_merge_into_exactly_one_run() {
         std::fs::read(one.join("study.csv")).unwrap(),
         "byte for byte"
     );
+    assert_eq!(
+        std::fs::read(merged.join("study.json")).unwrap(),
+        std::fs::read(one.join("study.json")).unwrap(),
+        "study.json too: every summary back from the shards"
+    );
     // Two shards of three do not make the study.
     let (ok, _, err) = run(&[
         "study",
@@ -77,7 +82,10 @@ fn a_grid_runs_in_shards_that_merge_into_exactly_one_run() {
         &names[0],
         &names[1],
     ]);
-    assert!(!ok && err.contains("exactly once"), "{err}");
+    assert!(
+        !ok && err.contains("the shards do not cover the grid: 4 of 12 trials missing"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -200,11 +208,32 @@ fn a_study_of_general_trials_on_a_urdf_arm_shards_merges_and_equals_run() {
             d.to_str().unwrap().to_string()
         })
         .collect();
+    let merged = tmp("panda-merged");
     assert_eq!(
-        merge(&names, &tmp("panda-merged")),
+        merge(&names, &merged),
         std::fs::read(one.join("study.csv")).unwrap(),
         "byte for byte"
     );
+    // The merge is the whole run's: study.json with its ANOVA, and the figures.
+    for name in [
+        "study.json",
+        "study_environment_kind.png",
+        "study_plant_kind.png",
+    ] {
+        assert_eq!(
+            std::fs::read(merged.join(name)).unwrap(),
+            std::fs::read(one.join(name)).unwrap(),
+            "{name}"
+        );
+    }
+    // A shard of another study is refused.
+    let json = names[1].clone() + "/study.json";
+    let text = std::fs::read_to_string(&json).unwrap();
+    std::fs::write(&json, text.replacen("replicates = 1", "replicates = 2", 1)).unwrap();
+    let mut a = vec!["study", "merge", "--out", "/tmp/redundancy-bad-merge"];
+    a.extend(names.iter().map(String::as_str));
+    let (ok, _, err) = run(&a);
+    assert!(!ok && err.contains("a shard of another study"), "{err}");
     // Trial 0 (W = 0, free, ideal) is `run` of the same configuration.
     let cfg = one.join("trial0.toml");
     let urdf = concat!(

@@ -136,6 +136,15 @@ impl Experiment for Crank {
         serde_json::json!({ "summary": r.summary, "error": r.error })
     }
 
+    fn outcome(&self, config: &TrialConfig, json: &serde_json::Value) -> Result<Run, String> {
+        Ok(Run {
+            condition: config.condition.clone(),
+            summary: serde_json::from_value(json["summary"].clone()).map_err(|e| e.to_string())?,
+            error: serde_json::from_value(json["error"].clone()).map_err(|e| e.to_string())?,
+            series: Vec::new(),
+        })
+    }
+
     fn failed(&self, r: &Run) -> bool {
         r.error.is_some()
     }

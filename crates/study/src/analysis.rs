@@ -74,6 +74,8 @@ pub fn json<E: Experiment>(
     anova: Option<&Result<(String, TwoWayAnova), String>>,
 ) -> serde_json::Value {
     serde_json::json!({
+        "source": study.source,
+        "dir": experiment.dir().map(|d| d.display().to_string()),
         "factors": study.factors,
         "replicates": study.replicates,
         "trials": points.iter().zip(outcomes).map(|(p, o)| {

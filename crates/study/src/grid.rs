@@ -39,6 +39,8 @@ pub struct Study {
     pub factors: Vec<String>,
     /// Their levels.
     pub levels: Vec<Vec<toml::Value>>,
+    /// The study file's text (recorded in `study.json`, so that shards can be merged).
+    pub source: String,
 }
 
 /// One trial of the grid.
@@ -186,6 +188,7 @@ impl Study {
             set,
             factors,
             levels,
+            source: text.to_string(),
         };
         let total = study.levels.iter().map(Vec::len).product::<usize>() * replicates as usize;
         if total > MAX_TRIALS {

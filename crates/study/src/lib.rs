@@ -52,6 +52,17 @@ pub trait Experiment: Sync {
     fn values(&self, outcome: &Self::Outcome) -> Vec<(String, f64)>;
     /// An outcome for `study.json`: its summary and error.
     fn json(&self, outcome: &Self::Outcome) -> serde_json::Value;
+    /// The outcome of the trial of `config` back from its [`json`](Self::json) (to merge
+    /// shards into what one run writes).
+    fn outcome(
+        &self,
+        config: &Self::Config,
+        json: &serde_json::Value,
+    ) -> Result<Self::Outcome, String>;
+    /// The directory relative paths of the study are resolved in, if any.
+    fn dir(&self) -> Option<&std::path::Path> {
+        None
+    }
     /// Whether the trial failed.
     fn failed(&self, outcome: &Self::Outcome) -> bool;
     /// The measures the ANOVA takes when the file names none: the first every trial has.

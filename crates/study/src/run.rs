@@ -67,25 +67,47 @@ pub fn run_points<E: Experiment>(
     out: &Path,
     tick: &(dyn Fn() + Sync),
 ) -> Result<StudyRun, String> {
-    std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     let start = std::time::Instant::now();
     let outcomes = experiment.run(points.iter().map(|p| p.config.clone()).collect(), tick);
     let wall_s = start.elapsed().as_secs_f64();
+    write(
+        study,
+        experiment,
+        (&points, total),
+        &outcomes,
+        whole,
+        out,
+        wall_s,
+    )
+}
+
+/// Writes what a run of `points` (of a grid of `total`) with `outcomes` writes into `out`:
+/// `study.csv`, `study.json` and, for the whole grid, the ANOVA and the figures.
+fn write<E: Experiment>(
+    study: &Study,
+    experiment: &E,
+    (points, total): (&[Point<E::Config>], usize),
+    outcomes: &[E::Outcome],
+    whole: bool,
+    out: &Path,
+    wall_s: f64,
+) -> Result<StudyRun, String> {
+    std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     let header = table::header(experiment, &study.factors);
-    let rows = table::rows(experiment, &points, &outcomes);
+    let rows = table::rows(experiment, points, outcomes);
     table::write_csv(&out.join("study.csv"), &header, &rows)?;
     // A shard is a slice: its ANOVA and plots would describe part of the grid.
     let anova = if whole {
-        analysis::anova(study, experiment, &points, &outcomes)
+        analysis::anova(study, experiment, points, outcomes)
     } else {
         None
     };
-    let json = analysis::json(study, experiment, &points, &outcomes, anova.as_ref());
+    let json = analysis::json(study, experiment, points, outcomes, anova.as_ref());
     let text = serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?;
     std::fs::write(out.join("study.json"), text)
         .map_err(|e| format!("cannot write {}/study.json: {e}", out.display()))?;
     if whole {
-        analysis::plots(out, study, experiment, &points, &outcomes)?;
+        analysis::plots(out, study, experiment, points, outcomes)?;
     }
     Ok(StudyRun {
         trials: points.len(),
@@ -97,4 +119,90 @@ pub fn run_points<E: Experiment>(
         json,
         anova,
     })
+}
+
+/// The study file text and directory recorded in a shard's `study.json`.
+pub fn source(shard: &Path) -> Result<(String, Option<std::path::PathBuf>), String> {
+    let path = shard.join("study.json");
+    let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let v: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    let source = v["source"].as_str().ok_or_else(|| {
+        format!(
+            "{}: no \"source\" (a study.json of an older version?)",
+            path.display()
+        )
+    })?;
+    Ok((source.to_string(), v["dir"].as_str().map(Into::into)))
+}
+
+/// Merges shard directories of `study` into exactly what one run of the whole grid writes
+/// (`study.csv`, `study.json` with the ANOVA, the figures): each shard's `study.json` gives
+/// its trials' outcomes back ([`Experiment::outcome`]). Refused unless the shards are of this
+/// study and cover its grid exactly once.
+pub fn merge<E: Experiment>(
+    study: &Study,
+    experiment: &E,
+    shards: &[std::path::PathBuf],
+    out: &Path,
+) -> Result<StudyRun, String> {
+    let points = study.points(experiment)?;
+    let mut outcomes: Vec<Option<E::Outcome>> = points.iter().map(|_| None).collect();
+    for dir in shards {
+        let path = dir.join("study.json");
+        let text =
+            std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let v: serde_json::Value =
+            serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+        if v["source"].as_str() != Some(study.source.as_str()) {
+            return Err(format!("{}: a shard of another study", path.display()));
+        }
+        for t in v["trials"]
+            .as_array()
+            .map(Vec::as_slice)
+            .unwrap_or_default()
+        {
+            let i = t["trial"].as_u64().unwrap_or(u64::MAX) as usize;
+            let Some(p) = points.get(i) else {
+                return Err(format!("{}: trial {i} is not in the grid", path.display()));
+            };
+            if t["replicate"].as_u64() != Some(p.replicate as u64) {
+                return Err(format!(
+                    "{}: trial {i}'s replicate differs from the grid's",
+                    path.display()
+                ));
+            }
+            if outcomes[i].is_some() {
+                return Err(format!(
+                    "trial {i} is in two shards (again in {})",
+                    dir.display()
+                ));
+            }
+            outcomes[i] = Some(
+                experiment
+                    .outcome(&p.config, t)
+                    .map_err(|e| format!("{}: trial {i}: {e}", path.display()))?,
+            );
+        }
+    }
+    let missing: Vec<usize> = (0..points.len())
+        .filter(|i| outcomes[*i].is_none())
+        .collect();
+    if let Some(first) = missing.first() {
+        return Err(format!(
+            "the shards do not cover the grid: {} of {} trials missing (the first: {first})",
+            missing.len(),
+            points.len()
+        ));
+    }
+    let outcomes: Vec<E::Outcome> = outcomes.into_iter().flatten().collect();
+    write(
+        study,
+        experiment,
+        (&points, points.len()),
+        &outcomes,
+        true,
+        out,
+        0.0,
+    )
 }

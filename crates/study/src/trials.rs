@@ -186,6 +186,17 @@ impl Experiment for Trials {
         serde_json::json!({ "summary": o.summary, "error": o.error })
     }
 
+    fn outcome(&self, _: &TrialConfig, json: &serde_json::Value) -> Result<Outcome, String> {
+        Ok(Outcome {
+            summary: serde_json::from_value(json["summary"].clone()).map_err(|e| e.to_string())?,
+            error: serde_json::from_value(json["error"].clone()).map_err(|e| e.to_string())?,
+        })
+    }
+
+    fn dir(&self) -> Option<&std::path::Path> {
+        Some(&self.dir)
+    }
+
     fn failed(&self, o: &Outcome) -> bool {
         o.error.is_some()
     }

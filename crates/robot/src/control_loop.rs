@@ -432,6 +432,12 @@ impl ControlLoop {
                 self.log.extend_from_slice(target.as_slice());
                 self.log.extend_from_slice(force.as_slice());
                 self.log.push(power);
+                let cmd = self.controller.command();
+                self.log.extend_from_slice(cmd.tau_task.as_slice());
+                self.log
+                    .extend_from_slice(cmd.tau_joint_projected.as_slice());
+                self.log.push(cmd.projector.is_damped() as u8 as f64);
+                self.log.push(cmd.saturated as u8 as f64);
             }
         }
         Ok(true)

@@ -436,3 +436,36 @@ fn the_robot_and_timing_keys_change_the_trial() {
         "environment.params"
     );
 }
+
+#[test]
+fn the_series_decomposes_the_torque_into_its_parts() {
+    // τ = Jᵀf + N τ_q + g(q) where nothing saturates (ideal plant: measured q = true q; no
+    // friction compensation), for superposition (N = I) and projection; a row of every column.
+    for w in ["0", "M"] {
+        let cfg = variant("panda", w, false);
+        let model = cfg.robot.load().unwrap();
+        let r = run_trial(&cfg, &mut |_| {}).unwrap();
+        let mut data = rbd::Data::new(&model);
+        let width = series_columns(&model).len();
+        let n = model.nv();
+        for s in r.samples.iter().step_by(50) {
+            assert_eq!(s.values().count(), width);
+            if s.saturated {
+                continue;
+            }
+            let q = nalgebra::DVector::from_column_slice(&s.q);
+            let g = rbd::gravity(&model, &mut data, &q).clone();
+            for j in 0..n {
+                let sum = s.tau_task[j] + s.tau_null[j] + g[j];
+                assert!(
+                    (s.tau[j] - sum).abs() < 1e-9,
+                    "W = {w}, joint {j}: {} vs {sum}",
+                    s.tau[j]
+                );
+            }
+            if w == "0" {
+                assert!(!s.damped);
+            }
+        }
+    }
+}

@@ -41,6 +41,14 @@ pub struct Sample {
     pub qd: Vec<f64>,
     /// Commanded torque [N·m].
     pub tau: Vec<f64>,
+    /// Its task part Jᵀf [N·m].
+    pub tau_task: Vec<f64>,
+    /// Its joint-impedance part as applied, N τ_q (τ_q itself under superposition) [N·m].
+    pub tau_null: Vec<f64>,
+    /// Whether the projector used its damped fallback.
+    pub damped: bool,
+    /// Whether a torque limit was hit.
+    pub saturated: bool,
     /// Task frame position [m] (true model).
     pub position: [f64; 3],
     /// Target position [m].
@@ -299,12 +307,17 @@ pub fn run_trial(
             &sim.q,
         );
         if cfg.record_every > 0 && k % cfg.record_every == 0 {
-            let target = controller.command().target.position;
+            let cmd = controller.command();
+            let target = cmd.target.position;
             samples.push(Sample {
                 t,
                 q: sim.q.iter().copied().collect(),
                 qd: sim.qd.iter().copied().collect(),
                 tau: sim.tau_command.iter().copied().collect(),
+                tau_task: cmd.tau_task.iter().copied().collect(),
+                tau_null: cmd.tau_joint_projected.iter().copied().collect(),
+                damped: cmd.projector.is_damped(),
+                saturated: cmd.saturated,
                 position: ee.position.into(),
                 target: target.into(),
                 force: wrench.force.into(),

@@ -4,8 +4,10 @@ use super::Sample;
 use rbd::{JointType, Model};
 
 /// The series' column names: `t_s`, then `q_<joint>_rad` (`_m` for a prismatic joint),
-/// `qd_<joint>_rad_s`, `tau_<joint>_nm`, the frame, target and force along x, y, z, and
-/// `conflict_power_w` — the order of [`Sample::values`].
+/// `qd_<joint>_rad_s`, `tau_<joint>_nm` (`_n`), the frame, target and force along x, y, z,
+/// `conflict_power_w`, then the torque's parts `tau_task_<joint>_nm` (Jᵀf) and
+/// `tau_null_<joint>_nm` (N τ_q) and the flags `damped` and `saturated` (0 or 1) — the order of
+/// [`Sample::values`].
 pub fn series_columns(model: &Model) -> Vec<String> {
     let mut head: Vec<String> = vec!["t_s".into()];
     for (k, rev, pri) in [
@@ -28,6 +30,18 @@ pub fn series_columns(model: &Model) -> Vec<String> {
         }
     }
     head.push("conflict_power_w".into());
+    for k in ["tau_task", "tau_null"] {
+        head.extend(model.joints.iter().map(|j| {
+            let unit = if j.joint_type == JointType::Prismatic {
+                "n"
+            } else {
+                "nm"
+            };
+            format!("{k}_{}_{unit}", j.name)
+        }));
+    }
+    head.push("damped".into());
+    head.push("saturated".into());
     head
 }
 
@@ -42,5 +56,8 @@ impl Sample {
             .chain(self.target)
             .chain(self.force)
             .chain(std::iter::once(self.conflict_power_w))
+            .chain(self.tau_task.iter().copied())
+            .chain(self.tau_null.iter().copied())
+            .chain([self.damped as u8 as f64, self.saturated as u8 as f64])
     }
 }

@@ -9,3 +9,10 @@ venv="$(mktemp -d)/venv"
 python3 -m venv "$venv"
 "$venv/bin/pip" install --quiet --disable-pip-version-check "./python[test]"
 "$venv/bin/pytest" -q python/tests
+# The replay page in a real browser: Debian's chromium (apt-get install chromium; .ci/run
+# installs it), driven by playwright-core from web/package-lock.json. The bundle committed in
+# crates/replay/assets must be what web/build.sh makes from the pinned sources.
+bash web/build.sh --check
+pages="$(mktemp -d)"
+cargo run --release -q -p replay --example pages "$pages"
+node web/test/replay.test.mjs "$pages/replay.html" "$pages/empty.html" "$pages/shots"

@@ -66,6 +66,13 @@ pub struct RunArgs {
     /// Print the full configuration (with the flags applied, the controller resolved) and exit.
     #[arg(long)]
     pub(crate) print_config: bool,
+    /// Also write replay.html: the arm in 3D with synchronized plots, one file that opens from
+    /// disk (general trials).
+    #[arg(long)]
+    pub(crate) html: bool,
+    /// With --html: a second trial with this weighting matrix (0, I, M, B, K), side by side.
+    #[arg(long, requires = "html")]
+    pub(crate) compare: Option<String>,
 }
 
 fn parse_nullspace(s: &str) -> Result<Nullspace> {
@@ -247,6 +254,9 @@ pub fn progress_bar(len: u64, what: &str) -> ProgressBar {
 pub fn run(a: &RunArgs) -> Result<()> {
     if crate::trial::wanted(a)? {
         return crate::trial::run(a);
+    }
+    if a.html {
+        bail!("--html: the replay is written for general trials (--model, --environment, --trajectory, --duration, --frame or a config without [condition]); the crank trial's replay is not built yet");
     }
     let mut cfg = config(a)?;
     if a.print_config {

@@ -173,6 +173,58 @@ pub fn write_series(path: &Path, r: &TrialResult, model: &rbd::Model) -> Result<
     Ok(())
 }
 
+/// A heading line for a trial's replay.
+fn caption(s: &sim::TrialSummary) -> String {
+    let m = &s.measures;
+    let mm = |x: Option<f64>| x.map_or("—".into(), |x| format!("{:.2} mm", 1e3 * x));
+    format!(
+        "{}, frame {}, {} environment, {} plant, nullspace {}: task RMSE {}, conflict ∫|P| {:.3} J, damped {} / saturated {} of {} steps",
+        s.model, s.frame, s.environment, s.plant, s.nullspace_dimension, mm(m.task_rmse_m),
+        m.conflict_energy_j, s.damped_steps, s.saturated_steps, s.control_steps
+    )
+}
+
+/// Writes `replay.html` of the trial (and, with --compare, of the same trial with another W).
+fn write_replay(a: &RunArgs, cfg: &TrialConfig, model: &rbd::Model, r: &TrialResult) -> Result<()> {
+    let mut results = vec![r.clone()];
+    if let Some(w) = &a.compare {
+        let mut other = cfg.clone();
+        let mut c = other.controller_config(model);
+        c.projector.weighting = WeightingSpec::Name(
+            w.parse()
+                .map_err(|e: String| anyhow::anyhow!("--compare: {e}"))?,
+        );
+        other.controller = Some(c);
+        results.push(match sim::run_trial(&other, &mut |_| {}) {
+            Ok(r) => r,
+            Err(TrialError::Diverged { partial, .. }) => *partial,
+            Err(e) => return Err(e.into()),
+        });
+    }
+    let frame = model.frame_id(&r.summary.frame)?;
+    // The constrained handle's circle, as the trial's expectation holds it.
+    let circle = match sim::setup(cfg)?.expected {
+        sim::ExpectedForce::Circle { center, radius, .. } => Some((center.into(), radius)),
+        _ => None,
+    };
+    let traces: Vec<replay::Trace> = results
+        .iter()
+        .map(|x| replay::Trace {
+            name: format!("W = {}", x.summary.weighting),
+            caption: caption(&x.summary),
+            samples: &x.samples,
+            model,
+            frame,
+            circle,
+        })
+        .collect();
+    let title = format!("{}: {} trial", r.summary.model, r.summary.environment);
+    let path = a.out.join("replay.html");
+    std::fs::write(&path, replay::page(&title, &traces))
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(())
+}
+
 /// Runs the general trial.
 pub fn run(a: &RunArgs) -> Result<()> {
     let (mut cfg, model) = config(a)?;
@@ -198,6 +250,9 @@ pub fn run(a: &RunArgs) -> Result<()> {
     }
     write_series(&a.out.join("series.csv"), &result, &model)?;
     let text = write_summary(&a.out, &result.summary, error.as_deref())?;
+    if a.html {
+        write_replay(a, &cfg, &model, &result)?;
+    }
     if a.json {
         println!("{text}");
     } else {

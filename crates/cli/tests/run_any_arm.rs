@@ -149,3 +149,47 @@ fn flags_of_the_other_trial_are_refused_by_name() {
         assert!(!ok && err.contains(want), "{args:?}: {err}");
     }
 }
+
+#[test]
+fn html_writes_the_replay_and_compare_adds_the_other_weighting() {
+    let out = std::env::temp_dir().join(format!("redundancy-html-{}", std::process::id()));
+    let o = out.to_str().unwrap();
+    let (ok, _, err) = common::run(&[
+        "run",
+        "--model",
+        "planar3r",
+        "--duration",
+        "2",
+        "--html",
+        "--compare",
+        "0",
+        "--out",
+        o,
+    ]);
+    assert!(ok, "{err}");
+    let page = std::fs::read_to_string(out.join("replay.html")).unwrap();
+    assert!(page.contains("\"name\":\"W = I\"") && page.contains("\"name\":\"W = 0\""));
+    let (ok, _, _) = common::run(&["run", "--model", "planar3r", "--duration", "2", "--out", o]);
+    assert!(ok);
+    let (ok, _, err) = common::run(&[
+        "run",
+        "--model",
+        "planar3r",
+        "--duration",
+        "2",
+        "--html",
+        "--compare",
+        "Q",
+        "--out",
+        o,
+    ]);
+    assert!(!ok && err.contains("--compare"), "{err}");
+    let (ok, _, err) = common::run(&["run", "--model", "planar3r", "--compare", "0", "--out", o]);
+    assert!(!ok && err.contains("--html"), "{err}");
+    let (ok, _, err) = common::run(&["run", "--html", "--out", o]);
+    assert!(
+        !ok && err.contains("the crank trial's replay is not built yet"),
+        "{err}"
+    );
+    let _ = std::fs::remove_dir_all(&out);
+}

@@ -1,0 +1,199 @@
+//! # replay — a trial as one self-contained HTML page
+//!
+//! [`page`] writes the arm in 3D (capsules between joint origins), the target and actual tool
+//! paths, the environment's force as an arrow, each joint's task and joint-impedance torque as
+//! bars, and synchronized plots (task error, force, τ/τ̄ with the limits and the saturation,
+//! the projector's damping flag) under one time slider with play, pause and speed, for one or
+//! more trials side by side. The page's script (three.js and uPlot, MIT, bundled from npm by
+//! `web/build.sh`, see `assets/LICENSES.md`) and its data are inline: it opens from disk with
+//! no network. To keep a page small the 3D frames are taken at [`FRAME_RATE`] and the plots at
+//! [`PLOT_RATE`] (the nearest recorded sample), positions to 0.1 mm, torques to 1e-4 of the
+//! limit.
+
+#![warn(missing_docs)]
+
+use serde_json::{json, Value};
+
+/// 3D frames per second of trial time.
+pub const FRAME_RATE: f64 = 25.0;
+/// Plot samples per second of trial time.
+pub const PLOT_RATE: f64 = 50.0;
+
+const SCRIPT: &str = include_str!("../assets/replay.js");
+const STYLE: &str = include_str!("../assets/uPlot.min.css");
+
+/// One trial on the page.
+pub struct Trace<'a> {
+    /// Its heading, e.g. "W = I".
+    pub name: String,
+    /// A line under the heading (the measures).
+    pub caption: String,
+    /// What it recorded.
+    pub samples: &'a [sim::Sample],
+    /// The arm.
+    pub model: &'a rbd::Model,
+    /// The task frame.
+    pub frame: usize,
+    /// A circular constraint to draw: centre [m], radius [m].
+    pub circle: Option<([f64; 3], f64)>,
+}
+
+fn round(x: f64, step: f64) -> Value {
+    if x.is_finite() {
+        json!((x / step).round() * step)
+    } else {
+        Value::Null
+    }
+}
+
+/// The indices of the samples nearest to every 1/rate of trial time.
+fn decimate(samples: &[sim::Sample], rate: f64) -> Vec<usize> {
+    let mut out = Vec::new();
+    let mut next = f64::NEG_INFINITY;
+    for (i, s) in samples.iter().enumerate() {
+        if s.t + 1e-9 >= next {
+            out.push(i);
+            next = s.t + 1.0 / rate;
+        }
+    }
+    out
+}
+
+fn trace(tr: &Trace) -> Value {
+    let m = tr.model;
+    let n = m.nv();
+    let mut data = rbd::Data::new(m);
+    let frames = decimate(tr.samples, FRAME_RATE);
+    // Points: the base, every body's origin, the task frame; a capsule from each body's parent.
+    let points = n + 2;
+    let mut segments: Vec<[usize; 2]> = (0..n)
+        .map(|i| [m.joints[i].parent.map_or(0, |p| p + 1), i + 1])
+        .collect();
+    let tool_body = m.frames[tr.frame].body.map_or(0, |b| b + 1);
+    segments.push([tool_body, n + 1]);
+    let (mut positions, mut tool, mut target, mut force, mut t) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let mut reach: f64 = 0.1;
+    for &k in &frames {
+        let s = &tr.samples[k];
+        let q = nalgebra::DVector::from_column_slice(&s.q);
+        rbd::forward_kinematics(m, &mut data, &q);
+        positions.extend([0.0, 0.0, 0.0].map(|x| round(x, 1e-4)));
+        for i in 0..n {
+            let p = data.body_poses[i].translation;
+            reach = reach.max(p.norm());
+            positions.extend(p.iter().map(|x| round(*x, 1e-4)));
+        }
+        let p = rbd::frame_pose(m, &data, tr.frame).translation;
+        positions.extend(p.iter().map(|x| round(*x, 1e-4)));
+        tool.extend(s.position.iter().map(|x| round(*x, 1e-4)));
+        target.extend(s.target.iter().map(|x| round(*x, 1e-4)));
+        force.extend(s.force.iter().map(|x| round(*x, 1e-3)));
+        t.push(round(s.t, 1e-4));
+    }
+    let center = {
+        let k = tr.samples.len().max(1) as f64;
+        let mut c = [0.0; 3];
+        for s in tr.samples {
+            for (a, x) in c.iter_mut().zip(s.position) {
+                *a += x / k;
+            }
+        }
+        c
+    };
+    let limits: Vec<f64> = m.effort_limits().iter().copied().collect();
+    let ks = decimate(tr.samples, PLOT_RATE);
+    let col = |f: &dyn Fn(&sim::Sample) -> f64, step: f64| -> Value {
+        Value::Array(ks.iter().map(|&k| round(f(&tr.samples[k]), step)).collect())
+    };
+    let per_joint = |f: &dyn Fn(&sim::Sample, usize) -> f64| -> Value {
+        Value::Array(
+            (0..n)
+                .map(|j| {
+                    let step = 1e-4 * limits[j].max(1e-3);
+                    Value::Array(
+                        ks.iter()
+                            .map(|&k| round(f(&tr.samples[k], j), step))
+                            .collect(),
+                    )
+                })
+                .collect(),
+        )
+    };
+    let err = |s: &sim::Sample| {
+        1e3 * (0..3)
+            .map(|i| (s.target[i] - s.position[i]).powi(2))
+            .sum::<f64>()
+            .sqrt()
+    };
+    json!({
+        "name": tr.name,
+        "caption": tr.caption,
+        "joints": m.joints.iter().map(|j| j.name.clone()).collect::<Vec<_>>(),
+        "limits": limits,
+        "points": points,
+        "segments": segments,
+        "link_radius": (0.035 * reach).clamp(0.01, 0.05),
+        "view_center": center,
+        "t": t,
+        "positions": positions,
+        "tool": tool,
+        "target": target,
+        "force": force,
+        "constraint": tr.circle.map(|(c, r)| json!({"center": c, "radius": r})),
+        "force_title": "Environment force on the arm",
+        "force_label": "|F| [N]",
+        "plots": {
+            "t": col(&|s| s.t, 1e-4),
+            "task_error_mm": col(&err, 1e-3),
+            "force_n": col(&|s| (s.force[0].powi(2) + s.force[1].powi(2) + s.force[2].powi(2)).sqrt(), 1e-3),
+            "expected_n": Value::Null,
+            "saturated": col(&|s| s.saturated as u8 as f64, 1.0),
+            "damped": col(&|s| s.damped as u8 as f64, 1.0),
+            "tau": per_joint(&|s, j| s.tau[j]),
+            "tau_task": per_joint(&|s, j| s.tau_task[j]),
+            "tau_null": per_joint(&|s, j| s.tau_null[j]),
+        },
+    })
+}
+
+/// The page for `traces` (side by side, one slider), titled `title`. A trace without samples
+/// gives a page that says so.
+pub fn page(title: &str, traces: &[Trace]) -> String {
+    let data = json!({ "version": 1, "title": title, "traces": traces.iter().map(trace).collect::<Vec<_>>() });
+    // JSON inside <script>: no "</" may close it early.
+    let data = data.to_string().replace("</", "<\\/");
+    let esc = |s: &str| s.replace('&', "&amp;").replace('<', "&lt;");
+    format!(
+        r#"<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>{}</title>
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<style>{STYLE}
+body {{ font: 14px system-ui, sans-serif; margin: 12px; color: #222; }}
+#controls {{ position: sticky; top: 0; background: #fff; padding: 6px 0; z-index: 2; display: flex; gap: 10px; align-items: center; }}
+#slider {{ flex: 1; }}
+#trials {{ display: flex; gap: 16px; flex-wrap: wrap; }}
+.trial {{ flex: 1; min-width: 420px; }}
+.scene {{ width: 100%; height: 380px; }}
+.scene canvas {{ width: 100%; height: 100%; display: block; }}
+.bar {{ display: flex; align-items: center; gap: 6px; font-size: 12px; }}
+.bar span {{ width: 90px; overflow: hidden; }}
+.track {{ position: relative; flex: 1; height: 12px; background: #eee; }}
+.track div {{ position: absolute; height: 6px; }}
+.task {{ top: 0; background: #1e88e5; }} .null {{ top: 6px; background: #fb8c00; }}
+#message {{ display: none; padding: 16px; background: #fdecea; color: #b71c1c; font-size: 16px; border: 1px solid #f5c6cb; }}
+</style></head><body data-state="loading">
+<h1 id="title">{}</h1>
+<div id="message"></div>
+<div id="controls"><button id="play">Play</button>
+<label>speed <select id="speed"><option>0.25</option><option>0.5</option><option selected>1</option><option>2</option><option>4</option></select></label>
+<input id="slider" type="range" min="0" max="1" step="0.04" value="0"><span id="clock"></span></div>
+<div id="trials"></div>
+<script>{SCRIPT}</script>
+<script type="application/json" id="replay-data">{data}</script>
+</body></html>
+"#,
+        esc(title),
+        esc(title)
+    )
+}

@@ -1,0 +1,81 @@
+//! The page: self-contained, its data consistent with the trial, small enough for a 78 s
+//! trial, safe against a "</script>" in a name.
+
+fn trial(duration: f64) -> (sim::TrialResult, rbd::Model, usize) {
+    let mut cfg = sim::TrialConfig::new("iiwa7", duration);
+    cfg.environment = toml::from_str("kind = \"handle\"\nconstrained = true").unwrap();
+    let model = cfg.robot.load().unwrap();
+    let r = sim::run_trial(&cfg, &mut |_| {}).unwrap();
+    let frame = model.frame_id(&r.summary.frame).unwrap();
+    (r, model, frame)
+}
+
+fn data(page: &str) -> serde_json::Value {
+    let start = page.find(r#"id="replay-data">"#).unwrap() + r#"id="replay-data">"#.len();
+    let end = start + page[start..].find("</script>").unwrap();
+    serde_json::from_str(&page[start..end].replace("<\\/", "</")).unwrap()
+}
+
+#[test]
+fn a_78_s_trial_makes_a_page_under_5_mb_that_needs_no_network() {
+    let (r, model, frame) = trial(78.0);
+    let trace = replay::Trace {
+        name: "W = I </script><b>".into(),
+        caption: "a caption".into(),
+        samples: &r.samples,
+        model: &model,
+        frame,
+        circle: Some(([0.5, 0.0, 0.4], 0.08)),
+    };
+    let page = replay::page("a 78 s trial", &[trace]);
+    assert!(page.len() < 5_000_000, "{} bytes", page.len());
+    for remote in ["http://", "https://", "src=\"//"] {
+        let n = page.matches(remote).count();
+        // The bundled libraries' comments name their home pages; nothing is loaded from one.
+        assert!(
+            !page.contains(&format!("<script src=\"{remote}")),
+            "{remote}"
+        );
+        assert!(n < 20, "{remote}: {n}");
+    }
+    assert_eq!(
+        page.matches("</script>").count(),
+        2,
+        "the name cannot close a script"
+    );
+    let d = data(&page);
+    let tr = &d["traces"][0];
+    assert_eq!(tr["name"], "W = I </script><b>");
+    let frames = tr["t"].as_array().unwrap().len();
+    // 25 frames per second of 78 s, and 50 plot samples per second.
+    assert!((1949..=1952).contains(&frames), "{frames}");
+    assert_eq!(tr["positions"].as_array().unwrap().len(), frames * 9 * 3);
+    assert_eq!(tr["plots"]["t"].as_array().unwrap().len(), 3900);
+    // The tool position drawn is the trial's, within the 0.1 mm rounding.
+    let last = r
+        .samples
+        .iter()
+        .rev()
+        .find(|s| (s.t - tr["t"][frames - 1].as_f64().unwrap()).abs() < 1e-6)
+        .unwrap();
+    for i in 0..3 {
+        let x = tr["tool"][3 * (frames - 1) + i].as_f64().unwrap();
+        assert!((x - last.position[i]).abs() <= 5e-5);
+    }
+    assert_eq!(tr["constraint"]["radius"], 0.08);
+}
+
+#[test]
+fn a_trial_without_samples_makes_a_page_that_says_so() {
+    let (_, model, frame) = trial(0.5);
+    let trace = replay::Trace {
+        name: "empty".into(),
+        caption: String::new(),
+        samples: &[],
+        model: &model,
+        frame,
+        circle: None,
+    };
+    let d = data(&replay::page("empty", &[trace]));
+    assert_eq!(d["traces"][0]["t"].as_array().unwrap().len(), 0);
+}

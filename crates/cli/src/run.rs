@@ -67,7 +67,7 @@ pub struct RunArgs {
     #[arg(long)]
     pub(crate) print_config: bool,
     /// Also write replay.html: the arm in 3D with synchronized plots, one file that opens from
-    /// disk (general trials).
+    /// disk (the crank trial: its first motion).
     #[arg(long)]
     pub(crate) html: bool,
     /// With --html: a second trial with this weighting matrix (0, I, M, B, K), side by side.
@@ -250,13 +250,105 @@ pub fn progress_bar(len: u64, what: &str) -> ProgressBar {
     pb
 }
 
+/// The first motion of a crank trial as the replay's frames.
+fn frames(r: &TrialResult) -> Vec<replay::Frame> {
+    r.samples
+        .iter()
+        .filter(|s| s.motion == 0)
+        .map(|s| replay::Frame {
+            t: s.t,
+            q: s.q.clone(),
+            position: s.ee_position,
+            target: s.target,
+            force: [s.force[0], s.force[1], 0.0],
+            tau: s.tau.clone(),
+            tau_task: s.tau_task.clone(),
+            tau_null: s.tau_null.clone(),
+            damped: s.damped,
+            saturated: s.saturated,
+            normal_force: Some(s.normal_force),
+        })
+        .collect()
+}
+
+/// Writes `replay.html` of the crank trial's first motion (and, with --compare, of the same
+/// condition with another W): f_n against f_expected, the constraint when it is rendered.
+fn write_replay(a: &RunArgs, cfg: &TrialConfig, r: &TrialResult) -> Result<()> {
+    let mut runs = vec![(cfg.clone(), r.clone())];
+    if let Some(w) = &a.compare {
+        let mut other = cfg.clone();
+        let w: hermus2021::crank::Weighting =
+            w.parse().map_err(|e| anyhow::anyhow!("--compare: {e}"))?;
+        other.condition.weighting = w;
+        if let Some(c) = &mut other.controller {
+            c.projector.weighting = control::WeightingSpec::Name(w);
+        }
+        let o = match hermus2021::crank::run_trial(&other, &mut |_| {}) {
+            Ok(o) => o,
+            Err(TrialError::Diverged { partial, .. } | TrialError::Faults { partial, .. }) => {
+                *partial
+            }
+            Err(e) => return Err(e.into()),
+        };
+        runs.push((other, o));
+    }
+    let model = cfg.robot.model().map_err(anyhow::Error::msg)?;
+    let frame = model.frame_id("tool")?;
+    let all: Vec<Vec<replay::Frame>> = runs.iter().map(|(_, r)| frames(r)).collect();
+    let traces: Vec<replay::Trace> = runs
+        .iter()
+        .zip(&all)
+        .map(|((c, r), f)| {
+            // The crank's centre: the mean target over whole revolutions.
+            let k = f.len().max(1) as f64;
+            let mut centre = [0.0; 3];
+            for x in f {
+                for (c, t) in centre.iter_mut().zip(x.target) {
+                    *c += t / k;
+                }
+            }
+            let s = &r.summary;
+            replay::Trace {
+                name: format!("W = {}", c.condition.weighting),
+                caption: format!(
+                    "{}: RMSE {:.3} {} (mean over the kept revolutions), f_expected {:.2} N",
+                    c.condition.label(),
+                    if matches!(s.measure, hermus2021::crank::Measure::PositionM) {
+                        1e3 * s.rmse_mean
+                    } else {
+                        s.rmse_mean
+                    },
+                    if matches!(s.measure, hermus2021::crank::Measure::PositionM) {
+                        "mm"
+                    } else {
+                        "N"
+                    },
+                    s.f_expected_n
+                ),
+                samples: f,
+                model: &model,
+                frame,
+                circle: c
+                    .condition
+                    .constrained
+                    .then_some((centre, c.handle.constraint_radius)),
+                expected_normal_force: Some(s.f_expected_n),
+            }
+        })
+        .collect();
+    let path = a.out.join("replay.html");
+    std::fs::write(
+        &path,
+        replay::page(&format!("The crank, {}", cfg.condition.label()), &traces),
+    )
+    .with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(())
+}
+
 /// Runs `run`.
 pub fn run(a: &RunArgs) -> Result<()> {
     if crate::trial::wanted(a)? {
         return crate::trial::run(a);
-    }
-    if a.html {
-        bail!("--html: the replay is written for general trials (--model, --environment, --trajectory, --duration, --frame or a config without [condition]); the crank trial's replay is not built yet");
     }
     let mut cfg = config(a)?;
     if a.print_config {
@@ -298,6 +390,9 @@ pub fn run(a: &RunArgs) -> Result<()> {
         .collect();
     write_series(&a.out.join("series.csv"), &result, &joints)?;
     let text = write_summary(&a.out, &result.summary, error.as_deref())?;
+    if a.html {
+        write_replay(a, &cfg, &result)?;
+    }
     if a.json {
         println!("{text}");
     } else {

@@ -207,15 +207,21 @@ fn write_replay(a: &RunArgs, cfg: &TrialConfig, model: &rbd::Model, r: &TrialRes
         sim::ExpectedForce::Circle { center, radius, .. } => Some((center.into(), radius)),
         _ => None,
     };
+    let frames: Vec<Vec<replay::Frame>> = results
+        .iter()
+        .map(|x| x.samples.iter().map(replay::Frame::from).collect())
+        .collect();
     let traces: Vec<replay::Trace> = results
         .iter()
-        .map(|x| replay::Trace {
+        .zip(&frames)
+        .map(|(x, f)| replay::Trace {
             name: format!("W = {}", x.summary.weighting),
             caption: caption(&x.summary),
-            samples: &x.samples,
+            samples: f,
             model,
             frame,
             circle,
+            expected_normal_force: None,
         })
         .collect();
     let title = format!("{}: {} trial", r.summary.model, r.summary.environment);

@@ -186,10 +186,26 @@ fn html_writes_the_replay_and_compare_adds_the_other_weighting() {
     assert!(!ok && err.contains("--compare"), "{err}");
     let (ok, _, err) = common::run(&["run", "--model", "planar3r", "--compare", "0", "--out", o]);
     assert!(!ok && err.contains("--html"), "{err}");
-    let (ok, _, err) = common::run(&["run", "--html", "--out", o]);
-    assert!(
-        !ok && err.contains("the crank trial's replay is not built yet"),
-        "{err}"
-    );
+    // The crank trial: its first motion, f_n against f_expected, the constraint's circle.
+    let (ok, _, err) = common::run(&[
+        "run",
+        "--constrained",
+        "--html",
+        "--compare",
+        "M",
+        "--out",
+        o,
+    ]);
+    assert!(ok, "{err}");
+    let page = std::fs::read_to_string(out.join("replay.html")).unwrap();
+    for want in [
+        "\"name\":\"W = I\"",
+        "\"name\":\"W = M\"",
+        "\"force_label\":\"f_n [N]\"",
+        "\"constraint\":{\"center\"",
+    ] {
+        assert!(page.contains(want), "{want}");
+    }
+    assert!(!page.contains("\"expected_n\":null"), "f_expected drawn");
     let _ = std::fs::remove_dir_all(&out);
 }

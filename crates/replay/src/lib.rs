@@ -22,6 +22,51 @@ pub const PLOT_RATE: f64 = 50.0;
 const SCRIPT: &str = include_str!("../assets/replay.js");
 const STYLE: &str = include_str!("../assets/uPlot.min.css");
 
+/// One recorded control step, as the page shows it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Frame {
+    /// Time [s].
+    pub t: f64,
+    /// Joint positions (true) [rad or m].
+    pub q: Vec<f64>,
+    /// The task frame's position [m].
+    pub position: [f64; 3],
+    /// The target position x₀ [m].
+    pub target: [f64; 3],
+    /// The force to draw at the task frame [N].
+    pub force: [f64; 3],
+    /// The commanded torque [N·m].
+    pub tau: Vec<f64>,
+    /// Its task part Jᵀf.
+    pub tau_task: Vec<f64>,
+    /// Its joint-impedance part N τ_q.
+    pub tau_null: Vec<f64>,
+    /// The projector's damped fallback was on.
+    pub damped: bool,
+    /// A torque limit was hit.
+    pub saturated: bool,
+    /// The normal force on a circular constraint, where there is one [N].
+    pub normal_force: Option<f64>,
+}
+
+impl From<&sim::Sample> for Frame {
+    fn from(s: &sim::Sample) -> Self {
+        Self {
+            t: s.t,
+            q: s.q.clone(),
+            position: s.position,
+            target: s.target,
+            force: s.force,
+            tau: s.tau.clone(),
+            tau_task: s.tau_task.clone(),
+            tau_null: s.tau_null.clone(),
+            damped: s.damped,
+            saturated: s.saturated,
+            normal_force: None,
+        }
+    }
+}
+
 /// One trial on the page.
 pub struct Trace<'a> {
     /// Its heading, e.g. "W = I".
@@ -29,13 +74,15 @@ pub struct Trace<'a> {
     /// A line under the heading (the measures).
     pub caption: String,
     /// What it recorded.
-    pub samples: &'a [sim::Sample],
+    pub samples: &'a [Frame],
     /// The arm.
     pub model: &'a rbd::Model,
     /// The task frame.
     pub frame: usize,
     /// A circular constraint to draw: centre [m], radius [m].
     pub circle: Option<([f64; 3], f64)>,
+    /// The normal force the constraint should see, where there is one [N].
+    pub expected_normal_force: Option<f64>,
 }
 
 fn round(x: f64, step: f64) -> Value {
@@ -47,7 +94,7 @@ fn round(x: f64, step: f64) -> Value {
 }
 
 /// The indices of the samples nearest to every 1/rate of trial time.
-fn decimate(samples: &[sim::Sample], rate: f64) -> Vec<usize> {
+fn decimate(samples: &[Frame], rate: f64) -> Vec<usize> {
     let mut out = Vec::new();
     let mut next = f64::NEG_INFINITY;
     for (i, s) in samples.iter().enumerate() {
@@ -103,10 +150,10 @@ fn trace(tr: &Trace) -> Value {
     };
     let limits: Vec<f64> = m.effort_limits().iter().copied().collect();
     let ks = decimate(tr.samples, PLOT_RATE);
-    let col = |f: &dyn Fn(&sim::Sample) -> f64, step: f64| -> Value {
+    let col = |f: &dyn Fn(&Frame) -> f64, step: f64| -> Value {
         Value::Array(ks.iter().map(|&k| round(f(&tr.samples[k]), step)).collect())
     };
-    let per_joint = |f: &dyn Fn(&sim::Sample, usize) -> f64| -> Value {
+    let per_joint = |f: &dyn Fn(&Frame, usize) -> f64| -> Value {
         Value::Array(
             (0..n)
                 .map(|j| {
@@ -120,7 +167,8 @@ fn trace(tr: &Trace) -> Value {
                 .collect(),
         )
     };
-    let err = |s: &sim::Sample| {
+    let normal = tr.samples.first().is_some_and(|s| s.normal_force.is_some());
+    let err = |s: &Frame| {
         1e3 * (0..3)
             .map(|i| (s.target[i] - s.position[i]).powi(2))
             .sum::<f64>()
@@ -141,13 +189,16 @@ fn trace(tr: &Trace) -> Value {
         "target": target,
         "force": force,
         "constraint": tr.circle.map(|(c, r)| json!({"center": c, "radius": r})),
-        "force_title": "Environment force on the arm",
-        "force_label": "|F| [N]",
+        "force_title": if normal { "Normal force on the constraint" } else { "Environment force on the arm" },
+        "force_label": if normal { "f_n [N]" } else { "|F| [N]" },
         "plots": {
             "t": col(&|s| s.t, 1e-4),
             "task_error_mm": col(&err, 1e-3),
-            "force_n": col(&|s| (s.force[0].powi(2) + s.force[1].powi(2) + s.force[2].powi(2)).sqrt(), 1e-3),
-            "expected_n": Value::Null,
+            "force_n": col(&|s| s.normal_force.unwrap_or_else(|| (s.force[0].powi(2) + s.force[1].powi(2) + s.force[2].powi(2)).sqrt()), 1e-3),
+            "expected_n": match tr.expected_normal_force {
+                Some(f) => col(&|_| f, 1e-3),
+                None => Value::Null,
+            },
             "saturated": col(&|s| s.saturated as u8 as f64, 1.0),
             "damped": col(&|s| s.damped as u8 as f64, 1.0),
             "tau": per_joint(&|s, j| s.tau[j]),

@@ -19,13 +19,15 @@ fn data(page: &str) -> serde_json::Value {
 #[test]
 fn a_78_s_trial_makes_a_page_under_5_mb_that_needs_no_network() {
     let (r, model, frame) = trial(78.0);
+    let frames: Vec<replay::Frame> = r.samples.iter().map(replay::Frame::from).collect();
     let trace = replay::Trace {
         name: "W = I </script><b>".into(),
         caption: "a caption".into(),
-        samples: &r.samples,
+        samples: &frames,
         model: &model,
         frame,
         circle: Some(([0.5, 0.0, 0.4], 0.08)),
+        expected_normal_force: None,
     };
     let page = replay::page("a 78 s trial", &[trace]);
     assert!(page.len() < 5_000_000, "{} bytes", page.len());
@@ -75,6 +77,7 @@ fn a_trial_without_samples_makes_a_page_that_says_so() {
         model: &model,
         frame,
         circle: None,
+        expected_normal_force: None,
     };
     let d = data(&replay::page("empty", &[trace]));
     assert_eq!(d["traces"][0]["t"].as_array().unwrap().len(), 0);

@@ -47,6 +47,16 @@ pub struct Sample {
     pub force: [f64; 2],
     /// Measured normal force f_n [N].
     pub normal_force: f64,
+    /// The target position x₀ [m] (base frame).
+    pub target: [f64; 3],
+    /// The commanded torque's task part Jᵀf [N·m].
+    pub tau_task: Vec<f64>,
+    /// Its joint-impedance part as applied, N τ_q [N·m].
+    pub tau_null: Vec<f64>,
+    /// Whether the projector used its damped fallback.
+    pub damped: bool,
+    /// Whether a torque limit was hit.
+    pub saturated: bool,
 }
 
 /// The outcome of a trial.
@@ -286,7 +296,14 @@ pub fn run_trial(
             }
             if p.record_every > 0 && k % p.record_every == 0 {
                 let tau = &sim.tau_command;
-                samples.push(sample(motion, t, &sim, &ee, pos, force, f_n, tau, period));
+                let mut s = sample(motion, t, &sim, &ee, pos, force, f_n, tau, period);
+                let cmd = controller.command();
+                s.target = cmd.target.position.into();
+                s.tau_task = cmd.tau_task.iter().copied().collect();
+                s.tau_null = cmd.tau_joint_projected.iter().copied().collect();
+                s.damped = cmd.projector.is_damped();
+                s.saturated = cmd.saturated;
+                samples.push(s);
             }
             for _ in 0..substeps {
                 if let Err(reason) = sim.step() {
@@ -439,6 +456,11 @@ fn sample(
         handle,
         force,
         normal_force,
+        target: [0.0; 3],
+        tau_task: Vec::new(),
+        tau_null: Vec::new(),
+        damped: false,
+        saturated: false,
     }
 }
 

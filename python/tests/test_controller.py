@@ -103,3 +103,19 @@ def test_the_torque_is_finite_and_within_the_limits_far_from_rest():
     tau = c.torque(m.home + 1.5, np.full(7, 5.0), 0.0)
     assert np.all(np.isfinite(tau))
     assert np.all(np.abs(tau) <= m.effort_limits + 1e-12)
+
+
+def test_every_keyword_changes_what_it_names():
+    m = r.Model("iiwa7")
+    q, qd = m.home + 0.05, np.full(7, 0.1)
+    tool = r.Controller(m, preset="paper-1d")
+    flange = r.Controller(m, preset="paper-1d", frame="flange")
+    assert tool.frame == "tool" and flange.frame == "flange"
+    assert not np.array_equal(tool.torque(q, qd, 0.3), flange.torque(q, qd, 0.3))
+    assert r.Controller(m, preset="paper-1d", weighting="M").weighting == "M"
+    # tool_length moves the tool frame along the flange's z axis.
+    d = m.create_data()
+    long = r.Model("iiwa7", tool_length=0.2)
+    p0 = r.frame_pose(m, d, m.home, "tool")
+    p1 = r.frame_pose(long, long.create_data(), m.home, "tool")
+    assert abs(np.linalg.norm(p1[:3, 3] - p0[:3, 3]) - (0.2 - 0.06)) < 1e-12

@@ -158,3 +158,13 @@ def test_the_gil_is_released_during_a_trial():
     t.join()
     # The other thread ran all along (with the GIL held it would have ticked about once).
     assert elapsed > 0.2 and len(ticks) > 0.5 * elapsed / 0.01, (elapsed, len(ticks))
+
+
+def test_reproduce_seed_and_jobs_change_what_they_name(tmp_path):
+    a = r.reproduce(tmp_path / "a", plant="hardware", replicates=1, quick=True)
+    b = r.reproduce(tmp_path / "b", plant="hardware", replicates=1, quick=True, seed=2)
+    c = r.reproduce(tmp_path / "c", plant="hardware", replicates=1, quick=True, jobs=1)
+    read = lambda d: (tmp_path / d / "conditions.csv").read_bytes()
+    assert read("a") != read("b"), "another seed, another robot"
+    assert read("a") == read("c"), "one thread gives the same numbers"
+    assert a["trials"] == b["trials"] == c["trials"] == 60

@@ -12,7 +12,8 @@ use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 /// Runs `work` off the GIL on another thread; checks for signals every 20 ms. On Ctrl-C asks
-/// the trials to stop, waits for them and raises `KeyboardInterrupt`.
+/// the trials to stop, waits for them and raises `KeyboardInterrupt` (the request is withdrawn
+/// before it returns, either way).
 fn interruptible<T: Send>(py: Python<'_>, work: impl FnOnce() -> T + Send) -> PyResult<T> {
     sim::interrupt::clear();
     std::thread::scope(|s| {
@@ -94,11 +95,6 @@ fn study_run<'py, E: study::Experiment>(
     let s = study::Study::from_toml(text, experiment).map_err(config_error)?;
     let r = interruptible(py, || study::run::run(&s, experiment, shard, out, &|| {}))?
         .map_err(config_error)?;
-    if sim::interrupt::requested() {
-        return Err(pyo3::exceptions::PyKeyboardInterrupt::new_err(
-            "interrupted",
-        ));
-    }
     let d = PyDict::new(py);
     d.set_item("header", &r.header)?;
     d.set_item("rows", &r.rows)?;
@@ -212,11 +208,6 @@ pub fn reproduce<'py>(
     let outcome = interruptible(py, || {
         pool.install(|| hermus2021::reproduce::reproduce(&opts, &|| {}))
     })?;
-    if sim::interrupt::requested() {
-        return Err(pyo3::exceptions::PyKeyboardInterrupt::new_err(
-            "interrupted",
-        ));
-    }
     let o = outcome.map_err(|e| error("RedundancyError", e))?;
     let d = PyDict::new(py);
     d.set_item("trials", trials)?;

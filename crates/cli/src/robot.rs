@@ -207,16 +207,9 @@ pub fn control(a: &ControlArgs) -> Result<()> {
         1e3 * cfg.control_dt
     );
     let stop = stop_on_ctrl_c();
-    let mut idle = std::time::Instant::now();
-    while lp.summary.robot_time_s < cfg.duration - 1.5 * cfg.control_dt
-        && !stop.load(Ordering::Relaxed)
-    {
-        if lp.step(robot.as_mut())? {
-            idle = std::time::Instant::now();
-        } else if idle.elapsed() > Duration::from_secs(5) {
-            eprintln!("control: no state for 5 s; giving up");
-            break;
-        }
+    let ended = lp.run(robot.as_mut(), cfg.duration, Duration::from_secs(5), &stop)?;
+    if ended == robot::Ended::Silent {
+        eprintln!("control: no state for 5 s; giving up");
     }
     drop(robot);
     let summary = lp.finish().clone();

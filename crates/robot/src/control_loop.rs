@@ -11,6 +11,7 @@ use crate::stats::Latency;
 use nalgebra::DVector;
 use serde::Serialize;
 use sim::{Accumulator, ExpectedForce, Measures, TrialConfig};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 /// The loop's safety settings (every value ours; the paper's loop ran inside KUKA's FRI).
@@ -116,6 +117,17 @@ pub struct LoopSummary {
     /// The trial's measures over the valid states after `settle` (the frame's position from
     /// the measured q; the force from the robot's external-wrench estimate).
     pub measures: Measures,
+}
+
+/// How [`ControlLoop::run`] ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Ended {
+    /// The robot's clock reached the duration.
+    Duration,
+    /// The stop flag was set (Ctrl-C).
+    Stopped,
+    /// No state came for the give-up time.
+    Silent,
 }
 
 /// The loop: controller, checks, watchdog and log, preallocated.
@@ -443,22 +455,27 @@ impl ControlLoop {
         Ok(true)
     }
 
-    /// Runs until the robot's clock reaches `duration` [s], or no state came for `give_up`.
+    /// Runs until the robot's clock reaches `duration` [s], `stop` is set, or no state came
+    /// for `give_up`; then [`finish`](Self::finish) gives the summary.
     pub fn run(
         &mut self,
         robot: &mut dyn TorqueRobot,
         duration: f64,
         give_up: Duration,
-    ) -> Result<&LoopSummary, RobotError> {
+        stop: &AtomicBool,
+    ) -> Result<Ended, RobotError> {
         let mut idle_since = Instant::now();
         while self.summary.robot_time_s < duration - 1.5 * self.period {
+            if stop.load(Ordering::Relaxed) {
+                return Ok(Ended::Stopped);
+            }
             if self.step(robot)? {
                 idle_since = Instant::now();
             } else if idle_since.elapsed() > give_up {
-                break;
+                return Ok(Ended::Silent);
             }
         }
-        Ok(self.finish())
+        Ok(Ended::Duration)
     }
 
     /// The summary with the latency percentiles and the measures.

@@ -28,7 +28,7 @@ pub mod stats;
 mod udp;
 
 pub use arm::SimulatedArm;
-pub use control_loop::{ControlLoop, LoopConfig, LoopSummary};
+pub use control_loop::{ControlLoop, Ended, LoopConfig, LoopSummary};
 pub use faults::{Fault, FaultKind, Faults, Injector};
 pub use protocol::{Command, Mode, Quality, Session, State, MAX_JOINTS};
 pub use robot::{RobotError, TorqueRobot};

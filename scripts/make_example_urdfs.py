@@ -21,7 +21,18 @@ def cylinder(m, r, length, axis):
     return {"x": (a, b, b), "y": (b, a, b), "z": (b, b, a)}[axis]
 
 
-def link(name, m, com, r, length, axis):
+# The rotation taking a cylinder's z axis onto x, y or z.
+AXIS_RPY = {"x": "0 1.570796327 0", "y": "-1.570796327 0 0", "z": "0 0 0"}
+
+
+def visual(xyz, rpy, shape):
+    """A <visual> element: `shape` is the <geometry>'s child element."""
+    return (f'    <visual>\n      <origin xyz="{xyz[0]:g} {xyz[1]:g} {xyz[2]:g}" rpy="{rpy}"/>\n'
+            f'      <geometry>\n        {shape}\n      </geometry>\n    </visual>\n')
+
+
+def link(name, m, com, r, length, axis, extra=""):
+    """A link whose inertia is a solid cylinder, drawn as that cylinder (and `extra` visuals)."""
     if m == 0:
         return f'  <link name="{name}"/>\n'
     ixx, iyy, izz = cylinder(m, r, length, axis)
@@ -30,7 +41,10 @@ def link(name, m, com, r, length, axis):
         f'      <origin xyz="{com[0]:g} {com[1]:g} {com[2]:g}" rpy="0 0 0"/>\n'
         f'      <mass value="{m:g}"/>\n'
         f'      <inertia ixx="{ixx:.6g}" ixy="0" ixz="0" iyy="{iyy:.6g}" iyz="0" izz="{izz:.6g}"/>\n'
-        f"    </inertial>\n  </link>\n"
+        f"    </inertial>\n"
+        + visual(com, AXIS_RPY[axis], f'<cylinder radius="{r:g}" length="{length:g}"/>')
+        + extra
+        + "  </link>\n"
     )
 
 
@@ -137,9 +151,12 @@ def ur5():
     out = ['<?xml version="1.0"?>\n', "<!-- Written by scripts/make_example_urdfs.py: an example arm with the Universal Robots\n"
            "     UR5's kinematics, limits and link masses; CoM and inertias ours (not a calibrated model). -->\n",
            '<robot name="ur5">\n']
-    out.append(link("base_link", 4.0, (0, 0, 0.03), 0.075, 0.06, "z"))
+    # The base a box, the shoulder's housing a sphere: every primitive URDF has, for the replay.
+    out.append(link("base_link", 4.0, (0, 0, 0.03), 0.075, 0.06, "z",
+                    visual((0, 0, 0.01), "0 0 0", '<box size="0.2 0.2 0.02"/>')))
+    extra = {"shoulder_link": visual((0, 0.07, 0), "0 0 0", '<sphere radius="0.065"/>')}
     for name, parent, child, xyz, rpy, axis, lim in joints:
-        out.append(link(child, *links[child]))
+        out.append(link(child, *links[child], extra.get(child, "")))
         out.append(joint(name, "revolute", parent, child, xyz, rpy, axis, lim))
     out.append(link("tool0", 0, None, 0, 0, "z"))
     out.append(joint("wrist_3_link-tool0_fixed_joint", "fixed", "wrist_3_link", "tool0", (0, 0.0823, 0), (-H, 0, 0)))

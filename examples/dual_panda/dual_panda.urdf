@@ -8,6 +8,12 @@
       <mass value="20"/>
       <inertia ixx="0.7125" ixy="0" ixz="0" iyy="0.7125" iyz="0" izz="0.225"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0.3" rpy="0 0 0"/>
+      <geometry>
+        <cylinder radius="0.15" length="0.6"/>
+      </geometry>
+    </visual>
   </link>
   <link name="torso">
     <inertial>
@@ -15,6 +21,12 @@
       <mass value="8"/>
       <inertia ixx="0.0888" ixy="0" ixz="0" iyy="0.0888" iyz="0" izz="0.0576"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0.15" rpy="0 0 0"/>
+      <geometry>
+        <cylinder radius="0.12" length="0.3"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="torso_joint" type="revolute">
     <parent link="pedestal"/>
@@ -29,6 +41,12 @@
       <mass value="2.9"/>
       <inertia ixx="0.0100775" ixy="0" ixz="0" iyy="0.0100775" iyz="0" izz="0.00928"/>
     </inertial>
+    <visual>
+      <origin xyz="-0.025 0 0.06" rpy="0 0 0"/>
+      <geometry>
+        <cylinder radius="0.08" length="0.15"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="left_mount" type="fixed">
     <parent link="torso"/>
@@ -41,6 +59,12 @@
       <mass value="4.97068"/>
       <inertia ixx="0.0369488" ixy="0" ixz="0" iyy="0.0369488" iyz="0" izz="0.00894723"/>
     </inertial>
+    <visual>
+      <origin xyz="0 -0.04 -0.05" rpy="0 0 0"/>
+      <geometry>
+        <cylinder radius="0.06" length="0.28"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="left_joint1" type="revolute">
     <parent link="left_link0"/>
@@ -55,6 +79,12 @@
       <mass value="0.646926"/>
       <inertia ixx="0.00135854" ixy="0" ixz="0" iyy="0.00116447" iyz="0" izz="0.00135854"/>
     </inertial>
+    <visual>
+      <origin xyz="0 -0.03 0" rpy="-1.570796327 0 0"/>
+      <geometry>
+        <cylinder radius="0.06" length="0.12"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="left_joint2" type="revolute">
     <parent link="left_link1"/>
@@ -69,6 +99,12 @@
       <mass value="3.2286"/>
       <inertia ixx="0.0197214" ixy="0" ixz="0" iyy="0.0197214" iyz="0" izz="0.00581149"/>
     </inertial>
+    <visual>
+      <origin xyz="0.03 0.04 -0.07" rpy="0 0 0"/>
+      <geometry>
+        <cylinder radius="0.06" length="0.25"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="left_joint3" type="revolute">
     <parent link="left_link2"/>
@@ -83,6 +119,12 @@
       <mass value="3.5879"/>
       <inertia ixx="0.0219161" ixy="0" ixz="0" iyy="0.00645821" iyz="0" izz="0.0219161"/>
     </inertial>
+    <visual>
+      <origin xyz="-0.05 0.1 0.03" rpy="-1.570796327 0 0"/>
+      <geometry>
+        <cylinder radius="0.06" length="0.25"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="left_joint4" type="revolute">
     <parent link="left_link3"/>
@@ -97,6 +139,12 @@
       <mass value="1.22595"/>
       <inertia ixx="0.00715135" ixy="0" ixz="0" iyy="0.00715135" iyz="0" izz="0.00153243"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0.04 -0.1" rpy="0 0 0"/>
+      <geometry>
+        <cylinder radius="0.05" length="0.25"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="left_joint5" type="revolute">
     <parent link="left_link4"/>
@@ -111,6 +159,12 @@
       <mass value="1.66656"/>
       <inertia ixx="0.00208319" ixy="0" ixz="0" iyy="0.00243039" iyz="0" izz="0.00243039"/>
     </inertial>
+    <visual>
+      <origin xyz="0.05 -0.01 0" rpy="0 1.570796327 0"/>
+      <geometry>
+        <cylinder radius="0.05" length="0.1"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="left_joint6" type="revolute">
     <parent link="left_link5"/>
@@ -125,6 +179,12 @@
       <mass value="0.735522"/>
       <inertia ixx="0.000907144" ixy="0" ixz="0" iyy="0.000907144" iyz="0" izz="0.000588418"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0.06" rpy="0 0 0"/>
+      <geometry>
+        <cylinder radius="0.04" length="0.1"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="left_joint7" type="revolute">
     <parent link="left_link6"/>
@@ -145,6 +205,12 @@
       <mass value="2.9"/>
       <inertia ixx="0.0100775" ixy="0" ixz="0" iyy="0.0100775" iyz="0" izz="0.00928"/>
     </inertial>
+    <visual>
+      <origin xyz="-0.025 0 0.06" rpy="0 0 0"/>
+      <geometry>
+        <cylinder radius="0.08" length="0.15"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="right_mount" type="fixed">
     <parent link="torso"/>
@@ -157,6 +223,12 @@
       <mass value="4.97068"/>
       <inertia ixx="0.0369488" ixy="0" ixz="0" iyy="0.0369488" iyz="0" izz="0.00894723"/>
     </inertial>
+    <visual>
+      <origin xyz="0 -0.04 -0.05" rpy="0 0 0"/>
+      <geometry>
+        <cylinder radius="0.06" length="0.28"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="right_joint1" type="revolute">
     <parent link="right_link0"/>
@@ -171,6 +243,12 @@
       <mass value="0.646926"/>
       <inertia ixx="0.00135854" ixy="0" ixz="0" iyy="0.00116447" iyz="0" izz="0.00135854"/>
     </inertial>
+    <visual>
+      <origin xyz="0 -0.03 0" rpy="-1.570796327 0 0"/>
+      <geometry>
+        <cylinder radius="0.06" length="0.12"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="right_joint2" type="revolute">
     <parent link="right_link1"/>
@@ -185,6 +263,12 @@
       <mass value="3.2286"/>
       <inertia ixx="0.0197214" ixy="0" ixz="0" iyy="0.0197214" iyz="0" izz="0.00581149"/>
     </inertial>
+    <visual>
+      <origin xyz="0.03 0.04 -0.07" rpy="0 0 0"/>
+      <geometry>
+        <cylinder radius="0.06" length="0.25"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="right_joint3" type="revolute">
     <parent link="right_link2"/>
@@ -199,6 +283,12 @@
       <mass value="3.5879"/>
       <inertia ixx="0.0219161" ixy="0" ixz="0" iyy="0.00645821" iyz="0" izz="0.0219161"/>
     </inertial>
+    <visual>
+      <origin xyz="-0.05 0.1 0.03" rpy="-1.570796327 0 0"/>
+      <geometry>
+        <cylinder radius="0.06" length="0.25"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="right_joint4" type="revolute">
     <parent link="right_link3"/>
@@ -213,6 +303,12 @@
       <mass value="1.22595"/>
       <inertia ixx="0.00715135" ixy="0" ixz="0" iyy="0.00715135" iyz="0" izz="0.00153243"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0.04 -0.1" rpy="0 0 0"/>
+      <geometry>
+        <cylinder radius="0.05" length="0.25"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="right_joint5" type="revolute">
     <parent link="right_link4"/>
@@ -227,6 +323,12 @@
       <mass value="1.66656"/>
       <inertia ixx="0.00208319" ixy="0" ixz="0" iyy="0.00243039" iyz="0" izz="0.00243039"/>
     </inertial>
+    <visual>
+      <origin xyz="0.05 -0.01 0" rpy="0 1.570796327 0"/>
+      <geometry>
+        <cylinder radius="0.05" length="0.1"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="right_joint6" type="revolute">
     <parent link="right_link5"/>
@@ -241,6 +343,12 @@
       <mass value="0.735522"/>
       <inertia ixx="0.000907144" ixy="0" ixz="0" iyy="0.000907144" iyz="0" izz="0.000588418"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0.06" rpy="0 0 0"/>
+      <geometry>
+        <cylinder radius="0.04" length="0.1"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="right_joint7" type="revolute">
     <parent link="right_link6"/>

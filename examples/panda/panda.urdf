@@ -9,6 +9,12 @@
       <mass value="2.9"/>
       <inertia ixx="0.0100775" ixy="0" ixz="0" iyy="0.0100775" iyz="0" izz="0.00928"/>
     </inertial>
+    <visual>
+      <origin xyz="-0.025 0 0.06" rpy="0 0 0"/>
+      <geometry>
+        <cylinder radius="0.08" length="0.15"/>
+      </geometry>
+    </visual>
   </link>
   <link name="panda_link1">
     <inertial>
@@ -16,6 +22,12 @@
       <mass value="4.97068"/>
       <inertia ixx="0.0369488" ixy="0" ixz="0" iyy="0.0369488" iyz="0" izz="0.00894723"/>
     </inertial>
+    <visual>
+      <origin xyz="0 -0.04 -0.05" rpy="0 0 0"/>
+      <geometry>
+        <cylinder radius="0.06" length="0.28"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="panda_joint1" type="revolute">
     <parent link="panda_link0"/>
@@ -30,6 +42,12 @@
       <mass value="0.646926"/>
       <inertia ixx="0.00135854" ixy="0" ixz="0" iyy="0.00116447" iyz="0" izz="0.00135854"/>
     </inertial>
+    <visual>
+      <origin xyz="0 -0.03 0" rpy="-1.570796327 0 0"/>
+      <geometry>
+        <cylinder radius="0.06" length="0.12"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="panda_joint2" type="revolute">
     <parent link="panda_link1"/>
@@ -44,6 +62,12 @@
       <mass value="3.2286"/>
       <inertia ixx="0.0197214" ixy="0" ixz="0" iyy="0.0197214" iyz="0" izz="0.00581149"/>
     </inertial>
+    <visual>
+      <origin xyz="0.03 0.04 -0.07" rpy="0 0 0"/>
+      <geometry>
+        <cylinder radius="0.06" length="0.25"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="panda_joint3" type="revolute">
     <parent link="panda_link2"/>
@@ -58,6 +82,12 @@
       <mass value="3.5879"/>
       <inertia ixx="0.0219161" ixy="0" ixz="0" iyy="0.00645821" iyz="0" izz="0.0219161"/>
     </inertial>
+    <visual>
+      <origin xyz="-0.05 0.1 0.03" rpy="-1.570796327 0 0"/>
+      <geometry>
+        <cylinder radius="0.06" length="0.25"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="panda_joint4" type="revolute">
     <parent link="panda_link3"/>
@@ -72,6 +102,12 @@
       <mass value="1.22595"/>
       <inertia ixx="0.00715135" ixy="0" ixz="0" iyy="0.00715135" iyz="0" izz="0.00153243"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0.04 -0.1" rpy="0 0 0"/>
+      <geometry>
+        <cylinder radius="0.05" length="0.25"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="panda_joint5" type="revolute">
     <parent link="panda_link4"/>
@@ -86,6 +122,12 @@
       <mass value="1.66656"/>
       <inertia ixx="0.00208319" ixy="0" ixz="0" iyy="0.00243039" iyz="0" izz="0.00243039"/>
     </inertial>
+    <visual>
+      <origin xyz="0.05 -0.01 0" rpy="0 1.570796327 0"/>
+      <geometry>
+        <cylinder radius="0.05" length="0.1"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="panda_joint6" type="revolute">
     <parent link="panda_link5"/>
@@ -100,6 +142,12 @@
       <mass value="0.735522"/>
       <inertia ixx="0.000907144" ixy="0" ixz="0" iyy="0.000907144" iyz="0" izz="0.000588418"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0.06" rpy="0 0 0"/>
+      <geometry>
+        <cylinder radius="0.04" length="0.1"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="panda_joint7" type="revolute">
     <parent link="panda_link6"/>

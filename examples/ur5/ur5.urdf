@@ -8,6 +8,18 @@
       <mass value="4"/>
       <inertia ixx="0.006825" ixy="0" ixz="0" iyy="0.006825" iyz="0" izz="0.01125"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0.03" rpy="0 0 0"/>
+      <geometry>
+        <cylinder radius="0.075" length="0.06"/>
+      </geometry>
+    </visual>
+    <visual>
+      <origin xyz="0 0 0.01" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.2 0.2 0.02"/>
+      </geometry>
+    </visual>
   </link>
   <link name="shoulder_link">
     <inertial>
@@ -15,6 +27,18 @@
       <mass value="3.7"/>
       <inertia ixx="0.0102675" ixy="0" ixz="0" iyy="0.0102675" iyz="0" izz="0.00666"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry>
+        <cylinder radius="0.06" length="0.15"/>
+      </geometry>
+    </visual>
+    <visual>
+      <origin xyz="0 0.07 0" rpy="0 0 0"/>
+      <geometry>
+        <sphere radius="0.065"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="shoulder_pan_joint" type="revolute">
     <parent link="base_link"/>
@@ -29,6 +53,12 @@
       <mass value="8.393"/>
       <inertia ixx="0.133886" ixy="0" ixz="0" iyy="0.133886" iyz="0" izz="0.0151074"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0.2125" rpy="0 0 0"/>
+      <geometry>
+        <cylinder radius="0.06" length="0.425"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="shoulder_lift_joint" type="revolute">
     <parent link="shoulder_link"/>
@@ -43,6 +73,12 @@
       <mass value="2.275"/>
       <inertia ixx="0.030554" ixy="0" ixz="0" iyy="0.030554" iyz="0" izz="0.00284375"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0.196" rpy="0 0 0"/>
+      <geometry>
+        <cylinder radius="0.05" length="0.392"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="elbow_joint" type="revolute">
     <parent link="upper_arm_link"/>
@@ -57,6 +93,12 @@
       <mass value="1.219"/>
       <inertia ixx="0.00207992" ixy="0" ixz="0" iyy="0.00123424" iyz="0" izz="0.00207992"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0.093 0" rpy="-1.570796327 0 0"/>
+      <geometry>
+        <cylinder radius="0.045" length="0.12"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="wrist_1_joint" type="revolute">
     <parent link="forearm_link"/>
@@ -71,6 +113,12 @@
       <mass value="1.219"/>
       <inertia ixx="0.00207992" ixy="0" ixz="0" iyy="0.00207992" iyz="0" izz="0.00123424"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0 0.09465" rpy="0 0 0"/>
+      <geometry>
+        <cylinder radius="0.045" length="0.12"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="wrist_2_joint" type="revolute">
     <parent link="wrist_1_link"/>
@@ -85,6 +133,12 @@
       <mass value="0.1879"/>
       <inertia ixx="8.46959e-05" ixy="0" ixz="0" iyy="0.000132117" iyz="0" izz="8.46959e-05"/>
     </inertial>
+    <visual>
+      <origin xyz="0 0.0823 0" rpy="-1.570796327 0 0"/>
+      <geometry>
+        <cylinder radius="0.0375" length="0.0345"/>
+      </geometry>
+    </visual>
   </link>
   <joint name="wrist_3_joint" type="revolute">
     <parent link="wrist_2_link"/>

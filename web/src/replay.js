@@ -2,7 +2,7 @@
 // every trial on the page. Data: the JSON in <script id="replay-data">, written by
 // crates/replay. Any problem with the data is shown as a message, never a blank page.
 import {
-  AmbientLight, ArrowHelper, BufferGeometry, CapsuleGeometry, Color, DirectionalLight,
+  AmbientLight, ArrowHelper, BoxGeometry, BufferGeometry, CapsuleGeometry, Color, CylinderGeometry, DirectionalLight,
   Float32BufferAttribute, GridHelper, Line, LineBasicMaterial, Mesh, MeshStandardMaterial,
   PerspectiveCamera, Quaternion, Scene, SphereGeometry, Vector3, WebGLRenderer, EllipseCurve,
 } from 'three';
@@ -22,6 +22,7 @@ function check(tr) {
   if (!f) return `${tr.name}: the series is empty (the trial recorded no samples)`;
   const p = tr.points;
   const want = { positions: f * p * 3, tool: f * 3, target: f * 3, force: f * 3 };
+  if (tr.shapes && tr.shapes.length) want.rotations = f * (p - 2) * 4;
   for (const [k, n] of Object.entries(want)) {
     if (!tr[k] || tr[k].length !== n) return `${tr.name}: the series is truncated (${k} has ${tr[k] ? tr[k].length : 0} values, ${n} expected)`;
   }
@@ -53,7 +54,9 @@ function scene3d(tr, el) {
   const camera = new PerspectiveCamera(40, 1, 0.01, 20);
   camera.up.set(0, 0, 1);
   const c = tr.view_center;
-  camera.position.set(c[0] + 1.6, c[1] - 1.9, c[2] + 1.0);
+  // Far enough to see the whole reach.
+  const k = Math.min(Math.max(tr.reach || 1, 0.3), 3);
+  camera.position.set(c[0] + 1.3 * k, c[1] - 1.55 * k, c[2] + 0.8 * k);
   camera.lookAt(c[0], c[1], c[2]);
   const renderer = new WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
   renderer.setPixelRatio(1);
@@ -65,12 +68,27 @@ function scene3d(tr, el) {
     scene.add(m);
     return m;
   });
+  // Points drawn by their own shapes get no joint ball.
   const joints = [];
   for (let i = 0; i < tr.points; i++) {
     const s = new Mesh(new SphereGeometry(tr.link_radius * 1.25, 16, 12), joint);
+    s.visible = !(tr.shaped && tr.shaped[i]);
     scene.add(s);
     joints.push(s);
   }
+  // The URDF's shapes (z is a cylinder's and a capsule's axis there, y in three.js).
+  const body = new MeshStandardMaterial({ color: 0xb0bec5, roughness: 0.45, metalness: 0.1 });
+  const shapes = (tr.shapes || []).map((k) => {
+    let g;
+    if (k.kind === 'box') g = new BoxGeometry(k.size[0], k.size[1], k.size[2]);
+    else if (k.kind === 'sphere') g = new SphereGeometry(k.radius, 24, 16);
+    else if (k.kind === 'cylinder') g = new CylinderGeometry(k.radius, k.radius, k.length, 24).rotateX(Math.PI / 2);
+    else g = new CapsuleGeometry(k.radius, k.length, 6, 16).rotateX(Math.PI / 2);
+    const m = new Mesh(g, body);
+    scene.add(m);
+    return { m, k, p: new Vector3(...k.p), q: new Quaternion(...k.q) };
+  });
+  const bq = new Quaternion();
   scene.add(lineOf(tr.target, 0x1e88e5));
   scene.add(lineOf(tr.tool, 0xd81b60));
   if (tr.constraint) {
@@ -95,6 +113,13 @@ function scene3d(tr, el) {
       links[s].quaternion.copy(q.setFromUnitVectors(UP, d.normalize()));
       links[s].scale.set(1, len, 1);
     });
+    for (const { m, k, p, q: sq } of shapes) {
+      const i = k.point;
+      if (i === 0) bq.identity();
+      else { const r = f * (tr.points - 2) * 4 + 4 * (i - 1); bq.set(tr.rotations[r], tr.rotations[r + 1], tr.rotations[r + 2], tr.rotations[r + 3]).normalize(); }
+      m.position.copy(p).applyQuaternion(bq).add(joints[i].position);
+      m.quaternion.copy(bq).multiply(sq);
+    }
     const T = tr.tool, F = tr.force;
     handle.position.set(T[3 * f], T[3 * f + 1], T[3 * f + 2]);
     a.set(F[3 * f], F[3 * f + 1], F[3 * f + 2]);

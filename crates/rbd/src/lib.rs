@@ -18,6 +18,7 @@ mod crba;
 mod data;
 mod energy;
 mod error;
+pub mod geometry;
 mod kinematics;
 pub mod linalg;
 mod minv;
@@ -34,6 +35,7 @@ pub use crba::{coriolis_matrix, crba, crba_from_kinematics, factor_mass_matrix, 
 pub use data::Data;
 pub use energy::{inertia_bound, kinetic_energy, potential_energy, task_inertia, Directions};
 pub use error::{Location, ModelError};
+pub use geometry::{Geometry, Shape};
 pub use kinematics::{
     body_velocities, compute_frame_jacobian, forward_kinematics, frame_jacobian, frame_jdot_qdot,
     frame_pose, frame_pose_at, joint_transform, update_frame_poses, update_motion_subspaces,

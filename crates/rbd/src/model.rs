@@ -101,6 +101,9 @@ pub struct Model {
     /// its limits by a tenth of its range, the middle of its range otherwise; a built-in model
     /// may set its own.
     pub home: Vec<f64>,
+    /// The links' shapes for drawing (from a URDF's visual or collision elements; none for the
+    /// built-in models).
+    pub geometry: Vec<crate::geometry::Geometry>,
 }
 
 impl Model {

@@ -15,9 +15,11 @@ pub fn load_urdf_file(path: impl AsRef<Path>) -> Result<Model, ModelError> {
     load_urdf_str(&text, &path.display().to_string())
 }
 
-/// Builds a model from URDF text; `source` names it in error messages. Visual, collision,
-/// material, gazebo and transmission elements are ignored (they change neither kinematics nor
-/// dynamics); the nesting is bounded.
+/// Builds a model from URDF text; `source` names it in error messages. Material, gazebo and
+/// transmission elements are ignored (they change neither kinematics nor dynamics); the
+/// primitive shapes of the visual and collision elements are kept for drawing
+/// ([`Model::geometry`]): where they cannot be read the model still loads, with a warning; the
+/// nesting is bounded.
 pub fn load_urdf_str(text: &str, source: &str) -> Result<Model, ModelError> {
     if text.trim().is_empty() {
         return Err(ModelError::Malformed {
@@ -30,12 +32,34 @@ pub fn load_urdf_str(text: &str, source: &str) -> Result<Model, ModelError> {
         file: source.to_string(),
         message: e.to_string(),
     })?;
-    Builder {
+    let builder = Builder {
         text,
         source,
         warnings: Default::default(),
+    };
+    let mut model = builder.build(&robot)?;
+    // The shapes are read apart: a rendering extension our parser does not know costs the
+    // drawing, never the model.
+    let shapes =
+        crate::urdf_text::strip_elements(text, source, &["material", "gazebo", "transmission"])
+            .and_then(|t| {
+                urdf_rs::read_from_string(&t).map_err(|e| ModelError::Malformed {
+                    file: source.to_string(),
+                    message: e.to_string(),
+                })
+            });
+    match shapes {
+        Ok(robot) => {
+            let at = |link: &str| builder.at("link", link).to_string();
+            let (geometry, warnings) = crate::geometry::link_geometry(&robot, &model.frames, &at);
+            model.geometry = geometry;
+            model.warnings.extend(warnings);
+        }
+        Err(e) => model.warnings.push(format!(
+            "visual and collision geometry not read ({e}): drawn with capsules"
+        )),
     }
-    .build(&robot)
+    Ok(model)
 }
 
 struct Builder<'a> {
@@ -246,6 +270,7 @@ impl Builder<'_> {
             armature: Vec::new(),
             warnings: Vec::new(),
             home: Vec::new(),
+            geometry: Vec::new(),
         };
         let mut visited = vec![false; robot.links.len()];
         // Depth-first, children by joint name, bodies numbered when reached: parents first.

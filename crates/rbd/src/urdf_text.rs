@@ -40,6 +40,12 @@ pub fn read_bounded(path: &Path) -> Result<String, ModelError> {
 /// The text without the [`IGNORED_ELEMENTS`], after checking the XML is well formed and no
 /// deeper than [`MAX_URDF_DEPTH`].
 pub fn strip(text: &str, source: &str) -> Result<String, ModelError> {
+    strip_elements(text, source, &IGNORED_ELEMENTS)
+}
+
+/// The text without the elements named in `ignored` (and everything inside them), after the
+/// same checks as [`strip`].
+pub fn strip_elements(text: &str, source: &str, ignored: &[&str]) -> Result<String, ModelError> {
     let malformed = |pos: u64, message: String| ModelError::Malformed {
         file: source.to_string(),
         message: format!("line {}: {message}", line_at(text, pos as usize)),
@@ -52,7 +58,7 @@ pub fn strip(text: &str, source: &str) -> Result<String, ModelError> {
         let event = reader
             .read_event()
             .map_err(|e| malformed(pos, e.to_string()))?;
-        let ignored = |name: &[u8]| IGNORED_ELEMENTS.iter().any(|t| t.as_bytes() == name);
+        let ignored = |name: &[u8]| ignored.iter().any(|t| t.as_bytes() == name);
         match &event {
             Event::Eof => break,
             Event::Start(e) => {

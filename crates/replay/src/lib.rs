@@ -106,18 +106,61 @@ fn decimate(samples: &[Frame], rate: f64) -> Vec<usize> {
     out
 }
 
+/// A shape of the model on the page: the point it moves with (0 the base, i + 1 body i), its
+/// placement there and its size.
+fn shapes(m: &rbd::Model) -> Vec<Value> {
+    m.geometry
+        .iter()
+        .filter_map(|g| {
+            let size = match &g.shape {
+                rbd::Shape::Box { size } => json!({"kind": "box", "size": size}),
+                rbd::Shape::Cylinder { radius, length } => {
+                    json!({"kind": "cylinder", "radius": radius, "length": length})
+                }
+                rbd::Shape::Capsule { radius, length } => {
+                    json!({"kind": "capsule", "radius": radius, "length": length})
+                }
+                rbd::Shape::Sphere { radius } => json!({"kind": "sphere", "radius": radius}),
+                rbd::Shape::Mesh { .. } => return None,
+            };
+            let q = nalgebra::UnitQuaternion::from_matrix(&g.placement.rotation);
+            let mut v = size;
+            v["point"] = json!(g.body.map_or(0, |b| b + 1));
+            v["p"] = json!(g.placement.translation.as_slice());
+            v["q"] = json!([q.i, q.j, q.k, q.w]);
+            Some(v)
+        })
+        .collect()
+}
+
+/// One trace's data as the page reads it (JSON), to put on a page with [`html`].
+#[derive(Clone, Debug)]
+pub struct Encoded(String);
+
+/// The page's data of one trial: decimated, rounded, as JSON.
+pub fn encode(tr: &Trace) -> Encoded {
+    Encoded(trace(tr).to_string())
+}
+
 fn trace(tr: &Trace) -> Value {
     let m = tr.model;
     let n = m.nv();
     let mut data = rbd::Data::new(m);
     let frames = decimate(tr.samples, FRAME_RATE);
+    let shapes = shapes(m);
+    // A point with a shape is drawn by its shapes; the others by capsules from their parents.
+    let shaped: Vec<bool> = (0..n + 2)
+        .map(|p| shapes.iter().any(|s| s["point"] == p))
+        .collect();
     // Points: the base, every body's origin, the task frame; a capsule from each body's parent.
     let points = n + 2;
-    let mut segments: Vec<[usize; 2]> = (0..n)
-        .map(|i| [m.joints[i].parent.map_or(0, |p| p + 1), i + 1])
-        .collect();
     let tool_body = m.frames[tr.frame].body.map_or(0, |b| b + 1);
-    segments.push([tool_body, n + 1]);
+    let segments: Vec<[usize; 2]> = (0..n)
+        .map(|i| [m.joints[i].parent.map_or(0, |p| p + 1), i + 1])
+        .chain(std::iter::once([tool_body, n + 1]))
+        .filter(|&[_, j]| !shaped[if j == n + 1 { tool_body } else { j }])
+        .collect();
+    let mut rotations = Vec::new();
     let (mut positions, mut tool, mut target, mut force, mut t) =
         (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let mut reach: f64 = 0.1;
@@ -128,6 +171,10 @@ fn trace(tr: &Trace) -> Value {
         positions.extend([0.0, 0.0, 0.0].map(|x| round(x, 1e-4)));
         for i in 0..n {
             let p = data.body_poses[i].translation;
+            if !shapes.is_empty() {
+                let q = nalgebra::UnitQuaternion::from_matrix(&data.body_poses[i].rotation);
+                rotations.extend([q.i, q.j, q.k, q.w].map(|x| round(x, 1e-4)));
+            }
             reach = reach.max(p.norm());
             positions.extend(p.iter().map(|x| round(*x, 1e-4)));
         }
@@ -181,7 +228,11 @@ fn trace(tr: &Trace) -> Value {
         "limits": limits,
         "points": points,
         "segments": segments,
+        "shapes": shapes,
+        "shaped": shaped,
+        "rotations": rotations,
         "link_radius": (0.035 * reach).clamp(0.01, 0.05),
+        "reach": reach,
         "view_center": center,
         "t": t,
         "positions": positions,
@@ -208,13 +259,48 @@ fn trace(tr: &Trace) -> Value {
     })
 }
 
-/// The page for `traces` (side by side, one slider), titled `title`. A trace without samples
-/// gives a page that says so.
+/// Where a page finds its script.
+#[derive(Clone, Copy, Debug)]
+pub enum Script<'a> {
+    /// In the page: one self-contained file.
+    Inline,
+    /// A file next to it (a URL relative to the page, written by [`write_script`]): pages that
+    /// share one directory share one copy of the libraries.
+    File(&'a str),
+}
+
+/// Writes the page's script as `dir/replay.js`, for pages made with [`Script::File`].
+pub fn write_script(dir: &std::path::Path) -> std::io::Result<()> {
+    std::fs::write(dir.join("replay.js"), SCRIPT)
+}
+
+/// The page for `traces` (side by side, one slider), titled `title`, its script inline. A
+/// trace without samples gives a page that says so.
 pub fn page(title: &str, traces: &[Trace]) -> String {
-    let data = json!({ "version": 1, "title": title, "traces": traces.iter().map(trace).collect::<Vec<_>>() });
+    let encoded: Vec<Encoded> = traces.iter().map(encode).collect();
+    html(title, &encoded, Script::Inline)
+}
+
+/// The page of encoded traces, its script where `script` says.
+pub fn html(title: &str, traces: &[Encoded], script: Script) -> String {
+    let list: Vec<&str> = traces.iter().map(|t| t.0.as_str()).collect();
+    let data = format!(
+        "{{\"version\":1,\"title\":{},\"traces\":[{}]}}",
+        Value::from(title),
+        list.join(",")
+    );
     // JSON inside <script>: no "</" may close it early.
-    let data = data.to_string().replace("</", "<\\/");
+    let data = data.replace("</", "<\\/");
     let esc = |s: &str| s.replace('&', "&amp;").replace('<', "&lt;");
+    let script = match script {
+        Script::Inline => format!("<script>{SCRIPT}</script>"),
+        Script::File(url) => {
+            let url = esc(url).replace('"', "&quot;");
+            format!(
+                "<script src=\"{url}\" onerror=\"var m=document.getElementById('message');m.textContent='The replay\\'s script ({url}) is missing: it lives next to this page; keep the directory together.';m.style.display='block';document.body.dataset.state='error'\"></script>"
+            )
+        }
+    };
     format!(
         r#"<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>{}</title>
@@ -240,7 +326,7 @@ body {{ font: 14px system-ui, sans-serif; margin: 12px; color: #222; }}
 <label>speed <select id="speed"><option>0.25</option><option>0.5</option><option selected>1</option><option>2</option><option>4</option></select></label>
 <input id="slider" type="range" min="0" max="1" step="0.04" value="0"><span id="clock"></span></div>
 <div id="trials"></div>
-<script>{SCRIPT}</script>
+{script}
 <script type="application/json" id="replay-data">{data}</script>
 </body></html>
 "#,

@@ -93,8 +93,10 @@ fn study_run<'py, E: study::Experiment>(
     out: &Path,
 ) -> PyResult<Bound<'py, PyAny>> {
     let s = study::Study::from_toml(text, experiment).map_err(config_error)?;
-    let r = interruptible(py, || study::run::run(&s, experiment, shard, out, &|| {}))?
-        .map_err(config_error)?;
+    let r = interruptible(py, || {
+        study::run::run(&s, experiment, shard, out, false, &|| {})
+    })?
+    .map_err(config_error)?;
     let d = PyDict::new(py);
     d.set_item("header", &r.header)?;
     d.set_item("rows", &r.rows)?;

@@ -1,12 +1,15 @@
 // The replay page in a real browser (Debian's chromium, headless, from file://): no console
 // error; the arm moves between t = 0 and T/2 and when the slider moves; an empty or truncated
 // series shows a message. Writes the screenshots (docs/replay.png is the README's).
-//   node web/test/replay.test.mjs PAGE.html EMPTY.html OUTDIR   (TRUNCATED: PAGE cut in its data)
+//   node web/test/replay.test.mjs PAGE.html EMPTY.html OUTDIR [INDEX.html | REPORT.md ...]
+// (TRUNCATED: PAGE cut in its data.) Each INDEX.html (of `study --html`, `reproduce --html`):
+// every page it links opens ready, with no console error, its script shared beside it; each
+// REPORT.md: every replay it links exists and opens so.
 import { chromium } from 'playwright-core';
 import fs from 'node:fs';
 import path from 'node:path';
 
-const [page, empty, outdir] = process.argv.slice(2);
+const [page, empty, outdir, ...more] = process.argv.slice(2);
 const fail = (m) => { console.error(`FAIL: ${m}`); process.exit(1); };
 const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
@@ -90,5 +93,56 @@ for (const [file, words] of [[empty, 'empty'], [truncated, 'truncated']]) {
   if (!shown || !msg.includes(words)) fail(`${file}: no clear message (${msg})`);
   if (o.errors.length) fail(`${file}: console errors: ${o.errors.join(' | ')}`);
   console.log(`${path.basename(file)}: "${msg}"`);
+}
+// The pages of a study or a reproduction, from their index or from the report.
+async function linked(file, hrefs) {
+  const dir = path.dirname(file);
+  if (!hrefs.length) fail(`${file}: links no replay`);
+  let slowest = 0;
+  for (const href of hrefs) {
+    const target = path.join(dir, href);
+    if (!fs.existsSync(target)) fail(`${file}: links ${href}, which does not exist`);
+    if (href.endsWith('index.html')) continue;
+    const o = await open(target);
+    const state = await o.p.evaluate(() => document.body.dataset.state);
+    if (state !== 'ready') fail(`${target}: not ready (${state}): ${await o.p.evaluate(() => document.getElementById('message')?.textContent)}`);
+    if (o.errors.length) fail(`${target}: console errors: ${o.errors.join(' | ')}`);
+    slowest = Math.max(slowest, o.ms);
+    await o.p.context().close();
+  }
+  console.log(`${file}: ${hrefs.length} linked replays open, the slowest in ${slowest} ms`);
+}
+for (const file of more) {
+  if (file.endsWith('.md')) {
+    const text = fs.readFileSync(file, 'utf8');
+    const hrefs = [...new Set([...text.matchAll(/\]\((replays\/[^)]+\.html)\)/g)].map((m) => m[1]))];
+    await linked(file, hrefs);
+    continue;
+  }
+  const o = await open(file);
+  const hrefs = await o.p.$$eval('a[href]', (as) => as.map((a) => a.getAttribute('href')));
+  if (o.errors.length) fail(`${file}: console errors: ${o.errors.join(' | ')}`);
+  await o.p.screenshot({ path: path.join(outdir, path.basename(path.dirname(path.dirname(file))) + '-index.png') });
+  // A click, as a user opens one.
+  await o.p.click('a[href]');
+  await o.p.waitForFunction(() => document.body && document.body.dataset.state && document.body.dataset.state !== 'loading', null, { timeout: 30000 });
+  if ((await o.p.evaluate(() => document.body.dataset.state)) !== 'ready') fail(`${file}: the first link's page is not ready`);
+  await o.p.screenshot({ path: path.join(outdir, path.basename(path.dirname(path.dirname(file))) + '-first.png') });
+  await o.p.context().close();
+  await linked(file, hrefs);
+}
+// A page of a directory whose shared script is missing says so.
+if (more.length) {
+  const lone = path.join(outdir, 'lone');
+  fs.mkdirSync(lone, { recursive: true });
+  const first = more.find((f) => f.endsWith('.html'));
+  const o0 = await open(first);
+  const href = await o0.p.getAttribute('a[href]', 'href');
+  await o0.p.context().close();
+  fs.copyFileSync(path.join(path.dirname(first), href), path.join(lone, 'page.html'));
+  const o = await open(path.join(lone, 'page.html'));
+  const msg = await o.p.textContent('#message');
+  if (!(await o.p.isVisible('#message')) || !msg.includes('missing')) fail(`a page without its script shows no clear message (${msg})`);
+  console.log(`a page without replay.js: "${msg}"`);
 }
 await browser.close();

@@ -34,6 +34,10 @@ pub struct ReproduceArgs {
     /// Shortened protocol for smoke tests (said so in the report).
     #[arg(long)]
     quick: bool,
+    /// Also write every trial's replay page, the comparisons the report links (W = 0, I, M of
+    /// each cell side by side) and their index, in OUT/replays.
+    #[arg(long)]
+    html: bool,
     /// q₀ of the Appendix B planar 3R arm, degrees, comma-separated (default 0,45,45).
     #[arg(long, allow_hyphen_values = true)]
     planar_q0: Option<String>,
@@ -62,6 +66,7 @@ pub fn run(a: &ReproduceArgs) -> Result<()> {
         command,
     )
     .map_err(|e| anyhow::anyhow!("--{e}"))?;
+    opts.html = a.html;
     if let Some(t) = &a.planar_q0 {
         let v = crate::args::numbers("--planar-q0", t, 3)?;
         opts.planar_q0_deg = [v[0], v[1], v[2]];

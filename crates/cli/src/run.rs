@@ -250,27 +250,6 @@ pub fn progress_bar(len: u64, what: &str) -> ProgressBar {
     pb
 }
 
-/// The first motion of a crank trial as the replay's frames.
-fn frames(r: &TrialResult) -> Vec<replay::Frame> {
-    r.samples
-        .iter()
-        .filter(|s| s.motion == 0)
-        .map(|s| replay::Frame {
-            t: s.t,
-            q: s.q.clone(),
-            position: s.ee_position,
-            target: s.target,
-            force: [s.force[0], s.force[1], 0.0],
-            tau: s.tau.clone(),
-            tau_task: s.tau_task.clone(),
-            tau_null: s.tau_null.clone(),
-            damped: s.damped,
-            saturated: s.saturated,
-            normal_force: Some(s.normal_force),
-        })
-        .collect()
-}
-
 /// Writes `replay.html` of the crank trial's first motion (and, with --compare, of the same
 /// condition with another W): f_n against f_expected, the constraint when it is rendered.
 fn write_replay(a: &RunArgs, cfg: &TrialConfig, r: &TrialResult) -> Result<()> {
@@ -293,49 +272,25 @@ fn write_replay(a: &RunArgs, cfg: &TrialConfig, r: &TrialResult) -> Result<()> {
         runs.push((other, o));
     }
     let model = cfg.robot.model().map_err(anyhow::Error::msg)?;
-    let frame = model.frame_id("tool")?;
-    let all: Vec<Vec<replay::Frame>> = runs.iter().map(|(_, r)| frames(r)).collect();
-    let traces: Vec<replay::Trace> = runs
+    let all: Vec<Vec<replay::Frame>> = runs
+        .iter()
+        .map(|(_, r)| hermus2021::replays::frames(&r.samples))
+        .collect();
+    let traces = runs
         .iter()
         .zip(&all)
         .map(|((c, r), f)| {
-            // The crank's centre: the mean target over whole revolutions.
-            let k = f.len().max(1) as f64;
-            let mut centre = [0.0; 3];
-            for x in f {
-                for (c, t) in centre.iter_mut().zip(x.target) {
-                    *c += t / k;
-                }
-            }
-            let s = &r.summary;
-            replay::Trace {
-                name: format!("W = {}", c.condition.weighting),
-                caption: format!(
-                    "{}: RMSE {:.3} {} (mean over the kept revolutions), f_expected {:.2} N",
-                    c.condition.label(),
-                    if matches!(s.measure, hermus2021::crank::Measure::PositionM) {
-                        1e3 * s.rmse_mean
-                    } else {
-                        s.rmse_mean
-                    },
-                    if matches!(s.measure, hermus2021::crank::Measure::PositionM) {
-                        "mm"
-                    } else {
-                        "N"
-                    },
-                    s.f_expected_n
-                ),
-                samples: f,
-                model: &model,
-                frame,
-                circle: c
-                    .condition
-                    .constrained
-                    .then_some((centre, c.handle.constraint_radius)),
-                expected_normal_force: Some(s.f_expected_n),
-            }
+            hermus2021::replays::trace(
+                format!("W = {}", c.condition.weighting),
+                c,
+                Some(&r.summary),
+                None,
+                f,
+                &model,
+            )
         })
-        .collect();
+        .collect::<Result<Vec<_>, String>>()
+        .map_err(anyhow::Error::msg)?;
     let path = a.out.join("replay.html");
     std::fs::write(
         &path,

@@ -27,6 +27,9 @@ pub struct StudyArgs {
     /// Print the grid (trial, levels) and exit.
     #[arg(long)]
     list: bool,
+    /// Also write every trial's replay page and their index, in OUT/replays.
+    #[arg(long)]
+    html: bool,
 }
 
 #[derive(Subcommand, Debug)]
@@ -133,16 +136,26 @@ fn run_with<E: Experiment>(a: &StudyArgs, file: &Path, text: &str, e: &E) -> Res
     let shard = a.shard.as_deref().map(parse_shard).transpose()?;
     let points = study::run::points(&s, e, shard).map_err(anyhow::Error::msg)?;
     let pb = progress_bar(points.0.len() as u64, "study");
-    let r = study::run::run_points(&s, e, points, shard.is_none(), &a.out, &|| pb.inc(1))
-        .map_err(anyhow::Error::msg)?;
+    let r = study::run::run_points(&s, e, points, shard.is_none(), &a.out, a.html, &|| {
+        pb.inc(1)
+    })
+    .map_err(anyhow::Error::msg)?;
     pb.finish_and_clear();
     println!(
-        "{} of {} trials in {:.1} s ({} failed); wrote {}/study.csv and study.json",
+        "{} of {} trials in {:.1} s ({} failed); wrote {}/study.csv and study.json{}",
         r.trials,
         r.total,
         r.wall_s,
         r.failed,
-        a.out.display()
+        a.out.display(),
+        if a.html {
+            format!(
+                ", and the replays in {}/replays/index.html",
+                a.out.display()
+            )
+        } else {
+            String::new()
+        }
     );
     match &r.anova {
         Some(Ok((m, t))) => {

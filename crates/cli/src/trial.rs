@@ -173,17 +173,6 @@ pub fn write_series(path: &Path, r: &TrialResult, model: &rbd::Model) -> Result<
     Ok(())
 }
 
-/// A heading line for a trial's replay.
-fn caption(s: &sim::TrialSummary) -> String {
-    let m = &s.measures;
-    let mm = |x: Option<f64>| x.map_or("—".into(), |x| format!("{:.2} mm", 1e3 * x));
-    format!(
-        "{}, frame {}, {} environment, {} plant, nullspace {}: task RMSE {}, conflict ∫|P| {:.3} J, damped {} / saturated {} of {} steps",
-        s.model, s.frame, s.environment, s.plant, s.nullspace_dimension, mm(m.task_rmse_m),
-        m.conflict_energy_j, s.damped_steps, s.saturated_steps, s.control_steps
-    )
-}
-
 /// Writes `replay.html` of the trial (and, with --compare, of the same trial with another W).
 fn write_replay(a: &RunArgs, cfg: &TrialConfig, model: &rbd::Model, r: &TrialResult) -> Result<()> {
     let mut results = vec![r.clone()];
@@ -202,11 +191,7 @@ fn write_replay(a: &RunArgs, cfg: &TrialConfig, model: &rbd::Model, r: &TrialRes
         });
     }
     let frame = model.frame_id(&r.summary.frame)?;
-    // The constrained handle's circle, as the trial's expectation holds it.
-    let circle = match sim::setup(cfg)?.expected {
-        sim::ExpectedForce::Circle { center, radius, .. } => Some((center.into(), radius)),
-        _ => None,
-    };
+    let circle = replay::trial::circle(cfg).map_err(anyhow::Error::msg)?;
     let frames: Vec<Vec<replay::Frame>> = results
         .iter()
         .map(|x| x.samples.iter().map(replay::Frame::from).collect())
@@ -216,7 +201,7 @@ fn write_replay(a: &RunArgs, cfg: &TrialConfig, model: &rbd::Model, r: &TrialRes
         .zip(&frames)
         .map(|(x, f)| replay::Trace {
             name: format!("W = {}", x.summary.weighting),
-            caption: caption(&x.summary),
+            caption: replay::trial::caption(&x.summary),
             samples: f,
             model,
             frame,

@@ -123,7 +123,7 @@ pub fn error_budget(seed: u64, quick: bool, tick: &(dyn Fn() + Sync)) -> Budget 
             jobs.push(all_but);
         }
     }
-    let runs = run_jobs(jobs, tick);
+    let runs = run_jobs(jobs, &|_, _, _| {}, tick);
     let rmse = |i: usize| runs[i].summary.as_ref().map(|s| s.rmse_mean);
     let per = 2 + 2 * IMPERFECTIONS.len();
     let mut totals = Vec::new();

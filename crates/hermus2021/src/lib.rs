@@ -15,6 +15,7 @@ pub mod findings;
 pub mod nullspace_dimension;
 pub mod output;
 pub mod paper_figures;
+pub mod replays;
 pub mod report;
 pub mod reproduce;
 pub mod sensitivity;

@@ -41,6 +41,8 @@ pub struct ReportInput<'a> {
     pub sensitivity: Option<&'a [Row]>,
     /// The thresholds.
     pub thresholds: &'a Thresholds,
+    /// Whether the replay pages were written (`replays/`).
+    pub replays: bool,
     /// Failed trials.
     pub failed: &'a [String],
     /// Control steps with a controller fault, over every finished trial.
@@ -94,6 +96,11 @@ pub fn report(r: &ReportInput) -> String {
     );
     if r.sweep.quick {
         let _ = writeln!(w, "- **QUICK RUN**: 2 revolutions per motion, the first discarded (2 RMSEs per trial instead of 4). Not the paper's design; use the full run for conclusions.");
+    }
+    if r.replays {
+        let _ = writeln!(w, "- replays: every trial's first motion, and the cells each finding discusses side by side, in [replays/index.html](replays/index.html)");
+    } else {
+        let _ = writeln!(w, "- replays: not written (`redundancy reproduce --html` writes every trial's and the comparisons this report then links)");
     }
     if r.failed.is_empty() {
         let _ = writeln!(w, "- every trial finished");
@@ -190,6 +197,54 @@ fn findings_detail(w: &mut String, r: &ReportInput) {
             let _ = write!(w, " {} **{}**;", p.name(), fs[i].verdict.text());
         }
         let _ = writeln!(w, "\n");
+        replay_links(w, r, f.number);
+    }
+}
+
+/// The replays of the cells finding `number` discusses.
+fn replay_links(w: &mut String, r: &ReportInput, number: usize) {
+    use crate::replays::{compare_file, discussed, practice_file};
+    let cells = discussed(number);
+    if !r.replays || cells.is_empty() {
+        return;
+    }
+    let name = |(n, c, k): (crate::crank::Nullspace, crate::crank::ControllerKind, bool)| {
+        format!("{} {} {}", n.name(), c.name(), constraint_name(k))
+    };
+    let mut links = Vec::new();
+    if number == 7 {
+        if r.plants.len() == 2 {
+            for &cell in &cells {
+                links.push(format!(
+                    "[W = I ideal vs hardware-like, {}](replays/{})",
+                    name(cell),
+                    practice_file(cell.0, cell.1, cell.2)
+                ));
+            }
+        }
+    } else {
+        for (p, ..) in &r.plants {
+            for &cell in &cells {
+                links.push(format!(
+                    "[{}, {}](replays/{})",
+                    p.name(),
+                    name(cell),
+                    compare_file(*p, cell.0, cell.1, cell.2)
+                ));
+            }
+        }
+    }
+    let what = if number == 7 {
+        "W = I on both plants side by side"
+    } else {
+        "W = 0, I, M side by side"
+    };
+    if !links.is_empty() {
+        let _ = writeln!(
+            w,
+            "Replays ({what}, first replicate): {}.\n",
+            links.join(" · ")
+        );
     }
 }
 

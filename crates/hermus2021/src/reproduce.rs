@@ -35,6 +35,9 @@ pub struct Options {
     pub thresholds: Thresholds,
     /// Also run the error budget and the sensitivity sweep.
     pub sensitivity: bool,
+    /// Also write every trial's replay page, the comparisons the report links and their
+    /// index, in `out/replays`.
+    pub html: bool,
 }
 
 /// The most trials per condition a reproduction may ask for.
@@ -75,6 +78,7 @@ impl Options {
             planar_q0_deg: appendix_b::Q0_DEG,
             thresholds: Thresholds::default(),
             sensitivity,
+            html: false,
         })
     }
 
@@ -105,8 +109,12 @@ struct PlantJson<'a> {
 /// The reproduction's trials: the grid of `studies/hermus2021.toml` ([`REPRODUCTION`]) with
 /// the sweep's plants as the levels of `condition.plant`, its replicates and its seed, built as
 /// the sweep builds them; in the sweep's order (plant, replicate, constrained, controller,
-/// nullspace, weighting).
-pub fn trials(sweep: &SweepConfig, tick: &(dyn Fn() + Sync)) -> Result<Vec<Run>, String> {
+/// nullspace, weighting), each with its index in the grid (its page's number, with `pages`).
+pub fn trials(
+    sweep: &SweepConfig,
+    pages: Option<&study::pages::Pages>,
+    tick: &(dyn Fn() + Sync),
+) -> Result<Vec<(usize, Run)>, String> {
     let crank = Crank {
         sweep: sweep.clone(),
     };
@@ -128,8 +136,16 @@ pub fn trials(sweep: &SweepConfig, tick: &(dyn Fn() + Sync)) -> Result<Vec<Run>,
         toml::Value::Integer(sweep.seed as i64),
     ));
     let points = s.points(&crank)?;
-    let mut runs = crank.run(points.into_iter().map(|p| p.config).collect(), tick);
-    runs.sort_by_key(|r| {
+    let pages = match pages {
+        Some(p) => Some(study::pages::Pages {
+            factors: s.factors.clone(),
+            ..p.clone()
+        }),
+        None => None,
+    };
+    let runs = crank.run(&points, pages.as_ref(), tick)?;
+    let mut runs: Vec<(usize, Run)> = points.iter().map(|p| p.index).zip(runs).collect();
+    runs.sort_by_key(|(_, r)| {
         let c = &r.condition;
         (
             at(&sweep.plants, c.plant),
@@ -153,11 +169,24 @@ pub fn reproduce(opts: &Options, tick: &(dyn Fn() + Sync)) -> Result<Outcome, St
     let start = std::time::Instant::now();
     std::fs::create_dir_all(&opts.out)
         .map_err(|e| format!("cannot create {}: {e}", opts.out.display()))?;
+    let pages = if opts.html {
+        Some(study::pages::Pages::new(
+            &opts.out.join(study::run::REPLAYS),
+            &[],
+        )?)
+    } else {
+        None
+    };
     let (runs, planar) = rayon::join(
-        || trials(&opts.sweep, tick),
+        || trials(&opts.sweep, pages.as_ref(), tick),
         || appendix_b::run(opts.planar_q0_deg),
     );
-    let runs = runs?;
+    let (index, mut runs): (Vec<usize>, Vec<Run>) = runs?.into_iter().unzip();
+    if let Some(pages) = &pages {
+        crate::replays::comparisons(pages, &runs, &index, &opts.sweep.plants)?;
+    }
+    // Kept for the comparisons only.
+    runs.iter_mut().for_each(|r| r.replay = None);
     let th = &opts.thresholds;
 
     let table = |p: PlantKind| {
@@ -254,6 +283,7 @@ pub fn reproduce(opts: &Options, tick: &(dyn Fn() + Sync)) -> Result<Outcome, St
         budget: budget.as_ref(),
         sensitivity: sens.as_deref(),
         thresholds: th,
+        replays: opts.html,
         failed: &failed,
         fault_steps: runs
             .iter()

@@ -226,7 +226,8 @@ pub fn run(
         .collect();
     let batches: Vec<Vec<crate::crank::TrialConfig>> = configs.iter().map(jobs).collect();
     let sizes: Vec<usize> = batches.iter().map(Vec::len).collect();
-    let mut all = run_jobs(batches.into_iter().flatten().collect(), tick).into_iter();
+    let mut all =
+        run_jobs(batches.into_iter().flatten().collect(), &|_, _, _| {}, tick).into_iter();
     let mut out = Vec::new();
     for (l, size) in levels.iter().zip(sizes) {
         let runs: Vec<_> = all.by_ref().take(size).collect();

@@ -24,7 +24,8 @@
 use crate::crank::{Condition, Measure, TrialConfig};
 use crate::output::{measure_rows, MEASURE_COLUMNS};
 use crate::sweep::{run_jobs, trial_config, Run, SweepConfig};
-use study::{set_path, Experiment};
+use study::pages::Pages;
+use study::{set_path, Experiment, Point};
 
 /// The reproduction of the paper as a study file: every condition of Table III on both plants.
 pub const REPRODUCTION: &str = include_str!("../../../studies/hermus2021.toml");
@@ -105,8 +106,60 @@ impl Experiment for Crank {
             || t.handle_noise.force_std > 0.0
     }
 
-    fn run(&self, configs: Vec<TrialConfig>, tick: &(dyn Fn() + Sync)) -> Vec<Run> {
-        run_jobs(configs, tick)
+    /// With `pages`: each trial's first motion on its page, recorded at the page's rate
+    /// (where the figures want a series, at a rate that contains theirs, which is what they
+    /// keep); the first replicate's page data stays in [`Run::replay`], to show again.
+    fn run(
+        &self,
+        trials: &[Point<TrialConfig>],
+        pages: Option<&Pages>,
+        tick: &(dyn Fn() + Sync),
+    ) -> Result<Vec<Run>, String> {
+        let Some(pages) = pages else {
+            let configs = trials.iter().map(|p| p.config.clone()).collect();
+            return Ok(run_jobs(configs, &|_, _, _| {}, tick));
+        };
+        let errors = std::sync::Mutex::new(Vec::new());
+        // Per trial: the figures' recording (0: none) and the page's.
+        let every: Vec<(usize, usize)> = trials
+            .iter()
+            .map(|p| {
+                let pr = &p.config.protocol;
+                (
+                    pr.record_every,
+                    study::pages::record_every(pr.control_dt, pr.record_every),
+                )
+            })
+            .collect();
+        let configs = trials
+            .iter()
+            .zip(&every)
+            .map(|(p, &(_, page))| {
+                let mut c = p.config.clone();
+                c.protocol.record_every = page;
+                c
+            })
+            .collect();
+        let runs = run_jobs(
+            configs,
+            &|i, config, run| {
+                let p = &trials[i];
+                match page(pages, p, config, run) {
+                    Ok(e) => run.replay = (p.replicate == 0).then_some(e),
+                    Err(e) => errors.lock().expect("no panic holds it").push(e),
+                }
+                let (figures, page) = every[i];
+                run.series = match figures {
+                    0 => Vec::new(),
+                    f => run.series.iter().step_by(f / page).cloned().collect(),
+                };
+            },
+            tick,
+        );
+        match errors.into_inner().expect("no panic holds it").first() {
+            Some(e) => Err(e.clone()),
+            None => Ok(runs),
+        }
     }
 
     fn columns(&self) -> Vec<String> {
@@ -142,6 +195,7 @@ impl Experiment for Crank {
             summary: serde_json::from_value(json["summary"].clone()).map_err(|e| e.to_string())?,
             error: serde_json::from_value(json["error"].clone()).map_err(|e| e.to_string())?,
             series: Vec::new(),
+            replay: None,
         })
     }
 
@@ -152,4 +206,29 @@ impl Experiment for Crank {
     fn default_measures(&self) -> Vec<String> {
         vec!["rmse_position_mm".into(), "rmse_force_n".into()]
     }
+}
+
+/// Writes trial `p`'s page (its configuration as run, `config`), returns its data.
+fn page(
+    pages: &Pages,
+    p: &Point<TrialConfig>,
+    config: &TrialConfig,
+    run: &Run,
+) -> Result<replay::Encoded, String> {
+    let model = config.robot.model()?;
+    let frames = crate::replays::frames(&run.series);
+    let trace = crate::replays::trace(
+        format!(
+            "W = {} ({} plant)",
+            config.condition.weighting,
+            config.condition.plant.name()
+        ),
+        config,
+        run.summary.as_ref(),
+        run.error.as_deref(),
+        &frames,
+        &model,
+    )?;
+    let mut e = pages.write(p, &[trace])?;
+    Ok(e.remove(0))
 }

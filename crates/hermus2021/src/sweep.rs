@@ -75,6 +75,9 @@ pub struct Run {
     /// The decimated time series of the first motion, for the figures that need it.
     #[serde(skip)]
     pub series: Vec<Sample>,
+    /// Its replay page's data, where one was written and is kept to be shown again.
+    #[serde(skip)]
+    pub replay: Option<replay::Encoded>,
 }
 
 /// The 60 conditions for a plant.
@@ -132,9 +135,13 @@ pub fn jobs(cfg: &SweepConfig) -> Vec<TrialConfig> {
     out
 }
 
-/// Runs the trials in parallel; results in the order given. `tick` is called once per
-/// finished trial, from any thread.
-pub fn run_jobs(jobs: Vec<TrialConfig>, tick: &(dyn Fn() + Sync)) -> Vec<Run> {
+/// Runs the trials in parallel; results in the order given. `each(i, run)` is called on the
+/// i-th job's run as it finishes, then `tick`, from any thread.
+pub fn run_jobs(
+    jobs: Vec<TrialConfig>,
+    each: &(dyn Fn(usize, &TrialConfig, &mut Run) + Sync),
+    tick: &(dyn Fn() + Sync),
+) -> Vec<Run> {
     // Longest first (the slow trials take three times the fast ones).
     let mut jobs: Vec<(usize, TrialConfig)> = jobs.into_iter().enumerate().collect();
     jobs.sort_by_key(|(_, c)| c.condition.controller == ControllerKind::Fast);
@@ -142,12 +149,13 @@ pub fn run_jobs(jobs: Vec<TrialConfig>, tick: &(dyn Fn() + Sync)) -> Vec<Run> {
         .into_par_iter()
         .map(|(i, tc)| {
             let condition = tc.condition.clone();
-            let run = match crate::crank::run_trial(&tc, &mut |_| {}) {
+            let mut run = match crate::crank::run_trial(&tc, &mut |_| {}) {
                 Ok(r) => Run {
                     condition,
                     summary: Some(r.summary),
                     error: None,
                     series: r.samples.into_iter().filter(|s| s.motion == 0).collect(),
+                    replay: None,
                 },
                 Err(e) => {
                     let series = match &e {
@@ -160,9 +168,11 @@ pub fn run_jobs(jobs: Vec<TrialConfig>, tick: &(dyn Fn() + Sync)) -> Vec<Run> {
                         summary: None,
                         error: Some(e.to_string()),
                         series,
+                        replay: None,
                     }
                 }
             };
+            each(i, &tc, &mut run);
             tick();
             (i, run)
         })
@@ -173,5 +183,5 @@ pub fn run_jobs(jobs: Vec<TrialConfig>, tick: &(dyn Fn() + Sync)) -> Vec<Run> {
 
 /// Every trial of the sweep.
 pub fn run_sweep(cfg: &SweepConfig, tick: &(dyn Fn() + Sync)) -> Vec<Run> {
-    run_jobs(jobs(cfg), tick)
+    run_jobs(jobs(cfg), &|_, _, _| {}, tick)
 }

@@ -7,7 +7,7 @@
 //! more trials side by side. The page's script (three.js and uPlot, MIT, bundled from npm by
 //! `web/build.sh`, see `assets/LICENSES.md`) and its data are inline: it opens from disk with
 //! no network. To keep a page small the 3D frames are taken at [`FRAME_RATE`] and the plots at
-//! [`PLOT_RATE`] (the nearest recorded sample), positions to 0.1 mm, torques to 1e-4 of the
+//! [`PLOT_RATE`] (the nearest recorded sample), positions to 0.1 mm, torques to 1e-3 of the
 //! limit.
 
 #![warn(missing_docs)]
@@ -204,7 +204,7 @@ fn trace(tr: &Trace) -> Value {
         Value::Array(
             (0..n)
                 .map(|j| {
-                    let step = 1e-4 * limits[j].max(1e-3);
+                    let step = 1e-3 * limits[j].max(1e-3);
                     Value::Array(
                         ks.iter()
                             .map(|&k| round(f(&tr.samples[k], j), step))
@@ -333,4 +333,27 @@ body {{ font: 14px system-ui, sans-serif; margin: 12px; color: #222; }}
         esc(title),
         esc(title)
     )
+}
+
+/// The general trial of `sim` on a page: its heading line and its constraint.
+pub mod trial {
+    /// A heading line for a trial's replay: what ran and its measures.
+    pub fn caption(s: &sim::TrialSummary) -> String {
+        let m = &s.measures;
+        let mm = |x: Option<f64>| x.map_or("—".into(), |x| format!("{:.2} mm", 1e3 * x));
+        format!(
+            "{}, frame {}, {} environment, {} plant, nullspace {}: task RMSE {}, conflict ∫|P| {:.3} J, damped {} / saturated {} of {} steps",
+            s.model, s.frame, s.environment, s.plant, s.nullspace_dimension, mm(m.task_rmse_m),
+            m.conflict_energy_j, s.damped_steps, s.saturated_steps, s.control_steps
+        )
+    }
+
+    /// The constrained handle's circle (centre, radius [m]) as the trial's expectation holds
+    /// it, if it has one.
+    pub fn circle(cfg: &sim::TrialConfig) -> Result<Option<([f64; 3], f64)>, String> {
+        Ok(match sim::setup(cfg).map_err(|e| e.to_string())?.expected {
+            sim::ExpectedForce::Circle { center, radius, .. } => Some((center.into(), radius)),
+            _ => None,
+        })
+    }
 }

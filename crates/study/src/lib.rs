@@ -13,6 +13,7 @@
 pub mod analysis;
 pub mod figures;
 pub mod grid;
+pub mod pages;
 pub mod run;
 pub mod stats;
 pub mod table;
@@ -41,9 +42,16 @@ pub trait Experiment: Sync {
     /// Whether repetitions of `config` can differ (false for a deterministic plant: the grid
     /// then runs only its first).
     fn varies(&self, config: &Self::Config) -> bool;
-    /// Runs the configurations (in parallel), outcomes in the order given; `tick` once per
-    /// finished trial, from any thread.
-    fn run(&self, configs: Vec<Self::Config>, tick: &(dyn Fn() + Sync)) -> Vec<Self::Outcome>;
+    /// Runs the trials (in parallel), outcomes in the order given; `tick` once per finished
+    /// trial, from any thread. With `pages`, each trial's replay page is written there as it
+    /// finishes (recorded as finely as the page needs; the outcome is the same); Err only when
+    /// a page cannot be written.
+    fn run(
+        &self,
+        trials: &[Point<Self::Config>],
+        pages: Option<&pages::Pages>,
+        tick: &(dyn Fn() + Sync),
+    ) -> Result<Vec<Self::Outcome>, String>;
     /// The table's measure columns, units in the names.
     fn columns(&self) -> Vec<String>;
     /// An outcome's rows of those columns, as text ("" where a measure does not apply).

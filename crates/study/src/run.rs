@@ -1,9 +1,89 @@
 //! A study run end to end: the grid (or one shard of it) through the experiment, then
 //! everything a run writes into one directory.
 
+use crate::pages::Pages;
 use crate::stats::TwoWayAnova;
 use crate::{analysis, table, Experiment, Point, Study};
 use std::path::Path;
+
+/// The directory of a run's replay pages, in its output directory.
+pub const REPLAYS: &str = "replays";
+
+/// Writes `dir/index.html`: one row per trial (its levels, trial-level values, error), linked to
+/// its page where `dir` has one.
+fn index<E: Experiment>(
+    study: &Study,
+    experiment: &E,
+    points: &[Point<E::Config>],
+    outcomes: &[E::Outcome],
+    dir: &Path,
+) -> Result<(), String> {
+    let mut names: Vec<String> = Vec::new();
+    for o in outcomes {
+        for (k, _) in experiment.values(o) {
+            if !names.contains(&k) {
+                names.push(k);
+            }
+        }
+    }
+    let mut header = vec!["trial".to_string(), "replicate".to_string()];
+    header.extend(study.factors.iter().cloned());
+    header.extend(names.iter().cloned());
+    header.push("failed".into());
+    let rows = points
+        .iter()
+        .zip(outcomes)
+        .map(|(p, o)| {
+            let values = experiment.values(o);
+            let mut cells = vec![p.index.to_string(), p.replicate.to_string()];
+            cells.extend(p.levels.iter().cloned());
+            cells.extend(names.iter().map(|n| {
+                values
+                    .iter()
+                    .find(|(k, _)| k == n)
+                    .map_or(String::new(), |(_, v)| format!("{v:.4}"))
+            }));
+            cells.push(if experiment.failed(o) { "yes" } else { "" }.into());
+            let file = Pages::file(p.index);
+            (cells, dir.join(&file).exists().then_some(file))
+        })
+        .collect();
+    crate::pages::index(
+        dir,
+        "A study's trials",
+        &format!(
+            "{} trials; each row opens its replay (the arm in 3D, its paths, forces and torques against time). Values as in study.csv.",
+            points.len()
+        ),
+        &[("Trials".into(), header, rows)],
+    )
+}
+
+/// Copies the replay pages of shard directories into `out/replays`; whether there were any.
+fn copy_pages(shards: &[std::path::PathBuf], out: &Path) -> Result<bool, String> {
+    let dest = out.join(REPLAYS);
+    let mut any = false;
+    for dir in shards {
+        let Ok(entries) = std::fs::read_dir(dir.join(REPLAYS)) else {
+            continue;
+        };
+        for e in entries.flatten() {
+            let name = e.file_name().to_string_lossy().to_string();
+            if name.starts_with("trial-") && name.ends_with(".html") {
+                if !any {
+                    std::fs::create_dir_all(&dest)
+                        .map_err(|e| format!("cannot create {}: {e}", dest.display()))?;
+                    replay::write_script(&dest)
+                        .map_err(|e| format!("{}/replay.js: {e}", dest.display()))?;
+                    any = true;
+                }
+                std::fs::copy(e.path(), dest.join(&name))
+                    .map_err(|x| format!("cannot copy {}: {x}", e.path().display()))?;
+            }
+        }
+    }
+    Ok(any)
+}
 
 /// What a run wrote and found.
 #[derive(Debug)]
@@ -28,16 +108,18 @@ pub struct StudyRun {
 
 /// Runs `study` of `experiment` — shard `i` of `n` when given (every n-th trial from the
 /// i-th) — and writes `study.csv` and `study.json` into `out`, and for a whole grid the
-/// figures; `tick` once per finished trial.
+/// figures; with `html` also every trial's replay page and their index in `out/replays`;
+/// `tick` once per finished trial.
 pub fn run<E: Experiment>(
     study: &Study,
     experiment: &E,
     shard: Option<(usize, usize)>,
     out: &Path,
+    html: bool,
     tick: &(dyn Fn() + Sync),
 ) -> Result<StudyRun, String> {
     let points = points(study, experiment, shard)?;
-    run_points(study, experiment, points, shard.is_none(), out, tick)
+    run_points(study, experiment, points, shard.is_none(), out, html, tick)
 }
 
 /// Points of a grid, and the whole grid's size.
@@ -65,11 +147,20 @@ pub fn run_points<E: Experiment>(
     (points, total): Points<E::Config>,
     whole: bool,
     out: &Path,
+    html: bool,
     tick: &(dyn Fn() + Sync),
 ) -> Result<StudyRun, String> {
     let start = std::time::Instant::now();
-    let outcomes = experiment.run(points.iter().map(|p| p.config.clone()).collect(), tick);
+    let pages = if html {
+        Some(Pages::new(&out.join(REPLAYS), &study.factors)?)
+    } else {
+        None
+    };
+    let outcomes = experiment.run(&points, pages.as_ref(), tick)?;
     let wall_s = start.elapsed().as_secs_f64();
+    if let Some(pages) = &pages {
+        index(study, experiment, &points, &outcomes, &pages.dir)?;
+    }
     write(
         study,
         experiment,
@@ -137,9 +228,10 @@ pub fn source(shard: &Path) -> Result<(String, Option<std::path::PathBuf>), Stri
 }
 
 /// Merges shard directories of `study` into exactly what one run of the whole grid writes
-/// (`study.csv`, `study.json` with the ANOVA, the figures): each shard's `study.json` gives
-/// its trials' outcomes back ([`Experiment::outcome`]). Refused unless the shards are of this
-/// study and cover its grid exactly once.
+/// (`study.csv`, `study.json` with the ANOVA, the figures, and where the shards have replay
+/// pages, those pages and their index): each shard's `study.json` gives its trials' outcomes
+/// back ([`Experiment::outcome`]). Refused unless the shards are of this study and cover its
+/// grid exactly once.
 pub fn merge<E: Experiment>(
     study: &Study,
     experiment: &E,
@@ -196,6 +288,9 @@ pub fn merge<E: Experiment>(
         ));
     }
     let outcomes: Vec<E::Outcome> = outcomes.into_iter().flatten().collect();
+    if copy_pages(shards, out)? {
+        index(study, experiment, &points, &outcomes, &out.join(REPLAYS))?;
+    }
     write(
         study,
         experiment,

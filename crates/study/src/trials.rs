@@ -1,7 +1,8 @@
 //! Studies of the general trials of `sim` on any arm: the base is a `[trial]` section (a
 //! [`sim::TrialConfig`], as `redundancy run --config` reads it), one row per trial.
 
-use crate::{set_path, Experiment};
+use crate::pages::Pages;
+use crate::{set_path, Experiment, Point};
 use rayon::prelude::*;
 use sim::{TrialConfig, TrialError, TrialSummary};
 use std::path::PathBuf;
@@ -122,26 +123,47 @@ impl Experiment for Trials {
             .map_or(true, |p| p.varies_between_trials())
     }
 
-    fn run(&self, configs: Vec<TrialConfig>, tick: &(dyn Fn() + Sync)) -> Vec<Outcome> {
-        configs
-            .into_par_iter()
-            .map(|c| {
-                let o = match sim::run_trial(&c, &mut |_| {}) {
-                    Ok(r) => Outcome {
-                        summary: Some(r.summary),
-                        error: None,
-                    },
-                    Err(TrialError::Diverged { reason, partial }) => Outcome {
-                        summary: Some(partial.summary),
-                        error: Some(format!("diverged: {reason}")),
-                    },
-                    Err(e) => Outcome {
-                        summary: None,
-                        error: Some(e.to_string()),
-                    },
+    fn run(
+        &self,
+        trials: &[Point<TrialConfig>],
+        pages: Option<&Pages>,
+        tick: &(dyn Fn() + Sync),
+    ) -> Result<Vec<Outcome>, String> {
+        trials
+            .par_iter()
+            .map(|p| {
+                let mut c = p.config.clone();
+                if pages.is_some() {
+                    c.record_every = crate::pages::record_every(c.control_dt, c.record_every);
+                }
+                let (o, samples) = match sim::run_trial(&c, &mut |_| {}) {
+                    Ok(r) => (
+                        Outcome {
+                            summary: Some(r.summary),
+                            error: None,
+                        },
+                        r.samples,
+                    ),
+                    Err(TrialError::Diverged { reason, partial }) => (
+                        Outcome {
+                            summary: Some(partial.summary),
+                            error: Some(format!("diverged: {reason}")),
+                        },
+                        partial.samples,
+                    ),
+                    Err(e) => (
+                        Outcome {
+                            summary: None,
+                            error: Some(e.to_string()),
+                        },
+                        Vec::new(),
+                    ),
                 };
+                if let (Some(pages), Some(s)) = (pages, &o.summary) {
+                    page(pages, p, s, &samples)?;
+                }
                 tick();
-                o
+                Ok(o)
             })
             .collect()
     }
@@ -204,4 +226,26 @@ impl Experiment for Trials {
     fn default_measures(&self) -> Vec<String> {
         vec!["task_rmse_mm".into(), "force_rmse_n".into()]
     }
+}
+
+/// Writes the page of trial `p` (summary `s`, its recorded `samples`).
+fn page(
+    pages: &Pages,
+    p: &Point<TrialConfig>,
+    s: &TrialSummary,
+    samples: &[sim::Sample],
+) -> Result<(), String> {
+    let model = p.config.robot.load()?;
+    let frame = model.frame_id(&s.frame).map_err(|e| e.to_string())?;
+    let frames: Vec<replay::Frame> = samples.iter().map(replay::Frame::from).collect();
+    let trace = replay::Trace {
+        name: format!("W = {}", s.weighting),
+        caption: replay::trial::caption(s),
+        samples: &frames,
+        model: &model,
+        frame,
+        circle: replay::trial::circle(&p.config)?,
+        expected_normal_force: None,
+    };
+    pages.write(p, &[trace]).map(|_| ())
 }

@@ -15,4 +15,8 @@ python3 -m venv "$venv"
 bash web/build.sh --check
 pages="$(mktemp -d)"
 cargo run --release -q -p replay --example pages "$pages"
-node web/test/replay.test.mjs "$pages/replay.html" "$pages/empty.html" "$pages/shots"
+# A study's and a reproduction's pages (both plants: the report's every kind of link).
+cargo run --release -q -- study examples/studies/panda-weighting.toml --html --out "$pages/study" >/dev/null
+cargo run --release -q -- reproduce --quick --replicates 1 --html --out "$pages/reproduce" >/dev/null
+node web/test/replay.test.mjs "$pages/replay.html" "$pages/empty.html" "$pages/shots" \
+  "$pages/study/replays/index.html" "$pages/reproduce/replays/index.html" "$pages/reproduce/report.md"

@@ -143,6 +143,7 @@ def run_study(
     shard: Optional[Tuple[int, int]] = None,
     executor: Any = None,
     shards: Optional[int] = None,
+    html: bool = False,
 ) -> StudyResult:
     """Runs a declared study (``redundancy study FILE``): ``study`` a dict, a TOML file or TOML
     text with a ``[trial]`` base (any arm) or a ``[condition]`` base (the paper's crank).
@@ -151,20 +152,22 @@ def run_study(
     i-th. ``executor`` spreads the grid over ``shards`` shards (default: 2 per worker) and merges
     them into exactly the table one process writes: ``"ray"`` (Ray tasks on the cluster
     ``ray.init`` connected to), any ``concurrent.futures.Executor``, or an object with
-    ``map(fn, iterable)``; see :mod:`redundancy.distributed`."""
+    ``map(fn, iterable)``; see :mod:`redundancy.distributed`. ``html`` also writes every
+    trial's replay page and their index, ``out/replays/index.html`` (``study --html``)."""
     out = os.fspath(out) if out is not None else tempfile.mkdtemp(prefix="redundancy-study-")
     if executor is not None:
         if shard is not None:
             raise ValueError("give shard or executor, not both")
         from .distributed import run_distributed
 
-        return run_distributed(_config(study), out, executor, shards)
-    return StudyResult(**_native.run_study(_config(study), out, shard))
+        return run_distributed(_config(study), out, executor, shards, html)
+    return StudyResult(**_native.run_study(_config(study), out, shard, html))
 
 
 def merge_study(shards: Sequence[Union[str, "os.PathLike[str]"]], out: Union[str, "os.PathLike[str]"]) -> int:
-    """Joins shard directories' ``study.csv`` into what one run writes (``redundancy study
-    merge``); returns the number of trials."""
+    """Joins shard directories into what one run writes (``redundancy study merge``: the
+    table, ``study.json`` with the ANOVA, the figures, and the shards' replay pages with their
+    index); returns the number of trials."""
     return _native.merge_study([os.fspath(s) for s in shards], os.fspath(out))
 
 
@@ -177,8 +180,10 @@ def reproduce(
     quick: bool = False,
     sensitivity: bool = False,
     jobs: Optional[int] = None,
+    html: bool = False,
 ) -> Dict[str, Any]:
     """The paper's reproduction (``redundancy reproduce``) into ``out``: report.md, the tables
-    and figures. Returns trials, wall_s, failed and the verdicts (plant, finding, verdict,
-    knife-edge)."""
-    return _native.reproduce(os.fspath(out), plant, replicates, seed, quick, sensitivity, jobs)
+    and figures; ``html`` also every trial's replay page and the comparisons the report then
+    links (``--html``). Returns trials, wall_s, failed and the verdicts (plant, finding,
+    verdict, knife-edge)."""
+    return _native.reproduce(os.fspath(out), plant, replicates, seed, quick, sensitivity, jobs, html)

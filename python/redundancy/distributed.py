@@ -1,6 +1,6 @@
 """Studies over many processes or machines: the grid is cut into deterministic shards (every
 n-th trial from the i-th, as ``redundancy study --shard i/n``), each shard runs as one task,
-returns its ``study.csv`` as text, and the driver merges them into exactly the table one
+returns its ``study.csv`` as text (and with ``html=True`` its replay pages), and the driver merges them into exactly the table one
 process writes (``merge_study``: the table, ``study.json`` with the ANOVA, the figures). A shard's trials are the same wherever they run (the seed is
 in the configuration), so the merge is byte-identical to a single run.
 
@@ -19,23 +19,31 @@ from __future__ import annotations
 import os
 import tempfile
 import time
-from typing import Any, List, Optional, Tuple
+from typing import Any, Dict, List, Optional, Tuple
 
 from . import StudyResult, _native
 
 
-def _shard(study: Any, i: int, n: int) -> Tuple[int, str, str]:
-    """Runs shard i of n in a scratch directory; returns (i, study.csv text, study.json text)."""
+def _shard(study: Any, i: int, n: int, html: bool = False) -> Tuple[int, str, str, Dict[str, str]]:
+    """Runs shard i of n in a scratch directory; returns (i, study.csv text, study.json text,
+    its replay pages by file name: none unless ``html``)."""
     with tempfile.TemporaryDirectory(prefix=f"redundancy-shard-{i}-") as d:
-        _native.run_study(study, d, (i, n))
+        _native.run_study(study, d, (i, n), html)
         texts = []
         for name in ("study.csv", "study.json"):
             with open(os.path.join(d, name), encoding="utf-8", newline="") as f:
                 texts.append(f.read())
-        return i, texts[0], texts[1]
+        pages: Dict[str, str] = {}
+        replays = os.path.join(d, "replays")
+        if html:
+            for name in sorted(os.listdir(replays)):
+                if name.startswith("trial-"):
+                    with open(os.path.join(replays, name), encoding="utf-8") as f:
+                        pages[name] = f.read()
+        return i, texts[0], texts[1], pages
 
 
-def _ray_map(fn, items: List[Tuple[Any, int, int]]):
+def _ray_map(fn, items: List[Tuple[Any, int, int, bool]]):
     import ray
 
     if not ray.is_initialized():
@@ -54,7 +62,7 @@ def _workers(executor: Any) -> int:
     return max(1, int(getattr(executor, "_max_workers", os.cpu_count() or 1)))
 
 
-def run_distributed(study: Any, out: str, executor: Any, shards: Optional[int]) -> StudyResult:
+def run_distributed(study: Any, out: str, executor: Any, shards: Optional[int], html: bool = False) -> StudyResult:
     """``run_study(..., executor=...)``: see the module's doc."""
     if isinstance(study, str) and study.endswith(".toml") and "\n" not in study:
         # Workers may not share the driver's disk or working directory: send the text, with the
@@ -66,7 +74,7 @@ def run_distributed(study: Any, out: str, executor: Any, shards: Optional[int]) 
     n = shards if shards is not None else 2 * _workers(executor)
     if n < 1:
         raise ValueError(f"shards: {n} must be at least 1")
-    items = [(study_arg, i, n) for i in range(n)]
+    items = [(study_arg, i, n, html) for i in range(n)]
     if executor == "ray":
         results = _ray_map(_shard, items)
     else:
@@ -74,10 +82,12 @@ def run_distributed(study: Any, out: str, executor: Any, shards: Optional[int]) 
     os.makedirs(out, exist_ok=True)
     with tempfile.TemporaryDirectory(prefix="redundancy-merge-") as scratch:
         dirs = []
-        for i, csv_text, json_text in sorted(results, key=lambda r: r[0]):
+        for i, csv_text, json_text, pages in sorted(results, key=lambda r: r[0]):
             d = os.path.join(scratch, f"shard-{i}")
-            os.makedirs(d)
-            for name, text in (("study.csv", csv_text), ("study.json", json_text)):
+            os.makedirs(os.path.join(d, "replays"))
+            files = {"study.csv": csv_text, "study.json": json_text}
+            files.update({os.path.join("replays", k): v for k, v in pages.items()})
+            for name, text in files.items():
                 with open(os.path.join(d, name), "w", encoding="utf-8", newline="") as f:
                     f.write(text)
             dirs.append(d)

@@ -91,10 +91,11 @@ fn study_run<'py, E: study::Experiment>(
     experiment: &E,
     shard: Option<(usize, usize)>,
     out: &Path,
+    html: bool,
 ) -> PyResult<Bound<'py, PyAny>> {
     let s = study::Study::from_toml(text, experiment).map_err(config_error)?;
     let r = interruptible(py, || {
-        study::run::run(&s, experiment, shard, out, false, &|| {})
+        study::run::run(&s, experiment, shard, out, html, &|| {})
     })?
     .map_err(config_error)?;
     let d = PyDict::new(py);
@@ -109,15 +110,17 @@ fn study_run<'py, E: study::Experiment>(
     Ok(d.into_any())
 }
 
-/// `run_study(study, out, shard)`: a study (dict, TOML file or text, as `redundancy study`)
-/// into `out`; shard (i, n) runs every n-th trial from the i-th.
+/// `run_study(study, out, shard, html)`: a study (dict, TOML file or text, as `redundancy
+/// study`) into `out`; shard (i, n) runs every n-th trial from the i-th; html also writes every
+/// trial's replay page and their index in `out/replays` (`study --html`).
 #[pyfunction]
-#[pyo3(signature = (study, out, shard = None))]
+#[pyo3(signature = (study, out, shard = None, html = false))]
 pub fn run_study<'py>(
     py: Python<'py>,
     study: &Bound<'py, PyAny>,
     out: PathBuf,
     shard: Option<(usize, usize)>,
+    html: bool,
 ) -> PyResult<Bound<'py, PyAny>> {
     let (text, dir) = config_text(study, |t| Ok::<_, String>(t.to_string()))?;
     let dir = dir.map(|d| {
@@ -129,10 +132,17 @@ pub fn run_study<'py>(
         d.canonicalize().unwrap_or(d)
     });
     if is_crank(&text)? {
-        study_run(py, &text, &hermus2021::study::Crank::default(), shard, &out)
+        study_run(
+            py,
+            &text,
+            &hermus2021::study::Crank::default(),
+            shard,
+            &out,
+            html,
+        )
     } else {
         let dir = dir.unwrap_or_else(|| PathBuf::from("."));
-        study_run(py, &text, &study::trials::Trials { dir }, shard, &out)
+        study_run(py, &text, &study::trials::Trials { dir }, shard, &out, html)
     }
 }
 
@@ -170,10 +180,11 @@ pub fn merge_study(shards: Vec<PathBuf>, out: PathBuf) -> PyResult<usize> {
     }
 }
 
-/// `reproduce(...)`: the paper's reproduction into `out` (as `redundancy reproduce`). Returns
-/// a dict: trials, wall_s, failed, verdicts [(plant, finding, verdict, knife_edge)].
+/// `reproduce(...)`: the paper's reproduction into `out` (as `redundancy reproduce`; html: its
+/// `--html`). Returns a dict: trials, wall_s, failed, verdicts [(plant, finding, verdict,
+/// knife_edge)].
 #[pyfunction]
-#[pyo3(signature = (out = PathBuf::from("out"), plant = "both", replicates = 2, seed = 1, quick = false, sensitivity = false, jobs = None))]
+#[pyo3(signature = (out = PathBuf::from("out"), plant = "both", replicates = 2, seed = 1, quick = false, sensitivity = false, jobs = None, html = false))]
 #[allow(clippy::too_many_arguments)]
 pub fn reproduce<'py>(
     py: Python<'py>,
@@ -184,11 +195,12 @@ pub fn reproduce<'py>(
     quick: bool,
     sensitivity: bool,
     jobs: Option<usize>,
+    html: bool,
 ) -> PyResult<Bound<'py, PyAny>> {
     let command = format!(
-        "redundancy.reproduce(out={out:?}, plant={plant:?}, replicates={replicates}, seed={seed}, quick={quick}, sensitivity={sensitivity})"
+        "redundancy.reproduce(out={out:?}, plant={plant:?}, replicates={replicates}, seed={seed}, quick={quick}, sensitivity={sensitivity}, html={html})"
     );
-    let opts = hermus2021::reproduce::Options::new(
+    let mut opts = hermus2021::reproduce::Options::new(
         plant,
         replicates,
         seed,
@@ -198,6 +210,7 @@ pub fn reproduce<'py>(
         command,
     )
     .map_err(config_error)?;
+    opts.html = html;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(match jobs {
             Some(0) => return Err(PyValueError::new_err("jobs: must be at least 1")),

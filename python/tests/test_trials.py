@@ -168,3 +168,27 @@ def test_reproduce_seed_and_jobs_change_what_they_name(tmp_path):
     assert read("a") != read("b"), "another seed, another robot"
     assert read("a") == read("c"), "one thread gives the same numbers"
     assert a["trials"] == b["trials"] == c["trials"] == 60
+
+
+def test_html_writes_the_pages_the_cli_writes_and_only_then(cli, tmp_path):
+    cli("study", STUDY, "--html", "--out", tmp_path / "cli")
+    r.run_study(STUDY, out=tmp_path / "py", html=True)
+    r.run_study(STUDY, out=tmp_path / "plain")
+    assert not (tmp_path / "plain" / "replays").exists()
+    names = sorted(p.name for p in (tmp_path / "cli" / "replays").iterdir())
+    assert names == sorted(p.name for p in (tmp_path / "py" / "replays").iterdir())
+    assert len([n for n in names if n.startswith("trial-")]) == 12
+    for n in names:
+        assert (tmp_path / "py" / "replays" / n).read_bytes() == (tmp_path / "cli" / "replays" / n).read_bytes(), n
+    assert (tmp_path / "py" / "study.csv").read_bytes() == (tmp_path / "plain" / "study.csv").read_bytes()
+    # Shards on other processes send their pages back with their tables.
+    spawn = multiprocessing.get_context("spawn")
+    with concurrent.futures.ProcessPoolExecutor(2, mp_context=spawn) as ex:
+        r.run_study(STUDY, out=tmp_path / "pool", executor=ex, shards=3, html=True)
+    for n in names:
+        assert (tmp_path / "pool" / "replays" / n).read_bytes() == (tmp_path / "cli" / "replays" / n).read_bytes(), n
+    o = r.reproduce(tmp_path / "rep", plant="ideal", quick=True, html=True)
+    assert o["failed"] == []
+    index = (tmp_path / "rep" / "replays" / "index.html").read_text()
+    assert index.count('href="trial-') == 60
+    assert "](replays/compare-ideal-1d-standard-constrained.html)" in (tmp_path / "rep" / "report.md").read_text()

@@ -94,22 +94,29 @@ for (const [file, words] of [[empty, 'empty'], [truncated, 'truncated']]) {
   if (o.errors.length) fail(`${file}: console errors: ${o.errors.join(' | ')}`);
   console.log(`${path.basename(file)}: "${msg}"`);
 }
-// The pages of a study or a reproduction, from their index or from the report.
+// The pages of a study or a reproduction, from their index or from the report: two at a time
+// (the machine's two cores).
 async function linked(file, hrefs) {
   const dir = path.dirname(file);
   if (!hrefs.length) fail(`${file}: links no replay`);
   let slowest = 0;
-  for (const href of hrefs) {
+  const queue = hrefs.filter((href) => {
     const target = path.join(dir, href);
     if (!fs.existsSync(target)) fail(`${file}: links ${href}, which does not exist`);
-    if (href.endsWith('index.html')) continue;
-    const o = await open(target);
-    const state = await o.p.evaluate(() => document.body.dataset.state);
-    if (state !== 'ready') fail(`${target}: not ready (${state}): ${await o.p.evaluate(() => document.getElementById('message')?.textContent)}`);
-    if (o.errors.length) fail(`${target}: console errors: ${o.errors.join(' | ')}`);
-    slowest = Math.max(slowest, o.ms);
-    await o.p.context().close();
+    return !href.endsWith('index.html');
+  });
+  async function worker() {
+    while (queue.length) {
+      const target = path.join(dir, queue.shift());
+      const o = await open(target);
+      const state = await o.p.evaluate(() => document.body.dataset.state);
+      if (state !== 'ready') fail(`${target}: not ready (${state}): ${await o.p.evaluate(() => document.getElementById('message')?.textContent)}`);
+      if (o.errors.length) fail(`${target}: console errors: ${o.errors.join(' | ')}`);
+      slowest = Math.max(slowest, o.ms);
+      await o.p.context().close();
+    }
   }
+  await Promise.all([worker(), worker()]);
   console.log(`${file}: ${hrefs.length} linked replays open, the slowest in ${slowest} ms`);
 }
 for (const file of more) {

@@ -187,3 +187,73 @@ fn a_closed_stdout_ends_quietly() {
         );
     }
 }
+
+#[test]
+fn html_writes_the_replays_the_report_links_and_changes_no_result() {
+    let base =
+        std::env::temp_dir().join(format!("redundancy-reproduce-html-{}", std::process::id()));
+    let dirs = [base.join("plain"), base.join("html")];
+    for (d, html) in dirs.iter().zip([false, true]) {
+        let mut a = vec![
+            "reproduce",
+            "--quick",
+            "--plant",
+            "ideal",
+            "--out",
+            d.to_str().unwrap(),
+        ];
+        if html {
+            a.push("--html");
+        }
+        let (ok, _, err) = run(&a);
+        assert!(ok, "{err}");
+    }
+    // The figures draw series the pages record more finely: they are the same.
+    for f in [
+        "conditions.csv",
+        "findings.csv",
+        "stats.json",
+        "frequencies.csv",
+        "fig3_standard_unconstrained_ideal.png",
+        "fig4_standard_constrained_ideal.png",
+        "fig5_fast_ideal.png",
+    ] {
+        assert_eq!(
+            std::fs::read(dirs[0].join(f)).unwrap(),
+            std::fs::read(dirs[1].join(f)).unwrap(),
+            "{f}"
+        );
+    }
+    assert!(!dirs[0].join("replays").exists());
+    let plain = std::fs::read_to_string(dirs[0].join("report.md")).unwrap();
+    assert!(!plain.contains("](replays/") && plain.contains("replays: not written"));
+    let report = std::fs::read_to_string(dirs[1].join("report.md")).unwrap();
+    let linked: std::collections::BTreeSet<&str> = report
+        .split("](replays/")
+        .skip(1)
+        .map(|x| &x[..x.find(')').unwrap()])
+        .collect();
+    // Findings 1–6 link their cells' comparisons (finding 7 needs both plants).
+    assert!(linked.len() >= 12, "{linked:?}");
+    for f in &linked {
+        assert!(dirs[1].join("replays").join(f).exists(), "{f}");
+    }
+    assert!(report.contains(
+        "[ideal, 1D standard constrained](replays/compare-ideal-1d-standard-constrained.html)"
+    ));
+    let page =
+        std::fs::read_to_string(dirs[1].join("replays/compare-ideal-1d-standard-constrained.html"))
+            .unwrap();
+    for w in [
+        "W = 0 (ideal plant)",
+        "W = I (ideal plant)",
+        "W = M (ideal plant)",
+    ] {
+        assert!(page.contains(w), "{w}");
+    }
+    // Every trial has its page, linked from the index.
+    let index = std::fs::read_to_string(dirs[1].join("replays/index.html")).unwrap();
+    let trials = index.matches("href=\"trial-").count();
+    assert_eq!(trials, 60);
+    let _ = std::fs::remove_dir_all(&base);
+}

@@ -286,3 +286,70 @@ fn the_reproduction_is_one_study_file() {
         .unwrap()
     );
 }
+
+/// The links of an index page.
+fn links(index: &std::path::Path) -> Vec<String> {
+    let text = std::fs::read_to_string(index).unwrap();
+    text.split("href=\"")
+        .skip(1)
+        .map(|x| x[..x.find('"').unwrap()].to_string())
+        .collect()
+}
+
+#[test]
+fn html_writes_every_trials_page_and_their_index_and_changes_nothing_else() {
+    let plain = tmp("html-plain");
+    study(PANDA_STUDY, &plain, &[]);
+    let one = tmp("html-one");
+    let out = study(PANDA_STUDY, &one, &["--html"]);
+    assert!(out.contains("replays/index.html"), "{out}");
+    for name in ["study.csv", "study.json", "study_plant_kind.png"] {
+        assert_eq!(
+            std::fs::read(one.join(name)).unwrap(),
+            std::fs::read(plain.join(name)).unwrap(),
+            "{name}"
+        );
+    }
+    assert!(!plain.join("replays").exists());
+    let dir = one.join("replays");
+    let hrefs = links(&dir.join("index.html"));
+    let want: Vec<String> = (0..12).map(|i| format!("trial-{i:05}.html")).collect();
+    assert_eq!(hrefs, want, "one link per trial, in the table's order");
+    let page = std::fs::read_to_string(dir.join(&want[0])).unwrap();
+    assert!(
+        page.contains("<script src=\"replay.js\""),
+        "the shared script"
+    );
+    assert!(
+        page.len() < 300_000,
+        "no copy of the libraries: {} bytes",
+        page.len()
+    );
+    assert!(std::fs::read(dir.join("replay.js")).unwrap().len() > 100_000);
+    assert!(
+        page.contains("Trial 0 (replicate 0): controller.projector.weighting = 0, environment.kind = free, plant.kind = ideal"),
+        "titled by its levels"
+    );
+    assert!(page.contains("\"shapes\":[{"), "the URDF's cylinders");
+    // Shards with pages merge into the same pages and index.
+    let names: Vec<String> = (0..2)
+        .map(|i| {
+            let d = tmp(&format!("html-shard{i}"));
+            study(PANDA_STUDY, &d, &["--shard", &format!("{i}/2"), "--html"]);
+            d.to_str().unwrap().to_string()
+        })
+        .collect();
+    let merged = tmp("html-merged");
+    merge(&names, &merged);
+    for f in want
+        .iter()
+        .map(String::as_str)
+        .chain(["index.html", "replay.js"])
+    {
+        assert_eq!(
+            std::fs::read(merged.join("replays").join(f)).unwrap(),
+            std::fs::read(dir.join(f)).unwrap(),
+            "{f}"
+        );
+    }
+}

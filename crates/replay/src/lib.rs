@@ -1,10 +1,12 @@
 //! # replay — a trial as one self-contained HTML page
 //!
-//! [`page`] writes the arm in 3D (capsules between joint origins), the target and actual tool
+//! [`page`] writes the arm in 3D (the URDF's boxes, cylinders, spheres and capsules, each posed
+//! by its body; capsules between joint origins for a body with none), the target and actual tool
 //! paths, the environment's force as an arrow, each joint's task and joint-impedance torque as
 //! bars, and synchronized plots (task error, force, τ/τ̄ with the limits and the saturation,
 //! the projector's damping flag) under one time slider with play, pause and speed, for one or
-//! more trials side by side. The page's script (three.js and uPlot, MIT, bundled from npm by
+//! more trials side by side ([`html`] puts already [`encode`]d trials on a page, its script
+//! inline or shared by the pages of one directory, [`Script`]). The page's script (three.js and uPlot, MIT, bundled from npm by
 //! `web/build.sh`, see `assets/LICENSES.md`) and its data are inline: it opens from disk with
 //! no network. To keep a page small the 3D frames are taken at [`FRAME_RATE`] and the plots at
 //! [`PLOT_RATE`] (the nearest recorded sample), positions to 0.1 mm, torques to 1e-3 of the

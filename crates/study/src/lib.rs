@@ -3,7 +3,8 @@
 //! A study file names a base configuration, fixed changes and factors by config path
 //! ([`Study`]); the grid runs in parallel (or one deterministic shard of it, for a cluster),
 //! and writes a tidy table with units in its column names ([`table`]), its two-way ANOVA and
-//! one plot per factor and measure ([`analysis`]). What a trial is comes from an
+//! one plot per factor and measure ([`analysis`]), and on request every trial's replay page
+//! with an index ([`pages`]). What a trial is comes from an
 //! [`Experiment`]: [`trials::Trials`] runs the general trials of `sim` on any arm; an
 //! application (the paper's crank experiment) implements its own. Also here: the statistics
 //! ([`stats`]) and the figure toolkit ([`figures`]) they use.

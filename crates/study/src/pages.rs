@@ -148,3 +148,25 @@ tr:hover td {{ background: #fff8e1; }}
     let path = dir.join("index.html");
     std::fs::write(&path, page).map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::record_every;
+
+    #[test]
+    fn a_page_records_at_least_at_the_plot_rate_and_keeps_the_recording_it_had() {
+        // 200 Hz control: 50 Hz is every 4th step; with every 10th recorded, every 2nd (100 Hz).
+        assert_eq!(record_every(0.005, 0), 4);
+        assert_eq!(record_every(0.005, 10), 2);
+        assert_eq!(record_every(0.001, 0), 20);
+        assert_eq!(record_every(0.001, 7), 7);
+        assert_eq!(record_every(0.001, 30), 15);
+        // Slower than the plot rate: every step.
+        assert_eq!(record_every(0.1, 0), 1);
+        for (dt, every) in [(0.005, 10), (0.001, 30), (0.002, 9)] {
+            let r = record_every(dt, every);
+            assert_eq!(every % r, 0);
+            assert!(1.0 / (dt * r as f64) >= replay::PLOT_RATE);
+        }
+    }
+}

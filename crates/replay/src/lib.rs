@@ -316,7 +316,7 @@ body {{ font: 14px system-ui, sans-serif; margin: 12px; color: #222; }}
 .scene {{ width: 100%; height: 380px; }}
 .scene canvas {{ width: 100%; height: 100%; display: block; }}
 .bar {{ display: flex; align-items: center; gap: 6px; font-size: 12px; }}
-.bar span {{ width: 90px; overflow: hidden; }}
+.bar span {{ width: 130px; overflow: hidden; text-overflow: ellipsis; white-space: nowrap; }}
 .track {{ position: relative; flex: 1; height: 12px; background: #eee; }}
 .track div {{ position: absolute; height: 6px; }}
 .task {{ top: 0; background: #1e88e5; }} .null {{ top: 6px; background: #fb8c00; }}

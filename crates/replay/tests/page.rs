@@ -82,3 +82,86 @@ fn a_trial_without_samples_makes_a_page_that_says_so() {
     let d = data(&replay::page("empty", &[trace]));
     assert_eq!(d["traces"][0]["t"].as_array().unwrap().len(), 0);
 }
+
+#[test]
+fn a_urdf_arm_is_drawn_by_its_shapes_posed_by_each_body() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/ur5/ur5.urdf");
+    let mut cfg = sim::TrialConfig::new(path, 0.5);
+    cfg.record_every = 5;
+    let model = cfg.robot.load().unwrap();
+    let r = sim::run_trial(&cfg, &mut |_| {}).unwrap();
+    let frames: Vec<replay::Frame> = r.samples.iter().map(replay::Frame::from).collect();
+    let frame = model.frame_id(&r.summary.frame).unwrap();
+    let trace = replay::Trace {
+        name: "ur5".into(),
+        caption: String::new(),
+        samples: &frames,
+        model: &model,
+        frame,
+        circle: None,
+        expected_normal_force: None,
+    };
+    let d = data(&replay::page("ur5", &[trace]));
+    let tr = &d["traces"][0];
+    let shapes = tr["shapes"].as_array().unwrap();
+    assert_eq!(shapes.len(), model.geometry.len(), "every primitive");
+    let kinds: std::collections::BTreeSet<&str> =
+        shapes.iter().map(|s| s["kind"].as_str().unwrap()).collect();
+    assert_eq!(
+        kinds,
+        ["box", "cylinder", "sphere"].into_iter().collect(),
+        "the UR5 example's base box, shoulder sphere and link cylinders"
+    );
+    // Every body has a shape: no capsule; each frame carries each body's rotation.
+    assert_eq!(tr["segments"].as_array().unwrap().len(), 0);
+    let n = tr["t"].as_array().unwrap().len();
+    assert_eq!(tr["rotations"].as_array().unwrap().len(), n * 6 * 4);
+    // The rotation drawn is the body's (unit quaternion, within the rounding).
+    let mut work = rbd::Data::new(&model);
+    let q = nalgebra::DVector::from_column_slice(&frames[0].q);
+    rbd::forward_kinematics(&model, &mut work, &q);
+    let want = nalgebra::UnitQuaternion::from_matrix(&work.body_poses[5].rotation);
+    let got: Vec<f64> = (0..4)
+        .map(|k| tr["rotations"][20 + k].as_f64().unwrap())
+        .collect();
+    let dot = got[0] * want.i + got[1] * want.j + got[2] * want.k + got[3] * want.w;
+    assert!(dot.abs() > 1.0 - 1e-6, "{got:?} vs {want:?}");
+    // The built-in iiwa7 has no shapes: capsules for all seven bodies and the tool.
+    let (r, model, frame) = trial(0.5);
+    let frames: Vec<replay::Frame> = r.samples.iter().map(replay::Frame::from).collect();
+    let trace = replay::Trace {
+        name: "iiwa7".into(),
+        caption: String::new(),
+        samples: &frames,
+        model: &model,
+        frame,
+        circle: None,
+        expected_normal_force: None,
+    };
+    let d = data(&replay::page("iiwa7", &[trace]));
+    assert_eq!(d["traces"][0]["segments"].as_array().unwrap().len(), 8);
+    assert_eq!(d["traces"][0]["rotations"].as_array().unwrap().len(), 0);
+}
+
+#[test]
+fn pages_of_one_directory_share_the_script() {
+    let (r, model, frame) = trial(0.5);
+    let frames: Vec<replay::Frame> = r.samples.iter().map(replay::Frame::from).collect();
+    let trace = replay::Trace {
+        name: "a".into(),
+        caption: String::new(),
+        samples: &frames,
+        model: &model,
+        frame,
+        circle: None,
+        expected_normal_force: None,
+    };
+    let e = replay::encode(&trace);
+    let inline = replay::html("t", std::slice::from_ref(&e), replay::Script::Inline);
+    let shared = replay::html("t", &[e.clone(), e], replay::Script::File("replay.js"));
+    assert!(shared.contains("<script src=\"replay.js\""));
+    assert!(inline.len() > 500_000 && shared.len() < inline.len() - 500_000);
+    assert_eq!(data(&shared)["traces"].as_array().unwrap().len(), 2);
+    assert_eq!(data(&inline)["traces"][0], data(&shared)["traces"][1]);
+    assert_eq!(data(&inline), data(&replay::page("t", &[trace])));
+}

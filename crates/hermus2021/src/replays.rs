@@ -88,30 +88,25 @@ pub fn compare_file(
     constrained: bool,
 ) -> String {
     format!(
-        "compare-{}-{}-{}-{}.html",
+        "compare-{}-{}.html",
         plant.name(),
+        cell_file(n, c, constrained)
+    )
+}
+
+/// A cell in a file name: `1d-standard-constrained`.
+fn cell_file(n: Nullspace, c: ControllerKind, constrained: bool) -> String {
+    format!(
+        "{}-{}-{}",
         n.name().to_lowercase(),
         c.name(),
-        if constrained {
-            "constrained"
-        } else {
-            "unconstrained"
-        }
+        constraint(constrained)
     )
 }
 
 /// The page of W = I on the ideal and the hardware-like plant in one cell.
 pub fn practice_file(n: Nullspace, c: ControllerKind, constrained: bool) -> String {
-    format!(
-        "practice-{}-{}-{}.html",
-        n.name().to_lowercase(),
-        c.name(),
-        if constrained {
-            "constrained"
-        } else {
-            "unconstrained"
-        }
-    )
+    format!("practice-{}.html", cell_file(n, c, constrained))
 }
 
 /// The weightings a comparison page shows: superposition, the paper's projection, the

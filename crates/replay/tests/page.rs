@@ -83,6 +83,24 @@ fn a_trial_without_samples_makes_a_page_that_says_so() {
     assert_eq!(d["traces"][0]["t"].as_array().unwrap().len(), 0);
 }
 
+/// A trace with no caption, constraint or expected force.
+fn plain<'a>(
+    name: &str,
+    samples: &'a [replay::Frame],
+    model: &'a rbd::Model,
+    frame: usize,
+) -> replay::Trace<'a> {
+    replay::Trace {
+        name: name.into(),
+        caption: String::new(),
+        samples,
+        model,
+        frame,
+        circle: None,
+        expected_normal_force: None,
+    }
+}
+
 #[test]
 fn a_urdf_arm_is_drawn_by_its_shapes_posed_by_each_body() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/ur5/ur5.urdf");
@@ -92,16 +110,10 @@ fn a_urdf_arm_is_drawn_by_its_shapes_posed_by_each_body() {
     let r = sim::run_trial(&cfg, &mut |_| {}).unwrap();
     let frames: Vec<replay::Frame> = r.samples.iter().map(replay::Frame::from).collect();
     let frame = model.frame_id(&r.summary.frame).unwrap();
-    let trace = replay::Trace {
-        name: "ur5".into(),
-        caption: String::new(),
-        samples: &frames,
-        model: &model,
-        frame,
-        circle: None,
-        expected_normal_force: None,
-    };
-    let d = data(&replay::page("ur5", &[trace]));
+    let d = data(&replay::page(
+        "ur5",
+        &[plain("ur5", &frames, &model, frame)],
+    ));
     let tr = &d["traces"][0];
     let shapes = tr["shapes"].as_array().unwrap();
     assert_eq!(shapes.len(), model.geometry.len(), "every primitive");
@@ -129,16 +141,10 @@ fn a_urdf_arm_is_drawn_by_its_shapes_posed_by_each_body() {
     // The built-in iiwa7 has no shapes: capsules for all seven bodies and the tool.
     let (r, model, frame) = trial(0.5);
     let frames: Vec<replay::Frame> = r.samples.iter().map(replay::Frame::from).collect();
-    let trace = replay::Trace {
-        name: "iiwa7".into(),
-        caption: String::new(),
-        samples: &frames,
-        model: &model,
-        frame,
-        circle: None,
-        expected_normal_force: None,
-    };
-    let d = data(&replay::page("iiwa7", &[trace]));
+    let d = data(&replay::page(
+        "iiwa7",
+        &[plain("iiwa7", &frames, &model, frame)],
+    ));
     assert_eq!(d["traces"][0]["segments"].as_array().unwrap().len(), 8);
     assert_eq!(d["traces"][0]["rotations"].as_array().unwrap().len(), 0);
 }
@@ -147,15 +153,7 @@ fn a_urdf_arm_is_drawn_by_its_shapes_posed_by_each_body() {
 fn pages_of_one_directory_share_the_script() {
     let (r, model, frame) = trial(0.5);
     let frames: Vec<replay::Frame> = r.samples.iter().map(replay::Frame::from).collect();
-    let trace = replay::Trace {
-        name: "a".into(),
-        caption: String::new(),
-        samples: &frames,
-        model: &model,
-        frame,
-        circle: None,
-        expected_normal_force: None,
-    };
+    let trace = plain("a", &frames, &model, frame);
     let e = replay::encode(&trace);
     let inline = replay::html("t", std::slice::from_ref(&e), replay::Script::Inline);
     let shared = replay::html("t", &[e.clone(), e], replay::Script::File("replay.js"));

@@ -301,7 +301,11 @@ fn html_writes_every_trials_page_and_their_index_and_changes_nothing_else() {
     let plain = tmp("html-plain");
     study(PANDA_STUDY, &plain, &[]);
     let one = tmp("html-one");
+    // A page of an earlier run in the same place is not kept (nor linked).
+    std::fs::create_dir_all(one.join("replays")).unwrap();
+    std::fs::write(one.join("replays/trial-00099.html"), "stale").unwrap();
     let out = study(PANDA_STUDY, &one, &["--html"]);
+    assert!(!one.join("replays/trial-00099.html").exists());
     assert!(out.contains("replays/index.html"), "{out}");
     for name in ["study.csv", "study.json", "study_plant_kind.png"] {
         assert_eq!(

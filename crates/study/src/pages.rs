@@ -29,10 +29,19 @@ pub fn record_every(control_dt: f64, every: usize) -> usize {
 }
 
 impl Pages {
-    /// Pages in `dir` (created, with the script) for a study of `factors`.
+    /// Pages in `dir` (created, with the script; the pages of an earlier run there removed, so
+    /// that no index links one) for a study of `factors`.
     pub fn new(dir: &Path, factors: &[String]) -> Result<Self, String> {
         std::fs::create_dir_all(dir)
             .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        let entries =
+            std::fs::read_dir(dir).map_err(|e| format!("cannot read {}: {e}", dir.display()))?;
+        for e in entries.flatten() {
+            if e.path().extension().is_some_and(|x| x == "html") {
+                std::fs::remove_file(e.path())
+                    .map_err(|x| format!("cannot remove {}: {x}", e.path().display()))?;
+            }
+        }
         replay::write_script(dir).map_err(|e| format!("{}/replay.js: {e}", dir.display()))?;
         Ok(Self {
             dir: dir.to_path_buf(),

@@ -62,6 +62,14 @@ fn index<E: Experiment>(
 /// Copies the replay pages of shard directories into `out/replays`; whether there were any.
 fn copy_pages(shards: &[std::path::PathBuf], out: &Path) -> Result<bool, String> {
     let dest = out.join(REPLAYS);
+    let same = |a: &Path, b: &Path| matches!((a.canonicalize(), b.canonicalize()), (Ok(x), Ok(y)) if x == y);
+    if let Some(s) = shards.iter().find(|s| same(&s.join(REPLAYS), &dest)) {
+        return Err(format!(
+            "the merge's output {} is the shard {}: merge into another directory",
+            out.display(),
+            s.display()
+        ));
+    }
     let mut any = false;
     for dir in shards {
         let Ok(entries) = std::fs::read_dir(dir.join(REPLAYS)) else {
@@ -71,10 +79,7 @@ fn copy_pages(shards: &[std::path::PathBuf], out: &Path) -> Result<bool, String>
             let name = e.file_name().to_string_lossy().to_string();
             if name.starts_with("trial-") && name.ends_with(".html") {
                 if !any {
-                    std::fs::create_dir_all(&dest)
-                        .map_err(|e| format!("cannot create {}: {e}", dest.display()))?;
-                    replay::write_script(&dest)
-                        .map_err(|e| format!("{}/replay.js: {e}", dest.display()))?;
+                    Pages::new(&dest, &[])?;
                     any = true;
                 }
                 std::fs::copy(e.path(), dest.join(&name))

@@ -151,9 +151,10 @@ fn trace(tr: &Trace) -> Value {
     let frames = decimate(tr.samples, FRAME_RATE);
     let shapes = shapes(m);
     // A point with a shape is drawn by its shapes; the others by capsules from their parents.
-    let shaped: Vec<bool> = (0..n + 2)
-        .map(|p| shapes.iter().any(|s| s["point"] == p))
-        .collect();
+    let mut shaped = vec![false; n + 2];
+    for g in m.geometry.iter().filter(|g| g.is_primitive()) {
+        shaped[g.body.map_or(0, |b| b + 1)] = true;
+    }
     // Points: the base, every body's origin, the task frame; a capsule from each body's parent.
     let points = n + 2;
     let tool_body = m.frames[tr.frame].body.map_or(0, |b| b + 1);

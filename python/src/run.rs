@@ -62,10 +62,10 @@ pub fn run_trial<'py>(py: Python<'py>, config: &Bound<'py, PyAny>) -> PyResult<T
     let outcome = interruptible(py, || sim::run_trial(&cfg, &mut |_| {}))?;
     let (result, err) = match outcome {
         Ok(r) => (r, None),
-        Err(sim::TrialError::Diverged { reason, partial }) => {
-            (*partial, Some(format!("diverged: {reason}")))
-        }
-        Err(sim::TrialError::Interrupted(_)) => {
+        Err(sim::TrialError::Diverged {
+            reason, partial, ..
+        }) => (*partial, Some(format!("diverged: {reason}"))),
+        Err(sim::TrialError::Interrupted { .. }) => {
             return Err(pyo3::exceptions::PyKeyboardInterrupt::new_err(
                 "interrupted",
             ))

@@ -200,19 +200,23 @@ pub fn write_series(path: &Path, r: &TrialResult, joints: &[String]) -> Result<(
     );
     w.write_record(&head)?;
     let mut row: Vec<String> = Vec::with_capacity(head.len());
+    let period = r.summary.measures.condition.controller.period();
     for s in &r.samples {
         row.clear();
-        row.extend([s.motion.to_string(), s.t.to_string(), s.phi.to_string()]);
+        let phi = hermus2021::crank::crank_angle(s.t, period);
+        row.extend([s.motion.to_string(), s.t.to_string(), phi.to_string()]);
         for v in [&s.q, &s.qd, &s.tau] {
             row.extend(v.iter().map(|x| x.to_string()));
         }
+        let (handle, f_n) = hermus2021::crank::handle_reading(s);
+        let force = s.reading.map_or([f64::NAN; 2], |r| [r.force.x, r.force.y]);
         row.extend(
-            s.ee_position
+            s.position
                 .iter()
-                .chain(&s.ee_rotation)
-                .chain(&s.handle)
-                .chain(&s.force)
-                .chain(std::iter::once(&s.normal_force))
+                .chain(&s.rotation)
+                .chain(&handle)
+                .chain(&force)
+                .chain(std::iter::once(&f_n))
                 .map(|x| x.to_string()),
         );
         w.write_record(&row)?;
@@ -272,20 +276,15 @@ fn write_replay(a: &RunArgs, cfg: &TrialConfig, r: &TrialResult) -> Result<()> {
         runs.push((other, o));
     }
     let model = cfg.robot.model().map_err(anyhow::Error::msg)?;
-    let all: Vec<Vec<replay::Frame>> = runs
-        .iter()
-        .map(|(_, r)| hermus2021::replays::frames(&r.samples))
-        .collect();
     let traces = runs
         .iter()
-        .zip(&all)
-        .map(|((c, r), f)| {
+        .map(|(c, r)| {
             hermus2021::replays::trace(
                 format!("W = {}", c.condition.weighting),
                 c,
                 Some(&r.summary),
                 None,
-                f,
+                hermus2021::replays::first_motion(&r.samples),
                 &model,
             )
         })
@@ -352,19 +351,26 @@ pub fn run(a: &RunArgs) -> Result<()> {
         println!("{text}");
     } else {
         let s = &result.summary;
-        let unit = if matches!(s.measure, hermus2021::crank::Measure::PositionM) {
+        let unit = if matches!(s.measures.measure, hermus2021::crank::Measure::PositionM) {
             "m"
         } else {
             "N"
         };
-        println!("{}", s.condition.label());
+        println!("{}", s.measures.condition.label());
         println!(
             "RMSE per revolution [{unit}]: {:?}",
-            s.rmse.iter().map(|x| format!("{x:.5}")).collect::<Vec<_>>()
+            s.measures
+                .rmse
+                .iter()
+                .map(|x| format!("{x:.5}"))
+                .collect::<Vec<_>>()
         );
         println!(
             "RMSE mean: {:.5} {unit}; mean f_n {:.3} N (f_expected {:.3} N); min f_n {:.3} N",
-            s.rmse_mean, s.mean_normal_force_n, s.f_expected_n, s.min_normal_force_n
+            s.measures.rmse_mean,
+            s.measures.mean_normal_force_n,
+            s.measures.f_expected_n,
+            s.measures.min_normal_force_n
         );
         println!("wrote {}/series.csv and summary.json", a.out.display());
     }

@@ -190,26 +190,24 @@ fn write_replay(a: &RunArgs, cfg: &TrialConfig, model: &rbd::Model, r: &TrialRes
             Err(e) => return Err(e.into()),
         });
     }
-    let frame = model.frame_id(&r.summary.frame)?;
+    let frame = model.frame_id(&r.summary.head.frame)?;
     let circle = replay::trial::circle(cfg).map_err(anyhow::Error::msg)?;
-    let frames: Vec<Vec<replay::Frame>> = results
-        .iter()
-        .map(|x| x.samples.iter().map(replay::Frame::from).collect())
-        .collect();
     let traces: Vec<replay::Trace> = results
         .iter()
-        .zip(&frames)
-        .map(|(x, f)| replay::Trace {
-            name: format!("W = {}", x.summary.weighting),
+        .map(|x| replay::Trace {
+            name: format!("W = {}", x.summary.head.weighting),
             caption: replay::trial::caption(&x.summary),
-            samples: f,
+            samples: &x.samples,
             model,
             frame,
             circle,
             expected_normal_force: None,
         })
         .collect();
-    let title = format!("{}: {} trial", r.summary.model, r.summary.environment);
+    let title = format!(
+        "{}: {} trial",
+        r.summary.head.model, r.summary.head.environment
+    );
     let path = a.out.join("replay.html");
     std::fs::write(&path, replay::page(&title, &traces))
         .with_context(|| format!("cannot write {}", path.display()))?;
@@ -231,12 +229,12 @@ pub fn run(a: &RunArgs) -> Result<()> {
     pb.finish_and_clear();
     let (result, error) = match outcome {
         Ok(r) => (r, None),
-        Err(TrialError::Diverged { reason, partial }) => {
-            (*partial, Some(format!("diverged: {reason}")))
-        }
+        Err(TrialError::Diverged {
+            reason, partial, ..
+        }) => (*partial, Some(format!("diverged: {reason}"))),
         Err(e) => return Err(e.into()),
     };
-    for w in &result.summary.warnings {
+    for w in &result.summary.head.warnings {
         eprintln!("warning: {w}");
     }
     write_series(&a.out.join("series.csv"), &result, &model)?;
@@ -252,13 +250,13 @@ pub fn run(a: &RunArgs) -> Result<()> {
         let mm = |x: Option<f64>| x.map_or("—".into(), |x| format!("{:.3} mm", 1e3 * x));
         println!(
             "{} ({} joints), frame {}, {} environment, {} plant, W = {}, nullspace {}",
-            s.model,
-            s.joints.len(),
-            s.frame,
-            s.environment,
-            s.plant,
-            s.weighting,
-            s.nullspace_dimension
+            s.head.model,
+            s.head.joints.len(),
+            s.head.frame,
+            s.head.environment,
+            s.head.plant,
+            s.head.weighting,
+            s.head.nullspace_dimension
         );
         println!(
             "task error RMSE {} (peak {}); force error RMSE {}; joint error RMSE {:.3}°",
@@ -272,10 +270,10 @@ pub fn run(a: &RunArgs) -> Result<()> {
             m.conflict_energy_j,
             m.conflict_work_j,
             m.peak_torque_ratio,
-            s.damped_steps,
-            s.saturated_steps,
-            s.fault_steps,
-            s.control_steps
+            s.counts.damped_steps,
+            s.counts.saturated_steps,
+            s.counts.fault_steps,
+            s.counts.control_steps
         );
         println!("wrote {}/series.csv and summary.json", a.out.display());
     }

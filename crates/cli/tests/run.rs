@@ -40,6 +40,7 @@ fn sweep_cell(
     hermus2021::crank::run_trial(&t, &mut |_| {})
         .unwrap()
         .summary
+        .measures
         .rmse
 }
 

@@ -121,6 +121,7 @@ fn a_study_cell_is_the_sweeps_cell_bit_for_bit() {
             hermus2021::crank::run_trial(&hermus2021::sweep::trial_config(&c, &cfg), &mut |_| {})
                 .unwrap()
                 .summary
+                .measures
                 .rmse;
         let got: Vec<f64> = rows
             .iter()

@@ -26,7 +26,15 @@ fn bench(c: &mut Criterion) {
         });
         cfg.protocol.record_every = 0;
         g.bench_function(format!("slow_trial_78s_W={w}_{plant:?}"), |b| {
-            b.iter(|| black_box(run_trial(&cfg, &mut |_| {}).unwrap().summary.rmse_mean))
+            b.iter(|| {
+                black_box(
+                    run_trial(&cfg, &mut |_| {})
+                        .unwrap()
+                        .summary
+                        .measures
+                        .rmse_mean,
+                )
+            })
         });
     }
     g.finish();

@@ -124,7 +124,7 @@ pub fn error_budget(seed: u64, quick: bool, tick: &(dyn Fn() + Sync)) -> Budget 
         }
     }
     let runs = run_jobs(jobs, &|_, _, _| {}, tick);
-    let rmse = |i: usize| runs[i].summary.as_ref().map(|s| s.rmse_mean);
+    let rmse = |i: usize| runs[i].summary.as_ref().map(|s| s.measures.rmse_mean);
     let per = 2 + 2 * IMPERFECTIONS.len();
     let mut totals = Vec::new();
     let mut rows = Vec::new();

@@ -42,20 +42,21 @@ pub fn measure_rows(r: &Run) -> Vec<Vec<String>> {
         row.push(r.error.clone().unwrap_or_default());
         return vec![row];
     };
-    let split = |v: f64| match s.measure {
+    let split = |v: f64| match s.measures.measure {
         Measure::PositionM => [(v * 1e3).to_string(), String::new()],
         Measure::ForceN => [String::new(), v.to_string()],
     };
-    s.rmse
+    s.measures
+        .rmse
         .iter()
         .enumerate()
         .map(|(i, v)| {
             let mut row = vec![i.to_string()];
             row.extend(split(*v));
-            row.extend(split(s.peak_error));
+            row.extend(split(s.measures.peak_error));
             row.extend([
-                s.min_normal_force_n.to_string(),
-                s.fault_steps.to_string(),
+                s.measures.min_normal_force_n.to_string(),
+                s.counts.fault_steps.to_string(),
                 String::new(),
             ]);
             row

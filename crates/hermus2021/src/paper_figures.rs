@@ -123,7 +123,10 @@ impl Source<'_> {
                     points: r
                         .series
                         .iter()
-                        .map(|s| (s.handle[0], s.handle[1]))
+                        .map(|s| {
+                            let ([x, y], _) = crate::crank::handle_reading(s);
+                            (x, y)
+                        })
                         .collect(),
                     color,
                     dashed: false,
@@ -148,14 +151,17 @@ impl Source<'_> {
         let mut fe = f64::NAN;
         for (w, color) in [(W0, 1), (WI, 2)] {
             if let Some(r) = self.run(w, n, c, true) {
-                fe = r.summary.as_ref().map_or(fe, |s| s.f_expected_n);
+                fe = r.summary.as_ref().map_or(fe, |s| s.measures.f_expected_n);
                 let label = if w == W0 { "W⁻¹ = 0" } else { "W = I" };
                 lines.push(Line {
                     label: label.into(),
                     points: r
                         .series
                         .iter()
-                        .map(|s| (s.phi.to_degrees(), s.normal_force))
+                        .map(|s| {
+                            let phi = crate::crank::crank_angle(s.t, c.period());
+                            (phi.to_degrees(), crate::crank::handle_reading(s).1)
+                        })
                         .collect(),
                     color,
                     dashed: false,

@@ -8,25 +8,9 @@ use crate::sweep::{Run, CONTROLLERS, NULLSPACES};
 use sim::PlantKind;
 use study::pages::{Pages, Row};
 
-/// The first motion's samples as the page's frames.
-pub fn frames(samples: &[Sample]) -> Vec<replay::Frame> {
-    samples
-        .iter()
-        .filter(|s| s.motion == 0)
-        .map(|s| replay::Frame {
-            t: s.t,
-            q: s.q.clone(),
-            position: s.ee_position,
-            target: s.target,
-            force: [s.force[0], s.force[1], 0.0],
-            tau: s.tau.clone(),
-            tau_task: s.tau_task.clone(),
-            tau_null: s.tau_null.clone(),
-            damped: s.damped,
-            saturated: s.saturated,
-            normal_force: Some(s.normal_force),
-        })
-        .collect()
+/// The first motion's samples (the page shows one motion).
+pub fn first_motion(samples: &[Sample]) -> &[Sample] {
+    &samples[..samples.partition_point(|s| s.motion == 0)]
 }
 
 /// A heading line: the condition and its RMSE (or why it failed).
@@ -35,13 +19,13 @@ pub fn caption(cfg: &TrialConfig, summary: Option<&TrialSummary>, error: Option<
     match (summary, error) {
         (_, Some(e)) => format!("{label}: failed: {e}"),
         (Some(s), None) => {
-            let (v, unit) = match s.measure {
-                Measure::PositionM => (1e3 * s.rmse_mean, "mm"),
-                Measure::ForceN => (s.rmse_mean, "N"),
+            let (v, unit) = match s.measures.measure {
+                Measure::PositionM => (1e3 * s.measures.rmse_mean, "mm"),
+                Measure::ForceN => (s.measures.rmse_mean, "N"),
             };
             format!(
                 "{label}: RMSE {v:.3} {unit} (mean over the kept revolutions), f_expected {:.2} N",
-                s.f_expected_n
+                s.measures.f_expected_n
             )
         }
         (None, None) => label,
@@ -54,7 +38,7 @@ pub fn trace<'a>(
     cfg: &TrialConfig,
     summary: Option<&TrialSummary>,
     error: Option<&str>,
-    frames: &'a [replay::Frame],
+    frames: &'a [Sample],
     model: &'a rbd::Model,
 ) -> Result<replay::Trace<'a>, String> {
     // The crank's centre: the mean target over the motion's whole revolutions.
@@ -75,7 +59,7 @@ pub fn trace<'a>(
             .condition
             .constrained
             .then_some((centre, cfg.handle.constraint_radius)),
-        expected_normal_force: summary.map(|s| s.f_expected_n),
+        expected_normal_force: summary.map(|s| s.measures.f_expected_n),
     })
 }
 
@@ -224,14 +208,14 @@ pub fn comparisons(
                     .summary
                     .as_ref()
                     .map_or((String::new(), String::new()), |s| {
-                        let k = if matches!(s.measure, Measure::PositionM) {
+                        let k = if matches!(s.measures.measure, Measure::PositionM) {
                             1e3
                         } else {
                             1.0
                         };
                         (
-                            format!("{:.3}", k * s.rmse_mean),
-                            format!("{:.3}", k * s.peak_error),
+                            format!("{:.3}", k * s.measures.rmse_mean),
+                            format!("{:.3}", k * s.measures.peak_error),
                         )
                     });
                 let file = Pages::file(i);

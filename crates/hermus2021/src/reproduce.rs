@@ -288,7 +288,7 @@ pub fn reproduce(opts: &Options, tick: &(dyn Fn() + Sync)) -> Result<Outcome, St
         fault_steps: runs
             .iter()
             .filter_map(|r| r.summary.as_ref())
-            .map(|s| s.fault_steps)
+            .map(|s| s.counts.fault_steps)
             .sum(),
         wall_s,
     };
@@ -390,7 +390,11 @@ fn trial_frequencies(runs: &[Run], plants: &[PlantKind]) -> Vec<(String, Vec<f64
                         && r.condition.replicate == 0
                         && r.condition.controller != ControllerKind::Low
                 })
-                .filter_map(|r| r.summary.as_ref().map(|s| &s.natural_frequencies_hz))
+                .filter_map(|r| {
+                    r.summary
+                        .as_ref()
+                        .map(|s| &s.measures.natural_frequencies_hz)
+                })
                 .collect();
             let n = v.first().map_or(0, |f| f.len());
             let mean = (0..n)

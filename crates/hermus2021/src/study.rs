@@ -175,13 +175,13 @@ impl Experiment for Crank {
         let Some(s) = &r.summary else {
             return Vec::new();
         };
-        let (unit, k) = match s.measure {
+        let (unit, k) = match s.measures.measure {
             Measure::PositionM => ("position_mm", 1e3),
             Measure::ForceN => ("force_n", 1.0),
         };
         vec![
-            (format!("rmse_{unit}"), s.rmse_mean * k),
-            (format!("peak_error_{unit}"), s.peak_error * k),
+            (format!("rmse_{unit}"), s.measures.rmse_mean * k),
+            (format!("peak_error_{unit}"), s.measures.peak_error * k),
         ]
     }
 
@@ -216,7 +216,6 @@ fn page(
     run: &Run,
 ) -> Result<replay::Encoded, String> {
     let model = config.robot.model()?;
-    let frames = crate::replays::frames(&run.series);
     let trace = crate::replays::trace(
         format!(
             "W = {} ({} plant)",
@@ -226,7 +225,7 @@ fn page(
         config,
         run.summary.as_ref(),
         run.error.as_deref(),
-        &frames,
+        crate::replays::first_motion(&run.series),
         &model,
     )?;
     let mut e = pages.write(p, &[trace])?;

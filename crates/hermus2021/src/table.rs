@@ -87,10 +87,10 @@ impl Table {
             t.insert(
                 key,
                 Cell {
-                    revolutions: first.rmse.clone(),
-                    trials: sums.iter().map(|s| s.rmse_mean).collect(),
-                    peak_error: first.peak_error,
-                    min_normal_force: first.min_normal_force_n,
+                    revolutions: first.measures.rmse.clone(),
+                    trials: sums.iter().map(|s| s.measures.rmse_mean).collect(),
+                    peak_error: first.measures.peak_error,
+                    min_normal_force: first.measures.min_normal_force_n,
                 },
             );
         }

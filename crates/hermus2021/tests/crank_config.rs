@@ -22,7 +22,7 @@ fn short(w: &str, plant: PlantKind, constrained: bool) -> TrialConfig {
 
 fn rmse(c: &TrialConfig) -> Vec<f64> {
     match run_trial(c, &mut |_| {}) {
-        Ok(r) => r.summary.rmse,
+        Ok(r) => r.summary.measures.rmse,
         Err(e) => panic!("{e}\n{}", toml::to_string(c).unwrap()),
     }
 }
@@ -105,14 +105,18 @@ fn the_circle_is_registered_to_the_real_end_effector() {
     // radius error stays near the ideal one, while a 2 mm misregistration shows up in full.
     let mut c = short("I", PlantKind::Ideal, false);
     c.condition.controller = ControllerKind::Standard;
-    let ideal = run_trial(&c, &mut |_| {}).unwrap().summary.mean_radius_m;
+    let ideal = run_trial(&c, &mut |_| {})
+        .unwrap()
+        .summary
+        .measures
+        .mean_radius_m;
     c.handle.registration_error = [0.0, 0.002];
     let off = run_trial(&c, &mut |_| {}).unwrap().summary;
     assert!((ideal - 0.1).abs() < 0.5e-3, "ideal mean radius {ideal}");
     assert!(
-        off.rmse_mean > 1.0e-3,
+        off.measures.rmse_mean > 1.0e-3,
         "2 mm misregistration: {}",
-        off.rmse_mean
+        off.measures.rmse_mean
     );
 }
 
@@ -218,19 +222,20 @@ fn bad_values_are_refused_naming_the_field() {
 fn controller_faults_are_counted_and_fail_the_trial_beyond_their_share() {
     let mut c = short("I", PlantKind::Ideal, false);
     let clean = run_trial(&c, &mut |_| {}).unwrap().summary;
-    assert_eq!(clean.fault_steps, 0);
-    assert_eq!(clean.control_steps, 2 * 4 * 200);
+    assert_eq!(clean.counts.fault_steps, 0);
+    assert_eq!(clean.counts.control_steps, 2 * 4 * 200);
     c.faults.nan_state_every = 100;
     c.protocol.max_fault_share = 0.05;
     let s = run_trial(&c, &mut |_| {}).unwrap().summary;
-    assert_eq!(s.fault_steps, 16, "every 100th of 1600 steps");
+    assert_eq!(s.counts.fault_steps, 16, "every 100th of 1600 steps");
     assert!(s
+        .counts
         .first_fault
         .as_deref()
         .unwrap()
         .contains("non-finite input: q[0]"));
     assert_ne!(
-        s.rmse, clean.rmse,
+        s.measures.rmse, clean.measures.rmse,
         "the safe torque was sent at those steps"
     );
     c.protocol.max_fault_share = 0.005;
@@ -242,7 +247,7 @@ fn controller_faults_are_counted_and_fail_the_trial_beyond_their_share() {
             ..
         }) => {
             assert_eq!((faults, steps), (16, 1600));
-            assert_eq!(partial.summary.fault_steps, 16);
+            assert_eq!(partial.summary.counts.fault_steps, 16);
         }
         other => panic!("expected a fault failure, got {other:?}"),
     }
@@ -293,5 +298,9 @@ fn the_registration_includes_the_joints_elastic_deflection() {
         position_quantum: 0.0,
     };
     let r = run_trial(&c, &mut |_| {}).unwrap().summary;
-    assert!(r.rmse_mean < 2.4e-3, "RMSE {} m", r.rmse_mean);
+    assert!(
+        r.measures.rmse_mean < 2.4e-3,
+        "RMSE {} m",
+        r.measures.rmse_mean
+    );
 }

@@ -34,23 +34,27 @@ fn projection_removes_the_task_conflict_that_superposition_shows() {
     // Ideal plant, 13 s/rev, unconstrained, 1D nullspace.
     let proj = run(condition("I", Nullspace::OneD, false, PlantKind::Ideal, 1)).summary;
     let sup = run(condition("0", Nullspace::OneD, false, PlantKind::Ideal, 1)).summary;
-    assert_eq!(proj.rmse.len(), 4);
+    assert_eq!(proj.measures.rmse.len(), 4);
     // Projection: the residual comes from the handle's 2 kg and 2 N·s/m dragged around the
     // circle (measured 0.21 mm); superposition: the joint spring's quasi-static conflict
     // (SPEC §8.1: about 11.5 mm).
     assert!(
-        proj.rmse_mean < 0.5e-3,
+        proj.measures.rmse_mean < 0.5e-3,
         "projection RMSE {} m",
-        proj.rmse_mean
+        proj.measures.rmse_mean
     );
     assert!(
-        sup.rmse_mean > 10e-3 && sup.rmse_mean < 13e-3,
+        sup.measures.rmse_mean > 10e-3 && sup.measures.rmse_mean < 13e-3,
         "superposition RMSE {} m",
-        sup.rmse_mean
+        sup.measures.rmse_mean
     );
     for w in ["M", "B", "K"] {
         let s = run(condition(w, Nullspace::OneD, false, PlantKind::Ideal, 1)).summary;
-        assert!(s.rmse_mean < 0.5e-3, "W={w}: {} m", s.rmse_mean);
+        assert!(
+            s.measures.rmse_mean < 0.5e-3,
+            "W={w}: {} m",
+            s.measures.rmse_mean
+        );
     }
 }
 
@@ -61,17 +65,17 @@ fn held_target_gives_the_expected_normal_force() {
     for w in ["I", "M"] {
         let r = run(condition(w, Nullspace::OneD, true, PlantKind::Ideal, 1));
         let first = &r.samples[0];
-        let fe = r.summary.f_expected_n;
+        let (_, f_n) = hermus2021::crank::handle_reading(first);
+        let fe = r.summary.measures.f_expected_n;
         assert!((fe - 20.930232558139537).abs() < 1e-9);
         // f_expected is the rigid-coupling value; the ideal coupling's 1e6 N/m adds a third
         // spring in series: 0.02 / (1/1800 + 1/2500 + 1/1e6) = 20.908 N, 0.1 % below it.
         let series = 0.02 / (1.0 / 1800.0 + 1.0 / 2500.0 + 1.0 / 1e6);
         assert!(
-            (first.normal_force - series).abs() < 1e-4 * series,
-            "W={w}: f_n = {} vs {series}",
-            first.normal_force
+            (f_n - series).abs() < 1e-4 * series,
+            "W={w}: f_n = {f_n} vs {series}"
         );
-        assert!((first.normal_force - fe).abs() < 0.002 * fe);
+        assert!((f_n - fe).abs() < 0.002 * fe);
         assert!(first.qd.iter().all(|v| v.abs() < 1e-12), "starts at rest");
     }
 }
@@ -106,7 +110,7 @@ fn same_seed_same_result_other_seed_other_robot() {
         PlantKind::Hardware,
         8,
     ));
-    assert_ne!(a.summary.rmse, c.summary.rmse);
+    assert_ne!(a.summary.measures.rmse, c.summary.measures.rmse);
 }
 
 #[test]
@@ -162,7 +166,7 @@ fn held_target_force_is_steady_under_the_dynamics() {
             s.step().unwrap();
         }
         if k >= 1600 {
-            forces.push(s.reading().unwrap().normal_force);
+            forces.push(s.reading().unwrap().normal_force.unwrap());
         }
     }
     let series = 0.02 / (1.0 / 1800.0 + 1.0 / 2500.0 + 1.0 / 1e6);

@@ -36,6 +36,7 @@ fn ideal_trial(constrained: bool) -> f64 {
     hermus2021::crank::run_trial(&c, &mut |_| {})
         .unwrap()
         .summary
+        .measures
         .rmse_mean
 }
 

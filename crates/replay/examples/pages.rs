@@ -20,15 +20,8 @@ fn main() {
         c.controller = Some(ctl);
         runs.push((w, sim::run_trial(&c, &mut |_| {}).unwrap()));
     }
-    let runs: Vec<(&str, sim::TrialResult, Vec<replay::Frame>)> = runs
-        .into_iter()
-        .map(|(w, r)| {
-            let f = r.samples.iter().map(replay::Frame::from).collect();
-            (w, r, f)
-        })
-        .collect();
     fn trace<'a>(
-        (w, r, frames): &'a (&str, sim::TrialResult, Vec<replay::Frame>),
+        (w, r): &'a (&str, sim::TrialResult),
         model: &'a rbd::Model,
         frame: usize,
         empty: bool,
@@ -39,7 +32,7 @@ fn main() {
                 "task RMSE {:.2} mm",
                 1e3 * r.summary.measures.task_rmse_m.unwrap()
             ),
-            samples: if empty { &[] } else { frames },
+            samples: if empty { &[] } else { &r.samples },
             model,
             frame,
             circle: None,

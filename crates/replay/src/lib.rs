@@ -24,50 +24,7 @@ pub const PLOT_RATE: f64 = 50.0;
 const SCRIPT: &str = include_str!("../assets/replay.js");
 const STYLE: &str = include_str!("../assets/uPlot.min.css");
 
-/// One recorded control step, as the page shows it.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Frame {
-    /// Time [s].
-    pub t: f64,
-    /// Joint positions (true) [rad or m].
-    pub q: Vec<f64>,
-    /// The task frame's position [m].
-    pub position: [f64; 3],
-    /// The target position x₀ [m].
-    pub target: [f64; 3],
-    /// The force to draw at the task frame [N].
-    pub force: [f64; 3],
-    /// The commanded torque [N·m].
-    pub tau: Vec<f64>,
-    /// Its task part Jᵀf.
-    pub tau_task: Vec<f64>,
-    /// Its joint-impedance part N τ_q.
-    pub tau_null: Vec<f64>,
-    /// The projector's damped fallback was on.
-    pub damped: bool,
-    /// A torque limit was hit.
-    pub saturated: bool,
-    /// The normal force on a circular constraint, where there is one [N].
-    pub normal_force: Option<f64>,
-}
-
-impl From<&sim::Sample> for Frame {
-    fn from(s: &sim::Sample) -> Self {
-        Self {
-            t: s.t,
-            q: s.q.clone(),
-            position: s.position,
-            target: s.target,
-            force: s.force,
-            tau: s.tau.clone(),
-            tau_task: s.tau_task.clone(),
-            tau_null: s.tau_null.clone(),
-            damped: s.damped,
-            saturated: s.saturated,
-            normal_force: None,
-        }
-    }
-}
+use sim::Sample;
 
 /// One trial on the page.
 pub struct Trace<'a> {
@@ -76,7 +33,7 @@ pub struct Trace<'a> {
     /// A line under the heading (the measures).
     pub caption: String,
     /// What it recorded.
-    pub samples: &'a [Frame],
+    pub samples: &'a [Sample],
     /// The arm.
     pub model: &'a rbd::Model,
     /// The task frame.
@@ -85,6 +42,11 @@ pub struct Trace<'a> {
     pub circle: Option<([f64; 3], f64)>,
     /// The normal force the constraint should see, where there is one [N].
     pub expected_normal_force: Option<f64>,
+}
+
+/// The normal force the environment's sensors read, where it has one [N].
+fn normal_force(s: &Sample) -> Option<f64> {
+    s.reading.and_then(|r| r.normal_force)
 }
 
 fn round(x: f64, step: f64) -> Value {
@@ -96,7 +58,7 @@ fn round(x: f64, step: f64) -> Value {
 }
 
 /// The indices of the samples nearest to every 1/rate of trial time.
-fn decimate(samples: &[Frame], rate: f64) -> Vec<usize> {
+fn decimate(samples: &[Sample], rate: f64) -> Vec<usize> {
     let mut out = Vec::new();
     let mut next = f64::NEG_INFINITY;
     for (i, s) in samples.iter().enumerate() {
@@ -200,10 +162,10 @@ fn trace(tr: &Trace) -> Value {
     };
     let limits: Vec<f64> = m.effort_limits().iter().copied().collect();
     let ks = decimate(tr.samples, PLOT_RATE);
-    let col = |f: &dyn Fn(&Frame) -> f64, step: f64| -> Value {
+    let col = |f: &dyn Fn(&Sample) -> f64, step: f64| -> Value {
         Value::Array(ks.iter().map(|&k| round(f(&tr.samples[k]), step)).collect())
     };
-    let per_joint = |f: &dyn Fn(&Frame, usize) -> f64| -> Value {
+    let per_joint = |f: &dyn Fn(&Sample, usize) -> f64| -> Value {
         Value::Array(
             (0..n)
                 .map(|j| {
@@ -217,8 +179,11 @@ fn trace(tr: &Trace) -> Value {
                 .collect(),
         )
     };
-    let normal = tr.samples.first().is_some_and(|s| s.normal_force.is_some());
-    let err = |s: &Frame| {
+    let normal = tr
+        .samples
+        .first()
+        .is_some_and(|s| normal_force(s).is_some());
+    let err = |s: &Sample| {
         1e3 * (0..3)
             .map(|i| (s.target[i] - s.position[i]).powi(2))
             .sum::<f64>()
@@ -248,7 +213,7 @@ fn trace(tr: &Trace) -> Value {
         "plots": {
             "t": col(&|s| s.t, 1e-4),
             "task_error_mm": col(&err, 1e-3),
-            "force_n": col(&|s| s.normal_force.unwrap_or_else(|| (s.force[0].powi(2) + s.force[1].powi(2) + s.force[2].powi(2)).sqrt()), 1e-3),
+            "force_n": col(&|s| normal_force(s).unwrap_or_else(|| (s.force[0].powi(2) + s.force[1].powi(2) + s.force[2].powi(2)).sqrt()), 1e-3),
             "expected_n": match tr.expected_normal_force {
                 Some(f) => col(&|_| f, 1e-3),
                 None => Value::Null,
@@ -342,21 +307,27 @@ body {{ font: 14px system-ui, sans-serif; margin: 12px; color: #222; }}
 pub mod trial {
     /// A heading line for a trial's replay: what ran and its measures.
     pub fn caption(s: &sim::TrialSummary) -> String {
-        let m = &s.measures;
+        let (h, m, c) = (&s.head, &s.measures, &s.counts);
         let mm = |x: Option<f64>| x.map_or("—".into(), |x| format!("{:.2} mm", 1e3 * x));
         format!(
             "{}, frame {}, {} environment, {} plant, nullspace {}: task RMSE {}, conflict ∫|P| {:.3} J, damped {} / saturated {} of {} steps",
-            s.model, s.frame, s.environment, s.plant, s.nullspace_dimension, mm(m.task_rmse_m),
-            m.conflict_energy_j, s.damped_steps, s.saturated_steps, s.control_steps
+            h.model, h.frame, h.environment, h.plant, h.nullspace_dimension, mm(m.task_rmse_m),
+            m.conflict_energy_j, c.damped_steps, c.saturated_steps, c.control_steps
         )
     }
 
     /// The constrained handle's circle (centre, radius [m]) as the trial's expectation holds
     /// it, if it has one.
     pub fn circle(cfg: &sim::TrialConfig) -> Result<Option<([f64; 3], f64)>, String> {
-        Ok(match sim::setup(cfg).map_err(|e| e.to_string())?.expected {
-            sim::ExpectedForce::Circle { center, radius, .. } => Some((center.into(), radius)),
-            _ => None,
-        })
+        Ok(
+            match sim::setup(cfg)
+                .map_err(|e| e.to_string())?
+                .measures
+                .expected
+            {
+                sim::ExpectedForce::Circle { center, radius, .. } => Some((center.into(), radius)),
+                _ => None,
+            },
+        )
     }
 }

@@ -6,7 +6,7 @@ fn trial(duration: f64) -> (sim::TrialResult, rbd::Model, usize) {
     cfg.environment = toml::from_str("kind = \"handle\"\nconstrained = true").unwrap();
     let model = cfg.robot.load().unwrap();
     let r = sim::run_trial(&cfg, &mut |_| {}).unwrap();
-    let frame = model.frame_id(&r.summary.frame).unwrap();
+    let frame = model.frame_id(&r.summary.head.frame).unwrap();
     (r, model, frame)
 }
 
@@ -19,7 +19,7 @@ fn data(page: &str) -> serde_json::Value {
 #[test]
 fn a_78_s_trial_makes_a_page_under_5_mb_that_needs_no_network() {
     let (r, model, frame) = trial(78.0);
-    let frames: Vec<replay::Frame> = r.samples.iter().map(replay::Frame::from).collect();
+    let frames = r.samples.clone();
     let trace = replay::Trace {
         name: "W = I </script><b>".into(),
         caption: "a caption".into(),
@@ -86,7 +86,7 @@ fn a_trial_without_samples_makes_a_page_that_says_so() {
 /// A trace with no caption, constraint or expected force.
 fn plain<'a>(
     name: &str,
-    samples: &'a [replay::Frame],
+    samples: &'a [sim::Sample],
     model: &'a rbd::Model,
     frame: usize,
 ) -> replay::Trace<'a> {
@@ -108,8 +108,8 @@ fn a_urdf_arm_is_drawn_by_its_shapes_posed_by_each_body() {
     cfg.record_every = 5;
     let model = cfg.robot.load().unwrap();
     let r = sim::run_trial(&cfg, &mut |_| {}).unwrap();
-    let frames: Vec<replay::Frame> = r.samples.iter().map(replay::Frame::from).collect();
-    let frame = model.frame_id(&r.summary.frame).unwrap();
+    let frames = r.samples.clone();
+    let frame = model.frame_id(&r.summary.head.frame).unwrap();
     let d = data(&replay::page(
         "ur5",
         &[plain("ur5", &frames, &model, frame)],
@@ -140,7 +140,7 @@ fn a_urdf_arm_is_drawn_by_its_shapes_posed_by_each_body() {
     assert!(dot.abs() > 1.0 - 1e-6, "{got:?} vs {want:?}");
     // The built-in iiwa7 has no shapes: capsules for all seven bodies and the tool.
     let (r, model, frame) = trial(0.5);
-    let frames: Vec<replay::Frame> = r.samples.iter().map(replay::Frame::from).collect();
+    let frames = r.samples.clone();
     let d = data(&replay::page(
         "iiwa7",
         &[plain("iiwa7", &frames, &model, frame)],
@@ -152,7 +152,7 @@ fn a_urdf_arm_is_drawn_by_its_shapes_posed_by_each_body() {
 #[test]
 fn pages_of_one_directory_share_the_script() {
     let (r, model, frame) = trial(0.5);
-    let frames: Vec<replay::Frame> = r.samples.iter().map(replay::Frame::from).collect();
+    let frames = r.samples.clone();
     let trace = plain("a", &frames, &model, frame);
     let e = replay::encode(&trace);
     let inline = replay::html("t", std::slice::from_ref(&e), replay::Script::Inline);

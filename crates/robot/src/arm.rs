@@ -39,13 +39,13 @@ impl SimulatedArm {
         }
         let model = s.nominal.clone();
         let mut data = rbd::Data::new(&model);
-        let rest = s.controller.joint.rest.clone();
+        let rest = s.stepper.controller.joint.rest.clone();
         let mass = rbd::crba(&model, &mut data, &rest).clone();
         // The robot's own safety layer (ours): the generic joint impedance sized from its model.
         let (hold_stiffness, hold_damping) = control::sizing::joint(&model, &mass);
         Ok(Self {
-            sim: s.sim,
-            substeps: s.substeps,
+            sim: s.stepper.sim,
+            substeps: s.stepper.substeps,
             dt: cfg.control_dt,
             k: 0,
             n,

@@ -10,7 +10,7 @@ use crate::robot::{RobotError, TorqueRobot};
 use crate::stats::Latency;
 use nalgebra::DVector;
 use serde::Serialize;
-use sim::{Accumulator, ExpectedForce, Measures, TrialConfig};
+use sim::{Measures, TaskMeasures, TrialConfig};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
@@ -134,11 +134,9 @@ pub enum Ended {
 pub struct ControlLoop {
     controller: control::Controller,
     client: sim::Client,
-    expected: ExpectedForce,
-    measures: Accumulator,
+    measures: TaskMeasures,
     cfg: LoopConfig,
     period: f64,
-    settle: f64,
     n: usize,
     lower: Vec<f64>,
     upper: Vec<f64>,
@@ -173,7 +171,7 @@ impl ControlLoop {
     /// most `max_steps` logged steps.
     pub fn new(cfg: &TrialConfig, max_steps: usize) -> Result<Self, String> {
         let s = sim::setup(cfg).map_err(|e| e.to_string())?;
-        let controller = s.controller;
+        let controller = s.stepper.controller;
         let loop_cfg = LoopConfig::new(&controller);
         let m = controller.model();
         let n = m.nv();
@@ -184,18 +182,15 @@ impl ControlLoop {
             ));
         }
         let width = sim::series_columns(m).len();
-        let measures = Accumulator::new(&controller, cfg.control_dt);
         Ok(Self {
             lower: m.joints.iter().map(|j| j.limits.lower).collect(),
             upper: m.joints.iter().map(|j| j.limits.upper).collect(),
             limit: controller.torque_limit.iter().copied().collect(),
             data: rbd::Data::new(m),
-            client: s.client,
-            expected: s.expected,
-            measures,
+            client: s.stepper.client,
+            measures: s.measures,
             cfg: loop_cfg,
             period: cfg.control_dt,
-            settle: cfg.settle,
             n,
             state: State::default(),
             command: Command {
@@ -423,13 +418,14 @@ impl ControlLoop {
                 self.state.wrench_external[1],
                 self.state.wrench_external[2],
             );
-            let power = self.measures.add(
-                t >= self.settle,
-                &mut self.controller,
+            let m = &mut self.measures;
+            let power = m.accumulator.add(
+                t >= m.settle,
+                &self.controller,
                 &pos,
                 &force,
                 None,
-                &self.expected,
+                &m.expected,
                 &self.q,
                 &self.qd_valid,
                 &self.q,
@@ -483,7 +479,7 @@ impl ControlLoop {
         let mut l = std::mem::take(&mut self.latencies);
         self.summary.latency = Latency::of(&mut l);
         self.latencies = l;
-        self.summary.measures = self.measures.finish();
+        self.summary.measures = self.measures.accumulator.finish();
         &self.summary
     }
 }

@@ -35,7 +35,7 @@ pub trait Environment: Send {
     /// The wrench on the arm and ṡ, at end-effector state `ee` and environment state `s`.
     fn evaluate(&self, ee: &EndEffector, s: &[f64], ds: &mut [f64]) -> Wrench;
     /// What the environment's sensors would read (handle position and force), if it has any.
-    fn measure(&self, _ee: &EndEffector, _s: &[f64]) -> Option<HandleReading> {
+    fn measure(&self, _ee: &EndEffector, _s: &[f64]) -> Option<Reading> {
         None
     }
     /// The environment's mechanical energy in state s (for energy checks) [J].
@@ -58,16 +58,17 @@ impl Environment for FreeSpace {
     }
 }
 
-/// The InMotion2's readings: handle position relative to the constraint centre and the force
-/// the end-effector exerts on the handle, with f_n its outward normal component.
+/// What an environment's sensors read: the contact's position relative to the environment's
+/// own origin, the force the arm exerts on it, and that force's component along the
+/// environment's normal where it has one (e.g. the handle's outward radial direction).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct HandleReading {
-    /// Handle position relative to the centre [m].
-    pub position: Vector2<f64>,
-    /// Force of the end-effector on the handle [N].
-    pub force: Vector2<f64>,
-    /// Normal force f_n, positive outward [N].
-    pub normal_force: f64,
+pub struct Reading {
+    /// The contact's position relative to the environment's origin [m] (base axes).
+    pub position: Vector3<f64>,
+    /// The force of the arm on the environment [N].
+    pub force: Vector3<f64>,
+    /// Its normal component, positive outward [N].
+    pub normal_force: Option<f64>,
 }
 
 /// Parameters of the InMotion2 handle and its coupling to the end-effector (SPEC §4).
@@ -239,7 +240,7 @@ impl Environment for InMotionHandle {
         }
     }
 
-    fn measure(&self, ee: &EndEffector, s: &[f64]) -> Option<HandleReading> {
+    fn measure(&self, ee: &EndEffector, s: &[f64]) -> Option<Reading> {
         let position = Vector2::new(s[0], s[1]);
         let force = self.coupling_force(ee, s);
         let r = position.norm();
@@ -248,10 +249,10 @@ impl Environment for InMotionHandle {
         } else {
             0.0
         };
-        Some(HandleReading {
-            position,
-            force,
-            normal_force,
+        Some(Reading {
+            position: Vector3::new(position.x, position.y, 0.0),
+            force: Vector3::new(force.x, force.y, 0.0),
+            normal_force: Some(normal_force),
         })
     }
 

@@ -17,13 +17,14 @@ mod trial;
 
 pub use client::{Client, ClientConfig};
 pub use environment::{
-    EndEffector, Environment, FreeSpace, HandleParams, HandleReading, InMotionHandle, Plane,
-    Spring, Wrench,
+    EndEffector, Environment, FreeSpace, HandleParams, InMotionHandle, Plane, Reading, Spring,
+    Wrench,
 };
 pub use plant::{in_range, Plant, PlantKind, PlantParams};
 pub use simulator::{end_effector, Divergence, Simulator};
 pub use trial::{
-    run_trial, series_columns, setup, Accumulator, EnvironmentConfig, ExpectedForce, Measures,
-    RobotConfig, Sample, TrialConfig, TrialError, TrialResult, TrialSetup, TrialSummary,
-    MAX_DURATION, MAX_SAMPLES,
+    engine, run_trial, series_columns, setup, Accumulator, Counts, EnvironmentConfig,
+    ExpectedForce, Head, Measure, Measures, Observation, Protocol, RobotConfig, Sample, Start,
+    Step, Stepper, TaskMeasures, TrialConfig, TrialError, TrialResult, TrialSetup, TrialSummary,
+    MAX_DURATION, MAX_SAMPLES, SINGULAR_REST,
 };

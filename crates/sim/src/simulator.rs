@@ -7,7 +7,7 @@
 //! scheme would need Jacobians of the non-smooth free play. RK4's energy error is O(h⁴) and
 //! measured in the tests.
 
-use crate::environment::{EndEffector, Environment, HandleReading, Wrench};
+use crate::environment::{EndEffector, Environment, Reading, Wrench};
 use crate::plant::Plant;
 use nalgebra::{DVector, Vector3};
 use rand::SeedableRng;
@@ -157,9 +157,15 @@ impl Simulator {
     }
 
     /// The environment's sensor readings now, without noise.
-    pub fn reading(&mut self) -> Option<HandleReading> {
+    pub fn reading(&mut self) -> Option<Reading> {
         let ee = self.end_effector();
         self.env.measure(&ee, &self.s)
+    }
+
+    /// The task frame's pose at the current true state.
+    pub fn frame_pose(&mut self) -> rbd::Pose {
+        rbd::forward_kinematics(&self.plant.model, &mut self.data, &self.q);
+        rbd::frame_pose(&self.plant.model, &self.data, self.frame)
     }
 
     /// The wrench the environment applies to the arm now [N, N·m] (base frame).

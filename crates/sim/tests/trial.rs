@@ -56,7 +56,7 @@ fn check_finite_and_limited(r: &TrialResult, model: &rbd::Model, what: &str) {
             assert!(t.abs() <= *l + 1e-9, "{what}: |τ| = {t} > {l}");
         }
     }
-    assert_eq!(r.summary.fault_steps, 0, "{what}");
+    assert_eq!(r.summary.counts.fault_steps, 0, "{what}");
 }
 
 #[test]
@@ -73,8 +73,8 @@ fn three_urdf_arms_free_and_constrained_projection_beats_superposition() {
                 let what = format!("{name} W={w} constrained={constrained}");
                 check_finite_and_limited(&r, &model, &what);
                 let s = &r.summary;
-                assert_eq!(s.nullspace_dimension, nullspace, "{what}");
-                assert_eq!(s.joints.len(), joints);
+                assert_eq!(s.head.nullspace_dimension, nullspace, "{what}");
+                assert_eq!(s.head.joints.len(), joints);
                 let m = &s.measures;
                 let measure = if constrained {
                     m.force_rmse_n.unwrap()
@@ -248,13 +248,21 @@ fn a_rest_pose_singular_for_the_task_is_said() {
     );
     let r = run_trial(&c, &mut |_| {}).unwrap();
     assert!(
-        r.summary.warnings.iter().any(|w| w.contains("singular")),
+        r.summary
+            .head
+            .warnings
+            .iter()
+            .any(|w| w.contains("singular")),
         "{:?}",
-        r.summary.warnings
+        r.summary.head.warnings
     );
     c.robot.home_deg = Some(vec![20.0, 40.0, 30.0]);
     let r = run_trial(&c, &mut |_| {}).unwrap();
-    assert!(r.summary.warnings.is_empty(), "{:?}", r.summary.warnings);
+    assert!(
+        r.summary.head.warnings.is_empty(),
+        "{:?}",
+        r.summary.head.warnings
+    );
 }
 
 #[test]

@@ -56,9 +56,9 @@ fn measures(s: &TrialSummary) -> [(&'static str, Option<f64>); 12] {
         Some(m.conflict_energy_j),
         Some(m.conflict_work_j),
         Some(m.peak_torque_ratio),
-        Some(s.damped_steps as f64),
-        Some(s.saturated_steps as f64),
-        Some(s.fault_steps as f64),
+        Some(s.counts.damped_steps as f64),
+        Some(s.counts.saturated_steps as f64),
+        Some(s.counts.fault_steps as f64),
     ];
     std::array::from_fn(|i| (COLUMNS[i], values[i]))
 }
@@ -144,7 +144,9 @@ impl Experiment for Trials {
                         },
                         r.samples,
                     ),
-                    Err(TrialError::Diverged { reason, partial }) => (
+                    Err(TrialError::Diverged {
+                        reason, partial, ..
+                    }) => (
                         Outcome {
                             summary: Some(partial.summary),
                             error: Some(format!("diverged: {reason}")),
@@ -179,7 +181,7 @@ impl Experiment for Trials {
         let mut row = Vec::new();
         match &o.summary {
             Some(s) => {
-                row.push(s.nullspace_dimension.to_string());
+                row.push(s.head.nullspace_dimension.to_string());
                 row.extend(
                     measures(s)
                         .into_iter()
@@ -236,12 +238,11 @@ fn page(
     samples: &[sim::Sample],
 ) -> Result<(), String> {
     let model = p.config.robot.load()?;
-    let frame = model.frame_id(&s.frame).map_err(|e| e.to_string())?;
-    let frames: Vec<replay::Frame> = samples.iter().map(replay::Frame::from).collect();
+    let frame = model.frame_id(&s.head.frame).map_err(|e| e.to_string())?;
     let trace = replay::Trace {
-        name: format!("W = {}", s.weighting),
+        name: format!("W = {}", s.head.weighting),
         caption: replay::trial::caption(s),
-        samples: &frames,
+        samples,
         model: &model,
         frame,
         circle: replay::trial::circle(&p.config)?,

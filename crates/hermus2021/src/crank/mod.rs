@@ -16,4 +16,8 @@ pub use config::{
 pub use control::Weighting;
 pub use equilibrium::equilibrium;
 pub use plant::IIWA7_REFLECTED_ROTOR_INERTIA;
-pub use trial::{run_trial, Measure, Sample, TrialError, TrialResult, TrialSummary};
+pub use sim::Sample;
+pub use trial::{
+    crank_angle, handle_reading, run_trial, CrankMeasures, Measure, TrialError, TrialResult,
+    TrialSummary,
+};

@@ -1,7 +1,8 @@
 //! The measures of a trial, accumulated per control step without allocating.
 
 use super::config::EnvironmentConfig;
-use crate::environment::HandleReading;
+use super::engine::{Measure, Observation, Step, Stepper};
+use crate::environment::Reading;
 use control::Controller;
 use nalgebra::{DMatrix, DVector, Vector3};
 use rbd::{Data, Directions, Reference};
@@ -127,7 +128,7 @@ impl ExpectedForce {
         &self,
         target: &Vector3<f64>,
         force: &Vector3<f64>,
-        reading: Option<&HandleReading>,
+        reading: Option<&Reading>,
     ) -> Option<f64> {
         match self {
             Self::None => None,
@@ -156,9 +157,47 @@ impl ExpectedForce {
             } => {
                 let r0 = ((target.x - center.x).powi(2) + (target.y - center.y).powi(2)).sqrt();
                 let want = series * (r0 - radius);
-                reading.map(|r| want - r.normal_force)
+                reading.and_then(|r| r.normal_force).map(|f| want - f)
             }
         }
+    }
+}
+
+/// The task measures of a trial ([`Measures`]): the accumulator, the expected force and the
+/// time after which steps count.
+pub struct TaskMeasures {
+    /// The sums.
+    pub accumulator: Accumulator,
+    /// What the environment's force should be.
+    pub expected: ExpectedForce,
+    /// Steps before this time [s] are not measured.
+    pub settle: f64,
+}
+
+impl Measure for TaskMeasures {
+    type Output = Measures;
+
+    fn observe(&mut self, step: &Step, st: &mut Stepper) -> Observation {
+        let reading = st.sim.reading();
+        let conflict_power_w = self.accumulator.add(
+            step.t >= self.settle,
+            &st.controller,
+            &step.ee.position,
+            &step.wrench.force,
+            reading.as_ref(),
+            &self.expected,
+            &st.qm,
+            &st.qdm,
+            &st.sim.q,
+        );
+        Observation {
+            conflict_power_w,
+            reading,
+        }
+    }
+
+    fn finish(&self) -> Measures {
+        self.accumulator.finish()
     }
 }
 
@@ -219,10 +258,10 @@ impl Accumulator {
     pub fn add(
         &mut self,
         keep: bool,
-        controller: &mut Controller,
+        controller: &Controller,
         position: &Vector3<f64>,
         force: &Vector3<f64>,
-        reading: Option<&HandleReading>,
+        reading: Option<&Reading>,
         expected: &ExpectedForce,
         qm: &DVector<f64>,
         qdm: &DVector<f64>,

@@ -35,9 +35,14 @@ pub(crate) fn config_text<T>(
         })?),
     };
     let path = path.expect("set above");
-    let text = std::fs::read_to_string(&path).map_err(|e| {
-        PyFileNotFoundError::new_err(format!("cannot read \"{}\": {e}", path.display()))
-    })?;
+    if !path.exists() {
+        return Err(PyFileNotFoundError::new_err(format!(
+            "cannot read \"{}\": no such file",
+            path.display()
+        )));
+    }
+    let text = rbd::read_text(&path, sim::MAX_CONFIG_BYTES, "a configuration file")
+        .map_err(|e| config_error(format!("cannot read \"{}\": {e}", path.display())))?;
     let parsed =
         from_toml(&text).map_err(|e| config_error(format!("in {}: {e}", path.display())))?;
     Ok((parsed, path.parent().map(|p| p.to_path_buf())))
@@ -94,18 +99,7 @@ impl Controller {
                 })?
                 .0
             }
-            (None, p) => {
-                let p = p.unwrap_or(if model.spec.starts_with("iiwa7") {
-                    "paper-1d"
-                } else {
-                    "generic"
-                });
-                if p == "generic" {
-                    control::ControllerConfig::generic(m)
-                } else {
-                    hermus2021::table2::preset(p).map_err(config_error)?
-                }
-            }
+            (None, p) => hermus2021::table2::for_model(p, &model.spec, m).map_err(config_error)?,
         };
         if let Some(f) = frame {
             cfg.task.frame = Some(f.to_string());

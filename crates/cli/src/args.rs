@@ -125,7 +125,7 @@ impl RobotArgs {
 #[derive(Args, Debug)]
 pub struct StateArgs {
     /// Joint positions, comma-separated, degrees (metres for prismatic joints). Default: the
-    /// model's home configuration (the paper's q₀ for the built-in iiwa7 models).
+    /// model's home configuration (`torque`: the controller's rest pose).
     #[arg(long, allow_hyphen_values = true)]
     pub q: Option<String>,
     /// Joint velocities, comma-separated, deg/s (m/s for prismatic joints). Default: zeros.
@@ -137,11 +137,20 @@ pub struct StateArgs {
 }
 
 impl StateArgs {
-    /// (q, q̇) in radians for `model`.
+    /// (q, q̇) in radians for `model`; q defaults to its home.
     pub fn state(&self, model: &Model) -> Result<(DVector<f64>, DVector<f64>)> {
+        self.state_or(model, default_q(model))
+    }
+
+    /// (q, q̇) in radians for `model`; q defaults to `q_default`.
+    pub fn state_or(
+        &self,
+        model: &Model,
+        q_default: DVector<f64>,
+    ) -> Result<(DVector<f64>, DVector<f64>)> {
         let q = match &self.q {
             Some(t) => joint_vector("--q", t, model, self.rad)?,
-            None => default_q(model),
+            None => q_default,
         };
         let qd = match &self.qd {
             Some(t) => joint_vector("--qd", t, model, self.rad)?,

@@ -18,8 +18,9 @@ pub struct InspectArgs {
     frame: Option<String>,
     #[command(flatten)]
     state: StateArgs,
-    /// Joint stiffness diagonal Kq [N·m/rad] for the natural frequencies. Default: the paper's
-    /// Table II Kq for a 7-joint arm, Table IV's for the planar 3R, 10 otherwise.
+    /// Joint stiffness diagonal Kq [N·m/rad] for the natural frequencies. Default: that of the
+    /// controller `torque` builds for the model without --preset or --config (Table II's for
+    /// an iiwa7, the generic controller's sized from the model otherwise).
     #[arg(long, allow_hyphen_values = true)]
     kq: Option<String>,
     /// Print one JSON object instead of text.
@@ -27,13 +28,11 @@ pub struct InspectArgs {
     json: bool,
 }
 
-/// The paper's joint stiffness for this model (Table II for 7 joints, Table IV for 3).
-pub fn default_kq(model: &Model) -> Vec<f64> {
-    match model.nv() {
-        7 => vec![10.0, 10.0, 10.0, 10.0, 5.0, 5.0, 1.0],
-        3 => vec![5.0; 3],
-        n => vec![10.0; n],
-    }
+/// The joint stiffness of the controller `torque` builds for `model` (named `spec`) by default.
+pub fn default_kq(spec: &str, model: &Model) -> Result<Vec<f64>> {
+    Ok(hermus2021::table2::for_model(None, spec, model)?
+        .joint
+        .stiffness)
 }
 
 fn fmt_matrix(m: &DMatrix<f64>) -> String {
@@ -59,7 +58,7 @@ pub fn run(a: &InspectArgs) -> Result<()> {
     let (q, qd) = a.state.state(&model)?;
     let kq = match &a.kq {
         Some(t) => numbers("--kq", t, model.nv())?,
-        None => default_kq(&model),
+        None => default_kq(&a.robot.model, &model)?,
     };
     if let Some(k) = kq.iter().find(|k| **k <= 0.0) {
         bail!("--kq: stiffness {k} must be positive");

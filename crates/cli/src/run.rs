@@ -104,8 +104,8 @@ fn parse_plant(s: &str) -> Result<PlantKind> {
 pub fn config(a: &RunArgs) -> Result<TrialConfig> {
     let mut cfg = match &a.config {
         Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .with_context(|| format!("--config: cannot read {}", path.display()))?;
+            let text = rbd::read_text(path, sim::MAX_CONFIG_BYTES, "a configuration file")
+                .map_err(|e| anyhow::anyhow!("--config: cannot read {}: {e}", path.display()))?;
             toml::from_str::<TrialConfig>(&text)
                 .with_context(|| format!("in {}", path.display()))?
         }

@@ -86,8 +86,8 @@ pub fn run(a: &StudyArgs) -> Result<()> {
     let Some(file) = &a.file else {
         bail!("give a study file (redundancy study FILE.toml) or `study merge`");
     };
-    let text =
-        std::fs::read_to_string(file).with_context(|| format!("cannot read {}", file.display()))?;
+    let text = rbd::read_text(file, sim::MAX_CONFIG_BYTES, "a study file")
+        .map_err(|e| anyhow::anyhow!("cannot read {}: {e}", file.display()))?;
     if is_crank(&text).with_context(|| format!("in {}", file.display()))? {
         run_with(a, file, &text, &Crank::default())
     } else {

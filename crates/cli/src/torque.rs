@@ -5,6 +5,7 @@ use anyhow::{Context, Result};
 use clap::Args;
 use control::{ControllerConfig, StepReport, WeightingSpec};
 use nalgebra::DVector;
+use std::path::Path;
 
 /// Options of `torque`.
 #[derive(Args, Debug)]
@@ -44,20 +45,14 @@ pub fn load_config(
     model: &rbd::Model,
 ) -> Result<ControllerConfig> {
     if let Some(path) = config {
-        let text = std::fs::read_to_string(path)
-            .with_context(|| format!("--config: cannot read \"{path}\""))?;
+        let text = rbd::read_text(Path::new(path), sim::MAX_CONFIG_BYTES, "a configuration file")
+            .map_err(|e| anyhow::anyhow!("--config: cannot read \"{path}\": {e}"))?;
         return ControllerConfig::from_toml(&text).with_context(|| format!("in {path}"));
     }
-    let preset = preset.unwrap_or(if spec.starts_with("iiwa7") {
-        "paper-1d"
-    } else {
+    if preset.is_none() && !spec.starts_with("iiwa7") {
         eprintln!("note: no --preset or --config given; using the generic controller sized from the model");
-        "generic"
-    });
-    if preset == "generic" {
-        return Ok(ControllerConfig::generic(model));
     }
-    hermus2021::table2::preset(preset).context("--preset")
+    hermus2021::table2::for_model(preset, spec, model).context("--preset")
 }
 
 fn fmt(v: &DVector<f64>) -> String {
@@ -87,7 +82,7 @@ pub fn run(a: &TorqueArgs) -> Result<()> {
         anyhow::bail!("--t: {} is not a finite time", a.t);
     }
     let mut controller = cfg.build(&model)?;
-    let (q, qd) = a.state.state(&model)?;
+    let (q, qd) = a.state.state_or(&model, controller.joint.rest.clone())?;
     controller.step(&q, &qd, a.t)?;
     if a.json {
         let out = StepReport::new(&mut controller, &q, &qd, a.t);

@@ -11,8 +11,8 @@ use std::path::Path;
 /// Whether these options ask for the general trial rather than the paper's crank.
 pub fn wanted(a: &RunArgs) -> Result<bool> {
     if let Some(path) = &a.config {
-        let text = std::fs::read_to_string(path)
-            .with_context(|| format!("--config: cannot read {}", path.display()))?;
+        let text = rbd::read_text(path, sim::MAX_CONFIG_BYTES, "a configuration file")
+            .map_err(|e| anyhow::anyhow!("--config: cannot read {}: {e}", path.display()))?;
         let table: toml::Table =
             toml::from_str(&text).with_context(|| format!("in {}", path.display()))?;
         return Ok(!table.contains_key("condition"));

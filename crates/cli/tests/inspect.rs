@@ -6,7 +6,9 @@ use common::run;
 
 #[test]
 fn json_output_has_the_documented_keys_and_the_data_sheet_values() {
-    let (ok, out, err) = run(&["inspect", "--json"]);
+    // At the paper's q₀ (the built-in iiwa7's home is its own).
+    let q0 = "-56.16,-47.4,87.7,83.2,-42.1,-71.9,28.8";
+    let (ok, out, err) = run(&["inspect", "--json", "--q", q0]);
     assert!(ok, "{err}");
     let v: Value = serde_json::from_str(&out).unwrap();
     for key in [
@@ -24,7 +26,7 @@ fn json_output_has_the_documented_keys_and_the_data_sheet_values() {
     }
     assert_eq!(v["frame"], "tool");
     assert_eq!(v["jacobian"].as_array().unwrap().len(), 6);
-    // shared/data/iiwa7-r800.md: R at q0 and the natural frequencies of M(q0)⁻¹Kq.
+    // docs/models.md: R at q0 and the natural frequencies of M(q0)⁻¹Kq.
     let r22 = v["rotation"][2][2].as_f64().unwrap();
     assert!((r22 + 0.9294).abs() < 1e-4, "{r22}");
     let f: Vec<f64> = v["natural_frequencies_hz"]
@@ -38,7 +40,7 @@ fn json_output_has_the_documented_keys_and_the_data_sheet_values() {
         assert!((a - b).abs() < 1e-3, "{f:?}");
     }
     // flange frame at q0: (-0.5541, 0.0309, 0.5140)
-    let (ok, out, _) = run(&["inspect", "--json", "--frame", "flange"]);
+    let (ok, out, _) = run(&["inspect", "--json", "--frame", "flange", "--q", q0]);
     assert!(ok);
     let v: Value = serde_json::from_str(&out).unwrap();
     let p: Vec<f64> = v["position"]

@@ -123,5 +123,43 @@ fn any_arm_gets_a_controller_sized_from_its_model() {
     }
     // The paper's presets still apply to the built-in iiwa7 by default, and name their limits.
     let (ok, _, err) = run(&["torque", "--model", "planar3r", "--preset", "paper-1d"]);
-    assert!(!ok && err.contains("unknown frame \"tool\""), "{err}");
+    assert!(!ok && err.contains("the model planar3r has 3 joints"), "{err}");
+}
+
+/// A Table II preset carries the paper's q₀ as its rest pose and its circle's anchor: the
+/// same controller, at the same default state, whether the iiwa7 is the built-in model or
+/// its URDF (whose own home is all zeros); on an arm with another joint count it is refused
+/// naming both.
+#[test]
+fn a_preset_means_the_same_controller_however_the_arm_was_loaded() {
+    let urdf = concat!(env!("CARGO_MANIFEST_DIR"), "/../rbd/models/iiwa7.urdf");
+    for preset in ["paper-1d", "paper-4d-low"] {
+        let json = |model: &str| {
+            let (ok, out, err) = run(&["torque", "--model", model, "--preset", preset, "--json"]);
+            assert!(ok, "{model}: {err}");
+            serde_json::from_str::<serde_json::Value>(&out).unwrap()
+        };
+        let (a, b) = (json("iiwa7"), json(urdf));
+        for key in [
+            "q",
+            "tau",
+            "tau_task",
+            "tau_joint_projected",
+            "target_position",
+        ] {
+            assert_eq!(a.get(key), b.get(key), "{preset}: {key}");
+        }
+        let q = a["q"].as_array().unwrap();
+        let want = hermus2021::table2::q0();
+        for (x, w) in q.iter().zip(want.iter()) {
+            assert!((x.as_f64().unwrap() - w).abs() < 1e-12, "{preset}: {q:?}");
+        }
+    }
+    let ur5 = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/ur5/ur5.urdf");
+    let (ok, _, err) = run(&["torque", "--model", ur5, "--preset", "paper-1d"]);
+    assert!(!ok);
+    assert!(
+        err.contains("paper-1d") && err.contains("7-joint") && err.contains("ur5 has 6 joints"),
+        "{err}"
+    );
 }

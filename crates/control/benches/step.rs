@@ -9,7 +9,7 @@ use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {
     let model = rbd::builtin::iiwa7(0.06);
-    let q0 = rbd::builtin::iiwa7_q0();
+    let q0 = rbd::builtin::iiwa7_home();
     let qs: Vec<DVector<f64>> = (0..32)
         .map(|k| q0.map(|x| x + 0.01 * (k as f64).sin()))
         .collect();

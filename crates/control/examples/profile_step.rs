@@ -8,7 +8,7 @@ fn main() {
     let mut cfg = ControllerConfig::generic(&model);
     cfg.projector.weighting = WeightingSpec::Name(w.parse().expect("a weighting: 0, I, M, B or K"));
     let mut c = cfg.build(&model).unwrap();
-    let q0 = rbd::builtin::iiwa7_q0();
+    let q0 = rbd::builtin::iiwa7_home();
     let qd = DVector::from_element(7, 0.05);
     let mut acc = 0.0;
     for k in 0..20000 {

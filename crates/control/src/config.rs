@@ -63,7 +63,7 @@ pub struct TaskConfig {
     /// Damping ratio ζ, b = 2ζ√(k m) with m from the diagonal of Λ at the rest pose (12), (13).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub damping_ratio: Option<f64>,
-    /// Damp velocity relative to the target's (the paper: false, absolute velocity).
+    /// Damp velocity relative to the target's (default false: absolute velocity).
     #[serde(default)]
     pub track_target_velocity: bool,
 }
@@ -138,7 +138,7 @@ impl TryFrom<RawWeighting> for WeightingSpec {
     }
 }
 
-/// A weighting matrix by name (Table I), one spelling: "0" (superposition, W⁻¹ = 0),
+/// A weighting matrix by name, one spelling: "0" (superposition, W⁻¹ = 0),
 /// "I", "M" (the mass matrix), "B" (the joint damping B_q), "K" (the joint stiffness K_q).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 pub enum Weighting {
@@ -160,7 +160,7 @@ pub enum Weighting {
 }
 
 impl Weighting {
-    /// All five, in the paper's order.
+    /// All five: 0, I, M, B, K.
     pub const ALL: [Weighting; 5] = [
         Weighting::Zero,
         Weighting::Identity,

@@ -1,5 +1,5 @@
 //! Conflict power: how hard the joint level pushes against the task (Dietrich et al., "Passive
-//! Hierarchical Impedance Control via Energy Tanks", RA-L 2017; `shared/notes/conflict-power.md`).
+//! Hierarchical Impedance Control via Energy Tanks", RA-L 2017; `docs/conflict-power.md`).
 
 use nalgebra::{DMatrix, DVector};
 use rbd::{Data, Directions, NotPositiveDefinite};

@@ -33,9 +33,9 @@ impl Target {
 /// A spring-damper between a frame Σₑ and its target Σ₀ in any subset of the six directions:
 /// translation (9), f = Kₓ(x₀ − x) − Bₓ(ẋ − ẋ₀), and rotation by axis-angle (10),
 /// m = K_θ û θ − B_θ(ω − ω₀), with (û, θ) the rotation taking Σₑ to Σ₀, R₀Rₑᵀ, in base
-/// coordinates. Stiffness and damping are diagonal in the base frame, as in the paper; the
-/// velocity terms use the target's rates only if `track_target_velocity` (the paper damps
-/// absolute velocity).
+/// coordinates. Stiffness and damping are diagonal in the base frame; the
+/// velocity terms use the target's rates only if `track_target_velocity` (by default the
+/// absolute velocity is damped).
 #[derive(Clone, Debug, PartialEq)]
 pub struct TaskImpedance {
     /// Index of the controlled frame.

@@ -5,8 +5,9 @@
 //! priority [`Stack`] of three or more levels; the target moves along a [`Trajectory`]. The
 //! [`Controller`] turns a measured state into a finite, saturated torque; its description is
 //! data ([`ControllerConfig`], TOML), sized from any model when not given. No simulation here;
-//! nothing allocates in a step. Equation numbers refer to Hermus et al., *Exploiting Redundancy
-//! to Facilitate Physical Interaction* (T-RO 2021), whose notation this crate follows.
+//! nothing allocates in a step. The notation and the equation numbers follow the method's
+//! source, Hermus et al., *Exploiting Redundancy to Facilitate Physical Interaction* (IEEE
+//! T-RO, 2021).
 
 #![warn(missing_docs)]
 

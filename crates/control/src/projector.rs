@@ -1,10 +1,10 @@
 //! Nullspace projection (3), (5), (16): N = I − Jᵀ(J#)ᵀ with J# = W⁻¹Jᵀ(JW⁻¹Jᵀ)⁻¹, for every
-//! weighting matrix of Table I, with a damped inverse that fades in near singularities.
+//! weighting matrix (0, I, M, B, K or any SPD W), with a damped inverse that fades in near singularities.
 
 use nalgebra::{DMatrix, DVector};
 use rbd::linalg::{cholesky_in_place, cholesky_inverse, forward_substitute};
 
-/// The weighting matrix W of the nullspace projector (Table I).
+/// The weighting matrix W of the nullspace projector.
 #[derive(Clone, Debug, PartialEq)]
 pub enum WeightingMatrix {
     /// W⁻¹ = 0: N = I, plain superposition (7).
@@ -22,7 +22,7 @@ pub enum WeightingMatrix {
 }
 
 impl WeightingMatrix {
-    /// The paper's symbol: 0, I, M, B, K, or W.
+    /// Its symbol: 0, I, M, B, K, or W.
     pub fn symbol(&self) -> &'static str {
         match self {
             Self::Superposition => "0",

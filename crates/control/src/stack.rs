@@ -1,4 +1,4 @@
-//! A priority stack of three or more levels (the paper's §I-A, eq. 6 generalised): each level a
+//! A priority stack of three or more levels (eq. 6 generalised): each level a
 //! task impedance or a joint impedance, each projected into the nullspace of those above it.
 //! With [`WeightingMatrix::Superposition`] every projector is I and the stack is the plain
 //! superposition (7) of any number of task and joint impedances.

@@ -70,8 +70,7 @@ pub struct Trajectory {
 }
 
 impl Trajectory {
-    /// The crank of the paper's experiment as a circle: centred at `center` in the horizontal
-    /// plane, starting at φ = 0 on the +x side, counter-clockwise seen from above.
+    /// A circle of `radius` and `period` centred at `center` in the horizontal plane, starting at φ = 0 on the +x side, counter-clockwise seen from above.
     pub fn horizontal_circle(
         center: Vector3<f64>,
         radius: f64,
@@ -90,7 +89,7 @@ impl Trajectory {
         }
     }
 
-    /// The phase: the crank angle φ [rad] of a circle, 2π t / T of a line, and t / D (0…1) of a
+    /// The phase: the angle φ [rad] along a circle, 2π t / T of a line, and t / D (0…1) of a
     /// minimum-jerk motion; 0 otherwise and before the start.
     pub fn phase(&self, t: f64) -> f64 {
         let t = t.max(0.0);

@@ -33,7 +33,7 @@ pub struct TrajectoryConfig {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub plane: Option<String>,
     /// circle: centred at the frame's rest position, starting a radius away along the plane's
-    /// first axis (the crank), instead of passing through it; default false.
+    /// first axis, instead of passing through it; default false.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub centered_at_rest: Option<bool>,
     /// line, minimum_jerk: the far end's offset from the rest position [m].
@@ -227,11 +227,14 @@ impl TrajectoryConfig {
 
 /// The most waypoints a trajectory may have.
 pub const MAX_WAYPOINTS: usize = 1_000_000;
+/// The largest waypoint file read [bytes]: 64 MiB (a million rows of four numbers).
+pub const MAX_WAYPOINT_BYTES: u64 = 64 << 20;
 
 fn read_waypoints(path: &str) -> Result<Vec<[f64; 4]>, ConfigError> {
     let field = "trajectory.file";
-    let mut reader = csv::Reader::from_path(path)
+    let text = rbd::read_text(std::path::Path::new(path), MAX_WAYPOINT_BYTES, "a waypoint file")
         .map_err(|e| bad(field, format!("\"{path}\""), format!("cannot read: {e}")))?;
+    let mut reader = csv::Reader::from_reader(text.as_bytes());
     let header = reader
         .headers()
         .map_err(|e| bad(field, format!("\"{path}\""), e.to_string()))?

@@ -12,7 +12,7 @@ static GLOBAL: alloc_counter::Counting = alloc_counter::Counting;
 #[test]
 fn controller_step_does_not_allocate() {
     let model = rbd::builtin::iiwa7(0.06);
-    let q = rbd::builtin::iiwa7_q0();
+    let q = rbd::builtin::iiwa7_home();
     let qd = DVector::from_element(7, 0.1);
     for preset in [6, 3] {
         for w in ["0", "I", "M", "B", "K"] {
@@ -72,7 +72,7 @@ fn stack_does_not_allocate() {
         7,
     )
     .unwrap();
-    let q = rbd::builtin::iiwa7_q0();
+    let q = rbd::builtin::iiwa7_home();
     let qd = DVector::zeros(7);
     let mut tau = DVector::zeros(7);
     let before = allocations();
@@ -92,7 +92,7 @@ fn controller_step_with_an_intermediate_level_does_not_allocate() {
         .unwrap()
         .build(&model)
         .unwrap();
-    let q = rbd::builtin::iiwa7_q0();
+    let q = rbd::builtin::iiwa7_home();
     let qd = DVector::from_element(7, 0.1);
     c.step(&q, &qd, 0.0).unwrap();
     let before = allocations();

@@ -21,7 +21,7 @@ fn weightings() -> Vec<WeightingMatrix> {
 
 fn q_strategy() -> impl Strategy<Value = DVector<f64>> {
     proptest::collection::vec(-0.6..0.6f64, 7)
-        .prop_map(|d| rbd::builtin::iiwa7_q0() + DVector::from_vec(d))
+        .prop_map(|d| rbd::builtin::iiwa7_home() + DVector::from_vec(d))
 }
 
 proptest! {
@@ -88,7 +88,7 @@ proptest! {
         let joint = JointImpedance {
             stiffness: DVector::from_vec(vec![10.0, 10.0, 10.0, 10.0, 5.0, 5.0, 1.0]),
             damping: DVector::zeros(7),
-            rest: rbd::builtin::iiwa7_q0(),
+            rest: rbd::builtin::iiwa7_home(),
         };
         let zero = DVector::zeros(7);
         let mut tau = DVector::zeros(7);
@@ -189,7 +189,7 @@ fn singular_configuration_gives_finite_torques_and_reports_the_fallback() {
 fn non_finite_input_gives_the_safe_torque() {
     let model = rbd::builtin::iiwa7(0.06);
     let mut c = common::config(&model, 6).build(&model).unwrap();
-    let q = rbd::builtin::iiwa7_q0();
+    let q = rbd::builtin::iiwa7_home();
     c.step(&q, &DVector::zeros(7), 1.0).unwrap();
     let g = c.command().tau_gravity.clone();
     let mut bad = q.clone();
@@ -214,7 +214,7 @@ fn torques_saturate_at_the_limits_and_the_rate_limit_holds() {
     let mut cfg = common::config(&model, 6);
     cfg.limits.torque_rate = Some(100.0);
     let mut c = cfg.build(&model).unwrap();
-    let q = rbd::builtin::iiwa7_q0();
+    let q = rbd::builtin::iiwa7_home();
     c.step(&q, &DVector::zeros(7), 0.0).unwrap();
     let first = c.command().tau.clone();
     // A huge velocity asks for huge damping torques.

@@ -8,7 +8,7 @@ fn levels(model: &rbd::Model) -> Vec<Level> {
     let tool = model.frame_id("tool").unwrap();
     let link4 = model.frame_id("link_4").unwrap();
     let mut data = Data::new(model);
-    let q0 = rbd::builtin::iiwa7_q0();
+    let q0 = rbd::builtin::iiwa7_home();
     rbd::forward_kinematics(model, &mut data, &q0);
     let p = rbd::frame_pose(model, &data, tool);
     let e = rbd::frame_pose(model, &data, link4);
@@ -49,7 +49,7 @@ fn dyn_inverse_transpose(j: &DMatrix<f64>, winv: &DMatrix<f64>) -> DMatrix<f64> 
 fn lower_levels_do_not_disturb_higher_ones() {
     let model = rbd::builtin::iiwa7(0.06);
     let mut data = Data::new(&model);
-    let q = rbd::builtin::iiwa7_q0() + DVector::from_fn(7, |i, _| 0.1 * (i as f64 - 3.0));
+    let q = rbd::builtin::iiwa7_home() + DVector::from_fn(7, |i, _| 0.1 * (i as f64 - 3.0));
     let qd = DVector::from_fn(7, |i, _| 0.05 * i as f64);
     for method in [StackMethod::Successive, StackMethod::Augmented] {
         for w in [WeightingMatrix::Identity, WeightingMatrix::MassMatrix] {
@@ -94,7 +94,7 @@ fn lower_levels_do_not_disturb_higher_ones() {
 fn superposition_of_any_number_of_levels_is_their_sum() {
     let model = rbd::builtin::iiwa7(0.06);
     let mut data = Data::new(&model);
-    let q = rbd::builtin::iiwa7_q0();
+    let q = rbd::builtin::iiwa7_home();
     let qd = DVector::from_element(7, 0.1);
     let mut stack = Stack::new(
         levels(&model),

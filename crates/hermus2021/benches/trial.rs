@@ -46,7 +46,7 @@ fn bench(c: &mut Criterion) {
         Box::new(FreeSpace),
         frame,
         0.001,
-        &rbd::builtin::iiwa7_q0(),
+        &hermus2021::table2::q0(),
         0,
     );
     s.qd.copy_from(&DVector::from_element(7, 0.1));

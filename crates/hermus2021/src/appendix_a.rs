@@ -38,7 +38,7 @@ pub fn appendix_a(path: &[Vec<f64>], tool_length: f64) -> Vec<ModelFrequencies> 
         .iter()
         .filter_map(|name| {
             let model = rbd::builtin::by_name(name, tool_length)?;
-            let at_q0_hz = frequencies(&model, &rbd::builtin::iiwa7_q0())?;
+            let at_q0_hz = frequencies(&model, &crate::table2::q0())?;
             let mut sum = [0.0; 7];
             let mut count = 0;
             for q in path {

@@ -18,7 +18,7 @@ use Nullspace::{FourD, OneD};
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Thresholds {
     /// Paper (§II-A-4): "substantial deviation … more than 10 cm when unconstrained" — read
-    /// as 10 mm (SPEC §8.1: Table II's gains give about 24 mm at worst) [m].
+    /// as 10 mm (docs/design.md §8: Table II's gains give about 24 mm at worst) [m].
     pub conflict_m: f64,
     /// Paper: "… and more than 10 N when constrained" [N].
     pub conflict_n: f64,

@@ -1,4 +1,4 @@
-//! The analyses of SPEC §7 (the paper's §II-E) on one plant's table, in two designs: the
+//! The analyses of docs/design.md §7 (the paper's §II-E) on one plant's table, in two designs: the
 //! paper's, with the revolutions of one trial as replicates, and the between-trial one, with
 //! each trial's mean as the unit. A deterministic plant gets neither (see [`analyse`]).
 
@@ -109,7 +109,7 @@ pub fn weighting_test_name(w: Weighting, k: bool, c: ControllerKind, n: Nullspac
     )
 }
 
-/// The analyses of SPEC §7 in a design. The caller decides whether the plant's replicates
+/// The analyses of docs/design.md §7 in a design. The caller decides whether the plant's replicates
 /// vary for a physical reason; the ideal plant's do not (identical revolutions), so the
 /// reproduction reports its effects against the practical thresholds instead.
 pub fn analyse(t: &Table, design: Design) -> PlantStats {

@@ -66,7 +66,7 @@ impl Experiment for Crank {
         settings: &[(&str, &toml::Value)],
         replicate: u32,
     ) -> Result<TrialConfig, String> {
-        let mut cond = base.clone();
+        let mut cond = study::expanded::<Condition>(base);
         for (path, v) in settings {
             if let Some(p) = path.strip_prefix("condition.") {
                 set_path(&mut cond, p, v, &[]).map_err(|e| format!("condition.{e}"))?;

@@ -144,7 +144,7 @@ pub const KNIFE_EDGE: f64 = 0.1;
 /// A finding's evaluation on one plant.
 #[derive(Clone, Debug, Serialize)]
 pub struct Finding {
-    /// 1–8, SPEC §8.
+    /// 1–8, docs/design.md §8.
     pub number: usize,
     /// The claim in short.
     pub claim: String,

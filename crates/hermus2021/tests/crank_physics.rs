@@ -3,7 +3,7 @@
 
 use hermus2021::crank::*;
 use nalgebra::DVector;
-use sim::{HandleParams, InMotionHandle, Plant, PlantKind, Simulator};
+use sim::{HandleParams, PlanarHandle, Plant, PlantKind, Simulator};
 
 fn condition(
     w: &str,
@@ -37,7 +37,7 @@ fn projection_removes_the_task_conflict_that_superposition_shows() {
     assert_eq!(proj.measures.rmse.len(), 4);
     // Projection: the residual comes from the handle's 2 kg and 2 N·s/m dragged around the
     // circle (measured 0.21 mm); superposition: the joint spring's quasi-static conflict
-    // (SPEC §8.1: about 11.5 mm).
+    // (docs/design.md §8: about 11.5 mm).
     assert!(
         proj.measures.rmse_mean < 0.5e-3,
         "projection RMSE {} m",
@@ -151,9 +151,9 @@ fn held_target_force_is_steady_under_the_dynamics() {
     controller.target = control::TargetSource::Fixed(crank.target(0.0));
     let mut params = HandleParams::ideal();
     params.constrained = true;
-    let env = InMotionHandle { params, center };
+    let env = PlanarHandle { params, center };
     let frame = plant.model.frame_id("tool").unwrap();
-    let q0 = rbd::builtin::iiwa7_q0();
+    let q0 = hermus2021::table2::q0();
     let mut s = Simulator::new(plant, Box::new(env), frame, 0.001, &q0, 0);
     // The handle starts at the end-effector, at the centre: the transient carries both out.
     let (mut qm, mut qdm) = (DVector::zeros(7), DVector::zeros(7));

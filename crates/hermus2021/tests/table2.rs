@@ -87,3 +87,35 @@ fn an_unknown_preset_is_named_with_the_known_ones() {
         "{e}"
     );
 }
+
+/// The Exp[licit] iiwa7 at q₀ under Table II's K_q: the natural frequencies its data file states
+/// (`docs/models.md`, computed there with Pinocchio from the toolbox's parameters).
+#[test]
+fn explicit_iiwa7_natural_frequencies_at_q0_match_the_data_file() {
+    let model = rbd::builtin::iiwa7_explicit(0.06);
+    let mut data = rbd::Data::new(&model);
+    let m = rbd::crba(&model, &mut data, &hermus2021::table2::q0()).clone();
+    let kq = nalgebra::DMatrix::from_diagonal(&DVector::from_row_slice(&hermus2021::table2::KQ));
+    let f = rbd::natural_frequencies(&m, &kq).expect("M is SPD");
+    let expected = [0.292, 0.399, 0.743, 1.004, 2.483, 3.690, 7.133];
+    for (a, b) in f.iter().zip(expected) {
+        assert!((a - b).abs() < 6e-4, "{f:?} vs {expected:?}");
+    }
+}
+
+#[test]
+fn every_preset_rests_at_q0_and_refuses_another_joint_count() {
+    let iiwa = rbd::builtin::iiwa7(0.06);
+    for p in hermus2021::table2::PRESETS {
+        let c = hermus2021::table2::for_model(Some(p), "iiwa7", &iiwa).unwrap();
+        assert_eq!(
+            c.joint.rest_deg.as_deref(),
+            Some(&hermus2021::table2::Q0_DEG[..])
+        );
+        let built = c.build(&iiwa).unwrap();
+        assert!((&built.joint.rest - hermus2021::table2::q0()).abs().max() < 1e-15);
+        let planar = rbd::builtin::planar3r();
+        let e = hermus2021::table2::for_model(Some(p), "planar3r", &planar).unwrap_err();
+        assert!(e.to_string().contains("has 3 joints"), "{e}");
+    }
+}

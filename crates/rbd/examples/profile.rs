@@ -7,7 +7,7 @@ fn main() {
     let model = rbd::builtin::iiwa7(0.06);
     let mut data = rbd::Data::new(&model);
     let qs: Vec<DVector<f64>> = (0..16)
-        .map(|k| rbd::builtin::iiwa7_q0().map(|x| x + 0.01 * k as f64))
+        .map(|k| rbd::builtin::iiwa7_home().map(|x| x + 0.01 * k as f64))
         .collect();
     let v = DVector::from_element(7, 0.3);
     let mut acc = 0.0;

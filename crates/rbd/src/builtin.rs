@@ -1,4 +1,4 @@
-//! The built-in robots: the KUKA LBR iiwa 7 R800 and the planar 3R arm of Appendix B.
+//! The built-in robots: the KUKA LBR iiwa 7 R800 (two parameter sets) and a planar 3R arm.
 
 use crate::model::Model;
 use crate::spatial::Pose;
@@ -7,20 +7,23 @@ use nalgebra::Vector3;
 
 /// The iiwa7 URDF shipped with the crate (tool frame 0.06 m beyond the flange).
 pub const IIWA7_URDF: &str = include_str!("../models/iiwa7.urdf");
-/// The iiwa7 with the parameters of the paper's authors' toolbox Exp[licit]
-/// (explicit-robotics/Explicit-MATLAB, `robots/iiwa7.m`; `shared/data/iiwa7-explicit.md`).
+/// The iiwa7 with the parameters of the Exp[licit] toolbox (explicit-robotics/Explicit-MATLAB,
+/// `robots/iiwa7.m`; `docs/models.md`).
 pub const IIWA7_EXPLICIT_URDF: &str = include_str!("../models/iiwa7-explicit.urdf");
 /// The names [`by_name`] knows.
 pub const NAMES: [&str; 3] = ["iiwa7", "iiwa7-explicit", "planar3r"];
 /// The planar 3R URDF shipped with the crate.
 pub const PLANAR3R_URDF: &str = include_str!("../models/planar3r.urdf");
-/// Default distance from the flange to the centre of the U-joint [m] (SPEC §1).
+/// Default distance from the flange to the centre of the U-joint [m] (docs/design.md §1).
 pub const DEFAULT_TOOL_LENGTH: f64 = 0.06;
-/// The paper's nominal joint configuration q0 [deg].
-pub const IIWA7_Q0_DEG: [f64; 7] = [-56.16, -47.4, 87.7, 83.2, -42.1, -71.9, 28.8];
+/// The built-in iiwa7's home [deg]: shoulder 40° forward, elbow −80°, wrist 50°, the other
+/// joints at zero — a pose of ours, well inside every joint limit and away from the arm's
+/// singularities (no two joint axes aligned), so that a task at the tool can move in all six
+/// directions from it. (The URDF's all-zero pose is the arm stretched straight up: singular.)
+pub const IIWA7_HOME_DEG: [f64; 7] = [0.0, 40.0, 0.0, -80.0, 0.0, 50.0, 0.0];
 
 /// The KUKA LBR iiwa 7 R800 with its `tool` frame `tool_length` metres beyond the flange along
-/// the flange's z axis; its home is the paper's q₀.
+/// the flange's z axis; its home is [`IIWA7_HOME_DEG`].
 pub fn iiwa7(tool_length: f64) -> Model {
     with_tool(
         load_urdf_str(IIWA7_URDF, "<built-in iiwa7>").expect("built-in iiwa7 URDF is valid"),
@@ -28,11 +31,9 @@ pub fn iiwa7(tool_length: f64) -> Model {
     )
 }
 
-/// The iiwa7 as the paper's authors model it in Exp[licit]: masses 2.7426 4.9464 2.5451
-/// 4.6376 1.7140 2.4272 0.4219 kg, diagonal inertias about the COMs, flange 31.4 mm beyond
-/// joint 7; `tool` frame `tool_length` beyond the flange. Its natural frequencies of M(q₀)⁻¹K_q
-/// (Table II's K_q) are 0.292 0.399 0.743 1.004 2.483 3.690 7.133 Hz, against the paper's
-/// Appendix A 0.28 0.38 0.81 1.09 2.52 3.65 7.13 Hz (the lbr-stack [`iiwa7`]: 0.302 … 9.220).
+/// The iiwa7 as the Exp[licit] toolbox models it: masses 2.7426 4.9464 2.5451 4.6376 1.7140
+/// 2.4272 0.4219 kg, diagonal inertias about the COMs, flange 31.4 mm beyond joint 7; `tool`
+/// frame `tool_length` beyond the flange; home [`IIWA7_HOME_DEG`] (`docs/models.md`).
 pub fn iiwa7_explicit(tool_length: f64) -> Model {
     with_tool(
         load_urdf_str(IIWA7_EXPLICIT_URDF, "<built-in iiwa7-explicit>")
@@ -58,7 +59,7 @@ fn with_tool(mut m: Model, tool_length: f64) -> Model {
     };
     m.add_frame("tool", "flange", tool)
         .expect("the iiwa7 URDF has a flange frame");
-    m.home = iiwa7_q0().iter().copied().collect();
+    m.home = iiwa7_home().iter().copied().collect();
     m
 }
 
@@ -73,7 +74,7 @@ pub fn planar3r() -> Model {
 
 /// URDF text of a planar chain of `n` revolute joints about z: equal thin rods of total length
 /// `length` and total mass `mass` (each m/n, l/n, inertia (m/n)(l/n)²/12 about its centre),
-/// frame `tip` at the end; Appendix B's arm is `planar_chain_urdf(3, 1.0, 1.0)`.
+/// frame `tip` at the end; [`planar3r`] is `planar_chain_urdf(3, 1.0, 1.0)`.
 pub fn planar_chain_urdf(n: usize, length: f64, mass: f64) -> String {
     chain_urdf(
         &format!("planar{n}"),
@@ -175,7 +176,7 @@ pub fn planar_chain(n: usize, length: f64, mass: f64) -> Model {
     m
 }
 
-/// The iiwa7's q0 in radians.
-pub fn iiwa7_q0() -> nalgebra::DVector<f64> {
-    nalgebra::DVector::from_iterator(7, IIWA7_Q0_DEG.iter().map(|d| d.to_radians()))
+/// The built-in iiwa7's home ([`IIWA7_HOME_DEG`]) in radians.
+pub fn iiwa7_home() -> nalgebra::DVector<f64> {
+    nalgebra::DVector::from_iterator(7, IIWA7_HOME_DEG.iter().map(|d| d.to_radians()))
 }

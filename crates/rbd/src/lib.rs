@@ -1,7 +1,7 @@
 //! # rbd — rigid-body kinematics and dynamics of fixed-base arms
 //!
-//! A constant [`Model`] (from URDF, or built in: the KUKA LBR iiwa 7 R800 and the planar 3R arm
-//! of Hermus et al. 2021) and a preallocated [`Data`] workspace; the algorithms are plain
+//! A constant [`Model`] (from URDF, or built in: the KUKA LBR iiwa 7 R800 and a planar 3R arm,
+//! `docs/models.md`) and a preallocated [`Data`] workspace; the algorithms are plain
 //! functions `algorithm(&model, &mut data, q, ...)` named as in Featherstone's *Rigid Body
 //! Dynamics Algorithms*: [`forward_kinematics`], [`frame_jacobian`], [`rnea`], [`gravity`],
 //! [`crba`], [`coriolis_matrix`], [`aba`], [`minv`], [`task_inertia`]. After [`Data::new`] none
@@ -29,6 +29,7 @@ mod rnea;
 pub mod spatial;
 mod urdf;
 pub mod urdf_text;
+pub use urdf_text::read_text;
 
 pub use aba::{aba, aba_from_kinematics};
 pub use crba::{coriolis_matrix, crba, crba_from_kinematics, factor_mass_matrix, minv};

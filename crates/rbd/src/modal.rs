@@ -2,7 +2,7 @@
 
 use nalgebra::DMatrix;
 
-/// Natural frequencies [Hz], ascending, of M⁻¹K (the paper's Appendix A, eq. 22): the
+/// Natural frequencies [Hz], ascending, of M⁻¹K of a joint impedance: the
 /// generalized eigenproblem K a = ω² M a, solved as the symmetric L⁻¹ K L⁻ᵀ with M = L Lᵀ.
 /// `None` if M is not positive definite. Allocates: for analysis, not for control loops.
 pub fn natural_frequencies(mass: &DMatrix<f64>, stiffness: &DMatrix<f64>) -> Option<Vec<f64>> {

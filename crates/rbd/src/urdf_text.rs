@@ -19,22 +19,36 @@ pub const IGNORED_ELEMENTS: [&str; 5] =
 
 /// The text of a URDF file, refused beyond [`MAX_URDF_BYTES`] before it is all read.
 pub fn read_bounded(path: &Path) -> Result<String, ModelError> {
-    let io = |message: String| ModelError::Io {
+    read_text(path, MAX_URDF_BYTES, "a URDF file").map_err(|message| ModelError::Io {
         path: path.display().to_string(),
         message,
-    };
-    let file = std::fs::File::open(path).map_err(|e| io(e.to_string()))?;
+    })
+}
+
+/// The UTF-8 text of the file at `path`, refused once it passes `limit` bytes, before more is
+/// read (so a huge file, or `/dev/zero`, costs at most `limit` bytes); `what` names the kind of
+/// file in the message. Every file the toolkit reads goes through here.
+pub fn read_text(path: &Path, limit: u64, what: &str) -> Result<String, String> {
+    let file = std::fs::File::open(path).map_err(|e| e.to_string())?;
     let mut bytes = Vec::new();
-    file.take(MAX_URDF_BYTES + 1)
+    file.take(limit + 1)
         .read_to_end(&mut bytes)
-        .map_err(|e| io(e.to_string()))?;
-    if bytes.len() as u64 > MAX_URDF_BYTES {
-        return Err(io(format!(
-            "larger than the limit of {} MiB for a URDF file",
-            MAX_URDF_BYTES >> 20
-        )));
+        .map_err(|e| e.to_string())?;
+    if bytes.len() as u64 > limit {
+        return Err(format!(
+            "larger than the limit of {} for {what}",
+            size(limit)
+        ));
     }
-    String::from_utf8(bytes).map_err(|e| io(format!("not UTF-8 text: {e}")))
+    String::from_utf8(bytes).map_err(|e| format!("not UTF-8 text: {e}"))
+}
+
+fn size(bytes: u64) -> String {
+    if bytes >= 1 << 20 {
+        format!("{} MiB", bytes >> 20)
+    } else {
+        format!("{} KiB", bytes >> 10)
+    }
 }
 
 /// The text without the [`IGNORED_ELEMENTS`], after checking the XML is well formed and no

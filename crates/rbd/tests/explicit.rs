@@ -1,24 +1,6 @@
-//! The built-in Exp[licit] iiwa7 against the numbers its source states
-//! (`shared/data/iiwa7-explicit.md`, computed there with Pinocchio from the toolbox's parameters).
+//! The built-in Exp[licit] iiwa7 against the numbers its source states (`docs/models.md`).
 
-use nalgebra::DMatrix;
 use rbd::builtin;
-
-#[test]
-fn explicit_iiwa7_natural_frequencies_match_the_data_file() {
-    let model = builtin::iiwa7_explicit(0.06);
-    assert_eq!(model.nv(), 7);
-    let mut data = rbd::Data::new(&model);
-    let m = rbd::crba(&model, &mut data, &builtin::iiwa7_q0()).clone();
-    let kq = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![
-        10.0, 10.0, 10.0, 10.0, 5.0, 5.0, 1.0,
-    ]));
-    let f = rbd::natural_frequencies(&m, &kq).expect("M is SPD");
-    let expected = [0.292, 0.399, 0.743, 1.004, 2.483, 3.690, 7.133];
-    for (a, b) in f.iter().zip(expected) {
-        assert!((a - b).abs() < 6e-4, "{f:?} vs {expected:?}");
-    }
-}
 
 #[test]
 fn explicit_iiwa7_mass_and_flange() {

@@ -12,7 +12,7 @@ fn algorithms_do_not_allocate() {
     let model = builtin::iiwa7(0.06);
     let mut data = Data::new(&model);
     let tool = model.frame_id("tool").unwrap();
-    let q = builtin::iiwa7_q0();
+    let q = builtin::iiwa7_home();
     let v = DVector::from_element(7, 0.3);
     let a = DVector::from_element(7, -0.2);
     compute_frame_jacobian(&model, &mut data, &q, tool, Reference::Base);

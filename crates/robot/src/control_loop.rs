@@ -14,7 +14,7 @@ use sim::{Measures, TaskMeasures, TrialConfig};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
-/// The loop's safety settings (every value ours; the paper's loop ran inside KUKA's FRI).
+/// The loop's safety settings (every value ours).
 #[derive(Clone, Debug, PartialEq)]
 pub struct LoopConfig {
     /// Periods without a valid state after which the watchdog trips.

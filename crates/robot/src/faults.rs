@@ -161,7 +161,7 @@ impl Faults {
 
     /// Reads a fault file.
     pub fn from_file(path: &std::path::Path) -> Result<Self, String> {
-        let text = std::fs::read_to_string(path)
+        let text = rbd::read_text(path, sim::MAX_CONFIG_BYTES, "a fault file")
             .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
         Self::from_toml(&text).map_err(|e| format!("{}: {e}", path.display()))
     }

@@ -32,10 +32,20 @@ fn spawn_robot(
     )
 }
 
+/// The watchdog's periods in these tests: 25 (50 ms at 2 ms). The default is 3, but the
+/// virtual machines that run CI here stall a process now and then for 20–25 ms (measured: 1 ms
+/// sleeps overshoot by up to 6 ms at the 99.9th percentile, fault-free loops saw gaps of 24 and
+/// 25 ms). At 25 periods only the injected faults (0.1 s and longer) trip it; the code path is
+/// the same at any count.
+const WATCHDOG_PERIODS: u32 = 25;
+
 /// Runs the loop against the robot, checking every command; returns the loop.
 fn drive(cfg: &TrialConfig, addr: std::net::SocketAddr) -> ControlLoop {
     let steps = (cfg.duration / cfg.control_dt) as usize + 10;
     let mut lp = ControlLoop::new(cfg, steps).unwrap();
+    let mut safety = robot::LoopConfig::new(lp.controller());
+    safety.watchdog_periods = WATCHDOG_PERIODS;
+    lp.set_config(safety);
     let model = lp.controller().model().clone();
     let limits = model.effort_limits();
     let rate = robot::LoopConfig::new(lp.controller()).torque_rate;
@@ -82,11 +92,11 @@ fn drive(cfg: &TrialConfig, addr: std::net::SocketAddr) -> ControlLoop {
 
 #[test]
 fn a_fault_free_run_over_the_wire_equals_the_in_process_trial() {
-    // 10 s of the general iiwa7 trial at 5 ms; the robot waits up to 4 periods for each command
-    // so that a loaded CI machine cannot make a command miss its period (at 0.9 periods, the
-    // default, a late command would be the robot's decision, not the wire's).
+    // 10 s of the general iiwa7 trial at 5 ms; the robot waits up to 20 periods for each
+    // command so that a stalled CI machine cannot make a command miss its period (at 0.9
+    // periods, the default, a late command would be the robot's decision, not the wire's).
     let cfg = trial(10.0, 0.005);
-    let (addr, robot) = spawn_robot(&cfg, Faults::default(), Some(Duration::from_millis(20)));
+    let (addr, robot) = spawn_robot(&cfg, Faults::default(), Some(Duration::from_millis(100)));
     let mut lp = drive(&cfg, addr);
     let server = robot.join().unwrap();
     let wire = lp.finish().clone();
@@ -124,7 +134,7 @@ fn fault(kind: FaultKind, rate: f64, start_s: f64, duration_s: Option<f64>) -> F
             rate,
             start_s,
             duration_s,
-            delay_ms: (kind == FaultKind::Delay).then_some(20.0),
+            delay_ms: (kind == FaultKind::Delay).then_some(100.0),
         }],
     }
 }
@@ -141,8 +151,9 @@ fn injected(s: &ServerSummary, key: &str) -> u64 {
     s.injected.get(key).copied().unwrap_or(0)
 }
 
-/// Watchdog: 3 periods at 2 ms; a trip is detected within 3 periods (+1 of scheduling slack).
-const DETECT_MS: f64 = 4.0 * 2.0 + 2.0;
+/// Watchdog: [`WATCHDOG_PERIODS`] at 2 ms; a trip is detected within them (+1 period and 2 ms
+/// of scheduling slack).
+const DETECT_MS: f64 = (WATCHDOG_PERIODS as f64 + 1.0) * 2.0 + 2.0;
 
 #[test]
 fn dropped_duplicated_and_corrupted_states_are_counted() {
@@ -194,7 +205,7 @@ fn a_stall_trips_the_watchdog_within_its_periods_and_recovers() {
 
 #[test]
 fn a_late_stream_trips_and_recovers() {
-    // Every state of 0.3 s leaves 20 ms (10 periods) late.
+    // Every state of 0.3 s leaves 100 ms (50 periods) late.
     let (c, s) = run_fault(fault(FaultKind::Delay, 1.0, 1.0, Some(0.3)));
     assert!(injected(&s, "delay") > 100);
     assert!(c.watchdog_trips >= 1, "{c:?}");

@@ -1,5 +1,5 @@
-//! What the end-effector touches: the [`Environment`] interface, free space, and the InMotion2
-//! handle of SPEC §4.
+//! What the end-effector touches: the [`Environment`] interface, free space, a planar handle
+//! on an optional circular constraint (one example: docs/design.md §4), a plane, a spring.
 
 use nalgebra::{Vector2, Vector3};
 use serde::{Deserialize, Serialize};
@@ -71,7 +71,7 @@ pub struct Reading {
     pub normal_force: Option<f64>,
 }
 
-/// Parameters of the InMotion2 handle and its coupling to the end-effector (SPEC §4).
+/// Parameters of a planar handle and its coupling to the end-effector (docs/design.md §4).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct HandleParams {
@@ -94,8 +94,8 @@ pub struct HandleParams {
     pub constraint_stiffness: f64,
     /// Constraint normal damping [N·s/m].
     pub constraint_damping: f64,
-    /// Where the InMotion's centre sits relative to the real end-effector at q₀, x and y [m]:
-    /// the experimenter's registration error (0: registered exactly).
+    /// Where the handle's centre sits relative to where the trial means to put it, x and y
+    /// [m]: the experimenter's registration error (0: registered exactly).
     #[serde(default)]
     pub registration_error: [f64; 2],
 }
@@ -164,18 +164,18 @@ impl HandleParams {
     }
 }
 
-/// The InMotion2 handle: a planar mass at the constraint centre's height, coupled in x–y to
+/// A planar handle: a mass at the constraint centre's height, coupled in x–y to
 /// the end-effector (z and rotations free), optionally held on a two-sided circle. State
 /// s = (x_h, y_h, ẋ_h, ẏ_h) relative to the centre.
 #[derive(Clone, Debug, PartialEq)]
-pub struct InMotionHandle {
+pub struct PlanarHandle {
     /// Parameters.
     pub params: HandleParams,
     /// The constraint centre (origin of Σ_b) in the base frame; only x, y are used.
     pub center: Vector3<f64>,
 }
 
-impl InMotionHandle {
+impl PlanarHandle {
     /// The coupling force on the handle from the end-effector: a spring-damper on the x–y
     /// offset d = p_e − p_h beyond the free play, along d̂ and never pulling (no force passes
     /// through the play); without play, the linear spring-damper k d + b ḋ.
@@ -215,7 +215,7 @@ impl InMotionHandle {
     }
 }
 
-impl Environment for InMotionHandle {
+impl Environment for PlanarHandle {
     fn state_len(&self) -> usize {
         4
     }
@@ -287,7 +287,7 @@ mod tests {
 
     #[test]
     fn dead_band_passes_no_force_inside_the_play() {
-        let h = InMotionHandle {
+        let h = PlanarHandle {
             params: HandleParams::hardware(),
             center: Vector3::zeros(),
         };
@@ -310,7 +310,7 @@ mod tests {
     fn constraint_pushes_back_from_both_sides() {
         let mut p = HandleParams::ideal();
         p.constrained = true;
-        let h = InMotionHandle {
+        let h = PlanarHandle {
             params: p,
             center: Vector3::new(0.3, -0.2, 0.5),
         };

@@ -17,8 +17,7 @@ mod trial;
 
 pub use client::{Client, ClientConfig};
 pub use environment::{
-    EndEffector, Environment, FreeSpace, HandleParams, InMotionHandle, Plane, Reading, Spring,
-    Wrench,
+    EndEffector, Environment, FreeSpace, HandleParams, PlanarHandle, Plane, Reading, Spring, Wrench,
 };
 pub use plant::{in_range, Plant, PlantKind, PlantParams};
 pub use simulator::{end_effector, Divergence, Simulator};
@@ -26,5 +25,5 @@ pub use trial::{
     engine, run_trial, series_columns, setup, Accumulator, Counts, EnvironmentConfig,
     ExpectedForce, Head, Measure, Measures, Observation, Protocol, RobotConfig, Sample, Start,
     Step, Stepper, TaskMeasures, TrialConfig, TrialError, TrialResult, TrialSetup, TrialSummary,
-    MAX_DURATION, MAX_SAMPLES, SINGULAR_REST,
+    MAX_CONFIG_BYTES, MAX_DURATION, MAX_SAMPLES, SINGULAR_REST,
 };

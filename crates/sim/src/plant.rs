@@ -1,4 +1,4 @@
-//! The plant: the arm's true model and its imperfections (SPEC §5). The controller sees the
+//! The plant: the arm's true model and its imperfections (docs/design.md §5). The controller sees the
 //! nominal model; the plant may differ from it in every way listed here, each switchable alone.
 
 use nalgebra::{DVector, Vector3};

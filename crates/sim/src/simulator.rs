@@ -3,7 +3,7 @@
 //! Classic RK4 on the joint state and the environment state together, the commanded torque held
 //! over the step. Why RK4: the couplings are stiff (1e5–1e6 N/m on a 2 kg handle, ω ≈ 700 rad/s,
 //! ωh ≈ 0.7 at 1 ms, inside RK4's stability interval of 2.8) and undamped modes must not gain
-//! energy; semi-implicit Euler at 1 ms diverges on the free-falling arm (SPEC §5) and an implicit
+//! energy; semi-implicit Euler at 1 ms diverges on the free-falling arm (docs/design.md §5) and an implicit
 //! scheme would need Jacobians of the non-smooth free play. RK4's energy error is O(h⁴) and
 //! measured in the tests.
 

@@ -14,11 +14,11 @@ fn physics_step_does_not_allocate() {
     params.constrained = true;
     let plant = Plant::new(&nominal, &PlantParams::hardware(&nominal), 1, 0);
     let frame = plant.model.frame_id("tool").unwrap();
-    let q0 = rbd::builtin::iiwa7_q0();
+    let q0 = rbd::builtin::iiwa7_home();
     let mut data = rbd::Data::new(&nominal);
     rbd::forward_kinematics(&nominal, &mut data, &q0);
     let center = rbd::frame_pose(&nominal, &data, frame).translation;
-    let env = InMotionHandle { params, center };
+    let env = PlanarHandle { params, center };
     let mut controller = control::ControllerConfig::generic(&nominal)
         .build(&plant.nominal)
         .unwrap();

@@ -35,7 +35,7 @@ fn mujoco_fixture() -> Value {
 /// The iiwa7 with the MuJoCo fixture's armature (3 % of its reflected rotor inertia).
 #[test]
 fn unforced_undamped_arm_conserves_energy_over_80_s() {
-    let q = rbd::builtin::iiwa7_q0();
+    let q = rbd::builtin::iiwa7_home();
     let qd = DVector::from_vec(vec![0.3, -0.2, 0.4, 0.1, -0.5, 0.6, -0.8]);
     let armature = mujoco_fixture()["armature"].clone();
     let armature: Vec<f64> = serde_json::from_value(armature).unwrap();

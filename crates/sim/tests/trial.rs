@@ -29,7 +29,7 @@ fn variant(name: &str, weighting: &str, constrained: bool) -> TrialConfig {
     c.controller = Some(ctl);
     c.plant = toml::Table::new();
     c.environment = match (constrained, name) {
-        (false, _) => EnvironmentConfig::Free,
+        (false, _) => EnvironmentConfig::Free {},
         (true, "ur5") => c.environment.clone(),
         (true, _) => EnvironmentConfig::Handle {
             constrained: true,
@@ -476,4 +476,71 @@ fn the_series_decomposes_the_torque_into_its_parts() {
             }
         }
     }
+}
+
+#[test]
+fn the_controllers_friction_table_is_what_runs() {
+    // Without a table, the plant's compensated fraction of its friction (none on the ideal
+    // plant); a table replaces it.
+    let mut base = example("panda");
+    base.duration = 1.0;
+    let run = |c: &TrialConfig| {
+        run_trial(c, &mut |_| {})
+            .map_err(|e| e.to_string())
+            .unwrap()
+    };
+    let reference = run(&base);
+    let mut c = base.clone();
+    let mut ctl = c.controller.clone().unwrap();
+    ctl.compensation.friction = Some(control::FrictionConfig {
+        coulomb: vec![0.005; 7],
+        viscous: vec![0.0; 7],
+        velocity_scale: 0.1,
+    });
+    c.controller = Some(ctl.clone());
+    let with_table = run(&c);
+    assert_ne!(with_table.summary.measures, reference.summary.measures);
+    ctl.compensation.friction.as_mut().unwrap().coulomb = vec![0.0; 7];
+    c.controller = Some(ctl);
+    assert_ne!(run(&c).summary.measures, with_table.summary.measures);
+}
+
+#[test]
+fn every_environment_kind_refuses_keys_it_does_not_have() {
+    for kind in ["free", "handle", "plane", "spring"] {
+        let text = format!(
+            "duration = 1\n[robot]\nmodel = \"planar3r\"\n[environment]\nkind = \"{kind}\"\nstifness = 20000\n"
+        );
+        let e = TrialConfig::from_toml(&text).unwrap_err();
+        assert!(e.contains("stifness"), "{kind}: {e}");
+    }
+    let ok = "duration = 1\n[robot]\nmodel = \"planar3r\"\n[environment]\nkind = \"free\"\n";
+    assert_eq!(
+        TrialConfig::from_toml(ok).unwrap().environment,
+        EnvironmentConfig::Free {}
+    );
+}
+
+#[test]
+fn the_handles_registration_error_moves_its_centre() {
+    let mut base = TrialConfig::new("iiwa7-explicit", 1.0);
+    let handle = |reg: [f64; 2]| EnvironmentConfig::Handle {
+        constrained: true,
+        params: Some(HandleParams {
+            registration_error: reg,
+            ..HandleParams::ideal()
+        }),
+    };
+    base.environment = handle([0.0, 0.0]);
+    let run = |c: &TrialConfig| run_trial(c, &mut |_| {}).unwrap().summary.measures;
+    let centred = run(&base);
+    base.environment = handle([0.01, 0.0]);
+    let off = run(&base);
+    // A constraint 1 cm off the circle's centre pushes on the arm differently.
+    let force = |m: &Measures| m.mean_force_n.unwrap();
+    assert!(
+        (force(&off) - force(&centred)).abs() > 1.0,
+        "{centred:?}\n{off:?}"
+    );
+    assert_ne!(off.force_rmse_n, centred.force_rmse_n);
 }

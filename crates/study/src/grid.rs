@@ -99,6 +99,19 @@ pub fn set_path(
     Ok(())
 }
 
+/// `base` with every key of `C`'s schema written out (its defaults too), so that a study
+/// can set any of them; `base` as it is where it is not a valid `C` yet (the error is
+/// reported once the study's settings are applied).
+pub fn expanded<C: serde::Serialize + serde::de::DeserializeOwned>(
+    base: &toml::Value,
+) -> toml::Value {
+    base.clone()
+        .try_into::<C>()
+        .ok()
+        .and_then(|c| toml::Value::try_from(&c).ok())
+        .unwrap_or_else(|| base.clone())
+}
+
 fn levels_of(path: &str, v: &toml::Value) -> Result<Vec<toml::Value>, String> {
     match v {
         toml::Value::Array(a) if !a.is_empty() => Ok(a.clone()),

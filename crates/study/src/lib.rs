@@ -6,7 +6,7 @@
 //! one plot per factor and measure ([`analysis`]), and on request every trial's replay page
 //! with an index ([`pages`]). What a trial is comes from an
 //! [`Experiment`]: [`trials::Trials`] runs the general trials of `sim` on any arm; an
-//! application (the paper's crank experiment) implements its own. Also here: the statistics
+//! application (a paper's experiment, say) implements its own. Also here: the statistics
 //! ([`stats`]) and the figure toolkit ([`figures`]) they use.
 
 #![warn(missing_docs)]
@@ -20,7 +20,7 @@ pub mod stats;
 pub mod table;
 pub mod trials;
 
-pub use grid::{set_path, shard, text, Point, Study, MAX_TRIALS};
+pub use grid::{expanded, set_path, shard, text, Point, Study, MAX_TRIALS};
 
 /// What a trial of a study is: how a grid point becomes a configuration, how configurations
 /// run, and what of their outcomes goes into the table.

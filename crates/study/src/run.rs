@@ -217,10 +217,14 @@ fn write<E: Experiment>(
     })
 }
 
+/// The largest shard `study.json` read [bytes]: 256 MiB (about 2 kB per trial).
+pub const MAX_SHARD_BYTES: u64 = 256 << 20;
+
 /// The study file text and directory recorded in a shard's `study.json`.
 pub fn source(shard: &Path) -> Result<(String, Option<std::path::PathBuf>), String> {
     let path = shard.join("study.json");
-    let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let text = rbd::read_text(&path, MAX_SHARD_BYTES, "a shard's study.json")
+        .map_err(|e| format!("{}: {e}", path.display()))?;
     let v: serde_json::Value =
         serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
     let source = v["source"].as_str().ok_or_else(|| {
@@ -247,8 +251,8 @@ pub fn merge<E: Experiment>(
     let mut outcomes: Vec<Option<E::Outcome>> = points.iter().map(|_| None).collect();
     for dir in shards {
         let path = dir.join("study.json");
-        let text =
-            std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let text = rbd::read_text(&path, MAX_SHARD_BYTES, "a shard's study.json")
+        .map_err(|e| format!("{}: {e}", path.display()))?;
         let v: serde_json::Value =
             serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
         if v["source"].as_str() != Some(study.source.as_str()) {

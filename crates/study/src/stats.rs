@@ -1,4 +1,4 @@
-//! Statistics: balanced two-way ANOVA with replication (as Hermus et al. 2021, §II-E), and
+//! Statistics: balanced two-way ANOVA with replication, and
 //! one- and two-sample t-tests (Student and Welch). No simulation here. Distributions: statrs.
 
 use serde::Serialize;

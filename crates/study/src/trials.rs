@@ -2,7 +2,7 @@
 //! [`sim::TrialConfig`], as `redundancy run --config` reads it), one row per trial.
 
 use crate::pages::Pages;
-use crate::{set_path, Experiment, Point};
+use crate::{expanded, set_path, Experiment, Point};
 use rayon::prelude::*;
 use sim::{TrialConfig, TrialError, TrialSummary};
 use std::path::PathBuf;
@@ -77,7 +77,16 @@ impl Experiment for Trials {
         settings: &[(&str, &toml::Value)],
         replicate: u32,
     ) -> Result<TrialConfig, String> {
-        let mut root = base.clone();
+        for (path, _) in settings {
+            let why = match *path {
+                "replicate" => "the study's replicates set it",
+                "record_every" => "a study records no series (its pages keep their own rate)",
+                _ => continue,
+            };
+            return Err(format!("{path}: not a study path: {why}"));
+        }
+        // Every key of the schema, those left at their defaults too, can be set.
+        let mut root = expanded::<TrialConfig>(base);
         let (controller, other): (Vec<_>, Vec<_>) = settings
             .iter()
             .partition(|(p, _)| p.starts_with("controller."));

@@ -114,8 +114,8 @@ impl Condition {
         )
     }
 
-    /// The controller of this condition: Table II's preset, the weighting, the period, the
-    /// paper's q₀ as rest pose.
+    /// The controller of this condition: Table II's preset (with the paper's q₀ as rest pose),
+    /// the weighting, the period.
     pub fn controller_config(&self) -> ControllerConfig {
         let preset = match (self.nullspace, self.controller) {
             (Nullspace::OneD, ControllerKind::Low) => "paper-1d-low",
@@ -126,7 +126,6 @@ impl Condition {
         let mut c = crate::table2::preset(preset).expect("built-in preset");
         c.projector.weighting = WeightingSpec::Name(self.weighting);
         c.trajectory.period = Some(self.controller.period());
-        c.joint.rest_deg = Some(rbd::builtin::IIWA7_Q0_DEG.to_vec());
         c
     }
 }

@@ -193,7 +193,7 @@ impl TrialConfig {
     }
 
     /// f_expected = (r₀ − r_c) k_x k_c / (k_x + k_c): the static normal force of the task spring
-    /// in series with the constraint, from the gains in force (SPEC §6).
+    /// in series with the constraint, from the gains in force (docs/design.md §6).
     pub fn f_expected(&self) -> f64 {
         let c = self.controller_config();
         let kx = c.task.stiffness[0];

@@ -4,7 +4,7 @@
 use control::Controller;
 use nalgebra::{DVector, Vector2};
 use sim::{end_effector, Simulator};
-use sim::{Environment, InMotionHandle};
+use sim::{Environment, PlanarHandle};
 
 /// (q, s) at rest where the controller's torque (through the torque-sensor offset and seen
 /// through the elastic joints' deflection), the coupling and gravity balance with the target
@@ -18,7 +18,7 @@ use sim::{Environment, InMotionHandle};
 pub fn equilibrium(
     sim: &mut Simulator,
     controller: &mut Controller,
-    env: &InMotionHandle,
+    env: &PlanarHandle,
 ) -> Result<(DVector<f64>, Vec<f64>), String> {
     let n = sim.q.len();
     let model = sim.plant.model.clone();

@@ -1,4 +1,4 @@
-//! The paper's crank-turning experiment (SPEC §2–§6) on the general simulator: the conditions of
+//! The paper's crank-turning experiment (docs/design.md §2–§6) on the general simulator: the conditions of
 //! Table III, the iiwa7 plant, the start from static equilibrium and one
 //! trial of the protocol with the measures (17) and (18).
 

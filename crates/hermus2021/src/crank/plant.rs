@@ -1,10 +1,10 @@
 //! The crank trial's plant: a KUKA LBR iiwa 7 R800, its reflected rotor inertia from
-//! `shared/data/iiwa7-r800.md` and imperfections chosen for it.
+//! `docs/models.md` and imperfections chosen for it.
 //!
 //! Hardware defaults and their reasons (none of them is given by the paper; all are ours):
 //! - `rotor_fraction` 0.03 of `rotor_inertia`: a torque-controlled iiwa hides most of its
 //!   motor inertia behind the joint-torque loop, not all; below 0.01 the 200 Hz rotational
-//!   damping of joint 7 is near its stability limit (SPEC §5). Only the ideal controller knows it.
+//!   damping of joint 7 is near its stability limit (docs/design.md §5). Only the ideal controller knows it.
 //! - `joint_offset_std` 0.1°: residual zero-offset (mastering) error of a calibrated iiwa.
 //! - `link_length_std` 0.5 mm: machining and assembly tolerance along each joint origin.
 //! - `mass_rel_std` 5 %, `com_std` 5 mm: CAD-derived inertias scaled to the datasheet mass.
@@ -39,7 +39,7 @@
 use sim::{PlantKind, PlantParams};
 
 /// Reflected rotor inertia of the iiwa7's motors, rotor × 160² [kg·m²]
-/// (`shared/data/iiwa7-r800.md`): the default of [`PlantParams::rotor_inertia`].
+/// (`docs/models.md`): the default of [`PlantParams::rotor_inertia`].
 pub const IIWA7_REFLECTED_ROTOR_INERTIA: [f64; 7] = [
     7.171875e-5 * 25600.0,
     1.737109e-4 * 25600.0,

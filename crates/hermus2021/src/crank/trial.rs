@@ -1,4 +1,4 @@
-//! One trial of the crank experiment, exactly SPEC §6: static equilibrium with the target at
+//! One trial of the crank experiment, exactly docs/design.md §6: static equilibrium with the target at
 //! φ = 0, two motions of three revolutions, the first revolution of each discarded, and the
 //! measures (17) and (18) per revolution.
 
@@ -8,7 +8,7 @@ use crate::crank::equilibrium::equilibrium;
 use control::Controller;
 use nalgebra::{DMatrix, DVector, Vector3};
 use serde::{Deserialize, Serialize};
-use sim::{Client, Head, InMotionHandle, Observation, Plant, Protocol, Reading, Simulator};
+use sim::{Client, Head, Observation, PlanarHandle, Plant, Protocol, Reading, Simulator};
 use sim::{Start, Step, Stepper};
 
 /// What is measured: position (17) unconstrained, force (18) constrained.
@@ -86,7 +86,11 @@ pub fn run_trial(
     let mut controller = ccfg
         .build(&cfg.client.controller_model(&plant.nominal))
         .map_err(|e| TrialError::Config(format!("controller: {e}")))?;
-    controller.friction = plant.friction_compensation();
+    // A friction table in the controller's config is what runs; without one, the plant's
+    // compensated fraction of its nominal friction.
+    if controller.friction.is_none() {
+        controller.friction = plant.friction_compensation();
+    }
     let frame = plant
         .model
         .frame_id("tool")
@@ -101,7 +105,7 @@ pub fn run_trial(
     let reg = cfg.handle.registration_error;
     let mut handle = cfg.handle.clone();
     handle.constrained = cfg.condition.constrained;
-    let env = InMotionHandle {
+    let env = PlanarHandle {
         params: handle,
         center: real + Vector3::new(reg[0], reg[1], 0.0),
     };

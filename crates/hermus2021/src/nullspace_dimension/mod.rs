@@ -10,7 +10,7 @@
 //! always-damped pseudo-inverse N_λ = I − Jᵀ (J Jᵀ + λ² I)⁻¹ J, λ = 0.2. Measures: the task's
 //! RMSE in the controlled translational directions, the joint impedance's own error, and the
 //! energy the joint impedance pushes through the task, ∫ |P_conf| dt with
-//! P_conf = ẋᵀ Λ J M⁻¹ τ₂ (Dietrich et al., RA-L 2017; `shared/notes/conflict-power.md`), τ₂
+//! P_conf = ẋᵀ Λ J M⁻¹ τ₂ (Dietrich et al., RA-L 2017; `docs/conflict-power.md`), τ₂
 //! the joint level's torque as applied, ẋ the task velocity along the path.
 
 use control::{JointImpedance, Target, TaskImpedance};
@@ -116,7 +116,7 @@ pub struct Row {
 }
 
 /// The circular constraint of the forceful condition: radius [m] and normal stiffness [N/m],
-/// the InMotion's (SPEC §4), about the circle's centre.
+/// the InMotion's (docs/design.md §4), about the circle's centre.
 const CONSTRAINT_RADIUS: f64 = 0.08;
 const CONSTRAINT_STIFFNESS: f64 = 2500.0;
 
@@ -161,7 +161,7 @@ fn arm(case: &Case, seed: u64) -> Arm {
             } else {
                 rng.random_range(-0.25..0.25)
             };
-            rbd::builtin::iiwa7_q0()[j] + d
+            crate::table2::q0()[j] + d
         });
         (model, kx, DVector::from_vec(preset.joint.stiffness), q0)
     } else {

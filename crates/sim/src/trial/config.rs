@@ -13,7 +13,7 @@
 //! kind = "hardware"                 # ideal | hardware; any sim::PlantParams key overrides
 //! ```
 
-use crate::environment::{Environment, FreeSpace, HandleParams, InMotionHandle, Plane, Spring};
+use crate::environment::{Environment, FreeSpace, HandleParams, PlanarHandle, Plane, Spring};
 use crate::plant::{in_range, PlantKind, PlantParams};
 use crate::ClientConfig;
 use control::ControllerConfig;
@@ -23,6 +23,10 @@ use serde::{Deserialize, Serialize};
 
 /// The most simulated time of one trial [s].
 pub const MAX_DURATION: f64 = 3600.0;
+
+/// The largest configuration, study or fault file read [bytes]: 4 MiB (the largest example is
+/// a few KiB).
+pub const MAX_CONFIG_BYTES: u64 = 4 << 20;
 
 /// Everything one trial needs.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -156,13 +160,12 @@ impl RobotConfig {
 }
 
 /// What the task frame's origin touches. Offsets are from its position at the rest pose.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum EnvironmentConfig {
-    /// Nothing.
-    #[default]
-    Free,
-    /// A planar handle coupled in x–y ([`InMotionHandle`]), on a circular constraint about the
+    /// Nothing (a struct variant, so that serde refuses keys it does not have).
+    Free {},
+    /// A planar handle coupled in x–y ([`PlanarHandle`]), on a circular constraint about the
     /// trajectory's circle centre (the rest position for other paths) when `constrained`.
     Handle {
         /// Render the circular constraint.
@@ -201,6 +204,12 @@ pub enum EnvironmentConfig {
     },
 }
 
+impl Default for EnvironmentConfig {
+    fn default() -> Self {
+        Self::Free {}
+    }
+}
+
 fn up() -> [f64; 3] {
     [0.0, 0.0, 1.0]
 }
@@ -221,7 +230,7 @@ impl EnvironmentConfig {
     /// Its name: free, handle, plane or spring.
     pub fn name(&self) -> &'static str {
         match self {
-            Self::Free => "free",
+            Self::Free {} => "free",
             Self::Handle { .. } => "handle",
             Self::Plane { .. } => "plane",
             Self::Spring { .. } => "spring",
@@ -242,7 +251,7 @@ impl EnvironmentConfig {
             Ok::<_, String>(Vector3::from(*v))
         };
         Ok(match self {
-            Self::Free => Box::new(FreeSpace),
+            Self::Free {} => Box::new(FreeSpace),
             Self::Handle {
                 constrained,
                 params,
@@ -251,9 +260,10 @@ impl EnvironmentConfig {
                 p.validate()
                     .map_err(|e| format!("environment.params: {e}"))?;
                 p.constrained = *constrained;
-                Box::new(InMotionHandle {
+                let reg = p.registration_error;
+                Box::new(PlanarHandle {
                     params: p,
-                    center: center.unwrap_or(rest),
+                    center: center.unwrap_or(rest) + Vector3::new(reg[0], reg[1], 0.0),
                 })
             }
             Self::Plane {
@@ -306,7 +316,7 @@ impl TrialConfig {
                 home_deg: None,
             },
             controller: None,
-            environment: EnvironmentConfig::Free,
+            environment: EnvironmentConfig::Free {},
             plant: toml::Table::new(),
             client: ClientConfig::default(),
             physics_dt: physics_dt(),
@@ -320,10 +330,10 @@ impl TrialConfig {
         toml::from_str(text).map_err(|e| e.to_string())
     }
 
-    /// Reads a TOML file; a URDF or waypoint file named relative to it is found next to it
+    /// Reads a TOML file (at most [`MAX_CONFIG_BYTES`]); a URDF or waypoint file named relative to it is found next to it
     /// (unless it exists relative to the working directory).
     pub fn from_file(path: &std::path::Path) -> Result<Self, String> {
-        let text = std::fs::read_to_string(path)
+        let text = rbd::read_text(path, MAX_CONFIG_BYTES, "a configuration file")
             .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
         let mut cfg = Self::from_toml(&text).map_err(|e| format!("in {}: {e}", path.display()))?;
         cfg.resolve_paths(path.parent().unwrap_or(std::path::Path::new(".")));

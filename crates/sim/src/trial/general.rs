@@ -113,7 +113,11 @@ pub fn setup(cfg: &TrialConfig) -> Result<TrialSetup, TrialError> {
     let mut controller = ccfg
         .build(&cfg.client.controller_model(&plant.nominal))
         .map_err(|e| TrialError::Config(format!("controller.{e}")))?;
-    controller.friction = plant.friction_compensation();
+    // A friction table in the controller's config is what runs; without one, the plant's
+    // compensated fraction of its nominal friction.
+    if controller.friction.is_none() {
+        controller.friction = plant.friction_compensation();
+    }
     let frame = controller.task.frame;
     let rest = controller.joint.rest.clone();
     let at_rest = rbd::frame_pose_at(controller.model(), frame, &rest).translation;

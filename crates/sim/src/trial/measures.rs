@@ -82,7 +82,7 @@ impl ExpectedForce {
         });
         let series = |a: f64, b: f64| if a + b > 0.0 { a * b / (a + b) } else { 0.0 };
         match env {
-            EnvironmentConfig::Free => Self::None,
+            EnvironmentConfig::Free {} => Self::None,
             EnvironmentConfig::Handle {
                 constrained,
                 params,

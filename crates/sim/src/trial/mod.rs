@@ -10,7 +10,7 @@ mod general;
 mod measures;
 mod series;
 
-pub use config::{EnvironmentConfig, RobotConfig, TrialConfig, MAX_DURATION};
+pub use config::{EnvironmentConfig, RobotConfig, TrialConfig, MAX_CONFIG_BYTES, MAX_DURATION};
 pub use engine::{Measure, Observation, Protocol, Start, Step, Stepper};
 pub use general::{run_trial, setup, TrialSetup, SINGULAR_REST};
 pub use measures::{Accumulator, ExpectedForce, Measures, TaskMeasures};

@@ -1,0 +1,41 @@
+//! A study may set or vary any key of the trial's schema, those the base leaves at their
+//! defaults too.
+
+use study::trials::Trials;
+use study::Study;
+
+const BASE: &str = "[trial]\nduration = 0.5\n[trial.robot]\nmodel = \"planar3r\"\n";
+
+#[test]
+fn keys_left_at_their_defaults_can_be_factors_and_set() {
+    let experiment = Trials::default();
+    let text = format!("{BASE}[set]\n\"physics_dt\" = 0.0005\n[factors]\n\"seed\" = \"1..8\"\n");
+    let study = Study::from_toml(&text, &experiment).unwrap();
+    let points = study.points(&experiment).unwrap();
+    let seeds: Vec<u64> = points.iter().map(|p| p.config.seed).collect();
+    assert_eq!(seeds, (1..=8).collect::<Vec<_>>());
+    assert!(points.iter().all(|p| p.config.physics_dt == 0.0005));
+    let text =
+        format!("{BASE}[factors]\n\"settle\" = [0.0, 0.25]\n\"control_dt\" = [0.001, 0.002]\n");
+    let points = Study::from_toml(&text, &experiment)
+        .unwrap()
+        .points(&experiment)
+        .unwrap();
+    assert_eq!(points.len(), 4);
+    assert_eq!(points[3].config.settle, 0.25);
+    assert_eq!(points[3].config.control_dt, 0.002);
+}
+
+#[test]
+fn a_key_the_schema_does_not_have_is_still_refused() {
+    let experiment = Trials::default();
+    let text = format!("{BASE}[factors]\n\"sead\" = \"1..2\"\n");
+    let e = Study::from_toml(&text, &experiment).unwrap_err();
+    assert!(e.contains("sead"), "{e}");
+    // Keys the study itself sets are refused rather than overwritten.
+    for key in ["record_every", "replicate"] {
+        let text = format!("{BASE}[set]\n\"{key}\" = 3\n");
+        let e = Study::from_toml(&text, &experiment).unwrap_err();
+        assert!(e.contains(&format!("{key}: not a study path")), "{e}");
+    }
+}

@@ -56,7 +56,7 @@ def main():
          lambda: [pin.aba(pm, pd, q, v, t) for q, v, t in states]),
         ("M⁻¹(q)", "computeMinverse", lambda: [r.minv(model, data, q) for q, _, _ in states],
          lambda: [pin.computeMinverse(pm, pd, q) for q, _, _ in states]),
-        ("g(q)", "computeGeneralizedGravity", lambda: [r.gravity(model, data, q) for q, _, _ in states],
+        ("g(q)", "computeGeneralizedGravity", lambda: [r.generalized_gravity(model, data, q) for q, _, _ in states],
          lambda: [pin.computeGeneralizedGravity(pm, pd, q) for q, _, _ in states]),
     ]
     per_batch = max(1, a.number // len(states))

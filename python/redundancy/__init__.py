@@ -29,7 +29,7 @@ from ._native import (
     frame_jacobian,
     frame_jdot_qdot,
     frame_pose,
-    gravity,
+    generalized_gravity,
     kinetic_energy,
     minv,
     natural_frequencies,
@@ -45,7 +45,7 @@ __version__ = _native.__version__
 
 __all__ = [
     "Model", "Data", "Controller",
-    "forward_kinematics", "frame_pose", "frame_jacobian", "frame_jdot_qdot", "rnea", "gravity", "nonlinear_effects",
+    "forward_kinematics", "frame_pose", "frame_jacobian", "frame_jdot_qdot", "rnea", "generalized_gravity", "nonlinear_effects",
     "coriolis_torque", "coriolis_matrix", "crba", "aba", "minv", "task_inertia",
     "kinetic_energy", "potential_energy", "natural_frequencies",
     "run_trial", "run_study", "merge_study", "reproduce", "TrialResult", "StudyResult",

@@ -1,5 +1,6 @@
 //! `redundancy._native`: the Rust side of the Python package (see `python/README.md`).
 
+mod algorithms;
 mod controller;
 mod convert;
 mod errors;
@@ -24,22 +25,13 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<model::Data>()?;
     m.add_class::<controller::Controller>()?;
     m.add_function(wrap_pyfunction!(rust_allocations, m)?)?;
+    algorithms::register(m)?;
     for f in [
         wrap_pyfunction!(model::forward_kinematics, m)?,
         wrap_pyfunction!(model::frame_pose, m)?,
         wrap_pyfunction!(model::frame_jacobian, m)?,
         wrap_pyfunction!(model::frame_jdot_qdot, m)?,
-        wrap_pyfunction!(model::rnea, m)?,
-        wrap_pyfunction!(model::gravity, m)?,
-        wrap_pyfunction!(model::nonlinear_effects, m)?,
-        wrap_pyfunction!(model::coriolis_torque, m)?,
-        wrap_pyfunction!(model::coriolis_matrix, m)?,
-        wrap_pyfunction!(model::crba, m)?,
-        wrap_pyfunction!(model::aba, m)?,
-        wrap_pyfunction!(model::minv, m)?,
         wrap_pyfunction!(model::task_inertia, m)?,
-        wrap_pyfunction!(model::kinetic_energy, m)?,
-        wrap_pyfunction!(model::potential_energy, m)?,
         wrap_pyfunction!(model::natural_frequencies, m)?,
         wrap_pyfunction!(run::run_trial, m)?,
         wrap_pyfunction!(run::run_study, m)?,

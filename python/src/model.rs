@@ -189,7 +189,7 @@ impl Model {
     fn effort_limits<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         vector(py, &limits(&self.inner, |l| l.effort))
     }
-    /// The home configuration (the paper's q₀ on the built-in iiwa7).
+    /// The home configuration: the model's own rest pose (`docs/models.md`).
     #[getter]
     fn home<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         vector(py, control::default_rest(&self.inner).as_slice())
@@ -227,11 +227,11 @@ impl Model {
 /// in Rust (their results are new NumPy arrays).
 #[pyclass(module = "redundancy")]
 pub struct Data {
-    data: rbd::Data,
+    pub(crate) data: rbd::Data,
     model_id: u64,
-    q: nalgebra::DVector<f64>,
-    v: nalgebra::DVector<f64>,
-    a: nalgebra::DVector<f64>,
+    pub(crate) q: nalgebra::DVector<f64>,
+    pub(crate) v: nalgebra::DVector<f64>,
+    pub(crate) a: nalgebra::DVector<f64>,
 }
 
 impl Data {
@@ -255,21 +255,16 @@ impl Data {
         Ok(())
     }
 
-    /// Checks the model and reads q (and v, a when given).
-    fn load(
+    /// Checks the model and reads `args` in order into q, v and a (each named as Python
+    /// sees it in errors).
+    pub(crate) fn load(
         &mut self,
         model: &Model,
-        q: &Bound<'_, PyAny>,
-        v: Option<(&str, &Bound<'_, PyAny>)>,
-        a: Option<(&str, &Bound<'_, PyAny>)>,
+        args: &[(&str, &Bound<'_, PyAny>)],
     ) -> PyResult<()> {
         self.check(model)?;
-        read_vector("q", q, &mut self.q, "one value per joint")?;
-        if let Some((name, v)) = v {
-            read_vector(name, v, &mut self.v, "one value per joint")?;
-        }
-        if let Some((name, a)) = a {
-            read_vector(name, a, &mut self.a, "one value per joint")?;
+        for ((name, x), buffer) in args.iter().zip([&mut self.q, &mut self.v, &mut self.a]) {
+            read_vector(name, x, buffer, "one value per joint")?;
         }
         Ok(())
     }
@@ -350,7 +345,7 @@ pub fn forward_kinematics<'py>(
     q: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, numpy::PyArray3<f64>>> {
     let d = &mut *data;
-    d.load(&model, q, None, None)?;
+    d.load(&model, &[("q", q)])?;
     let m = &model.inner;
     rbd::forward_kinematics(m, &mut d.data, &d.q);
     let out = numpy::PyArray3::<f64>::zeros(py, [m.frames.len(), 4, 4], false);
@@ -382,7 +377,7 @@ pub fn frame_pose<'py>(
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let f = model.frame(frame)?;
     let d = &mut *data;
-    d.load(&model, q, None, None)?;
+    d.load(&model, &[("q", q)])?;
     rbd::forward_kinematics(&model.inner, &mut d.data, &d.q);
     let p = rbd::frame_pose(&model.inner, &d.data, f);
     Ok(matrix_fn(py, 4, 4, |i, j| match (i, j) {
@@ -407,7 +402,7 @@ pub fn frame_jacobian<'py>(
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let (f, r) = (model.frame(frame)?, self::reference(reference)?);
     let d = &mut *data;
-    d.load(&model, q, None, None)?;
+    d.load(&model, &[("q", q)])?;
     rbd::forward_kinematics(&model.inner, &mut d.data, &d.q);
     rbd::frame_jacobian(&model.inner, &mut d.data, f, r);
     Ok(matrix(py, &d.data.jacobian, 6, model.inner.nv()))
@@ -426,145 +421,9 @@ pub fn frame_jdot_qdot<'py>(
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let f = model.frame(frame)?;
     let d = &mut *data;
-    d.load(&model, q, Some(("v", v)), None)?;
+    d.load(&model, &[("q", q), ("v", v)])?;
     let x = rbd::frame_jdot_qdot(&model.inner, &mut d.data, &d.q, &d.v, f);
     Ok(vector(py, x.as_slice()))
-}
-
-/// Inverse dynamics τ = M(q) a + C(q, v) v + g(q) (Featherstone's RNEA).
-#[pyfunction]
-pub fn rnea<'py>(
-    py: Python<'py>,
-    model: PyRef<'_, Model>,
-    mut data: PyRefMut<'_, Data>,
-    q: &Bound<'py, PyAny>,
-    v: &Bound<'py, PyAny>,
-    a: &Bound<'py, PyAny>,
-) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let d = &mut *data;
-    d.load(&model, q, Some(("v", v)), Some(("a", a)))?;
-    Ok(vector(
-        py,
-        rbd::rnea(&model.inner, &mut d.data, &d.q, &d.v, &d.a).as_slice(),
-    ))
-}
-
-/// The gravity torque g(q) (Pinocchio's `computeGeneralizedGravity`).
-#[pyfunction]
-pub fn gravity<'py>(
-    py: Python<'py>,
-    model: PyRef<'_, Model>,
-    mut data: PyRefMut<'_, Data>,
-    q: &Bound<'py, PyAny>,
-) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let d = &mut *data;
-    d.load(&model, q, None, None)?;
-    Ok(vector(
-        py,
-        rbd::gravity(&model.inner, &mut d.data, &d.q).as_slice(),
-    ))
-}
-
-/// C(q, v) v + g(q) (Pinocchio's `nonLinearEffects`).
-#[pyfunction]
-pub fn nonlinear_effects<'py>(
-    py: Python<'py>,
-    model: PyRef<'_, Model>,
-    mut data: PyRefMut<'_, Data>,
-    q: &Bound<'py, PyAny>,
-    v: &Bound<'py, PyAny>,
-) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let d = &mut *data;
-    d.load(&model, q, Some(("v", v)), None)?;
-    Ok(vector(
-        py,
-        rbd::nonlinear_effects(&model.inner, &mut d.data, &d.q, &d.v).as_slice(),
-    ))
-}
-
-/// The Coriolis and centrifugal torque C(q, v) v.
-#[pyfunction]
-pub fn coriolis_torque<'py>(
-    py: Python<'py>,
-    model: PyRef<'_, Model>,
-    mut data: PyRefMut<'_, Data>,
-    q: &Bound<'py, PyAny>,
-    v: &Bound<'py, PyAny>,
-) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let d = &mut *data;
-    d.load(&model, q, Some(("v", v)), None)?;
-    Ok(vector(
-        py,
-        rbd::coriolis_torque(&model.inner, &mut d.data, &d.q, &d.v).as_slice(),
-    ))
-}
-
-/// The Coriolis matrix C(q, v), Ṁ − 2C skew-symmetric (Pinocchio's `computeCoriolisMatrix`).
-#[pyfunction]
-pub fn coriolis_matrix<'py>(
-    py: Python<'py>,
-    model: PyRef<'_, Model>,
-    mut data: PyRefMut<'_, Data>,
-    q: &Bound<'py, PyAny>,
-    v: &Bound<'py, PyAny>,
-) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let d = &mut *data;
-    d.load(&model, q, Some(("v", v)), None)?;
-    let n = model.inner.nv();
-    Ok(matrix(
-        py,
-        rbd::coriolis_matrix(&model.inner, &mut d.data, &d.q, &d.v),
-        n,
-        n,
-    ))
-}
-
-/// The joint-space inertia M(q), full and symmetric, armature included (CRBA; Pinocchio's
-/// `crba` fills only the upper triangle).
-#[pyfunction]
-pub fn crba<'py>(
-    py: Python<'py>,
-    model: PyRef<'_, Model>,
-    mut data: PyRefMut<'_, Data>,
-    q: &Bound<'py, PyAny>,
-) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let d = &mut *data;
-    d.load(&model, q, None, None)?;
-    let n = model.inner.nv();
-    Ok(matrix(py, rbd::crba(&model.inner, &mut d.data, &d.q), n, n))
-}
-
-/// Forward dynamics a = M⁻¹ (τ − C v − g) (Featherstone's ABA).
-#[pyfunction]
-pub fn aba<'py>(
-    py: Python<'py>,
-    model: PyRef<'_, Model>,
-    mut data: PyRefMut<'_, Data>,
-    q: &Bound<'py, PyAny>,
-    v: &Bound<'py, PyAny>,
-    tau: &Bound<'py, PyAny>,
-) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let d = &mut *data;
-    d.load(&model, q, Some(("v", v)), Some(("tau", tau)))?;
-    Ok(vector(
-        py,
-        rbd::aba(&model.inner, &mut d.data, &d.q, &d.v, &d.a).as_slice(),
-    ))
-}
-
-/// M(q)⁻¹ (Pinocchio's `computeMinverse`, full and symmetric).
-#[pyfunction]
-pub fn minv<'py>(
-    py: Python<'py>,
-    model: PyRef<'_, Model>,
-    mut data: PyRefMut<'_, Data>,
-    q: &Bound<'py, PyAny>,
-) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let d = &mut *data;
-    d.load(&model, q, None, None)?;
-    let n = model.inner.nv();
-    let m = rbd::minv(&model.inner, &mut d.data, &d.q).map_err(model_error)?;
-    Ok(matrix(py, m, n, n))
 }
 
 /// The task-space inertia Λ = (J M⁻¹ Jᵀ)⁻¹ of `frame` in `directions` (base axes).
@@ -584,7 +443,7 @@ pub fn task_inertia<'py>(
         .transpose()?
         .unwrap_or(rbd::Directions::ALL);
     let d = &mut *data;
-    d.load(&model, q, None, None)?;
+    d.load(&model, &[("q", q)])?;
     let m = &model.inner;
     rbd::forward_kinematics(m, &mut d.data, &d.q);
     rbd::frame_jacobian(m, &mut d.data, f, rbd::Reference::Base);
@@ -601,31 +460,6 @@ pub fn task_inertia<'py>(
             "task_inertia: J M⁻¹ Jᵀ is singular in these directions at this q (the Jacobian loses rank): {e}"
         ))
     })
-}
-
-/// Kinetic energy ½ vᵀ M(q) v [J].
-#[pyfunction]
-pub fn kinetic_energy(
-    model: PyRef<'_, Model>,
-    mut data: PyRefMut<'_, Data>,
-    q: &Bound<'_, PyAny>,
-    v: &Bound<'_, PyAny>,
-) -> PyResult<f64> {
-    let d = &mut *data;
-    d.load(&model, q, Some(("v", v)), None)?;
-    Ok(rbd::kinetic_energy(&model.inner, &mut d.data, &d.q, &d.v))
-}
-
-/// Potential energy in gravity [J].
-#[pyfunction]
-pub fn potential_energy(
-    model: PyRef<'_, Model>,
-    mut data: PyRefMut<'_, Data>,
-    q: &Bound<'_, PyAny>,
-) -> PyResult<f64> {
-    let d = &mut *data;
-    d.load(&model, q, None, None)?;
-    Ok(rbd::potential_energy(&model.inner, &mut d.data, &d.q))
 }
 
 /// Natural frequencies [Hz], ascending, of M⁻¹K: K a = ω² M a (the paper's Appendix A).

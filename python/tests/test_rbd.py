@@ -44,7 +44,7 @@ def test_agrees_with_pinocchio(name):
         close(f"{s} Jdot qdot", r.frame_jdot_qdot(model, data, q, v, tool), arr(st["jdot_qdot"]))
         close(f"{s} M", r.crba(model, data, q), arr(st["mass_matrix"]))
         close(f"{s} Minv", r.minv(model, data, q), arr(st["mass_inverse"]))
-        close(f"{s} g", r.gravity(model, data, q), arr(st["gravity"]))
+        close(f"{s} g", r.generalized_gravity(model, data, q), arr(st["gravity"]))
         close(f"{s} rnea", r.rnea(model, data, q, v, a), arr(st["rnea"]))
         close(f"{s} nle", r.nonlinear_effects(model, data, q, v), arr(st["nonlinear_effects"]))
         close(f"{s} C qd", r.coriolis_torque(model, data, q, v), arr(st["nonlinear_effects"]) - arr(st["gravity"]))
@@ -115,7 +115,7 @@ def test_a_loop_of_calls_allocates_nothing_in_rust():
         lambda: r.rnea(model, data, q, v, a),
         lambda: r.aba(model, data, q, v, a),
         lambda: r.minv(model, data, q),
-        lambda: r.gravity(model, data, q),
+        lambda: r.generalized_gravity(model, data, q),
         lambda: r.nonlinear_effects(model, data, q, v),
         lambda: r.frame_jacobian(model, data, q, "tool"),
         lambda: r.frame_pose(model, data, q, "tool"),
@@ -146,3 +146,17 @@ def test_the_stubs_and_docs_cover_the_native_module():
         assert getattr(native, name).__doc__, name
     for name in ("crba", "rnea", "aba", "minv", "run_trial", "run_study", "reproduce"):
         assert getattr(r, name).__doc__
+
+
+def test_the_gravity_vector_and_the_gravity_torque_have_two_names():
+    model = r.Model("iiwa7")
+    data = model.create_data()
+    assert np.allclose(model.gravity, [0.0, 0.0, -9.81])
+    assert not hasattr(r, "gravity"), "the torque is generalized_gravity (Pinocchio's computeGeneralizedGravity)"
+    q = model.home
+    tau = r.generalized_gravity(model, data, q)
+    close("g(q) = rnea(q, 0, 0)", tau, r.rnea(model, data, q, np.zeros(7), np.zeros(7)))
+    with pytest.raises(ValueError, match="v: shape"):
+        r.rnea(model, data, q, np.zeros(6), np.zeros(7))
+    with pytest.raises(ValueError, match="tau: shape"):
+        r.aba(model, data, q, np.zeros(7), np.zeros(3))

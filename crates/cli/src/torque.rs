@@ -15,8 +15,10 @@ pub struct TorqueArgs {
     /// Controlled frame (overrides the config's task.frame).
     #[arg(long)]
     frame: Option<String>,
-    /// Controller config file (TOML); see `--preset` for the built-in ones.
-    #[arg(long, conflicts_with = "preset")]
+    /// A trial file (as `run --print-config` writes, of either trial): its arm and its
+    /// controller (the default one where it has no [controller]); see `--preset` for the
+    /// built-in controllers.
+    #[arg(long, conflicts_with_all = ["preset", "model", "tool_length"])]
     config: Option<String>,
     /// Built-in controller: paper-1d, paper-4d, paper-1d-low, paper-4d-low (Table II, for the
     /// iiwa7), or generic (sized from any model). Default: paper-1d on the built-in iiwa7
@@ -36,23 +38,19 @@ pub struct TorqueArgs {
     json: bool,
 }
 
-/// The controller config of `--config` or `--preset` for `model` (named `spec` on the command
-/// line).
-pub fn load_config(
-    config: Option<&str>,
-    preset: Option<&str>,
-    spec: &str,
-    model: &rbd::Model,
-) -> Result<ControllerConfig> {
-    if let Some(path) = config {
-        let text = rbd::read_text(Path::new(path), sim::MAX_CONFIG_BYTES, "a configuration file")
-            .map_err(|e| anyhow::anyhow!("--config: cannot read \"{path}\": {e}"))?;
-        return ControllerConfig::from_toml(&text).with_context(|| format!("in {path}"));
+/// The arm and controller of `--config` (a trial file, as `run --print-config` writes, of
+/// either trial) or of `--model` and `--preset`.
+fn arm_and_controller(a: &TorqueArgs) -> Result<(rbd::Model, ControllerConfig)> {
+    if let Some(path) = &a.config {
+        return crate::trial::arm_and_controller(Path::new(path));
     }
-    if preset.is_none() && !spec.starts_with("iiwa7") {
+    let model = a.robot.load()?;
+    if a.preset.is_none() && !a.robot.model.starts_with("iiwa7") {
         eprintln!("note: no --preset or --config given; using the generic controller sized from the model");
     }
-    hermus2021::table2::for_model(preset, spec, model).context("--preset")
+    let cfg = hermus2021::table2::for_model(a.preset.as_deref(), &a.robot.model, &model)
+        .context("--preset")?;
+    Ok((model, cfg))
 }
 
 fn fmt(v: &DVector<f64>) -> String {
@@ -62,13 +60,7 @@ fn fmt(v: &DVector<f64>) -> String {
 
 /// Runs `torque`.
 pub fn run(a: &TorqueArgs) -> Result<()> {
-    let model = a.robot.load()?;
-    let mut cfg = load_config(
-        a.config.as_deref(),
-        a.preset.as_deref(),
-        &a.robot.model,
-        &model,
-    )?;
+    let (model, mut cfg) = arm_and_controller(a)?;
     if let Some(f) = &a.frame {
         cfg.task.frame = Some(f.clone());
     }

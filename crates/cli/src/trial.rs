@@ -11,11 +11,7 @@ use std::path::Path;
 /// Whether these options ask for the general trial rather than the paper's crank.
 pub fn wanted(a: &RunArgs) -> Result<bool> {
     if let Some(path) = &a.config {
-        let text = rbd::read_text(path, sim::MAX_CONFIG_BYTES, "a configuration file")
-            .map_err(|e| anyhow::anyhow!("--config: cannot read {}: {e}", path.display()))?;
-        let table: toml::Table =
-            toml::from_str(&text).with_context(|| format!("in {}", path.display()))?;
-        return Ok(!table.contains_key("condition"));
+        return Ok(crank_file(path)?.is_none());
     }
     let crank_model = a
         .model
@@ -26,6 +22,35 @@ pub fn wanted(a: &RunArgs) -> Result<bool> {
         || a.trajectory.is_some()
         || a.duration.is_some()
         || a.frame.is_some())
+}
+
+/// The text of a trial file if it declares the crank trial (it has a `[condition]`).
+fn crank_file(path: &Path) -> Result<Option<String>> {
+    let text = rbd::read_text(path, sim::MAX_CONFIG_BYTES, "a configuration file")
+        .map_err(|e| anyhow::anyhow!("--config: cannot read {}: {e}", path.display()))?;
+    let table: toml::Table =
+        toml::from_str(&text).with_context(|| format!("in {}", path.display()))?;
+    Ok(table.contains_key("condition").then_some(text))
+}
+
+/// The arm and the controller of a trial file, of either trial, as `run` would build them:
+/// what `torque --config` takes from it.
+pub fn arm_and_controller(path: &Path) -> Result<(rbd::Model, ControllerConfig)> {
+    if let Some(text) = crank_file(path)? {
+        let cfg: hermus2021::crank::TrialConfig =
+            toml::from_str(&text).with_context(|| format!("in {}", path.display()))?;
+        let model = cfg.robot.model().map_err(anyhow::Error::msg)?;
+        cfg.validate(model.nv())
+            .map_err(|e| anyhow::anyhow!("in {}: {e}", path.display()))?;
+        return Ok((model, cfg.controller_config()));
+    }
+    let cfg = TrialConfig::from_file(path).map_err(|e| anyhow::anyhow!("--config: {e}"))?;
+    let model = cfg.robot.load().map_err(anyhow::Error::msg)?;
+    for w in &model.warnings {
+        eprintln!("warning: {w}");
+    }
+    let controller = cfg.controller_config(&model);
+    Ok((model, controller))
 }
 
 /// The general trial from the file (if any) and the flags, and its robot's model.

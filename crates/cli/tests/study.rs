@@ -227,6 +227,43 @@ fn a_study_of_general_trials_on_a_urdf_arm_shards_merges_and_equals_run() {
             "{name}"
         );
     }
+    // A shard is validated before it is merged as data; the output cannot be an input.
+    let json0 = names[0].clone() + "/study.json";
+    let good = std::fs::read_to_string(&json0).unwrap();
+    let refused = |forge: &dyn Fn(&mut serde_json::Value), out: &str, want: &str| {
+        let mut v: serde_json::Value = serde_json::from_str(&good).unwrap();
+        forge(&mut v);
+        std::fs::write(&json0, serde_json::to_string(&v).unwrap()).unwrap();
+        let csv = std::fs::read(names[0].clone() + "/study.csv").unwrap();
+        let mut a = vec!["study", "merge", "--out", out];
+        a.extend(names.iter().map(String::as_str));
+        let (ok, _, err) = run(&a);
+        assert!(!ok && err.contains(want), "{want}: {err}");
+        assert_eq!(std::fs::read(names[0].clone() + "/study.csv").unwrap(), csv);
+        std::fs::write(&json0, &good).unwrap();
+    };
+    let bad = "/tmp/redundancy-forged-merge";
+    refused(
+        &|v| v["trials"][0]["summary"]["task_rmse_m"] = (-1e9).into(),
+        bad,
+        "trial 0: task_rmse_mm = -1000000000000: not a value a trial gives",
+    );
+    refused(
+        &|v| v["trials"][0]["summary"] = serde_json::Value::Null,
+        bad,
+        "trial 0: summary = null, error = null",
+    );
+    refused(
+        &|v| v["trials"][0]["summary"]["conflict_energy_j"] = "NaN".into(),
+        bad,
+        "trial 0:",
+    );
+    refused(
+        &|v| v["trials"][0]["summary"]["task_rmse_mm"] = 1.0.into(),
+        bad,
+        "trial 0: not the study's schema: summary",
+    );
+    refused(&|_| {}, &names[0], "is its input shard");
     // A shard of another study is refused.
     let json = names[1].clone() + "/study.json";
     let text = std::fs::read_to_string(&json).unwrap();

@@ -62,11 +62,20 @@ fn presets_configs_and_errors() {
     let dir = std::env::temp_dir().join(format!("redundancy-torque-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let good = dir.join("good.toml");
-    std::fs::write(&good, "[task]\ndirections = [\"x\", \"y\", \"z\"]\nstiffness = [1800, 1800, 2000]\ndamping = [43.3, 31.68, 37.19]\n[joint]\nstiffness = [3, 3, 3, 3, 1.5, 1.5, 0.3]\ndamping_ratio = 0.4\n[projector]\nweighting = \"M\"\n").unwrap();
+    std::fs::write(&good, "duration = 1.0\n[robot]\nmodel = \"iiwa7\"\n[controller.task]\ndirections = [\"x\", \"y\", \"z\"]\nstiffness = [1800, 1800, 2000]\ndamping = [43.3, 31.68, 37.19]\n[controller.joint]\nstiffness = [3, 3, 3, 3, 1.5, 1.5, 0.3]\ndamping_ratio = 0.4\n[controller.projector]\nweighting = \"M\"\n").unwrap();
     let (ok, _, err) = run(&["torque", "--config", good.to_str().unwrap()]);
     assert!(ok, "{err}");
+    // The arm is the file's: --model alongside --config is refused rather than ignored.
+    let (ok, _, err) = run(&[
+        "torque",
+        "--config",
+        good.to_str().unwrap(),
+        "--model",
+        "planar3r",
+    ]);
+    assert!(!ok && err.contains("--model"), "{err}");
     let bad = dir.join("bad.toml");
-    std::fs::write(&bad, "[task]\ndirections = [\"x\"]\nstiffness = [0]\ndamping = [1]\n[joint]\nstiffness = [1,1,1,1,1,1,1]\ndamping = [1,1,1,1,1,1,1]\n").unwrap();
+    std::fs::write(&bad, "duration = 1.0\n[robot]\nmodel = \"iiwa7\"\n[controller.task]\ndirections = [\"x\"]\nstiffness = [0]\ndamping = [1]\n[controller.joint]\nstiffness = [1,1,1,1,1,1,1]\ndamping = [1,1,1,1,1,1,1]\n").unwrap();
     let (ok, _, err) = run(&["torque", "--config", bad.to_str().unwrap()]);
     assert!(
         !ok && err.contains("task.stiffness[0] = 0: must be positive"),
@@ -123,7 +132,10 @@ fn any_arm_gets_a_controller_sized_from_its_model() {
     }
     // The paper's presets still apply to the built-in iiwa7 by default, and name their limits.
     let (ok, _, err) = run(&["torque", "--model", "planar3r", "--preset", "paper-1d"]);
-    assert!(!ok && err.contains("the model planar3r has 3 joints"), "{err}");
+    assert!(
+        !ok && err.contains("the model planar3r has 3 joints"),
+        "{err}"
+    );
 }
 
 /// A Table II preset carries the paper's q₀ as its rest pose and its circle's anchor: the
@@ -162,4 +174,87 @@ fn a_preset_means_the_same_controller_however_the_arm_was_loaded() {
         err.contains("paper-1d") && err.contains("7-joint") && err.contains("ur5 has 6 joints"),
         "{err}"
     );
+}
+
+/// The series' first control sample of `run --config cfg`: t, q, qd and τ (columns named
+/// `q_*_rad`, `qd_*`, `tau_*_nm` in either trial's series).
+fn first_sample(cfg: &str, out: &std::path::Path) -> (f64, Vec<f64>, Vec<f64>, Vec<f64>) {
+    let (ok, _, err) = run(&[
+        "run",
+        "--config",
+        cfg,
+        "--duration",
+        "0.05",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    let mut r = csv::Reader::from_path(out.join("series.csv")).unwrap();
+    let head = r.headers().unwrap().clone();
+    let row = r.records().next().unwrap().unwrap();
+    let cols = |pre: &str, post: &str| -> Vec<f64> {
+        head.iter()
+            .zip(row.iter())
+            .filter(|(h, _)| h.starts_with(pre) && h.ends_with(post))
+            .map(|(_, v)| v.parse().unwrap())
+            .collect()
+    };
+    let t: f64 = row[head.iter().position(|h| h == "t_s").unwrap()]
+        .parse()
+        .unwrap();
+    (
+        t,
+        cols("q_", "_rad"),
+        cols("qd_", "_rad_s"),
+        cols("tau_", "_nm").into_iter().take(7).collect(),
+    )
+}
+
+#[test]
+fn a_trial_file_is_the_same_controller_in_run_and_in_torque() {
+    let dir = std::env::temp_dir().join(format!("redundancy-torque-file-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    // A URDF arm's file as written, and the crank's file as `run --print-config` prints it.
+    let panda = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/panda/panda.toml"
+    );
+    let (ok, crank, err) = run(&["run", "--plant", "ideal", "--print-config"]);
+    assert!(ok, "{err}");
+    let crank_file = dir.join("crank.toml");
+    std::fs::write(&crank_file, crank).unwrap();
+    for cfg in [panda, crank_file.to_str().unwrap()] {
+        let (t, q, qd, tau_run) = first_sample(cfg, &dir.join("run"));
+        assert_eq!(q.len(), 7, "{cfg}");
+        let list = |v: &[f64]| {
+            v.iter()
+                .map(|x| format!("{x:e}"))
+                .collect::<Vec<_>>()
+                .join(",")
+        };
+        let (ok, out, err) = run(&[
+            "torque",
+            "--config",
+            cfg,
+            "--json",
+            "--rad",
+            "--q",
+            &list(&q),
+            "--qd",
+            &list(&qd),
+            "--t",
+            &t.to_string(),
+        ]);
+        assert!(ok, "{cfg}: {err}");
+        let v: Value = serde_json::from_str(&out).unwrap();
+        let tau = vec(&v["tau"]);
+        for j in 0..7 {
+            assert!(
+                (tau[j] - tau_run[j]).abs() < 1e-9 * (1.0 + tau_run[j].abs()),
+                "{cfg}: joint {j}: torque {} vs run {}",
+                tau[j],
+                tau_run[j]
+            );
+        }
+    }
 }

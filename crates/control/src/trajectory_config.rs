@@ -232,8 +232,12 @@ pub const MAX_WAYPOINT_BYTES: u64 = 64 << 20;
 
 fn read_waypoints(path: &str) -> Result<Vec<[f64; 4]>, ConfigError> {
     let field = "trajectory.file";
-    let text = rbd::read_text(std::path::Path::new(path), MAX_WAYPOINT_BYTES, "a waypoint file")
-        .map_err(|e| bad(field, format!("\"{path}\""), format!("cannot read: {e}")))?;
+    let text = rbd::read_text(
+        std::path::Path::new(path),
+        MAX_WAYPOINT_BYTES,
+        "a waypoint file",
+    )
+    .map_err(|e| bad(field, format!("\"{path}\""), format!("cannot read: {e}")))?;
     let mut reader = csv::Reader::from_reader(text.as_bytes());
     let header = reader
         .headers()

@@ -29,7 +29,7 @@ mod rnea;
 pub mod spatial;
 mod urdf;
 pub mod urdf_text;
-pub use urdf_text::read_text;
+pub use urdf_text::{read_text, MAX_DOF};
 
 pub use aba::{aba, aba_from_kinematics};
 pub use crba::{coriolis_matrix, crba, crba_from_kinematics, factor_mass_matrix, minv};

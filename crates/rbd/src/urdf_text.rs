@@ -13,6 +13,11 @@ use std::path::Path;
 pub const MAX_URDF_BYTES: u64 = 64 << 20;
 /// The deepest element nesting accepted (a URDF needs 4 or 5 levels).
 pub const MAX_URDF_DEPTH: usize = 64;
+/// The most moving joints a model has (the dense n × n matrices of dynamics and control
+/// stay small; published arms and hands have up to about 30). A robot link carries fewer.
+pub const MAX_DOF: usize = 64;
+/// The most links and joints a URDF has, fixed ones included.
+pub const MAX_URDF_ELEMENTS: usize = 4096;
 /// Elements dropped before parsing, with everything inside them.
 pub const IGNORED_ELEMENTS: [&str; 5] =
     ["visual", "collision", "material", "gazebo", "transmission"];
@@ -58,7 +63,8 @@ pub fn strip(text: &str, source: &str) -> Result<String, ModelError> {
 }
 
 /// The text without the elements named in `ignored` (and everything inside them), after the
-/// same checks as [`strip`].
+/// same checks as [`strip`] and counting the robot's links and joints against
+/// [`MAX_URDF_ELEMENTS`] and its moving joints against [`MAX_DOF`], before anything is parsed.
 pub fn strip_elements(text: &str, source: &str, ignored: &[&str]) -> Result<String, ModelError> {
     let malformed = |pos: u64, message: String| ModelError::Malformed {
         file: source.to_string(),
@@ -67,12 +73,40 @@ pub fn strip_elements(text: &str, source: &str, ignored: &[&str]) -> Result<Stri
     let mut reader = Reader::from_str(text);
     let mut writer = Writer::new(Vec::with_capacity(text.len()));
     let (mut depth, mut skipping) = (0usize, None::<usize>);
+    let (mut elements, mut moving) = (0usize, 0usize);
     loop {
         let pos = reader.buffer_position();
         let event = reader
             .read_event()
             .map_err(|e| malformed(pos, e.to_string()))?;
         let ignored = |name: &[u8]| ignored.iter().any(|t| t.as_bytes() == name);
+        // A link or joint is a child of <robot>: depth 2 once its start tag is counted in.
+        let child = match &event {
+            Event::Start(e) if depth == 1 => Some(e),
+            Event::Empty(e) if depth == 1 => Some(e),
+            _ => None,
+        };
+        if let Some(e) = child.filter(|e| matches!(e.name().as_ref(), b"link" | b"joint")) {
+            elements += 1;
+            let fixed = e.name().as_ref() == b"link"
+                || e.try_get_attribute("type")
+                    .ok()
+                    .flatten()
+                    .is_some_and(|a| a.value.as_ref() == b"fixed");
+            moving += usize::from(!fixed);
+            if elements > MAX_URDF_ELEMENTS {
+                return Err(malformed(
+                    pos,
+                    format!("more than {MAX_URDF_ELEMENTS} links and joints, the limit"),
+                ));
+            }
+            if moving > MAX_DOF {
+                return Err(malformed(
+                    pos,
+                    format!("more than {MAX_DOF} moving joints, the most a model has"),
+                ));
+            }
+        }
         match &event {
             Event::Eof => break,
             Event::Start(e) => {

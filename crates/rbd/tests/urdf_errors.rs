@@ -226,3 +226,49 @@ fn a_slightly_negative_inertia_loads_with_a_warning_a_clearly_negative_one_does_
     let e = err(&arm("revolute", "", "1", bad, "0 0 0.1"));
     assert!(e.contains("not positive semi-definite"), "{e}");
 }
+
+/// A chain of `n` joints of `joint_type`.
+fn chain(n: usize, joint_type: &str) -> String {
+    let mut t = String::from("<robot name=\"chain\">\n<link name=\"l0\"/>\n");
+    for i in 1..=n {
+        t.push_str(&format!(
+            "<link name=\"l{i}\"><inertial><mass value=\"1\"/><inertia {INERTIA}/></inertial></link>\n\
+             <joint name=\"j{i}\" type=\"{joint_type}\"><parent link=\"l{}\"/><child link=\"l{i}\"/>\
+             <axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"10\" velocity=\"1\"/></joint>\n",
+            i - 1
+        ));
+    }
+    t + "</robot>"
+}
+
+#[test]
+fn joint_counts_are_bounded_at_load_before_parsing() {
+    // The library's limit loads; one more moving joint is refused, naming the limit and line.
+    let ok = load_urdf_str(&chain(rbd::MAX_DOF, "revolute"), "chain.urdf").unwrap();
+    assert_eq!(ok.nv(), rbd::MAX_DOF);
+    let e = err(&chain(rbd::MAX_DOF + 1, "revolute"));
+    assert!(
+        e.contains("bad.urdf")
+            && e.contains("more than 64 moving joints")
+            && e.contains("line 132"),
+        "{e}"
+    );
+    // Fixed joints do not count as moving ones, but links and joints together are bounded.
+    let e = err(&chain(200, "fixed"));
+    assert!(
+        !e.contains("more than"),
+        "200 fixed joints are not too many: {e}"
+    );
+    for (n, kind, want) in [
+        (100_000, "revolute", "more than 64 moving joints"),
+        (100_000, "fixed", "more than 4096 links and joints"),
+    ] {
+        let text = chain(n, kind);
+        let t = std::time::Instant::now();
+        let e = err(&text);
+        let ms = t.elapsed().as_secs_f64() * 1e3;
+        assert!(e.contains(want), "{e}");
+        // Refused within the first few hundred elements of the text, not after parsing it.
+        assert!(ms < 500.0, "{n} {kind} joints refused after {ms:.0} ms");
+    }
+}

@@ -123,6 +123,13 @@ fn levels_of(path: &str, v: &toml::Value) -> Result<Vec<toml::Value>, String> {
             if b < a {
                 return Err(format!("factors.\"{path}\" = \"{s}\": empty range"));
             }
+            // Counted before collected: a range is at most the trial limit.
+            let n = (b as i128 - a as i128 + 1) as u128;
+            if n > MAX_TRIALS as u128 {
+                return Err(format!(
+                    "factors.\"{path}\" = \"{s}\": {n} levels, more than the limit of {MAX_TRIALS} trials"
+                ));
+            }
             Ok((a..=b).map(toml::Value::Integer).collect())
         }
         other => Err(format!(
@@ -203,10 +210,19 @@ impl Study {
             levels,
             source: text.to_string(),
         };
-        let total = study.levels.iter().map(Vec::len).product::<usize>() * replicates as usize;
-        if total > MAX_TRIALS {
+        // Checked: 64 two-level factors would wrap a plain product to 0.
+        let total = study
+            .levels
+            .iter()
+            .map(Vec::len)
+            .chain([replicates as usize])
+            .try_fold(1usize, usize::checked_mul)
+            .filter(|&t| t <= MAX_TRIALS);
+        if total.is_none() {
+            let sizes: Vec<String> = study.levels.iter().map(|l| l.len().to_string()).collect();
             return Err(format!(
-                "the grid has {total} trials, more than the limit of {MAX_TRIALS}"
+                "the grid has {} levels × {replicates} replicate(s), more than the limit of {MAX_TRIALS} trials",
+                sizes.join(" × ")
             ));
         }
         study.points(experiment)?;

@@ -62,7 +62,8 @@ pub trait Experiment: Sync {
     /// An outcome for `study.json`: its summary and error.
     fn json(&self, outcome: &Self::Outcome) -> serde_json::Value;
     /// The outcome of the trial of `config` back from its [`json`](Self::json) (to merge
-    /// shards into what one run writes).
+    /// shards into what one run writes); Err for JSON this experiment could not have written
+    /// (see [`checked_outcome`]).
     fn outcome(
         &self,
         config: &Self::Config,
@@ -72,8 +73,53 @@ pub trait Experiment: Sync {
     fn dir(&self) -> Option<&std::path::Path> {
         None
     }
+    /// The value columns that may be negative (a work, a signed mean); all others are
+    /// magnitudes.
+    fn signed(&self) -> Vec<String> {
+        Vec::new()
+    }
     /// Whether the trial failed.
     fn failed(&self, outcome: &Self::Outcome) -> bool;
     /// The measures the ANOVA takes when the file names none: the first every trial has.
     fn default_measures(&self) -> Vec<String>;
+}
+
+/// Checks a trial's JSON read back from a shard before it is merged as data: it holds a
+/// summary or an error, exactly one, in this experiment's schema (written again it is what
+/// was read), and every value of the outcome made from it is finite
+/// and, unless its column is one of [`Experiment::signed`], non-negative (RMSEs, peaks, ratios, energies).
+pub fn checked_outcome<E: Experiment>(
+    experiment: &E,
+    config: &E::Config,
+    json: &serde_json::Value,
+) -> Result<E::Outcome, String> {
+    let signed = experiment.signed();
+    let (summary, error) = (&json["summary"], &json["error"]);
+    if summary.is_null() == error.is_null() {
+        return Err(format!(
+            "summary = {summary}, error = {error}: a trial has a summary or an error, exactly one"
+        ));
+    }
+    let outcome = experiment.outcome(config, json)?;
+    // Read back and written again, an outcome is what was read: no unknown or missing keys.
+    if let serde_json::Value::Object(written) = experiment.json(&outcome) {
+        if let Some((k, _)) = written.iter().find(|(k, v)| json[k.as_str()] != **v) {
+            return Err(format!(
+                "not the study's schema: {k} has keys or values this version does not write"
+            ));
+        }
+    }
+    for (name, v) in experiment.values(&outcome) {
+        if !v.is_finite() || (v < 0.0 && !signed.contains(&name)) {
+            return Err(format!(
+                "{name} = {v}: not a value a trial gives (finite{})",
+                if signed.contains(&name) {
+                    ""
+                } else {
+                    ", non-negative"
+                }
+            ));
+        }
+    }
+    Ok(outcome)
 }

@@ -62,14 +62,6 @@ fn index<E: Experiment>(
 /// Copies the replay pages of shard directories into `out/replays`; whether there were any.
 fn copy_pages(shards: &[std::path::PathBuf], out: &Path) -> Result<bool, String> {
     let dest = out.join(REPLAYS);
-    let same = |a: &Path, b: &Path| matches!((a.canonicalize(), b.canonicalize()), (Ok(x), Ok(y)) if x == y);
-    if let Some(s) = shards.iter().find(|s| same(&s.join(REPLAYS), &dest)) {
-        return Err(format!(
-            "the merge's output {} is the shard {}: merge into another directory",
-            out.display(),
-            s.display()
-        ));
-    }
     let mut any = false;
     for dir in shards {
         let Ok(entries) = std::fs::read_dir(dir.join(REPLAYS)) else {
@@ -247,12 +239,20 @@ pub fn merge<E: Experiment>(
     shards: &[std::path::PathBuf],
     out: &Path,
 ) -> Result<StudyRun, String> {
+    let same = |a: &Path, b: &Path| matches!((a.canonicalize(), b.canonicalize()), (Ok(x), Ok(y)) if x == y);
+    if let Some(s) = shards.iter().find(|s| same(s, out)) {
+        return Err(format!(
+            "the merge's output {} is its input shard {}: merge into another directory",
+            out.display(),
+            s.display()
+        ));
+    }
     let points = study.points(experiment)?;
     let mut outcomes: Vec<Option<E::Outcome>> = points.iter().map(|_| None).collect();
     for dir in shards {
         let path = dir.join("study.json");
-    let text = rbd::read_text(&path, MAX_SHARD_BYTES, "a shard's study.json")
-        .map_err(|e| format!("{}: {e}", path.display()))?;
+        let text = rbd::read_text(&path, MAX_SHARD_BYTES, "a shard's study.json")
+            .map_err(|e| format!("{}: {e}", path.display()))?;
         let v: serde_json::Value =
             serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
         if v["source"].as_str() != Some(study.source.as_str()) {
@@ -280,8 +280,7 @@ pub fn merge<E: Experiment>(
                 ));
             }
             outcomes[i] = Some(
-                experiment
-                    .outcome(&p.config, t)
+                crate::checked_outcome(experiment, &p.config, t)
                     .map_err(|e| format!("{}: trial {i}: {e}", path.display()))?,
             );
         }

@@ -230,6 +230,10 @@ impl Experiment for Trials {
         Some(&self.dir)
     }
 
+    fn signed(&self) -> Vec<String> {
+        vec!["mean_force_n".into(), "conflict_work_j".into()]
+    }
+
     fn failed(&self, o: &Outcome) -> bool {
         o.error.is_some()
     }

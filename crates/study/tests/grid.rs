@@ -39,3 +39,31 @@ fn a_key_the_schema_does_not_have_is_still_refused() {
         assert!(e.contains(&format!("{key}: not a study path")), "{e}");
     }
 }
+
+#[test]
+fn ranges_and_grids_are_counted_before_anything_is_allocated() {
+    let experiment = Trials::default();
+    for range in [
+        "1..1000000000",
+        "-9223372036854775808..9223372036854775807",
+        "0..9223372036854775807",
+    ] {
+        let text = format!("{BASE}[factors]\n\"seed\" = \"{range}\"\n");
+        let t = std::time::Instant::now();
+        let e = Study::from_toml(&text, &experiment).unwrap_err();
+        assert!(e.contains("levels, more than the limit"), "{range}: {e}");
+        assert!(e.contains(range), "{e}");
+        assert!(
+            t.elapsed().as_secs_f64() < 1.0,
+            "{range} took {:?}",
+            t.elapsed()
+        );
+    }
+    // 64 two-level factors: 2^64 trials, which a wrapping product would call 0.
+    let mut text = format!("{BASE}[factors]\n");
+    for k in 0..64 {
+        text.push_str(&format!("\"x{k}\" = [1, 2]\n"));
+    }
+    let e = Study::from_toml(&text, &experiment).unwrap_err();
+    assert!(e.contains("more than the limit"), "{e}");
+}

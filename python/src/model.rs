@@ -77,23 +77,14 @@ pub(crate) fn with_str<R>(
     f(text).map(Some)
 }
 
-/// Loads a built-in model or a URDF file, as `--model` does.
-pub(crate) fn load(spec: &str, tool_length: f64) -> PyResult<rbd::Model> {
-    if !(tool_length.is_finite() && (0.0..=0.5).contains(&tool_length)) {
-        return Err(PyValueError::new_err(format!(
-            "tool_length: {tool_length} must be a finite length in [0, 0.5] m"
-        )));
-    }
-    if let Some(m) = rbd::builtin::by_name(spec, tool_length) {
-        return Ok(m);
-    }
-    if !std::path::Path::new(spec).exists() {
-        return Err(PyFileNotFoundError::new_err(format!(
-            "\"{spec}\" is neither a built-in robot ({}) nor an existing URDF file",
-            rbd::builtin::NAMES.join(", ")
-        )));
-    }
-    rbd::load_urdf_file(spec).map_err(model_error)
+/// A built-in model or a URDF file ([`rbd::builtin::resolve`], as `--model` and a config's
+/// `robot.model`); a name that is neither is a `FileNotFoundError`.
+pub(crate) fn load(spec: &str, tool_length: Option<f64>) -> PyResult<rbd::Model> {
+    rbd::builtin::resolve(spec, tool_length).map_err(|e| match e {
+        rbd::ModelError::UnknownModel { .. } => PyFileNotFoundError::new_err(e.to_string()),
+        rbd::ModelError::BadToolLength { .. } => PyValueError::new_err(format!("tool_length: {e}")),
+        e => model_error(e),
+    })
 }
 
 fn limits(m: &rbd::Model, f: impl Fn(&rbd::JointLimits) -> f64) -> Vec<f64> {
@@ -102,10 +93,11 @@ fn limits(m: &rbd::Model, f: impl Fn(&rbd::JointLimits) -> f64) -> Vec<f64> {
 
 #[pymethods]
 impl Model {
-    /// A built-in model (`iiwa7`, `iiwa7-explicit`, `planar3r`) or a URDF file.
+    /// A built-in model (`iiwa7`, `iiwa7-explicit`, `planar3r`; `tool_length` places the
+    /// iiwa7's tool frame, default 0.06 m) or a URDF file.
     #[new]
-    #[pyo3(signature = (name = "iiwa7", tool_length = rbd::builtin::DEFAULT_TOOL_LENGTH))]
-    fn new(name: &str, tool_length: f64) -> PyResult<Self> {
+    #[pyo3(signature = (name = "iiwa7", tool_length = None))]
+    fn new(name: &str, tool_length: Option<f64>) -> PyResult<Self> {
         Ok(Self::wrap(load(name, tool_length)?, name.to_string()))
     }
 

@@ -68,7 +68,7 @@ def test_data_of_another_model(iiwa):
 
 
 def test_models_from_bad_files(tmp_path):
-    with pytest.raises(FileNotFoundError, match="neither a built-in robot"):
+    with pytest.raises(FileNotFoundError, match="neither a built-in model"):
         r.Model("no/such/arm.urdf")
     with pytest.raises(FileNotFoundError, match="no URDF file"):
         r.Model.from_urdf(tmp_path / "missing.urdf")
@@ -113,7 +113,7 @@ def test_bad_trials_and_studies(tmp_path):
         r.run_trial({"robot": {"model": "planar3r"}, "duration": -1.0})
     with pytest.raises(r.ConfigError, match="unknown field"):
         r.run_trial({"robot": {"model": "planar3r"}, "duratoin": 1.0})
-    with pytest.raises(r.ConfigError, match="robot.model = \"nope.urdf\": neither a built-in model"):
+    with pytest.raises(r.ConfigError, match="robot.model = \"nope.urdf\" is neither a built-in model"):
         r.run_trial({"robot": {"model": "nope.urdf"}, "duration": 1.0})
     with pytest.raises(FileNotFoundError):
         r.run_trial(tmp_path / "missing.toml")

@@ -4,24 +4,15 @@ use anyhow::{bail, Context, Result};
 use clap::Args;
 use nalgebra::DMatrix;
 use nalgebra::DVector;
-use rbd::{builtin, JointType, Model};
+use rbd::{JointType, Model};
 
 /// `iiwa7`, `planar3r` or a path to a URDF file.
-pub fn load_model(spec: &str, tool_length: f64) -> Result<Model> {
-    if !(tool_length.is_finite() && (0.0..=0.5).contains(&tool_length)) {
-        bail!("--tool-length: {tool_length} must be a finite length in [0, 0.5] m");
-    }
-    match spec {
-        "iiwa7" => Ok(builtin::iiwa7(tool_length)),
-        "iiwa7-explicit" => Ok(builtin::iiwa7_explicit(tool_length)),
-        "planar3r" => Ok(builtin::planar3r()),
-        path => {
-            if !std::path::Path::new(path).exists() {
-                bail!("--model: \"{path}\" is neither a built-in robot (iiwa7, iiwa7-explicit, planar3r) nor an existing URDF file");
-            }
-            Ok(rbd::load_urdf_file(path)?)
-        }
-    }
+pub fn load_model(spec: &str, tool_length: Option<f64>) -> Result<Model> {
+    rbd::builtin::resolve(spec, tool_length).map_err(|e| match e {
+        rbd::ModelError::UnknownModel { .. } => anyhow::anyhow!("--model: {e}"),
+        rbd::ModelError::BadToolLength { .. } => anyhow::anyhow!("--tool-length: {e}"),
+        e => e.into(),
+    })
 }
 
 /// The default frame: the tip of the model's longest chain ([`rbd::Model::tip_frame`]), said on
@@ -105,9 +96,10 @@ pub struct RobotArgs {
     /// Robot: iiwa7, iiwa7-explicit, planar3r or a URDF file.
     #[arg(long, default_value = "iiwa7")]
     pub model: String,
-    /// Distance from the iiwa7 flange to the tool frame [m].
-    #[arg(long, default_value_t = rbd::builtin::DEFAULT_TOOL_LENGTH)]
-    pub tool_length: f64,
+    /// Distance from the iiwa7 flange to the tool frame [m] (built-in models only); default
+    /// 0.06.
+    #[arg(long, allow_hyphen_values = true)]
+    pub tool_length: Option<f64>,
 }
 
 impl RobotArgs {

@@ -143,9 +143,27 @@ fn bad_arguments_get_clear_errors() {
         (&["inspect", "--frame", "hand"], "unknown frame \"hand\""),
         (
             &["inspect", "--model", "/nope/arm.urdf"],
-            "neither a built-in robot",
+            "neither a built-in model",
         ),
         (&["inspect", "--kq", "1,1,1,1,1,1,-1"], "must be positive"),
+        // A tool length names a built-in's tool frame: for a URDF it is refused, not ignored.
+        (
+            &[
+                "inspect",
+                "--model",
+                concat!(
+                    env!("CARGO_MANIFEST_DIR"),
+                    "/../../examples/panda/panda.urdf"
+                ),
+                "--tool-length",
+                "0.1",
+            ],
+            "--tool-length: tool length 0.1 m: only built-in models take a tool length",
+        ),
+        (
+            &["inspect", "--tool-length", "-1"],
+            "--tool-length: tool length -1 m: must be a finite length in [0, 0.5] m",
+        ),
     ];
     for (args, want) in cases {
         let (ok, _, err) = run(args);

@@ -1,5 +1,6 @@
 //! The built-in robots: the KUKA LBR iiwa 7 R800 (two parameter sets) and a planar 3R arm.
 
+use crate::error::ModelError;
 use crate::model::Model;
 use crate::spatial::Pose;
 use crate::urdf::load_urdf_str;
@@ -40,6 +41,40 @@ pub fn iiwa7_explicit(tool_length: f64) -> Model {
             .expect("built-in iiwa7-explicit URDF is valid"),
         tool_length,
     )
+}
+
+/// The most a tool frame may reach beyond the flange [m].
+pub const MAX_TOOL_LENGTH: f64 = 0.5;
+
+/// The one resolver of a model's name, used by every command, config and binding: a built-in
+/// robot (see [`NAMES`]; `tool_length` places its tool frame, default
+/// [`DEFAULT_TOOL_LENGTH`]) or else the path of a URDF file (which takes no tool length).
+pub fn resolve(spec: &str, tool_length: Option<f64>) -> Result<Model, ModelError> {
+    if let Some(l) = tool_length {
+        if !(l.is_finite() && (0.0..=MAX_TOOL_LENGTH).contains(&l)) {
+            return Err(ModelError::BadToolLength {
+                value: l,
+                message: format!("must be a finite length in [0, {MAX_TOOL_LENGTH}] m"),
+            });
+        }
+    }
+    if let Some(m) = by_name(spec, tool_length.unwrap_or(DEFAULT_TOOL_LENGTH)) {
+        return Ok(m);
+    }
+    let path = std::path::Path::new(spec);
+    if !path.exists() || path.is_dir() {
+        return Err(ModelError::UnknownModel {
+            spec: spec.to_string(),
+            names: NAMES.join(", "),
+        });
+    }
+    if let Some(l) = tool_length {
+        return Err(ModelError::BadToolLength {
+            value: l,
+            message: format!("only built-in models take a tool length; \"{spec}\" is a file"),
+        });
+    }
+    crate::load_urdf_file(spec)
 }
 
 /// A built-in robot by name (see [`NAMES`]); `tool_length` applies to the iiwa7 variants.

@@ -159,4 +159,20 @@ pub enum ModelError {
         /// The file.
         file: String,
     },
+    /// A model name that is neither built in nor a file.
+    #[error("\"{spec}\" is neither a built-in model ({names}) nor an existing URDF file")]
+    UnknownModel {
+        /// What was asked for.
+        spec: String,
+        /// The built-in names.
+        names: String,
+    },
+    /// A tool length out of range, or given for a model from a file.
+    #[error("tool length {value} m: {message}")]
+    BadToolLength {
+        /// The length asked for [m].
+        value: f64,
+        /// Why it cannot be.
+        message: String,
+    },
 }

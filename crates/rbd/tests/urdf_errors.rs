@@ -272,3 +272,42 @@ fn joint_counts_are_bounded_at_load_before_parsing() {
         assert!(ms < 500.0, "{n} {kind} joints refused after {ms:.0} ms");
     }
 }
+
+#[test]
+fn one_resolver_names_built_ins_and_files_and_refuses_the_rest() {
+    use rbd::builtin::resolve;
+    let m = resolve("iiwa7", Some(0.1)).unwrap();
+    let tool = m.frame_id("tool").unwrap();
+    let flange = m.frame_id("flange").unwrap();
+    let mut d = rbd::Data::new(&m);
+    rbd::forward_kinematics(&m, &mut d, &nalgebra::DVector::from_vec(m.home.clone()));
+    let gap =
+        rbd::frame_pose(&m, &d, tool).translation - rbd::frame_pose(&m, &d, flange).translation;
+    assert!(
+        (gap.norm() - 0.1).abs() < 1e-12,
+        "the tool frame 0.1 m beyond the flange: {gap}"
+    );
+    let urdf = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/panda/panda.urdf"
+    );
+    assert_eq!(resolve(urdf, None).unwrap().nv(), 7);
+    for (spec, tool, want) in [
+        (
+            "iiwa8",
+            None,
+            "\"iiwa8\" is neither a built-in model (iiwa7, iiwa7-explicit, planar3r)",
+        ),
+        ("/tmp", None, "\"/tmp\" is neither a built-in model"),
+        (urdf, Some(0.1), "only built-in models take a tool length"),
+        (
+            "iiwa7",
+            Some(f64::NAN),
+            "tool length NaN m: must be a finite length in [0, 0.5] m",
+        ),
+        ("iiwa7", Some(0.6), "tool length 0.6 m"),
+    ] {
+        let e = resolve(spec, tool).unwrap_err().to_string();
+        assert!(e.contains(want), "{spec}: {e}");
+    }
+}

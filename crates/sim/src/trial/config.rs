@@ -100,11 +100,7 @@ pub struct RobotConfig {
 impl RobotConfig {
     /// The model (its load warnings in `Model::warnings`).
     pub fn load(&self) -> Result<Model, String> {
-        let tool = self
-            .tool_length
-            .unwrap_or(rbd::builtin::DEFAULT_TOOL_LENGTH);
-        in_range("robot.tool_length", tool, 0.0, 0.5)?;
-        let mut model = self.named(tool)?;
+        let mut model = self.named()?;
         if let Some(home) = &self.home_deg {
             if home.len() != model.nv() {
                 return Err(format!(
@@ -138,24 +134,12 @@ impl RobotConfig {
         Ok(model)
     }
 
-    fn named(&self, tool: f64) -> Result<Model, String> {
-        if let Some(m) = rbd::builtin::by_name(&self.model, tool) {
-            return Ok(m);
-        }
-        if self.tool_length.is_some() {
-            return Err(format!(
-                "robot.tool_length: only built-in models take a tool length; \"{}\" is a file",
-                self.model
-            ));
-        }
-        if !std::path::Path::new(&self.model).exists() {
-            return Err(format!(
-                "robot.model = \"{}\": neither a built-in model ({}) nor an existing URDF file",
-                self.model,
-                rbd::builtin::NAMES.join(", ")
-            ));
-        }
-        rbd::load_urdf_file(&self.model).map_err(|e| format!("robot.model: {e}"))
+    fn named(&self) -> Result<Model, String> {
+        rbd::builtin::resolve(&self.model, self.tool_length).map_err(|e| match e {
+            rbd::ModelError::UnknownModel { .. } => format!("robot.model = {e}"),
+            rbd::ModelError::BadToolLength { .. } => format!("robot.tool_length: {e}"),
+            e => format!("robot.model: {e}"),
+        })
     }
 }
 

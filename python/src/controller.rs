@@ -99,7 +99,8 @@ impl Controller {
                 })?
                 .0
             }
-            (None, p) => hermus2021::table2::for_model(p, &model.spec, m).map_err(config_error)?,
+            (None, p) => hermus2021::experiment::table2::for_model(p, &model.spec, m)
+                .map_err(config_error)?,
         };
         if let Some(f) = frame {
             cfg.task.frame = Some(f.to_string());

@@ -135,7 +135,7 @@ pub fn run_study<'py>(
         study_run(
             py,
             &text,
-            &hermus2021::study::Crank::default(),
+            &hermus2021::experiment::study::Crank::default(),
             shard,
             &out,
             html,
@@ -173,7 +173,12 @@ pub fn merge_study(shards: Vec<PathBuf>, out: PathBuf) -> PyResult<usize> {
         .ok_or_else(|| PyValueError::new_err("shards: give at least one directory"))?;
     let (text, dir) = study::run::source(first).map_err(config_error)?;
     if is_crank(&text)? {
-        merge_with(&text, &shards, &out, &hermus2021::study::Crank::default())
+        merge_with(
+            &text,
+            &shards,
+            &out,
+            &hermus2021::experiment::study::Crank::default(),
+        )
     } else {
         let dir = dir.unwrap_or_else(|| PathBuf::from("."));
         merge_with(&text, &shards, &out, &study::trials::Trials { dir })

@@ -102,7 +102,7 @@ def test_natural_frequencies_of_table_ii_on_the_explicit_model():
     model = r.Model("iiwa7-explicit")
     data = model.create_data()
     kq = np.diag([10.0, 10.0, 10.0, 10.0, 5.0, 5.0, 1.0])
-    q0 = np.radians([-56.16, -47.4, 87.7, 83.2, -42.1, -71.9, 28.8])  # Table II's q0 (hermus2021::table2)
+    q0 = np.radians([-56.16, -47.4, 87.7, 83.2, -42.1, -71.9, 28.8])  # Table II's q0 (hermus2021::experiment::table2)
     f = r.natural_frequencies(r.crba(model, data, q0), kq)
     assert np.allclose(f, [0.292, 0.399, 0.743, 1.004, 2.483, 3.690, 7.133], atol=6e-4), f
 

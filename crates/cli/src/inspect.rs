@@ -30,9 +30,11 @@ pub struct InspectArgs {
 
 /// The joint stiffness of the controller `torque` builds for `model` (named `spec`) by default.
 pub fn default_kq(spec: &str, model: &Model) -> Result<Vec<f64>> {
-    Ok(hermus2021::table2::for_model(None, spec, model)?
-        .joint
-        .stiffness)
+    Ok(
+        hermus2021::experiment::table2::for_model(None, spec, model)?
+            .joint
+            .stiffness,
+    )
 }
 
 fn fmt_matrix(m: &DMatrix<f64>) -> String {

@@ -2,7 +2,9 @@
 
 use anyhow::{bail, Result};
 use clap::Args;
-use hermus2021::nullspace_dimension::{cases, run as run_study, write, Method, Row, SMALL_M};
+use hermus2021::experiment::nullspace_dimension::{
+    cases, run as run_study, write, Method, Row, SMALL_M,
+};
 use std::path::PathBuf;
 
 /// Options of `nullspace-dimension`.
@@ -44,8 +46,8 @@ pub fn run(a: &NullspaceArgs) -> Result<()> {
         .collect::<Vec<_>>()
         .join(" ");
     write(&a.out, &rows, &command).map_err(anyhow::Error::msg)?;
-    let dynamic = hermus2021::nullspace_dimension::dynamic::run(&list, a.seed);
-    hermus2021::nullspace_dimension::dynamic::write(&a.out, &dynamic)
+    let dynamic = hermus2021::experiment::nullspace_dimension::dynamic::run(&list, a.seed);
+    hermus2021::experiment::nullspace_dimension::dynamic::write(&a.out, &dynamic)
         .map_err(anyhow::Error::msg)?;
     println!(
         "{} cases, {} paths in {:.1} s; wrote {}/nullspace.md, nullspace.csv and fig_nullspace_dimension.png",
@@ -61,7 +63,7 @@ pub fn run(a: &NullspaceArgs) -> Result<()> {
         }
     }
     for fam in families {
-        let d = hermus2021::nullspace_dimension::threshold_dimension(&rows, fam, 1.0);
+        let d = hermus2021::experiment::nullspace_dimension::threshold_dimension(&rows, fam, 1.0);
         println!(
             "{fam}: superposition within {:.1} mm of projection from nullspace dimension {}",
             SMALL_M * 1e3,

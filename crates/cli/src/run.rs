@@ -3,7 +3,7 @@
 
 use anyhow::{bail, Context, Result};
 use clap::Args;
-use hermus2021::crank::{
+use hermus2021::experiment::crank::{
     Condition, ControllerKind, Nullspace, TrialConfig, TrialError, TrialResult,
 };
 use indicatif::{ProgressBar, ProgressStyle};
@@ -110,7 +110,7 @@ pub fn config(a: &RunArgs) -> Result<TrialConfig> {
                 .with_context(|| format!("in {}", path.display()))?
         }
         None => TrialConfig::new(Condition {
-            weighting: hermus2021::crank::Weighting::Identity,
+            weighting: hermus2021::experiment::crank::Weighting::Identity,
             nullspace: Nullspace::OneD,
             controller: ControllerKind::Standard,
             constrained: false,
@@ -123,7 +123,7 @@ pub fn config(a: &RunArgs) -> Result<TrialConfig> {
         bail!("--nullspace and --controller choose the condition's preset, but the config has its own [controller]: edit that section, or remove it to use the preset");
     }
     if let Some(w) = &a.weighting {
-        let w: hermus2021::crank::Weighting =
+        let w: hermus2021::experiment::crank::Weighting =
             w.parse().map_err(|e| anyhow::anyhow!("--weighting: {e}"))?;
         cfg.condition.weighting = w;
         if let Some(c) = &mut cfg.controller {
@@ -203,12 +203,12 @@ pub fn write_series(path: &Path, r: &TrialResult, joints: &[String]) -> Result<(
     let period = r.summary.measures.condition.controller.period();
     for s in &r.samples {
         row.clear();
-        let phi = hermus2021::crank::crank_angle(s.t, period);
+        let phi = hermus2021::experiment::crank::crank_angle(s.t, period);
         row.extend([s.motion.to_string(), s.t.to_string(), phi.to_string()]);
         for v in [&s.q, &s.qd, &s.tau] {
             row.extend(v.iter().map(|x| x.to_string()));
         }
-        let (handle, f_n) = hermus2021::crank::handle_reading(s);
+        let (handle, f_n) = hermus2021::experiment::crank::handle_reading(s);
         let force = s.reading.map_or([f64::NAN; 2], |r| [r.force.x, r.force.y]);
         row.extend(
             s.position
@@ -260,13 +260,13 @@ fn write_replay(a: &RunArgs, cfg: &TrialConfig, r: &TrialResult) -> Result<()> {
     let mut runs = vec![(cfg.clone(), r.clone())];
     if let Some(w) = &a.compare {
         let mut other = cfg.clone();
-        let w: hermus2021::crank::Weighting =
+        let w: hermus2021::experiment::crank::Weighting =
             w.parse().map_err(|e| anyhow::anyhow!("--compare: {e}"))?;
         other.condition.weighting = w;
         if let Some(c) = &mut other.controller {
             c.projector.weighting = control::WeightingSpec::Name(w);
         }
-        let o = match hermus2021::crank::run_trial(&other, &mut |_| {}) {
+        let o = match hermus2021::experiment::crank::run_trial(&other, &mut |_| {}) {
             Ok(o) => o,
             Err(TrialError::Diverged { partial, .. } | TrialError::Faults { partial, .. }) => {
                 *partial
@@ -279,12 +279,12 @@ fn write_replay(a: &RunArgs, cfg: &TrialConfig, r: &TrialResult) -> Result<()> {
     let traces = runs
         .iter()
         .map(|(c, r)| {
-            hermus2021::replays::trace(
+            hermus2021::outputs::replays::trace(
                 format!("W = {}", c.condition.weighting),
                 c,
                 Some(&r.summary),
                 None,
-                hermus2021::replays::first_motion(&r.samples),
+                hermus2021::outputs::replays::first_motion(&r.samples),
                 &model,
             )
         })
@@ -313,7 +313,9 @@ pub fn run(a: &RunArgs) -> Result<()> {
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("--out: cannot create {}", a.out.display()))?;
     let pb = progress_bar(1000, &cfg.condition.label());
-    let outcome = hermus2021::crank::run_trial(&cfg, &mut |f| pb.set_position((f * 1000.0) as u64));
+    let outcome = hermus2021::experiment::crank::run_trial(&cfg, &mut |f| {
+        pb.set_position((f * 1000.0) as u64)
+    });
     pb.finish_and_clear();
     let (result, error) = match outcome {
         Ok(r) => (r, None),
@@ -351,7 +353,10 @@ pub fn run(a: &RunArgs) -> Result<()> {
         println!("{text}");
     } else {
         let s = &result.summary;
-        let unit = if matches!(s.measures.measure, hermus2021::crank::Measure::PositionM) {
+        let unit = if matches!(
+            s.measures.measure,
+            hermus2021::experiment::crank::Measure::PositionM
+        ) {
             "m"
         } else {
             "N"

@@ -4,7 +4,7 @@
 use crate::run::progress_bar;
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand};
-use hermus2021::study::Crank;
+use hermus2021::experiment::study::Crank;
 use std::path::{Path, PathBuf};
 use study::trials::Trials;
 use study::{Experiment, Study};
@@ -16,7 +16,7 @@ pub struct StudyArgs {
     #[command(subcommand)]
     command: Option<StudyCommand>,
     /// The study file (TOML: a `[trial]` base for any arm, see `study::grid`; a `[condition]`
-    /// base for the paper's crank trial, see `hermus2021::study`).
+    /// base for the paper's crank trial, see `hermus2021::experiment::study`).
     file: Option<PathBuf>,
     /// Output directory.
     #[arg(long, default_value = "out/study")]

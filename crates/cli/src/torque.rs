@@ -48,8 +48,9 @@ fn arm_and_controller(a: &TorqueArgs) -> Result<(rbd::Model, ControllerConfig)> 
     if a.preset.is_none() && !a.robot.model.starts_with("iiwa7") {
         eprintln!("note: no --preset or --config given; using the generic controller sized from the model");
     }
-    let cfg = hermus2021::table2::for_model(a.preset.as_deref(), &a.robot.model, &model)
-        .context("--preset")?;
+    let cfg =
+        hermus2021::experiment::table2::for_model(a.preset.as_deref(), &a.robot.model, &model)
+            .context("--preset")?;
     Ok((model, cfg))
 }
 

@@ -16,7 +16,7 @@ pub fn wanted(a: &RunArgs) -> Result<bool> {
     let crank_model = a
         .model
         .as_deref()
-        .is_none_or(|m| hermus2021::crank::TRIAL_MODELS.contains(&m));
+        .is_none_or(|m| hermus2021::experiment::crank::TRIAL_MODELS.contains(&m));
     Ok(!crank_model
         || a.environment.is_some()
         || a.trajectory.is_some()
@@ -37,7 +37,7 @@ fn crank_file(path: &Path) -> Result<Option<String>> {
 /// what `torque --config` takes from it.
 pub fn arm_and_controller(path: &Path) -> Result<(rbd::Model, ControllerConfig)> {
     if let Some(text) = crank_file(path)? {
-        let cfg: hermus2021::crank::TrialConfig =
+        let cfg: hermus2021::experiment::crank::TrialConfig =
             toml::from_str(&text).with_context(|| format!("in {}", path.display()))?;
         let model = cfg.robot.model().map_err(anyhow::Error::msg)?;
         cfg.validate(model.nv())
@@ -68,7 +68,7 @@ pub fn config(a: &RunArgs) -> Result<(TrialConfig, rbd::Model)> {
         None => TrialConfig::new(
             a.model
                 .as_deref()
-                .unwrap_or(hermus2021::crank::DEFAULT_MODEL),
+                .unwrap_or(hermus2021::experiment::crank::DEFAULT_MODEL),
             13.0,
         ),
     };

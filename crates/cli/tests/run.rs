@@ -31,13 +31,13 @@ fn summary(args: &[&str], out: &std::path::Path) -> Value {
 
 /// The sweep's own trial of a condition, with an optional change: its per-revolution RMSE.
 fn sweep_cell(
-    c: hermus2021::crank::Condition,
-    edit: impl Fn(&mut hermus2021::crank::TrialConfig),
+    c: hermus2021::experiment::crank::Condition,
+    edit: impl Fn(&mut hermus2021::experiment::crank::TrialConfig),
 ) -> Vec<f64> {
-    let cfg = hermus2021::sweep::SweepConfig::new(vec![c.plant], 1);
-    let mut t = hermus2021::sweep::trial_config(&c, &cfg);
+    let cfg = hermus2021::experiment::sweep::SweepConfig::new(vec![c.plant], 1);
+    let mut t = hermus2021::experiment::sweep::trial_config(&c, &cfg);
     edit(&mut t);
-    hermus2021::crank::run_trial(&t, &mut |_| {})
+    hermus2021::experiment::crank::run_trial(&t, &mut |_| {})
         .unwrap()
         .summary
         .measures
@@ -46,12 +46,12 @@ fn sweep_cell(
 
 fn condition(
     w: &str,
-    n: hermus2021::crank::Nullspace,
-    c: hermus2021::crank::ControllerKind,
+    n: hermus2021::experiment::crank::Nullspace,
+    c: hermus2021::experiment::crank::ControllerKind,
     k: bool,
     p: sim::PlantKind,
-) -> hermus2021::crank::Condition {
-    hermus2021::crank::Condition {
+) -> hermus2021::experiment::crank::Condition {
+    hermus2021::experiment::crank::Condition {
         weighting: w.parse().unwrap(),
         nullspace: n,
         controller: c,
@@ -64,19 +64,19 @@ fn condition(
 
 #[test]
 fn every_flag_equals_its_toml_key_and_the_sweeps_cell() {
-    use hermus2021::crank::ControllerKind::*;
-    use hermus2021::crank::Nullspace::*;
+    use hermus2021::experiment::crank::ControllerKind::*;
+    use hermus2021::experiment::crank::Nullspace::*;
     use sim::PlantKind::*;
     let dir = tmp("flags");
     let (ok, defaults, _) = run(&["run", "--print-config"]);
     assert!(ok);
-    type Edit = fn(&mut hermus2021::crank::TrialConfig);
+    type Edit = fn(&mut hermus2021::experiment::crank::TrialConfig);
     let none: Edit = |_| {};
     // (flags, the same as a TOML edit of the defaults, the sweep's condition and change)
     type Case<'a> = (
         Vec<&'a str>,
         Vec<(&'a str, &'a str)>,
-        hermus2021::crank::Condition,
+        hermus2021::experiment::crank::Condition,
         Edit,
     );
     let cases: Vec<Case> = vec![
@@ -107,7 +107,7 @@ fn every_flag_equals_its_toml_key_and_the_sweeps_cell() {
         (
             vec!["--seed", "3", "--controller", "fast"],
             vec![("seed = 1", "seed = 3")],
-            hermus2021::crank::Condition {
+            hermus2021::experiment::crank::Condition {
                 seed: 3,
                 ..condition("I", OneD, Fast, false, Hardware)
             },
@@ -116,7 +116,7 @@ fn every_flag_equals_its_toml_key_and_the_sweeps_cell() {
         (
             vec!["--replicate", "2", "--controller", "fast"],
             vec![("replicate = 0", "replicate = 2")],
-            hermus2021::crank::Condition {
+            hermus2021::experiment::crank::Condition {
                 replicate: 2,
                 ..condition("I", OneD, Fast, false, Hardware)
             },

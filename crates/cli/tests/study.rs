@@ -107,22 +107,24 @@ fn a_study_cell_is_the_sweeps_cell_bit_for_bit() {
     let mut r = csv::Reader::from_path(dir.join("study.csv")).unwrap();
     let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
     for w in ["0", "M"] {
-        let c = hermus2021::crank::Condition {
+        let c = hermus2021::experiment::crank::Condition {
             weighting: w.parse().unwrap(),
-            nullspace: hermus2021::crank::Nullspace::FourD,
-            controller: hermus2021::crank::ControllerKind::Fast,
+            nullspace: hermus2021::experiment::crank::Nullspace::FourD,
+            controller: hermus2021::experiment::crank::ControllerKind::Fast,
             constrained: true,
             plant: sim::PlantKind::Hardware,
             seed: 1,
             replicate: 0,
         };
-        let cfg = hermus2021::sweep::SweepConfig::new(vec![c.plant], 1);
-        let want =
-            hermus2021::crank::run_trial(&hermus2021::sweep::trial_config(&c, &cfg), &mut |_| {})
-                .unwrap()
-                .summary
-                .measures
-                .rmse;
+        let cfg = hermus2021::experiment::sweep::SweepConfig::new(vec![c.plant], 1);
+        let want = hermus2021::experiment::crank::run_trial(
+            &hermus2021::experiment::sweep::trial_config(&c, &cfg),
+            &mut |_| {},
+        )
+        .unwrap()
+        .summary
+        .measures
+        .rmse;
         let got: Vec<f64> = rows
             .iter()
             .filter(|x| &x[2] == w)
@@ -316,7 +318,7 @@ fn the_reproduction_is_one_study_file() {
     assert_eq!(lines.len(), 1 + 180, "{}", lines[0]);
     assert_eq!(lines.iter().filter(|l| l.contains(",ideal,")).count(), 60);
     assert_eq!(
-        hermus2021::study::REPRODUCTION,
+        hermus2021::experiment::study::REPRODUCTION,
         std::fs::read_to_string(concat!(
             env!("CARGO_MANIFEST_DIR"),
             "/../../studies/hermus2021.toml"

@@ -162,7 +162,7 @@ fn a_preset_means_the_same_controller_however_the_arm_was_loaded() {
             assert_eq!(a.get(key), b.get(key), "{preset}: {key}");
         }
         let q = a["q"].as_array().unwrap();
-        let want = hermus2021::table2::q0();
+        let want = hermus2021::experiment::table2::q0();
         for (x, w) in q.iter().zip(want.iter()) {
             assert!((x.as_f64().unwrap() - w).abs() < 1e-12, "{preset}: {q:?}");
         }

@@ -2,7 +2,7 @@
 //! Run: cargo bench -p sim --bench trial
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use hermus2021::crank::*;
+use hermus2021::experiment::crank::*;
 use nalgebra::DVector;
 use sim::{FreeSpace, Plant, PlantKind, Simulator};
 use std::hint::black_box;
@@ -46,7 +46,7 @@ fn bench(c: &mut Criterion) {
         Box::new(FreeSpace),
         frame,
         0.001,
-        &hermus2021::table2::q0(),
+        &hermus2021::experiment::table2::q0(),
         0,
     );
     s.qd.copy_from(&DVector::from_element(7, 0.1));

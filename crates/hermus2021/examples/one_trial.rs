@@ -1,5 +1,5 @@
 //! Runs one trial and prints its summary: `cargo run --release -p hermus2021 --example one_trial -- I 1d standard ideal [constrained]`.
-use hermus2021::crank::*;
+use hermus2021::experiment::crank::*;
 use sim::PlantKind;
 
 fn main() {

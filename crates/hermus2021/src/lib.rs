@@ -5,23 +5,12 @@
 //! Appendices A and B, the findings as rules derived from the paper's own sentences, the
 //! error budget and the sensitivity to what the paper does not give, the figures and a report.
 
+//! Grouped by stage: [`experiment`] (what runs), [`analysis`] (what it means), [`outputs`]
+//! (what is written), and [`reproduce`], which takes them in that order.
+
 #![warn(missing_docs)]
 
-pub mod appendix_a;
-pub mod appendix_b;
-pub mod budget;
-pub mod crank;
-pub mod findings;
-pub mod nullspace_dimension;
-pub mod output;
-pub mod paper_figures;
-pub mod replays;
-pub mod report;
+pub mod analysis;
+pub mod experiment;
+pub mod outputs;
 pub mod reproduce;
-pub mod sensitivity;
-pub mod statistics;
-pub mod study;
-pub mod sweep;
-pub mod table;
-pub mod table2;
-pub mod verdict;

@@ -1,20 +1,20 @@
 //! `redundancy reproduce`: the sweep, the analyses, the figures and the report, into one
 //! directory.
 
-use crate::appendix_a::{self, ModelFrequencies};
-use crate::appendix_b;
-use crate::budget;
-use crate::crank::Weighting::Identity as WI;
-use crate::crank::{ControllerKind, Nullspace};
-use crate::findings::{self, Finding, Thresholds};
-use crate::output;
-use crate::paper_figures;
-use crate::report::{report, ReportInput};
-use crate::sensitivity;
-use crate::statistics::{analyse, Design, PlantStats};
-use crate::study::{Crank, REPRODUCTION};
-use crate::sweep::{Run, SweepConfig, CONTROLLERS, NULLSPACES, WEIGHTINGS};
-use crate::table::Table;
+use crate::analysis::appendix_a::{self, ModelFrequencies};
+use crate::analysis::appendix_b;
+use crate::analysis::budget;
+use crate::analysis::findings::{self, Finding, Thresholds};
+use crate::analysis::sensitivity;
+use crate::analysis::statistics::{analyse, Design, PlantStats};
+use crate::experiment::crank::Weighting::Identity as WI;
+use crate::experiment::crank::{ControllerKind, Nullspace};
+use crate::experiment::study::{Crank, REPRODUCTION};
+use crate::experiment::sweep::{Run, SweepConfig, CONTROLLERS, NULLSPACES, WEIGHTINGS};
+use crate::outputs::output;
+use crate::outputs::paper_figures;
+use crate::outputs::report::{report, ReportInput};
+use crate::outputs::table::Table;
 use serde::Serialize;
 use sim::PlantKind;
 use std::path::PathBuf;
@@ -84,7 +84,7 @@ impl Options {
 
     /// The number of trials of the sweep (without the sensitivity runs).
     pub fn trials(&self) -> usize {
-        crate::sweep::jobs(&self.sweep).len()
+        crate::experiment::sweep::jobs(&self.sweep).len()
     }
 }
 
@@ -183,7 +183,7 @@ pub fn reproduce(opts: &Options, tick: &(dyn Fn() + Sync)) -> Result<Outcome, St
     );
     let (index, mut runs): (Vec<usize>, Vec<Run>) = runs?.into_iter().unzip();
     if let Some(pages) = &pages {
-        crate::replays::comparisons(pages, &runs, &index, &opts.sweep.plants)?;
+        crate::outputs::replays::comparisons(pages, &runs, &index, &opts.sweep.plants)?;
     }
     // Kept for the comparisons only.
     runs.iter_mut().for_each(|r| r.replay = None);
@@ -224,7 +224,7 @@ pub fn reproduce(opts: &Options, tick: &(dyn Fn() + Sync)) -> Result<Outcome, St
     }
     let frequencies = appendix_a::appendix_a(
         &joint_path(&runs),
-        crate::crank::RobotConfig::default().tool_length,
+        crate::experiment::crank::RobotConfig::default().tool_length,
     );
     let trial_frequencies = trial_frequencies(&runs, &opts.sweep.plants);
     use rayon::prelude::*;
@@ -272,7 +272,7 @@ pub fn reproduce(opts: &Options, tick: &(dyn Fn() + Sync)) -> Result<Outcome, St
     let input = ReportInput {
         command: &opts.command,
         sweep: &opts.sweep,
-        model: crate::crank::DEFAULT_MODEL,
+        model: crate::experiment::crank::DEFAULT_MODEL,
         plants: per_plant
             .iter()
             .map(|(p, t, f, s)| (*p, *t, f.as_slice(), s.iter().collect()))

@@ -1,7 +1,7 @@
 //! Every trial key does what it names (it changes the result, or is refused with a message
 //! naming it), and bad values are refused with the field, the value and the range.
 
-use hermus2021::crank::*;
+use hermus2021::experiment::crank::*;
 use sim::{HandleParams, PlantKind, PlantParams};
 
 fn short(w: &str, plant: PlantKind, constrained: bool) -> TrialConfig {

@@ -1,7 +1,7 @@
 //! The crank trial in the simulator: the paper's basic effects in the ideal plant, the static
 //! force, determinism, divergence reporting.
 
-use hermus2021::crank::*;
+use hermus2021::experiment::crank::*;
 use nalgebra::DVector;
 use sim::{HandleParams, PlanarHandle, Plant, PlantKind, Simulator};
 
@@ -65,7 +65,7 @@ fn held_target_gives_the_expected_normal_force() {
     for w in ["I", "M"] {
         let r = run(condition(w, Nullspace::OneD, true, PlantKind::Ideal, 1));
         let first = &r.samples[0];
-        let (_, f_n) = hermus2021::crank::handle_reading(first);
+        let (_, f_n) = hermus2021::experiment::crank::handle_reading(first);
         let fe = r.summary.measures.f_expected_n;
         assert!((fe - 20.930232558139537).abs() < 1e-9);
         // f_expected is the rigid-coupling value; the ideal coupling's 1e6 N/m adds a third
@@ -136,7 +136,7 @@ fn held_target_force_is_steady_under_the_dynamics() {
     // W = I: after the transient the normal force settles at the series-spring value.
     let nominal = rbd::builtin::iiwa7(0.06);
     let plant = Plant::new(&nominal, &plant::ideal(), 0, 0);
-    let mut controller = hermus2021::table2::preset("paper-1d")
+    let mut controller = hermus2021::experiment::table2::preset("paper-1d")
         .unwrap()
         .build(&plant.nominal)
         .unwrap();
@@ -153,7 +153,7 @@ fn held_target_force_is_steady_under_the_dynamics() {
     params.constrained = true;
     let env = PlanarHandle { params, center };
     let frame = plant.model.frame_id("tool").unwrap();
-    let q0 = hermus2021::table2::q0();
+    let q0 = hermus2021::experiment::table2::q0();
     let mut s = Simulator::new(plant, Box::new(env), frame, 0.001, &q0, 0);
     // The handle starts at the end-effector, at the centre: the transient carries both out.
     let (mut qm, mut qdm) = (DVector::zeros(7), DVector::zeros(7));

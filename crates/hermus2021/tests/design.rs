@@ -1,12 +1,14 @@
 //! The design of the sweep, the finding rules on synthetic tables (every rule through holds,
 //! partly, does not hold and undetermined), and Appendix B.
 
-use hermus2021::crank::ControllerKind::{self, Fast, Low, Standard};
-use hermus2021::crank::Nullspace::{self, FourD, OneD};
-use hermus2021::crank::Weighting::{self, Identity as WI, Mass as WM, Stiffness as WK, Zero as W0};
-use hermus2021::findings::{self, Finding, Thresholds, Verdict};
-use hermus2021::sweep::{conditions, CONTROLLERS, NULLSPACES, WEIGHTINGS};
-use hermus2021::table::{Cell, Key, Table};
+use hermus2021::analysis::findings::{self, Finding, Thresholds, Verdict};
+use hermus2021::experiment::crank::ControllerKind::{self, Fast, Low, Standard};
+use hermus2021::experiment::crank::Nullspace::{self, FourD, OneD};
+use hermus2021::experiment::crank::Weighting::{
+    self, Identity as WI, Mass as WM, Stiffness as WK, Zero as W0,
+};
+use hermus2021::experiment::sweep::{conditions, CONTROLLERS, NULLSPACES, WEIGHTINGS};
+use hermus2021::outputs::table::{Cell, Key, Table};
 use sim::PlantKind;
 
 #[test]
@@ -358,7 +360,7 @@ fn finding_8_by_the_ratio() {
 
 #[test]
 fn appendix_b_a_zero_dimensional_nullspace_costs_x_accuracy() {
-    let runs = hermus2021::appendix_b::run(hermus2021::appendix_b::Q0_DEG);
+    let runs = hermus2021::analysis::appendix_b::run(hermus2021::analysis::appendix_b::Q0_DEG);
     assert_eq!(runs[0].nullspace, "0D");
     // Superposition with no nullspace: the joint spring pulls the tip off x₀ = 0.75 m.
     assert!(

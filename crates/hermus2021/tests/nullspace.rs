@@ -1,6 +1,6 @@
 //! The nullspace-dimension study: the physics it rests on, and its quick run.
 
-use hermus2021::nullspace_dimension::{
+use hermus2021::experiment::nullspace_dimension::{
     cases, conflict_power, run, threshold_dimension, Method, Row,
 };
 use nalgebra::{DMatrix, DVector};
@@ -141,7 +141,7 @@ fn under_the_dynamics_projection_beats_superposition_on_the_iiwa7_and_w_m_does_n
         .into_iter()
         .filter(|c| c.family == "iiwa7" && (c.rows.len() == 6 || c.rows.len() == 3))
         .collect();
-    let rows = hermus2021::nullspace_dimension::dynamic::run(&six, 1);
+    let rows = hermus2021::experiment::nullspace_dimension::dynamic::run(&six, 1);
     assert_eq!(rows.len(), 6);
     for dims in [6, 3] {
         let get = |w: &str| {

@@ -1,11 +1,11 @@
 //! The error budget and the sensitivity machinery on short protocols.
 
-use hermus2021::budget::{error_budget, IMPERFECTIONS};
-use hermus2021::crank::{Condition, ControllerKind, Nullspace, TrialConfig};
-use hermus2021::findings::Thresholds;
-use hermus2021::sensitivity::{self, Level};
-use hermus2021::sweep::{run_sweep, SweepConfig};
-use hermus2021::table::Table;
+use hermus2021::analysis::budget::{error_budget, IMPERFECTIONS};
+use hermus2021::analysis::findings::Thresholds;
+use hermus2021::analysis::sensitivity::{self, Level};
+use hermus2021::experiment::crank::{Condition, ControllerKind, Nullspace, TrialConfig};
+use hermus2021::experiment::sweep::{run_sweep, SweepConfig};
+use hermus2021::outputs::table::Table;
 use sim::PlantKind;
 use std::sync::Arc;
 
@@ -23,7 +23,7 @@ fn strict_csv(path: &std::path::Path, rows: usize) {
 
 fn ideal_trial(constrained: bool) -> f64 {
     let mut c = TrialConfig::new(Condition {
-        weighting: hermus2021::crank::Weighting::Identity,
+        weighting: hermus2021::experiment::crank::Weighting::Identity,
         nullspace: Nullspace::OneD,
         controller: ControllerKind::Standard,
         constrained,
@@ -33,7 +33,7 @@ fn ideal_trial(constrained: bool) -> f64 {
     });
     c.protocol.record_every = 0;
     c.protocol.revolutions = 2;
-    hermus2021::crank::run_trial(&c, &mut |_| {})
+    hermus2021::experiment::crank::run_trial(&c, &mut |_| {})
         .unwrap()
         .summary
         .measures
@@ -66,7 +66,7 @@ fn the_budget_with_every_imperfection_off_is_the_ideal_plant() {
     }
     let dir = std::env::temp_dir().join(format!("redundancy-budget-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    hermus2021::output::write_budget(&dir.join("budget.csv"), &b).unwrap();
+    hermus2021::outputs::output::write_budget(&dir.join("budget.csv"), &b).unwrap();
     strict_csv(&dir.join("budget.csv"), 2 * IMPERFECTIONS.len());
     // Friction alone is a large part of projection's conflict in this plant.
     let friction = b

@@ -23,7 +23,7 @@ fn torques_agree_with_pinocchio_reference() {
     let mut checked = 0;
     for (preset, dim) in [("paper-1d", "1d"), ("paper-4d", "4d")] {
         for w in ["0", "I", "M", "B", "K"] {
-            let mut cfg = hermus2021::table2::preset(preset).unwrap();
+            let mut cfg = hermus2021::experiment::table2::preset(preset).unwrap();
             cfg.projector.weighting = WeightingSpec::Name(w.parse().unwrap());
             let mut c = cfg.build(&model).unwrap();
             for (k, case) in cases.iter().enumerate() {
@@ -56,15 +56,15 @@ fn torques_agree_with_pinocchio_reference() {
 
 #[test]
 fn presets_round_trip_through_toml_and_damping_ratios_are_physical() {
-    for p in hermus2021::table2::PRESETS {
-        let cfg = hermus2021::table2::preset(p).unwrap();
+    for p in hermus2021::experiment::table2::PRESETS {
+        let cfg = hermus2021::experiment::table2::preset(p).unwrap();
         let text = toml::to_string(&cfg).unwrap();
         assert_eq!(ControllerConfig::from_toml(&text).unwrap(), cfg);
     }
     // The paper chose Table II's B_q for ζ ≈ 0.32–0.42 and B_θ for ζ ≈ 0.4 (12), (13): with
     // damping_ratio the builder lands in the same range on this model's M(q0) and Λ.
     let model = rbd::builtin::iiwa7(0.06);
-    let mut cfg = hermus2021::table2::preset("paper-1d").unwrap();
+    let mut cfg = hermus2021::experiment::table2::preset("paper-1d").unwrap();
     cfg.task.damping = None;
     cfg.task.damping_ratio = Some(0.4);
     cfg.joint.damping = None;
@@ -79,7 +79,7 @@ fn presets_round_trip_through_toml_and_damping_ratios_are_physical() {
 
 #[test]
 fn an_unknown_preset_is_named_with_the_known_ones() {
-    let e = hermus2021::table2::preset("paper-2d")
+    let e = hermus2021::experiment::table2::preset("paper-2d")
         .unwrap_err()
         .to_string();
     assert!(
@@ -94,8 +94,10 @@ fn an_unknown_preset_is_named_with_the_known_ones() {
 fn explicit_iiwa7_natural_frequencies_at_q0_match_the_data_file() {
     let model = rbd::builtin::iiwa7_explicit(0.06);
     let mut data = rbd::Data::new(&model);
-    let m = rbd::crba(&model, &mut data, &hermus2021::table2::q0()).clone();
-    let kq = nalgebra::DMatrix::from_diagonal(&DVector::from_row_slice(&hermus2021::table2::KQ));
+    let m = rbd::crba(&model, &mut data, &hermus2021::experiment::table2::q0()).clone();
+    let kq = nalgebra::DMatrix::from_diagonal(&DVector::from_row_slice(
+        &hermus2021::experiment::table2::KQ,
+    ));
     let f = rbd::natural_frequencies(&m, &kq).expect("M is SPD");
     let expected = [0.292, 0.399, 0.743, 1.004, 2.483, 3.690, 7.133];
     for (a, b) in f.iter().zip(expected) {
@@ -106,16 +108,22 @@ fn explicit_iiwa7_natural_frequencies_at_q0_match_the_data_file() {
 #[test]
 fn every_preset_rests_at_q0_and_refuses_another_joint_count() {
     let iiwa = rbd::builtin::iiwa7(0.06);
-    for p in hermus2021::table2::PRESETS {
-        let c = hermus2021::table2::for_model(Some(p), "iiwa7", &iiwa).unwrap();
+    for p in hermus2021::experiment::table2::PRESETS {
+        let c = hermus2021::experiment::table2::for_model(Some(p), "iiwa7", &iiwa).unwrap();
         assert_eq!(
             c.joint.rest_deg.as_deref(),
-            Some(&hermus2021::table2::Q0_DEG[..])
+            Some(&hermus2021::experiment::table2::Q0_DEG[..])
         );
         let built = c.build(&iiwa).unwrap();
-        assert!((&built.joint.rest - hermus2021::table2::q0()).abs().max() < 1e-15);
+        assert!(
+            (&built.joint.rest - hermus2021::experiment::table2::q0())
+                .abs()
+                .max()
+                < 1e-15
+        );
         let planar = rbd::builtin::planar3r();
-        let e = hermus2021::table2::for_model(Some(p), "planar3r", &planar).unwrap_err();
+        let e =
+            hermus2021::experiment::table2::for_model(Some(p), "planar3r", &planar).unwrap_err();
         assert!(e.to_string().contains("has 3 joints"), "{e}");
     }
 }

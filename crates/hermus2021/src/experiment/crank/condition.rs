@@ -123,7 +123,7 @@ impl Condition {
             (Nullspace::OneD, _) => "paper-1d",
             (Nullspace::FourD, _) => "paper-4d",
         };
-        let mut c = crate::table2::preset(preset).expect("built-in preset");
+        let mut c = crate::experiment::table2::preset(preset).expect("built-in preset");
         c.projector.weighting = WeightingSpec::Name(self.weighting);
         c.trajectory.period = Some(self.controller.period());
         c

@@ -2,9 +2,9 @@
 //! φ = 0, two motions of three revolutions, the first revolution of each discarded, and the
 //! measures (17) and (18) per revolution.
 
-use crate::crank::condition::Condition;
-use crate::crank::config::{SensorNoise, TrialConfig};
-use crate::crank::equilibrium::equilibrium;
+use crate::experiment::crank::condition::Condition;
+use crate::experiment::crank::config::{SensorNoise, TrialConfig};
+use crate::experiment::crank::equilibrium::equilibrium;
 use control::Controller;
 use nalgebra::{DMatrix, DVector, Vector3};
 use serde::{Deserialize, Serialize};

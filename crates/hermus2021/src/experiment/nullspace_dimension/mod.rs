@@ -153,7 +153,7 @@ fn arm(case: &Case, seed: u64) -> Arm {
     let mut rng = ChaCha8Rng::seed_from_u64(seed ^ (case.n as u64) << 8 ^ case.pose as u64);
     let (model, kx, kq, q0) = if case.family.starts_with("iiwa7") {
         let model = rbd::builtin::iiwa7_explicit(rbd::builtin::DEFAULT_TOOL_LENGTH);
-        let preset = crate::table2::preset("paper-1d").expect("preset");
+        let preset = crate::experiment::table2::preset("paper-1d").expect("preset");
         let kx = Vector6::new(1800.0, 1800.0, 2000.0, 260.0, 260.0, 100.0);
         let q0 = DVector::from_fn(7, |j, _| {
             let d = if case.pose == 0 {
@@ -161,7 +161,7 @@ fn arm(case: &Case, seed: u64) -> Arm {
             } else {
                 rng.random_range(-0.25..0.25)
             };
-            crate::table2::q0()[j] + d
+            crate::experiment::table2::q0()[j] + d
         });
         (model, kx, DVector::from_vec(preset.joint.stiffness), q0)
     } else {

@@ -2,9 +2,9 @@
 //! conditions): each imperfection of the hardware-like plant alone, and all but that one.
 //! RMSE is not additive, so neither column is a share of the total; both are what they are.
 
-use crate::crank::Weighting::Identity as WI;
-use crate::crank::{Condition, ControllerKind, Nullspace, TrialConfig};
-use crate::sweep::run_jobs;
+use crate::experiment::crank::Weighting::Identity as WI;
+use crate::experiment::crank::{Condition, ControllerKind, Nullspace, TrialConfig};
+use crate::experiment::sweep::run_jobs;
 use serde::Serialize;
 use sim::{HandleParams, PlantKind};
 

@@ -3,12 +3,12 @@
 //! it is (the paper's or ours) and its margin. A check with a missing cell makes the finding
 //! *undetermined*.
 
-use crate::crank::Weighting::{
+pub use crate::analysis::verdict::{verdict, Check, Finding, Op, Source, Verdict, KNIFE_EDGE};
+use crate::experiment::crank::Weighting::{
     Damping as WB, Identity as WI, Mass as WM, Stiffness as WK, Zero as W0,
 };
-use crate::crank::{ControllerKind, Nullspace};
-use crate::table::Table;
-pub use crate::verdict::{verdict, Check, Finding, Op, Source, Verdict, KNIFE_EDGE};
+use crate::experiment::crank::{ControllerKind, Nullspace};
+use crate::outputs::table::Table;
 use serde::Serialize;
 use ControllerKind::{Fast, Low, Standard};
 use Nullspace::{FourD, OneD};
@@ -103,7 +103,7 @@ fn unit(k: bool) -> &'static str {
 }
 
 fn cn(k: bool) -> &'static str {
-    crate::statistics::constraint_name(k)
+    crate::analysis::statistics::constraint_name(k)
 }
 
 /// 1 − gap(4D) / gap(1D): how much smaller the 0 − I gap is with 4D.

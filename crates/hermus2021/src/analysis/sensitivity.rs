@@ -2,11 +2,11 @@
 //! defaults, each level a full sweep of the plants it affects (one trial per condition), and
 //! the verdicts recomputed; the project's own verdict thresholds and Appendix B's q₀ too.
 
-use crate::appendix_b;
-use crate::crank::TrialConfig;
-use crate::findings::{self, Finding, Thresholds};
-use crate::sweep::{jobs, run_jobs, Adjust, SweepConfig};
-use crate::table::Table;
+use crate::analysis::appendix_b;
+use crate::analysis::findings::{self, Finding, Thresholds};
+use crate::experiment::crank::TrialConfig;
+use crate::experiment::sweep::{jobs, run_jobs, Adjust, SweepConfig};
+use crate::outputs::table::Table;
 use serde::Serialize;
 use sim::PlantKind;
 use std::sync::Arc;
@@ -224,7 +224,8 @@ pub fn run(
             adjust: Some(l.adjust.clone()),
         })
         .collect();
-    let batches: Vec<Vec<crate::crank::TrialConfig>> = configs.iter().map(jobs).collect();
+    let batches: Vec<Vec<crate::experiment::crank::TrialConfig>> =
+        configs.iter().map(jobs).collect();
     let sizes: Vec<usize> = batches.iter().map(Vec::len).collect();
     let mut all =
         run_jobs(batches.into_iter().flatten().collect(), &|_, _, _| {}, tick).into_iter();

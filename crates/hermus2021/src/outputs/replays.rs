@@ -1,10 +1,10 @@
 //! The crank trial on a replay page: its first motion, the constraint's circle when it is
 //! rendered, f_n against f_expected.
 
-use crate::crank::{
+use crate::experiment::crank::{
     ControllerKind, Measure, Nullspace, Sample, TrialConfig, TrialSummary, Weighting,
 };
-use crate::sweep::{Run, CONTROLLERS, NULLSPACES};
+use crate::experiment::sweep::{Run, CONTROLLERS, NULLSPACES};
 use sim::PlantKind;
 use study::pages::{Pages, Row};
 

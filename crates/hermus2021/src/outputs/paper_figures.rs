@@ -2,14 +2,16 @@
 //! unconstrained, Fig. 4 standard constrained, Fig. 5 fast, Fig. 6 low stiffness, Fig. 7 RMSE
 //! 0 − I, Fig. 8 RMSE I − W, Fig. 9 Appendix B.
 
-use crate::appendix_b::PlanarRun;
-use crate::crank::Weighting::{
+use crate::analysis::appendix_b::PlanarRun;
+use crate::analysis::statistics::{
+    constraint_name, gap_test_name, weighting_test_name, PlantStats,
+};
+use crate::experiment::crank::Weighting::{
     Damping as WB, Identity as WI, Mass as WM, Stiffness as WK, Zero as W0,
 };
-use crate::crank::{ControllerKind, Nullspace};
-use crate::statistics::{constraint_name, gap_test_name, weighting_test_name, PlantStats};
-use crate::sweep::{Run, CONTROLLERS, NULLSPACES, WEIGHTINGS};
-use crate::table::Table;
+use crate::experiment::crank::{ControllerKind, Nullspace};
+use crate::experiment::sweep::{Run, CONTROLLERS, NULLSPACES, WEIGHTINGS};
+use crate::outputs::table::Table;
 use sim::PlantKind;
 use std::path::Path;
 use study::figures::{self, Bar, BarPanel, Group, Line, LinePanel, Panel};
@@ -84,7 +86,7 @@ struct Source<'a> {
 impl Source<'_> {
     fn run(
         &self,
-        w: crate::crank::Weighting,
+        w: crate::experiment::crank::Weighting,
         n: Nullspace,
         c: ControllerKind,
         k: bool,
@@ -124,7 +126,7 @@ impl Source<'_> {
                         .series
                         .iter()
                         .map(|s| {
-                            let ([x, y], _) = crate::crank::handle_reading(s);
+                            let ([x, y], _) = crate::experiment::crank::handle_reading(s);
                             (x, y)
                         })
                         .collect(),
@@ -159,8 +161,11 @@ impl Source<'_> {
                         .series
                         .iter()
                         .map(|s| {
-                            let phi = crate::crank::crank_angle(s.t, c.period());
-                            (phi.to_degrees(), crate::crank::handle_reading(s).1)
+                            let phi = crate::experiment::crank::crank_angle(s.t, c.period());
+                            (
+                                phi.to_degrees(),
+                                crate::experiment::crank::handle_reading(s).1,
+                            )
                         })
                         .collect(),
                     color,

@@ -1,7 +1,7 @@
 //! The configuration of one trial (the TOML of `redundancy run`) and its validation: every
 //! field is checked, and the message names the field, the value and the allowed range.
 
-use crate::crank::condition::{Condition, Nullspace};
+use crate::experiment::crank::condition::{Condition, Nullspace};
 use control::{ControllerConfig, WeightingSpec};
 use serde::{Deserialize, Serialize};
 use sim::HandleParams;
@@ -169,7 +169,7 @@ impl TrialConfig {
         };
         handle.constrained = condition.constrained;
         Self {
-            plant: crate::crank::plant::for_kind(condition.plant),
+            plant: crate::experiment::crank::plant::for_kind(condition.plant),
             robot: RobotConfig::default(),
             handle,
             handle_noise: SensorNoise {

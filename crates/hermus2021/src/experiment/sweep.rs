@@ -1,7 +1,7 @@
 //! The sweep: all 60 conditions of Table III for each plant, each repeated, in parallel.
 
-use crate::crank::Weighting::{Identity as WI, Zero as W0};
-use crate::crank::{
+use crate::experiment::crank::Weighting::{Identity as WI, Zero as W0};
+use crate::experiment::crank::{
     Condition, ControllerKind, Nullspace, Sample, TrialConfig, TrialError, TrialSummary,
 };
 use rayon::prelude::*;
@@ -10,7 +10,8 @@ use sim::PlantKind;
 use std::sync::Arc;
 
 /// The weighting matrices of Table I, in the paper's order.
-pub const WEIGHTINGS: [crate::crank::Weighting; 5] = crate::crank::Weighting::ALL;
+pub const WEIGHTINGS: [crate::experiment::crank::Weighting; 5] =
+    crate::experiment::crank::Weighting::ALL;
 /// The nullspace dimensions.
 pub const NULLSPACES: [Nullspace; 2] = [Nullspace::OneD, Nullspace::FourD];
 /// The controller conditions.
@@ -149,7 +150,7 @@ pub fn run_jobs(
         .into_par_iter()
         .map(|(i, tc)| {
             let condition = tc.condition.clone();
-            let mut run = match crate::crank::run_trial(&tc, &mut |_| {}) {
+            let mut run = match crate::experiment::crank::run_trial(&tc, &mut |_| {}) {
                 Ok(r) => Run {
                     condition,
                     summary: Some(r.summary),

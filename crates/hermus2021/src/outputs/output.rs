@@ -1,10 +1,10 @@
 //! The reproduction's CSV files, written with the `csv` crate (quoted where needed, every row
 //! with the header's column count) and units in every column name.
 
-use crate::crank::Measure;
-use crate::findings::Finding;
-use crate::statistics::PlantStats;
-use crate::sweep::Run;
+use crate::analysis::findings::Finding;
+use crate::analysis::statistics::PlantStats;
+use crate::experiment::crank::Measure;
+use crate::experiment::sweep::Run;
 use std::path::Path;
 
 fn writer(path: &Path) -> Result<csv::Writer<std::fs::File>, String> {
@@ -212,7 +212,7 @@ pub fn write_frequencies(path: &Path, rows: &[(String, Vec<f64>)]) -> Result<(),
                 source.clone(),
                 (i + 1).to_string(),
                 x.to_string(),
-                crate::appendix_a::PAPER_FREQUENCIES
+                crate::analysis::appendix_a::PAPER_FREQUENCIES
                     .get(i)
                     .map_or(String::new(), |p| p.to_string()),
             ])
@@ -268,7 +268,7 @@ pub fn write_findings(path: &Path, findings: &[(String, Vec<Finding>)]) -> Resul
 }
 
 /// The error budget, position in mm and force in N.
-pub fn write_budget(path: &Path, b: &crate::budget::Budget) -> Result<(), String> {
+pub fn write_budget(path: &Path, b: &crate::analysis::budget::Budget) -> Result<(), String> {
     let mut w = csv::Writer::from_path(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let err = |e: csv::Error| e.to_string();
     let mut head = vec!["constrained".to_string(), "imperfection".to_string()];

@@ -22,7 +22,7 @@ pub struct ModelFrequencies {
 
 /// Table II's K_q [N·m/rad].
 fn kq() -> nalgebra::DMatrix<f64> {
-    let c = crate::table2::preset("paper-1d").expect("preset");
+    let c = crate::experiment::table2::preset("paper-1d").expect("preset");
     nalgebra::DMatrix::from_diagonal(&nalgebra::DVector::from_vec(c.joint.stiffness))
 }
 
@@ -34,11 +34,11 @@ fn frequencies(model: &rbd::Model, q: &nalgebra::DVector<f64>) -> Option<Vec<f64
 
 /// Both iiwa7 models at q₀ and averaged along `path` (joint positions [rad], e.g. a trial's).
 pub fn appendix_a(path: &[Vec<f64>], tool_length: f64) -> Vec<ModelFrequencies> {
-    crate::crank::TRIAL_MODELS
+    crate::experiment::crank::TRIAL_MODELS
         .iter()
         .filter_map(|name| {
             let model = rbd::builtin::by_name(name, tool_length)?;
-            let at_q0_hz = frequencies(&model, &crate::table2::q0())?;
+            let at_q0_hz = frequencies(&model, &crate::experiment::table2::q0())?;
             let mut sum = [0.0; 7];
             let mut count = 0;
             for q in path {

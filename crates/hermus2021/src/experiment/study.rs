@@ -21,14 +21,14 @@
 //! "condition.controller" = ["standard", "fast"]
 //! ```
 
-use crate::crank::{Condition, Measure, TrialConfig};
-use crate::output::{measure_rows, MEASURE_COLUMNS};
-use crate::sweep::{run_jobs, trial_config, Run, SweepConfig};
+use crate::experiment::crank::{Condition, Measure, TrialConfig};
+use crate::experiment::sweep::{run_jobs, trial_config, Run, SweepConfig};
+use crate::outputs::output::{measure_rows, MEASURE_COLUMNS};
 use study::pages::Pages;
 use study::{set_path, Experiment, Point};
 
 /// The reproduction of the paper as a study file: every condition of Table III on both plants.
-pub const REPRODUCTION: &str = include_str!("../../../studies/hermus2021.toml");
+pub const REPRODUCTION: &str = include_str!("../../../../studies/hermus2021.toml");
 
 /// The crank experiment; configurations are built as the sweep builds them (`sweep`'s
 /// protocol, recording and adjustment; its plants and seed are not used: the file's are).
@@ -216,7 +216,7 @@ fn page(
     run: &Run,
 ) -> Result<replay::Encoded, String> {
     let model = config.robot.model()?;
-    let trace = crate::replays::trace(
+    let trace = crate::outputs::replays::trace(
         format!(
             "W = {} ({} plant)",
             config.condition.weighting,
@@ -225,7 +225,7 @@ fn page(
         config,
         run.summary.as_ref(),
         run.error.as_deref(),
-        crate::replays::first_motion(&run.series),
+        crate::outputs::replays::first_motion(&run.series),
         &model,
     )?;
     let mut e = pages.write(p, &[trace])?;

@@ -2,12 +2,12 @@
 //! paper's, with the revolutions of one trial as replicates, and the between-trial one, with
 //! each trial's mean as the unit. A deterministic plant gets neither (see [`analyse`]).
 
-use crate::crank::Weighting::{
+use crate::experiment::crank::Weighting::{
     Damping as WB, Identity as WI, Mass as WM, Stiffness as WK, Zero as W0,
 };
-use crate::crank::{ControllerKind, Nullspace, Weighting};
-use crate::sweep::{CONTROLLERS, NULLSPACES};
-use crate::table::Table;
+use crate::experiment::crank::{ControllerKind, Nullspace, Weighting};
+use crate::experiment::sweep::{CONTROLLERS, NULLSPACES};
+use crate::outputs::table::Table;
 use serde::Serialize;
 use study::stats::{one_sample_t, two_sample_t, two_way_anova, TTest, TwoWayAnova};
 

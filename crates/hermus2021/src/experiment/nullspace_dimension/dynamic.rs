@@ -5,7 +5,7 @@
 //! free space) for two revolutions, the second measured; W = 0, I and M.
 
 use super::{arm, Case, SMALL_M};
-use crate::table2::{BQ, BX, KQ, KX};
+use crate::experiment::table2::{BQ, BX, KQ, KX};
 use rayon::prelude::*;
 use serde::Serialize;
 use std::fmt::Write as _;
@@ -59,7 +59,8 @@ fn trial(case: &Case, weighting: &str, seed: u64) -> Result<sim::TrialConfig, St
     cfg.record_every = 0;
     cfg.controller =
         Some(control::ControllerConfig::from_toml(&controller).map_err(|e| e.to_string())?);
-    cfg.plant = toml::Table::try_from(crate::crank::plant::ideal()).map_err(|e| e.to_string())?;
+    cfg.plant = toml::Table::try_from(crate::experiment::crank::plant::ideal())
+        .map_err(|e| e.to_string())?;
     Ok(cfg)
 }
 

@@ -1,20 +1,20 @@
 //! `report.md`: the verdicts with the paper's words, the rules, the numbers and their margins;
 //! the statistics; Appendix A for both models; the error budget; the sensitivity; the figures.
 
-use crate::appendix_a::{ModelFrequencies, PAPER_FREQUENCIES};
-use crate::appendix_b::PlanarRun;
-use crate::budget::Budget;
-use crate::crank::Weighting::{
-    Damping as WB, Identity as WI, Mass as WM, Stiffness as WK, Zero as W0,
-};
-use crate::findings::{Finding, Source, Thresholds};
-use crate::paper_figures::FIGURES;
-use crate::sensitivity::Row;
-use crate::statistics::{
+use crate::analysis::appendix_a::{ModelFrequencies, PAPER_FREQUENCIES};
+use crate::analysis::appendix_b::PlanarRun;
+use crate::analysis::budget::Budget;
+use crate::analysis::findings::{Finding, Source, Thresholds};
+use crate::analysis::sensitivity::Row;
+use crate::analysis::statistics::{
     constraint_name, implied_spread, within_spread, Design, PlantStats, PAPER_F_GAP,
 };
-use crate::sweep::{SweepConfig, CONTROLLERS, NULLSPACES, WEIGHTINGS};
-use crate::table::Table;
+use crate::experiment::crank::Weighting::{
+    Damping as WB, Identity as WI, Mass as WM, Stiffness as WK, Zero as W0,
+};
+use crate::experiment::sweep::{SweepConfig, CONTROLLERS, NULLSPACES, WEIGHTINGS};
+use crate::outputs::paper_figures::FIGURES;
+use crate::outputs::table::Table;
 use sim::PlantKind;
 use std::fmt::Write as _;
 use study::stats::stars;
@@ -203,14 +203,16 @@ fn findings_detail(w: &mut String, r: &ReportInput) {
 
 /// The replays of the cells finding `number` discusses.
 fn replay_links(w: &mut String, r: &ReportInput, number: usize) {
-    use crate::replays::{compare_file, discussed, practice_file};
+    use crate::outputs::replays::{compare_file, discussed, practice_file};
     let cells = discussed(number);
     if !r.replays || cells.is_empty() {
         return;
     }
-    let name = |(n, c, k): (crate::crank::Nullspace, crate::crank::ControllerKind, bool)| {
-        format!("{} {} {}", n.name(), c.name(), constraint_name(k))
-    };
+    let name = |(n, c, k): (
+        crate::experiment::crank::Nullspace,
+        crate::experiment::crank::ControllerKind,
+        bool,
+    )| { format!("{} {} {}", n.name(), c.name(), constraint_name(k)) };
     let mut links = Vec::new();
     if number == 7 {
         if r.plants.len() == 2 {

@@ -1,8 +1,8 @@
 //! The results of one plant's sweep as cells of Table III, looked up by their factors. A cell
 //! is missing when any of its trials failed: an analysis that needs it is then undetermined.
 
-use crate::crank::{ControllerKind, Nullspace, Weighting};
-use crate::sweep::Run;
+use crate::experiment::crank::{ControllerKind, Nullspace, Weighting};
+use crate::experiment::sweep::Run;
 use sim::PlantKind;
 use std::collections::HashMap;
 

@@ -8,7 +8,9 @@ use crate::projector::{
 };
 use crate::sizing;
 use crate::stack::{Level, Stack, StackMethod};
-pub use crate::trajectory_config::{TrajectoryConfig, TrajectoryKind, MAX_WAYPOINTS};
+pub use crate::trajectory_config::{
+    TrajectoryConfig, TrajectoryKind, MAX_WAYPOINTS, MIN_STEPS_PER_MOTION,
+};
 use nalgebra::{DMatrix, DVector, Vector6};
 use rbd::{Data, Directions, Model, Reference};
 use serde::{Deserialize, Serialize};

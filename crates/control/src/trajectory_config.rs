@@ -55,6 +55,11 @@ pub struct TrajectoryConfig {
     pub orientation: Option<String>,
 }
 
+/// The fewest control periods a circle's or line's period, or a minimum-jerk move's
+/// duration, may span (ours: 20 samples of a revolution keep its path within 1.2 % of its
+/// radius, 1 − cos(π/20)).
+pub const MIN_STEPS_PER_MOTION: usize = 20;
+
 /// The kinds of [`TrajectoryConfig`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -81,6 +86,28 @@ impl TrajectoryConfig {
     /// The circle's or line's period [s].
     pub fn period(&self) -> f64 {
         self.period.unwrap_or(13.0)
+    }
+
+    /// Checks that a controller sampling every `control_dt` seconds follows this path: its
+    /// period (circle, line) or duration (minimum jerk) spans at least
+    /// [`MIN_STEPS_PER_MOTION`] control periods (a 1 ms circle sampled at 5 ms is a point).
+    pub fn check_sampling(&self, control_dt: f64) -> Result<(), ConfigError> {
+        let (key, t) = match self.kind {
+            TrajectoryKind::Circle | TrajectoryKind::Line => ("period", self.period()),
+            TrajectoryKind::MinimumJerk => ("duration", self.duration.unwrap_or(f64::INFINITY)),
+            TrajectoryKind::Hold | TrajectoryKind::Waypoints => return Ok(()),
+        };
+        let least = MIN_STEPS_PER_MOTION as f64 * control_dt;
+        if t < least {
+            return Err(bad(
+                format!("trajectory.{key}"),
+                t,
+                format!(
+                    "shorter than {MIN_STEPS_PER_MOTION} control periods of {control_dt} s ({least} s): the controller would not follow it"
+                ),
+            ));
+        }
+        Ok(())
     }
 
     /// The trajectory from the frame's pose at the rest pose; errors name the key.

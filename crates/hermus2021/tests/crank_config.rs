@@ -207,6 +207,14 @@ fn bad_values_are_refused_naming_the_field() {
         ),
         (|c| c.robot.model = "ur5".into(), "robot.model = \"ur5\""),
         (|c| c.client.torque_average = 0, "client.torque_average = 0"),
+        (
+            |c| {
+                let mut ctl = c.controller_config();
+                ctl.trajectory.period = Some(0.05);
+                c.controller = Some(ctl);
+            },
+            "controller.trajectory.period = 0.05: shorter than 20 control periods",
+        ),
     ];
     for (edit, msg) in cases {
         let mut c = short("I", PlantKind::Hardware, false);

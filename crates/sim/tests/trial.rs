@@ -177,6 +177,16 @@ fn every_key_changes_the_trial_and_bad_ones_are_named() {
     ctl.trajectory.displacement = Some([0.1, 0.0, 0.0]);
     c.controller = Some(ctl);
     refused(&c, "trajectory.displacement");
+    // A path the controller cannot follow at its rate: refused before anything runs.
+    let mut c = base.clone();
+    let mut ctl = c.controller.clone().unwrap();
+    ctl.trajectory.kind = control::TrajectoryKind::Circle;
+    ctl.trajectory.period = Some(0.001);
+    c.controller = Some(ctl);
+    refused(
+        &c,
+        "controller.trajectory.period = 0.001: shorter than 20 control periods of 0.005 s (0.1 s)",
+    );
     let e = TrialConfig::from_toml(
         "duration = 1\n[robot]\nmodel = \"planar3r\"\n[environment]\nkind = \"wall\"\n",
     )

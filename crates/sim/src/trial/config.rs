@@ -409,6 +409,11 @@ impl TrialConfig {
             0.1,
             1000.0,
         )?;
+        if let Some(c) = &self.controller {
+            c.trajectory
+                .check_sampling(self.control_dt)
+                .map_err(|e| format!("controller.{e}"))?;
+        }
         Ok(())
     }
 }

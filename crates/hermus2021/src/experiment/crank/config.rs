@@ -270,6 +270,10 @@ impl TrialConfig {
                 p.discard, p.revolutions
             ));
         }
+        self.controller_config()
+            .trajectory
+            .check_sampling(p.control_dt)
+            .map_err(|e| format!("controller.{e}"))?;
         if p.record_every > 0 {
             let period = self.controller_config().trajectory.period();
             let steps = (p.motions * p.revolutions) as f64 * period / p.control_dt;

@@ -70,6 +70,6 @@ fn main() {
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");
-        std::process::exit(2);
+        std::process::exit(e.downcast_ref::<robot::Exit>().map_or(2, |x| x.code));
     }
 }

@@ -20,9 +20,10 @@ pub struct TrialArgs {
     /// controller for control. Give both commands the same file.
     #[arg(long)]
     config: Option<PathBuf>,
-    /// Robot (built-in or URDF) when no --config is given.
-    #[arg(long, default_value = "iiwa7")]
-    model: String,
+    /// Robot (built-in or URDF) when no --config is given (default iiwa7); with --config the
+    /// arm is the file's.
+    #[arg(long, conflicts_with = "config")]
+    model: Option<String>,
     /// Control period: 1ms, 2ms or 5ms (default: the config's control_dt, else 5ms).
     #[arg(long)]
     period: Option<String>,
@@ -32,7 +33,7 @@ impl TrialArgs {
     fn config(&self, duration: f64) -> Result<TrialConfig> {
         let mut cfg = match &self.config {
             Some(p) => TrialConfig::from_file(p).map_err(|e| anyhow::anyhow!("--config: {e}"))?,
-            None => TrialConfig::new(&self.model, duration),
+            None => TrialConfig::new(self.model.as_deref().unwrap_or("iiwa7"), duration),
         };
         if let Some(p) = &self.period {
             cfg.control_dt = match p.as_str() {
@@ -94,9 +95,36 @@ pub struct RobotSimArgs {
     duration: Option<f64>,
 }
 
+/// A run that ended in a failure with its own exit status (`crates/robot/PROTOCOL.md`).
+#[derive(Debug)]
+pub struct Exit {
+    /// The exit status.
+    pub code: i32,
+    /// What happened.
+    pub message: String,
+}
+
+impl std::fmt::Display for Exit {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for Exit {}
+
+fn duration_flag(d: Option<f64>) -> Result<Option<f64>> {
+    match d {
+        Some(d) if !(d.is_finite() && d > 0.0 && d <= sim::MAX_DURATION) => {
+            bail!("--duration: {d} must be in (0, {}] s", sim::MAX_DURATION)
+        }
+        d => Ok(d),
+    }
+}
+
 /// Runs `robot-sim`.
 pub fn robot_sim(a: &RobotSimArgs) -> Result<()> {
-    let mut cfg = a.trial.config(a.duration.unwrap_or(sim::MAX_DURATION))?;
+    let duration = duration_flag(a.duration)?;
+    let mut cfg = a.trial.config(duration.unwrap_or(sim::MAX_DURATION))?;
     if let Some(p) = &a.plant {
         if !matches!(p.as_str(), "ideal" | "hardware") {
             bail!("--plant: \"{p}\" is not ideal or hardware");
@@ -121,6 +149,11 @@ pub fn robot_sim(a: &RobotSimArgs) -> Result<()> {
         Some(p) => Faults::from_file(p).map_err(|e| anyhow::anyhow!("--faults: {e}"))?,
         None => Faults::default(),
     };
+    if let Some(d) = duration {
+        faults
+            .check_windows(d)
+            .map_err(|e| anyhow::anyhow!("--faults: {e} (--duration {d})"))?;
+    }
     let arm = robot::SimulatedArm::new(&cfg).map_err(anyhow::Error::msg)?;
     let period = Duration::from_secs_f64(cfg.control_dt);
     let mut scfg = ServerConfig::new(period);
@@ -142,6 +175,9 @@ pub fn robot_sim(a: &RobotSimArgs) -> Result<()> {
             "periods": s.periods, "states_sent": s.states_sent, "commands_applied": s.commands_applied,
             "commands_late": s.commands_late, "commands_missing": s.commands_missing,
             "commands_duplicated": s.commands_duplicated, "malformed": s.malformed,
+            "refused_hellos": s.refused_hellos, "foreign": s.foreign, "bad_token": s.bad_token,
+            "commands_refused": s.commands_refused, "commands_clamped": s.commands_clamped,
+            "commands_rate_limited": s.commands_rate_limited,
             "hold_periods": s.hold_periods, "injected": s.injected,
             "mean_round_trip_us": s.mean_round_trip_us,
         }))?
@@ -174,11 +210,9 @@ pub struct ControlArgs {
 
 /// Runs `control`.
 pub fn control(a: &ControlArgs) -> Result<()> {
-    let mut cfg = a.trial.config(a.duration.unwrap_or(10.0))?;
-    if let Some(d) = a.duration {
-        if !(d.is_finite() && d > 0.0 && d <= sim::MAX_DURATION) {
-            bail!("--duration: {d} must be in (0, {}] s", sim::MAX_DURATION);
-        }
+    let duration = duration_flag(a.duration)?;
+    let mut cfg = a.trial.config(duration.unwrap_or(10.0))?;
+    if let Some(d) = duration {
         cfg.duration = d;
     }
     let steps = (cfg.duration / cfg.control_dt).round() as usize + 2;
@@ -192,7 +226,7 @@ pub fn control(a: &ControlArgs) -> Result<()> {
         let addr: SocketAddr = addr
             .parse()
             .with_context(|| format!("--robot: \"{addr}\" is not HOST:PORT"))?;
-        Box::new(UdpRobot::connect(addr, n)?)
+        Box::new(UdpRobot::connect(addr, lp.controller().model())?)
     } else {
         bail!("--robot: \"{}\" is not udp://HOST:PORT or sim", a.robot);
     };
@@ -207,11 +241,19 @@ pub fn control(a: &ControlArgs) -> Result<()> {
         1e3 * cfg.control_dt
     );
     let stop = stop_on_ctrl_c();
-    let ended = lp.run(robot.as_mut(), cfg.duration, Duration::from_secs(5), &stop)?;
-    if ended == robot::Ended::Silent {
-        eprintln!("control: no state for 5 s; giving up");
-    }
+    let ended = lp.run(robot.as_mut(), cfg.duration, Duration::from_secs(5), &stop);
     drop(robot);
+    let ended = match ended {
+        Ok(e) => e,
+        Err(robot::RobotError::Refused(why)) => {
+            return Err(Exit {
+                code: 6,
+                message: format!("the robot at {} refused the session: {why}", a.robot),
+            }
+            .into())
+        }
+        Err(e) => return Err(e.into()),
+    };
     let summary = lp.finish().clone();
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("--out: cannot create {}", a.out.display()))?;
@@ -225,14 +267,15 @@ pub fn control(a: &ControlArgs) -> Result<()> {
     w.flush()?;
     let mut v = serde_json::to_value(&summary)?;
     v["realtime"] = serde_json::json!(note);
+    v["ended"] = serde_json::json!(format!("{ended:?}").to_lowercase());
     let text = serde_json::to_string_pretty(&v)?;
     std::fs::write(a.out.join("summary.json"), &text)?;
-    if summary.states == 0 {
-        bail!(
-            "no valid state came from {} (is robot-sim running there, for a robot with {n} joints?); wrote {}/summary.json",
-            a.robot,
-            a.out.display()
-        );
+    if let Some(e) = failure(&summary, ended, cfg.duration, &lp, &a.robot) {
+        return Err(Exit {
+            code: e.0,
+            message: format!("{}; wrote {}/summary.json", e.1, a.out.display()),
+        }
+        .into());
     }
     if a.json {
         println!("{text}");
@@ -257,4 +300,79 @@ pub fn control(a: &ControlArgs) -> Result<()> {
         );
     }
     Ok(())
+}
+
+/// What was received, for a message: the refused states by why and the dropped datagrams.
+fn received(s: &robot::LoopSummary) -> String {
+    let mut parts = vec![format!("{} valid states", s.states)];
+    for (n, what) in [
+        (s.duplicates, "repeated"),
+        (s.reordered, "older than one received"),
+        (s.sequence_jumps, "jumped in sequence beyond the window"),
+        (s.clock_jumps, "jumped in clock beyond the window"),
+        (s.stale, "with a clock that did not advance"),
+        (s.rejected_non_finite, "non-finite"),
+        (s.rejected_out_of_range, "out of range"),
+    ] {
+        if n > 0 {
+            parts.push(format!("{n} {what}"));
+        }
+    }
+    if s.malformed > 0 {
+        parts.push(format!(
+            "{} malformed ({})",
+            s.malformed,
+            s.dropped.describe()
+        ));
+    }
+    parts.join(", ")
+}
+
+/// The exit status and message of a run that failed, if it did.
+fn failure(
+    s: &robot::LoopSummary,
+    ended: robot::Ended,
+    duration: f64,
+    lp: &ControlLoop,
+    from: &str,
+) -> Option<(i32, String)> {
+    use robot::Ended as E;
+    let what = received(s);
+    let stall = 1e3 * robot::LoopConfig::new(lp.controller()).stall_s;
+    let message = match ended {
+        E::Duration | E::Stopped if lp.too_many_faults() => {
+            return Some((
+                7,
+                format!(
+                    "the controller faulted on {} of {} commands, over the limit of 1 %",
+                    s.controller_faults, s.commands
+                ),
+            ))
+        }
+        E::Duration | E::Stopped | E::Closed => return None,
+        E::Lost if s.states == 0 => format!(
+            "robot lost: no valid state came from {from} (is robot-sim running there, for this arm?): {what}"
+        ),
+        E::ClosedEarly => format!(
+            "the robot ended the session at robot time {:.3} s of {duration} s: {what}",
+            s.robot_time_s
+        ),
+        E::Lost => format!(
+            "robot lost: nothing came from {from} for {stall:.0} ms at robot time {:.3} s: {what}",
+            s.robot_time_s
+        ),
+        E::Stall => format!(
+            "stalled: no valid state advanced for {stall:.0} ms at robot time {:.3} s: {what}",
+            s.robot_time_s
+        ),
+        E::Jump => format!(
+            "refused a jump: no state advanced within the sequence and clock windows for {stall:.0} ms at robot time {:.3} s: {what}",
+            s.robot_time_s
+        ),
+        E::Deadline => format!(
+            "deadline: the robot's clock reached {:.3} s of {duration} s by the wall-clock deadline: {what}",
+            s.robot_time_s
+        ),
+    };
+    Some((ended.status(), message))
 }

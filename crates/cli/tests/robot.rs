@@ -166,11 +166,11 @@ fn bad_robot_arguments_are_named() {
         ),
         (
             vec!["robot-sim", "--duration", "-1"],
-            "duration = -1: must be a finite number",
+            "--duration: -1 must be in (0, 3600] s",
         ),
         (
             vec!["control", "--robot", "sim", "--duration", "nan"],
-            "duration = NaN: must be a finite number",
+            "--duration: NaN must be in (0, 3600] s",
         ),
         (
             vec![

@@ -6,6 +6,21 @@ use crate::protocol::{Command, Mode, Session, State, MAX_JOINTS};
 use nalgebra::{DMatrix, DVector};
 use sim::{Simulator, TrialConfig};
 
+/// The robot's own rate limit on the torque it applies (ours): 20 τ̄ per second, twice the
+/// controller's default, so that it acts only on commands no controller of ours sends.
+pub const ROBOT_TORQUE_RATE_PER_S: f64 = 20.0;
+
+/// What the robot's safety layer did with a command.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Applied {
+    /// A non-finite torque or position to hold: refused, the robot held instead.
+    pub refused: bool,
+    /// A torque beyond a joint's effort limit, clamped to it.
+    pub clamped: bool,
+    /// A torque step beyond [`ROBOT_TORQUE_RATE_PER_S`], limited.
+    pub rate_limited: bool,
+}
+
 /// A simulated torque-controlled arm, stepped one control period at a time.
 pub struct SimulatedArm {
     sim: Simulator,
@@ -21,6 +36,9 @@ pub struct SimulatedArm {
     hold_stiffness: Vec<f64>,
     hold_damping: Vec<f64>,
     q_hold: DVector<f64>,
+    effort: Vec<f64>,
+    lower: Vec<f64>,
+    upper: Vec<f64>,
     started: bool,
     /// Whether the last period applied a client's torque (else the robot's hold).
     pub commanded: bool,
@@ -53,13 +71,21 @@ impl SimulatedArm {
             qdm: DVector::zeros(n),
             jacobian: DMatrix::zeros(6, n),
             data,
-            model,
             hold_stiffness,
             hold_damping,
             q_hold: rest,
+            effort: model.effort_limits().iter().copied().collect(),
+            lower: model.joints.iter().map(|j| j.limits.lower).collect(),
+            upper: model.joints.iter().map(|j| j.limits.upper).collect(),
             started: false,
             commanded: false,
+            model,
         })
+    }
+
+    /// The robot's model (what a client's hello is compared with).
+    pub fn model(&self) -> &rbd::Model {
+        &self.model
     }
 
     /// Joints n.
@@ -106,18 +132,41 @@ impl SimulatedArm {
         }
     }
 
-    /// Sets the torque for the next period: the command's, or (None, or a hold command) the
+    /// Sets the torque for the next period: the command's, through the robot's safety layer
+    /// (a non-finite torque or position to hold is refused and the robot holds; a torque is
+    /// clamped to the effort limits and its step to [`ROBOT_TORQUE_RATE_PER_S`], a position to
+    /// hold to the joint limits); or (None, a hold command, a refused one) the
     /// robot's own joint impedance at the last position to hold, with gravity compensation.
-    pub fn apply(&mut self, command: Option<&Command>) {
+    pub fn apply(&mut self, command: Option<&Command>) -> Applied {
         let n = self.n;
+        let mut applied = Applied::default();
+        let valid = |c: &Command| (0..n).all(|j| c.tau[j].is_finite() && c.q_hold[j].is_finite());
+        let command = match command {
+            Some(c) if !valid(c) => {
+                applied.refused = true;
+                None
+            }
+            other => other,
+        };
         match command {
             Some(c) if c.mode == Mode::Torque => {
-                self.sim
-                    .tau_command
-                    .as_mut_slice()
-                    .copy_from_slice(&c.tau[..n]);
-                self.q_hold.as_mut_slice().copy_from_slice(&c.q_hold[..n]);
-                if !self.started {
+                let first = !self.started;
+                for j in 0..n {
+                    let mut x = c.tau[j];
+                    if x.abs() > self.effort[j] {
+                        x = self.effort[j].copysign(x);
+                        applied.clamped = true;
+                    }
+                    let step = ROBOT_TORQUE_RATE_PER_S * self.effort[j] * self.dt;
+                    let d = x - self.sim.tau_command[j];
+                    if !first && d.abs() > step {
+                        x = self.sim.tau_command[j] + step.copysign(d);
+                        applied.rate_limited = true;
+                    }
+                    self.sim.tau_command[j] = x;
+                }
+                self.hold_at(c);
+                if first {
                     self.sim.settle_actuators();
                     self.started = true;
                 }
@@ -125,7 +174,7 @@ impl SimulatedArm {
             }
             other => {
                 if let Some(c) = other {
-                    self.q_hold.as_mut_slice().copy_from_slice(&c.q_hold[..n]);
+                    self.hold_at(c);
                 }
                 let g = rbd::gravity(&self.model, &mut self.data, &self.qm);
                 for j in 0..n {
@@ -135,6 +184,13 @@ impl SimulatedArm {
                 }
                 self.commanded = false;
             }
+        }
+        applied
+    }
+
+    fn hold_at(&mut self, c: &Command) {
+        for j in 0..self.n {
+            self.q_hold[j] = c.q_hold[j].clamp(self.lower[j], self.upper[j]);
         }
     }
 

@@ -2,8 +2,11 @@
 //! before it reaches the controller (sequence, clock, finite, in range), a watchdog trips when
 //! no valid state came for `watchdog_periods` periods and ramps the command to a safe one
 //! (gravity compensation with joint damping at the last valid state), and recovers after
-//! `recover_periods` valid states; every command is rate-limited and saturated. Everything is
-//! preallocated in [`ControlLoop::new`]: [`ControlLoop::step`] allocates nothing.
+//! `recover_periods` valid states; every command is rate-limited and saturated. States that do
+//! not advance (repeated, older, a sequence or clock jump beyond its window, invalid) never
+//! reach the controller; when none advanced for `stall_s` the run ends, and it always ends by
+//! its wall-clock deadline. Everything is preallocated in [`ControlLoop::new`]:
+//! [`ControlLoop::step`] allocates nothing.
 
 use crate::protocol::{Command, Mode, Session, State};
 use crate::robot::{RobotError, TorqueRobot};
@@ -32,6 +35,16 @@ pub struct LoopConfig {
     pub range_margin: f64,
     /// Largest accepted |q̇| per joint: 2 × the velocity limit.
     pub velocity_bound: Vec<f64>,
+    /// Longest time without a valid state that advances before the run ends [s].
+    pub stall_s: f64,
+    /// Largest accepted step of the state sequence [periods]; a larger one is refused.
+    pub sequence_window: u64,
+    /// Largest accepted step of the robot's clock between valid states [s].
+    pub clock_window_s: f64,
+    /// Time past the duration the run may take by the wall clock, whatever arrives [s].
+    pub deadline_margin_s: f64,
+    /// Share of commands from a faulted controller step above which the run failed.
+    pub max_fault_share: f64,
 }
 
 impl LoopConfig {
@@ -53,6 +66,11 @@ impl LoopConfig {
             torque_rate: rate,
             safe_damping: damping,
             range_margin: 0.2,
+            stall_s: 0.5,
+            sequence_window: 1000,
+            clock_window_s: 1.0,
+            deadline_margin_s: 1.0,
+            max_fault_share: 0.01,
             velocity_bound: m
                 .joints
                 .iter()
@@ -78,8 +96,14 @@ pub struct LoopSummary {
     pub commands: u64,
     /// States missing in the sequence.
     pub lost: u64,
-    /// Datagrams dropped as malformed (bad length, magic, version, checksum, joints).
+    /// Datagrams dropped as malformed (bad length, magic, version, checksum, joints, token).
     pub malformed: u64,
+    /// The same, by why.
+    pub dropped: crate::udp::Dropped,
+    /// States refused for a sequence step beyond the window.
+    pub sequence_jumps: u64,
+    /// States refused for a clock step beyond the window.
+    pub clock_jumps: u64,
     /// States received twice.
     pub duplicates: u64,
     /// States older than one already received.
@@ -119,15 +143,42 @@ pub struct LoopSummary {
     pub measures: Measures,
 }
 
-/// How [`ControlLoop::run`] ended.
+/// How [`ControlLoop::run`] ended, each with its exit status (`redundancy control`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Ended {
-    /// The robot's clock reached the duration.
+    /// The robot's clock reached the duration (status 0).
     Duration,
-    /// The stop flag was set (Ctrl-C).
+    /// The stop flag was set (Ctrl-C; status 0).
     Stopped,
-    /// No state came for the give-up time.
-    Silent,
+    /// Nothing came from the robot for the stall time, or no valid state before the give-up
+    /// time (status 3).
+    Lost,
+    /// Datagrams came but no valid state advanced for the stall time: repeated, older,
+    /// frozen, non-finite or out of range (status 4).
+    Stall,
+    /// As a stall, the last refused states having jumped in sequence or clock beyond their
+    /// window (status 5).
+    Jump,
+    /// The wall-clock deadline passed before the robot's clock reached the duration (status 8).
+    Deadline,
+    /// The robot ended the session (its bye) within the stall time of the duration (status 0).
+    Closed,
+    /// The robot ended the session earlier (status 9).
+    ClosedEarly,
+}
+
+impl Ended {
+    /// The exit status of `redundancy control` (documented in `crates/robot/PROTOCOL.md`).
+    pub fn status(self) -> i32 {
+        match self {
+            Self::Duration | Self::Stopped | Self::Closed => 0,
+            Self::ClosedEarly => 9,
+            Self::Lost => 3,
+            Self::Stall => 4,
+            Self::Jump => 5,
+            Self::Deadline => 8,
+        }
+    }
 }
 
 /// The loop: controller, checks, watchdog and log, preallocated.
@@ -155,6 +206,7 @@ pub struct ControlLoop {
     seen: Option<u64>,
     last_time: f64,
     last_valid: Option<Instant>,
+    jumping: bool,
     invalid_streak: u32,
     valid_streak: u32,
     tripped: bool,
@@ -208,6 +260,7 @@ impl ControlLoop {
             seen: None,
             last_time: f64::NEG_INFINITY,
             last_valid: None,
+            jumping: false,
             invalid_streak: 0,
             valid_streak: 0,
             tripped: false,
@@ -284,35 +337,54 @@ impl ControlLoop {
             self.summary.stale += 1;
             return false;
         }
+        if self.last_time.is_finite() && s.time_s - self.last_time > self.cfg.clock_window_s {
+            self.summary.clock_jumps += 1;
+            self.jumping = true;
+            return false;
+        }
         true
+    }
+
+    /// Trips the watchdog once no valid state came for its periods.
+    fn watch(&mut self) {
+        let w = self.period * self.cfg.watchdog_periods as f64;
+        if self
+            .last_valid
+            .is_some_and(|t| t.elapsed().as_secs_f64() >= w)
+        {
+            self.trip();
+        }
     }
 
     /// One iteration: waits up to one period for a state, answers it. Returns whether a state
     /// came. Allocates nothing.
     pub fn step(&mut self, robot: &mut dyn TorqueRobot) -> Result<bool, RobotError> {
         let timeout = Duration::from_secs_f64(self.period);
-        if !robot.read(timeout, &mut self.state)? {
-            let w = self.period * self.cfg.watchdog_periods as f64;
-            if self
-                .last_valid
-                .is_some_and(|t| t.elapsed().as_secs_f64() >= w)
-            {
-                self.trip();
-            }
-            self.summary.malformed = robot.malformed();
+        let came = robot.read(timeout, &mut self.state)?;
+        self.summary.malformed = robot.malformed();
+        self.summary.dropped = robot.dropped();
+        if !came {
+            self.watch();
             return Ok(false);
         }
         let received = Instant::now();
-        self.summary.malformed = robot.malformed();
         let seq = self.state.sequence;
         match self.seen {
             Some(last) if seq == last => {
                 self.summary.duplicates += 1;
+                self.watch();
                 return Ok(true);
             }
             Some(last) if seq < last => {
                 self.summary.reordered += 1;
                 self.summary.lost = self.summary.lost.saturating_sub(1);
+                self.watch();
+                return Ok(true);
+            }
+            Some(last) if seq - last > self.cfg.sequence_window => {
+                self.summary.sequence_jumps += 1;
+                self.jumping = true;
+                self.watch();
                 return Ok(true);
             }
             Some(last) => self.summary.lost += seq - last - 1,
@@ -323,6 +395,7 @@ impl ControlLoop {
         let n = self.n;
         if valid {
             self.invalid_streak = 0;
+            self.jumping = false;
             self.last_time = self.state.time_s;
             self.last_valid = Some(received);
             self.summary.states += 1;
@@ -451,8 +524,10 @@ impl ControlLoop {
         Ok(true)
     }
 
-    /// Runs until the robot's clock reaches `duration` [s], `stop` is set, or no state came
-    /// for `give_up`; then [`finish`](Self::finish) gives the summary.
+    /// Runs until the robot's clock reaches `duration` [s], `stop` is set, no valid state came
+    /// for `give_up` (from the start) or advanced for `stall_s` (after the first), or the
+    /// wall clock passes `duration + deadline_margin_s`, whatever arrives; then
+    /// [`finish`](Self::finish) gives the summary.
     pub fn run(
         &mut self,
         robot: &mut dyn TorqueRobot,
@@ -460,18 +535,61 @@ impl ControlLoop {
         give_up: Duration,
         stop: &AtomicBool,
     ) -> Result<Ended, RobotError> {
-        let mut idle_since = Instant::now();
-        while self.summary.robot_time_s < duration - 1.5 * self.period {
+        let start = Instant::now();
+        let deadline = Duration::from_secs_f64(duration.max(0.0) + self.cfg.deadline_margin_s);
+        let stall = Duration::from_secs_f64(self.cfg.stall_s);
+        let mut heard = start;
+        let mut heard_any = false;
+        loop {
+            if self.summary.robot_time_s >= duration - 1.5 * self.period {
+                return Ok(Ended::Duration);
+            }
             if stop.load(Ordering::Relaxed) {
                 return Ok(Ended::Stopped);
             }
-            if self.step(robot)? {
-                idle_since = Instant::now();
-            } else if idle_since.elapsed() > give_up {
-                return Ok(Ended::Silent);
+            if start.elapsed() > deadline {
+                return Ok(match (self.last_valid, heard_any) {
+                    (Some(_), _) => Ended::Deadline,
+                    (None, false) => Ended::Lost,
+                    (None, true) if self.jumping => Ended::Jump,
+                    (None, true) => Ended::Stall,
+                });
+            }
+            let step = match self.step(robot) {
+                Err(RobotError::Closed) => {
+                    let early = self.summary.robot_time_s < duration - self.cfg.stall_s;
+                    return Ok(if early {
+                        Ended::ClosedEarly
+                    } else {
+                        Ended::Closed
+                    });
+                }
+                other => other?,
+            };
+            if step || robot.malformed() > self.summary.malformed {
+                heard = Instant::now();
+                heard_any = true;
+            }
+            let (since, limit) = match self.last_valid {
+                Some(t) => (t.elapsed(), stall),
+                None => (start.elapsed(), give_up),
+            };
+            if since > limit {
+                return Ok(if !heard_any || heard.elapsed() > stall {
+                    Ended::Lost
+                } else if self.jumping {
+                    Ended::Jump
+                } else {
+                    Ended::Stall
+                });
             }
         }
-        Ok(Ended::Duration)
+    }
+
+    /// Whether the controller faulted on more than `max_fault_share` of the commands.
+    pub fn too_many_faults(&self) -> bool {
+        let s = &self.summary;
+        s.controller_faults as f64 > self.cfg.max_fault_share * s.commands.max(1) as f64
     }
 
     /// The summary with the latency percentiles and the measures.

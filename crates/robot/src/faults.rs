@@ -159,6 +159,21 @@ impl Faults {
         Ok(f)
     }
 
+    /// Checks that every fault's window starts inside a run of `duration` [s] (a fault that
+    /// would never act is an error, not a silent no-op).
+    pub fn check_windows(&self, duration: f64) -> Result<(), String> {
+        for (i, x) in self.fault.iter().enumerate() {
+            if x.start_s >= duration {
+                return Err(format!(
+                    "fault[{i}] ({}): start_s = {} is not inside the run of {duration} s: it would never act",
+                    x.kind.name(),
+                    x.start_s
+                ));
+            }
+        }
+        Ok(())
+    }
+
     /// Reads a fault file.
     pub fn from_file(path: &std::path::Path) -> Result<Self, String> {
         let text = rbd::read_text(path, sim::MAX_CONFIG_BYTES, "a fault file")

@@ -34,4 +34,4 @@ pub use protocol::{Command, Mode, Quality, Session, State, MAX_JOINTS};
 pub use robot::{RobotError, TorqueRobot};
 pub use server::{spawn_local, RobotSim, ServerConfig, ServerSummary};
 pub use sim_robot::SimRobot;
-pub use udp::UdpRobot;
+pub use udp::{Dropped, UdpRobot};

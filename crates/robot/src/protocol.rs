@@ -1,18 +1,24 @@
 //! The wire protocol (spec: `crates/robot/PROTOCOL.md`): fixed-size little-endian messages with
-//! a magic, a version, a kind, a sequence counter and a CRC-32 over everything before it.
-//! The robot sends a [`State`] every period; the client answers each with a [`Command`] that
-//! echoes its sequence. Encoding and decoding allocate nothing.
+//! a magic, a version, a kind, a sequence counter, a session token and a CRC-32 over
+//! everything before it. A client's [`Hello`] describes its model; the robot binds the session
+//! to it (or sends a [`Refusal`] naming why not) and sends a [`State`] every period with the
+//! session's token; the client answers each with a [`Command`] that echoes its sequence and the
+//! token. Encoding and decoding allocate nothing.
 
 /// The most joints a message carries (unused slots are zero).
 pub const MAX_JOINTS: usize = 16;
 /// The four bytes every message starts with.
 pub const MAGIC: [u8; 4] = *b"RDNT";
 /// The protocol version this crate speaks.
-pub const VERSION: u16 = 1;
-/// Bytes of the header: magic, version, kind, sequence, joints, flags, reserved.
-pub const HEADER_LEN: usize = 24;
-/// Bytes of a hello (client → robot: connect) or bye (disconnect).
-pub const HELLO_LEN: usize = HEADER_LEN + 4;
+pub const VERSION: u16 = 2;
+/// Bytes of the header: magic, version, kind, sequence, joints, flags, reserved, token.
+pub const HEADER_LEN: usize = 32;
+/// Bytes of a hello (client → robot: its model's joints, to be matched).
+pub const HELLO_LEN: usize = HEADER_LEN + 3 * 8 * MAX_JOINTS + 4 * MAX_JOINTS + 4;
+/// Bytes of a bye (client → robot: end the session).
+pub const BYE_LEN: usize = HEADER_LEN + 4;
+/// Bytes of a refusal (robot → a client it will not serve).
+pub const REFUSAL_LEN: usize = HEADER_LEN + 24 + 4;
 /// Bytes of a state message.
 pub const STATE_LEN: usize = HEADER_LEN + 24 + 4 * 8 * MAX_JOINTS + 6 * 8 + 4;
 /// Bytes of a command message.
@@ -31,6 +37,143 @@ pub enum Kind {
     Command = 3,
     /// Client → robot: stop streaming.
     Bye = 4,
+    /// Robot → client: the session is refused, and why.
+    Refusal = 5,
+}
+
+/// A client's hello: its model's joints, which the robot compares with its own before it
+/// binds the session (a controller for another arm is refused at the door).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Hello {
+    /// Joints n.
+    pub joints: usize,
+    /// Lower position limits [rad or m].
+    pub lower: [f64; MAX_JOINTS],
+    /// Upper position limits [rad or m].
+    pub upper: [f64; MAX_JOINTS],
+    /// Effort limits [N·m or N].
+    pub effort: [f64; MAX_JOINTS],
+    /// FNV-1a hashes of the joint names ([`name_hash`]).
+    pub names: [u32; MAX_JOINTS],
+}
+
+impl Hello {
+    /// The hello of a controller for `model` (at most [`MAX_JOINTS`] joints).
+    pub fn of(model: &rbd::Model) -> Self {
+        let mut h = Self {
+            joints: model.nv().min(MAX_JOINTS),
+            lower: [0.0; MAX_JOINTS],
+            upper: [0.0; MAX_JOINTS],
+            effort: [0.0; MAX_JOINTS],
+            names: [0; MAX_JOINTS],
+        };
+        for (j, joint) in model.joints.iter().take(MAX_JOINTS).enumerate() {
+            h.lower[j] = joint.limits.lower;
+            h.upper[j] = joint.limits.upper;
+            h.effort[j] = joint.limits.effort;
+            h.names[j] = name_hash(&joint.name);
+        }
+        h
+    }
+
+    /// The first difference from the robot's own hello `robot`, as a refusal; None if they
+    /// describe the same arm (limits equal to 1e-9 relative).
+    pub fn differs(&self, robot: &Hello) -> Option<Refusal> {
+        let refusal = |reason, joint: usize, r: f64, c: f64| Refusal {
+            reason,
+            joint,
+            robot: r,
+            client: c,
+        };
+        if self.joints != robot.joints {
+            return Some(refusal(
+                RefusalReason::Joints,
+                0,
+                robot.joints as f64,
+                self.joints as f64,
+            ));
+        }
+        let same = |a: f64, b: f64| a == b || (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0);
+        for j in 0..self.joints {
+            if self.names[j] != robot.names[j] {
+                return Some(refusal(RefusalReason::Name, j, 0.0, 0.0));
+            }
+            for (reason, r, c) in [
+                (RefusalReason::Lower, robot.lower[j], self.lower[j]),
+                (RefusalReason::Upper, robot.upper[j], self.upper[j]),
+                (RefusalReason::Effort, robot.effort[j], self.effort[j]),
+            ] {
+                if !same(r, c) {
+                    return Some(refusal(reason, j, r, c));
+                }
+            }
+        }
+        None
+    }
+}
+
+/// The FNV-1a hash of a joint name, as a hello carries it.
+pub fn name_hash(name: &str) -> u32 {
+    name.bytes().fold(0x811c_9dc5, |h: u32, b| {
+        (h ^ b as u32).wrapping_mul(0x0100_0193)
+    })
+}
+
+/// Why a robot refused a session.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RefusalReason {
+    /// Another client holds the session.
+    Busy = 1,
+    /// The joint counts differ (values: the robot's, the client's).
+    Joints = 2,
+    /// A joint's name differs.
+    Name = 3,
+    /// A joint's lower limit differs.
+    Lower = 4,
+    /// A joint's upper limit differs.
+    Upper = 5,
+    /// A joint's effort limit differs.
+    Effort = 6,
+}
+
+/// A robot's refusal of a session: why, at which joint, the robot's value and the client's.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Refusal {
+    /// Why.
+    pub reason: RefusalReason,
+    /// The joint (index), where a joint differs.
+    pub joint: usize,
+    /// The robot's value.
+    pub robot: f64,
+    /// The client's value.
+    pub client: f64,
+}
+
+impl Refusal {
+    /// What the refusal says, with the client's joint names.
+    pub fn describe(&self, joint_names: &[String]) -> String {
+        let j = self.joint;
+        let name = joint_names.get(j).map_or("?", String::as_str);
+        let what = match self.reason {
+            RefusalReason::Busy => return "another client holds the robot's session".into(),
+            RefusalReason::Joints => {
+                return format!(
+                    "the robot has {} joints, this controller's model {}",
+                    self.robot, self.client
+                )
+            }
+            RefusalReason::Name => {
+                return format!("joint {j} ({name}) has another name at the robot")
+            }
+            RefusalReason::Lower => "lower limit",
+            RefusalReason::Upper => "upper limit",
+            RefusalReason::Effort => "effort limit",
+        };
+        format!(
+            "joint {j} ({name}): {what} {} at the robot, {} in this controller's model",
+            self.robot, self.client
+        )
+    }
 }
 
 /// The robot's session, as it reports it.
@@ -68,6 +211,8 @@ pub struct State {
     pub sequence: u64,
     /// Joints n (≤ [`MAX_JOINTS`]).
     pub joints: usize,
+    /// The session's token, drawn by the robot when it binds the session.
+    pub token: u64,
     /// The robot's clock [s].
     pub time_s: f64,
     /// Its session.
@@ -95,6 +240,7 @@ impl Default for State {
         Self {
             sequence: 0,
             joints: 0,
+            token: 0,
             time_s: 0.0,
             session: Session::Idle,
             quality: Quality::Poor,
@@ -126,6 +272,8 @@ pub struct Command {
     pub sequence: u64,
     /// Joints n.
     pub joints: usize,
+    /// The session's token, echoed from the states.
+    pub token: u64,
     /// Torque or hold.
     pub mode: Mode,
     /// Joint torques to apply, gravity included [N·m].
@@ -139,6 +287,7 @@ impl Default for Command {
         Self {
             sequence: 0,
             joints: 0,
+            token: 0,
             mode: Mode::Hold,
             tau: [0.0; MAX_JOINTS],
             q_hold: [0.0; MAX_JOINTS],
@@ -172,6 +321,21 @@ pub enum DecodeError {
     Field(&'static str),
 }
 
+impl DecodeError {
+    /// The kind of malformation, for counts by reason.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::Length(_) => "length",
+            Self::Magic => "magic",
+            Self::Version(_) => "version",
+            Self::Kind(_) => "kind",
+            Self::Checksum => "checksum",
+            Self::Joints(_) => "joints",
+            Self::Field(_) => "field",
+        }
+    }
+}
+
 struct Writer<'a> {
     buf: &'a mut [u8],
     at: usize,
@@ -199,7 +363,7 @@ impl Writer<'_> {
             self.bytes(&x.to_le_bytes());
         }
     }
-    fn header(&mut self, kind: Kind, sequence: u64, joints: usize) {
+    fn header(&mut self, kind: Kind, sequence: u64, joints: usize, token: u64) {
         self.bytes(&MAGIC);
         self.u16(VERSION);
         self.u16(kind as u16);
@@ -207,6 +371,7 @@ impl Writer<'_> {
         self.u16(joints as u16);
         self.u16(0);
         self.u32(0);
+        self.u64(token);
     }
     fn finish(mut self) -> usize {
         let crc = crc32fast::hash(&self.buf[..self.at]);
@@ -246,10 +411,22 @@ impl Reader<'_> {
     }
 }
 
-/// The header of a datagram, checked (length for its kind, magic, version, CRC, joints):
-/// (kind, sequence, joints).
-pub fn peek(buf: &[u8]) -> Result<(Kind, u64, usize), DecodeError> {
-    if buf.len() < HELLO_LEN {
+/// A datagram's header, checked (length for its kind, magic, version, CRC, joints).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Header {
+    /// What it is.
+    pub kind: Kind,
+    /// Its sequence.
+    pub sequence: u64,
+    /// Joints n.
+    pub joints: usize,
+    /// The session token (0 in a hello).
+    pub token: u64,
+}
+
+/// The header of a datagram, checked (length for its kind, magic, version, CRC, joints).
+pub fn peek(buf: &[u8]) -> Result<Header, DecodeError> {
+    if buf.len() < BYE_LEN {
         return Err(DecodeError::Length(buf.len()));
     }
     if buf[..4] != MAGIC {
@@ -265,7 +442,8 @@ pub fn peek(buf: &[u8]) -> Result<(Kind, u64, usize), DecodeError> {
         1 => (Kind::Hello, HELLO_LEN),
         2 => (Kind::State, STATE_LEN),
         3 => (Kind::Command, COMMAND_LEN),
-        4 => (Kind::Bye, HELLO_LEN),
+        4 => (Kind::Bye, BYE_LEN),
+        5 => (Kind::Refusal, REFUSAL_LEN),
         k => return Err(DecodeError::Kind(k)),
     };
     if buf.len() != len {
@@ -280,20 +458,103 @@ pub fn peek(buf: &[u8]) -> Result<(Kind, u64, usize), DecodeError> {
     if joints > MAX_JOINTS {
         return Err(DecodeError::Joints(joints));
     }
-    Ok((kind, sequence, joints))
+    r.u16();
+    r.u32();
+    let token = r.u64();
+    Ok(Header {
+        kind,
+        sequence,
+        joints,
+        token,
+    })
 }
 
-/// Writes a hello (or bye) into `buf`; returns its length.
-pub fn encode_hello(kind: Kind, joints: usize, buf: &mut [u8; MAX_LEN]) -> usize {
+/// Writes a hello into `buf`; returns its length ([`HELLO_LEN`]).
+pub fn encode_hello(h: &Hello, buf: &mut [u8; MAX_LEN]) -> usize {
     let mut w = Writer { buf, at: 0 };
-    w.header(kind, 0, joints);
+    w.header(Kind::Hello, 0, h.joints, 0);
+    w.f64s(&h.lower);
+    w.f64s(&h.upper);
+    w.f64s(&h.effort);
+    for x in h.names {
+        w.u32(x);
+    }
     w.finish()
+}
+
+/// Reads a hello.
+pub fn decode_hello(buf: &[u8], out: &mut Hello) -> Result<(), DecodeError> {
+    let h = peek(buf)?;
+    if h.kind != Kind::Hello {
+        return Err(DecodeError::Kind(h.kind as u16));
+    }
+    let mut r = Reader {
+        buf,
+        at: HEADER_LEN,
+    };
+    out.joints = h.joints;
+    r.f64s(&mut out.lower);
+    r.f64s(&mut out.upper);
+    r.f64s(&mut out.effort);
+    for x in &mut out.names {
+        *x = r.u32();
+    }
+    Ok(())
+}
+
+/// Writes a bye of session `token` into `buf`; returns its length ([`BYE_LEN`]).
+pub fn encode_bye(joints: usize, token: u64, buf: &mut [u8; MAX_LEN]) -> usize {
+    let mut w = Writer { buf, at: 0 };
+    w.header(Kind::Bye, 0, joints, token);
+    w.finish()
+}
+
+/// Writes a refusal into `buf`; returns its length ([`REFUSAL_LEN`]).
+pub fn encode_refusal(f: &Refusal, joints: usize, buf: &mut [u8; MAX_LEN]) -> usize {
+    let mut w = Writer { buf, at: 0 };
+    w.header(Kind::Refusal, 0, joints, 0);
+    w.u16(f.reason as u16);
+    w.u16(f.joint as u16);
+    w.u32(0);
+    w.f64s(&[f.robot, f.client]);
+    w.finish()
+}
+
+/// Reads a refusal.
+pub fn decode_refusal(buf: &[u8]) -> Result<Refusal, DecodeError> {
+    let h = peek(buf)?;
+    if h.kind != Kind::Refusal {
+        return Err(DecodeError::Kind(h.kind as u16));
+    }
+    let mut r = Reader {
+        buf,
+        at: HEADER_LEN,
+    };
+    let reason = match r.u16() {
+        1 => RefusalReason::Busy,
+        2 => RefusalReason::Joints,
+        3 => RefusalReason::Name,
+        4 => RefusalReason::Lower,
+        5 => RefusalReason::Upper,
+        6 => RefusalReason::Effort,
+        _ => return Err(DecodeError::Field("reason")),
+    };
+    let joint = r.u16() as usize;
+    r.u32();
+    let mut v = [0.0; 2];
+    r.f64s(&mut v);
+    Ok(Refusal {
+        reason,
+        joint,
+        robot: v[0],
+        client: v[1],
+    })
 }
 
 /// Writes `s` into `buf`; returns its length ([`STATE_LEN`]).
 pub fn encode_state(s: &State, buf: &mut [u8; MAX_LEN]) -> usize {
     let mut w = Writer { buf, at: 0 };
-    w.header(Kind::State, s.sequence, s.joints);
+    w.header(Kind::State, s.sequence, s.joints, s.token);
     w.bytes(&s.time_s.to_le_bytes());
     w.u8(s.session as u8);
     w.u8(s.quality as u8);
@@ -311,7 +572,12 @@ pub fn encode_state(s: &State, buf: &mut [u8; MAX_LEN]) -> usize {
 
 /// Reads a state message into `out`.
 pub fn decode_state(buf: &[u8], out: &mut State) -> Result<(), DecodeError> {
-    let (kind, sequence, joints) = peek(buf)?;
+    let Header {
+        kind,
+        sequence,
+        joints,
+        token,
+    } = peek(buf)?;
     if kind != Kind::State {
         return Err(DecodeError::Kind(kind as u16));
     }
@@ -336,6 +602,7 @@ pub fn decode_state(buf: &[u8], out: &mut State) -> Result<(), DecodeError> {
     r.u16();
     out.sequence = sequence;
     out.joints = joints;
+    out.token = token;
     out.time_s = time_s;
     out.session = session;
     out.quality = quality;
@@ -353,7 +620,7 @@ pub fn decode_state(buf: &[u8], out: &mut State) -> Result<(), DecodeError> {
 /// Writes `c` into `buf`; returns its length ([`COMMAND_LEN`]).
 pub fn encode_command(c: &Command, buf: &mut [u8; MAX_LEN]) -> usize {
     let mut w = Writer { buf, at: 0 };
-    w.header(Kind::Command, c.sequence, c.joints);
+    w.header(Kind::Command, c.sequence, c.joints, c.token);
     w.u8(c.mode as u8);
     w.bytes(&[0; 7]);
     w.f64s(&c.tau);
@@ -363,7 +630,12 @@ pub fn encode_command(c: &Command, buf: &mut [u8; MAX_LEN]) -> usize {
 
 /// Reads a command message into `out`.
 pub fn decode_command(buf: &[u8], out: &mut Command) -> Result<(), DecodeError> {
-    let (kind, sequence, joints) = peek(buf)?;
+    let Header {
+        kind,
+        sequence,
+        joints,
+        token,
+    } = peek(buf)?;
     if kind != Kind::Command {
         return Err(DecodeError::Kind(kind as u16));
     }
@@ -379,6 +651,7 @@ pub fn decode_command(buf: &[u8], out: &mut Command) -> Result<(), DecodeError> 
     r.take::<7>();
     out.sequence = sequence;
     out.joints = joints;
+    out.token = token;
     out.mode = mode;
     r.f64s(&mut out.tau);
     r.f64s(&mut out.q_hold);

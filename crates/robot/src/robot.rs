@@ -12,6 +12,13 @@ pub enum RobotError {
     /// The robot said no, or its session ended.
     #[error("robot: {0}")]
     Robot(String),
+    /// The robot refused the session (another client holds it, or its arm differs from the
+    /// controller's model).
+    #[error("the robot refused the session: {0}")]
+    Refused(String),
+    /// The robot ended the session (its bye).
+    #[error("the robot ended the session")]
+    Closed,
     /// The simulated plant diverged.
     #[error("the simulation diverged: {0}")]
     Diverged(String),
@@ -32,5 +39,9 @@ pub trait TorqueRobot {
     /// Datagrams dropped as malformed so far.
     fn malformed(&self) -> u64 {
         0
+    }
+    /// Datagrams dropped so far, by why.
+    fn dropped(&self) -> crate::udp::Dropped {
+        crate::udp::Dropped::default()
     }
 }

@@ -2,10 +2,18 @@
 //! time, with fault injection. Each period k it sends state k, waits for the command that
 //! echoes k until its deadline, applies it (or, while commands are missing, the last one for
 //! `hold_after` periods, then its own hold), and integrates one period.
+//!
+//! The session is bound to the sender of the first hello whose model matches the arm's (a
+//! mismatch is refused, naming the difference) and to a random token sent in every state:
+//! hellos, commands and byes from any other address, and commands or byes without the token,
+//! are refused and counted, never acted on. Commands pass the arm's safety layer
+//! ([`SimulatedArm::apply`]). Only loopback is served (the protocol has no MAC yet).
 
-use crate::arm::SimulatedArm;
+use crate::arm::{Applied, SimulatedArm};
 use crate::faults::{Direction, FaultKind, Injector};
-use crate::protocol::{self, Command, Kind, Quality, Session, State, MAX_LEN};
+use crate::protocol::{
+    self, Command, Hello, Kind, Quality, Refusal, RefusalReason, Session, State, MAX_LEN,
+};
 use std::collections::{BTreeMap, VecDeque};
 use std::net::{SocketAddr, UdpSocket};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -52,6 +60,18 @@ pub struct ServerSummary {
     pub commands_duplicated: u64,
     /// Datagrams dropped as malformed.
     pub malformed: u64,
+    /// Hellos refused because the client's model differs from the arm's.
+    pub refused_hellos: u64,
+    /// Datagrams from a sender other than the session's (hellos, commands, byes): refused.
+    pub foreign: u64,
+    /// Commands and byes from the session's address without its token: refused.
+    pub bad_token: u64,
+    /// Commands with a non-finite torque or position to hold: refused, the robot held.
+    pub commands_refused: u64,
+    /// Commands with a torque beyond the effort limits: clamped.
+    pub commands_clamped: u64,
+    /// Commands whose torque step the robot limited.
+    pub commands_rate_limited: u64,
     /// Periods in the robot's own hold.
     pub hold_periods: u64,
     /// Faults injected, by kind (and `command_` for the command direction).
@@ -73,6 +93,9 @@ pub struct RobotSim {
     cfg: ServerConfig,
     injector: Injector,
     client: Option<SocketAddr>,
+    token: u64,
+    hello: Hello,
+    out: [u8; MAX_LEN],
     buf: [u8; MAX_LEN + 1],
     queue: VecDeque<Pending>,
     held: Option<Pending>,
@@ -82,21 +105,32 @@ pub struct RobotSim {
 }
 
 impl RobotSim {
-    /// Binds `addr` (e.g. `127.0.0.1:30200`, port 0 for any) with `arm`, `cfg` and `injector`.
+    /// Binds `addr` (a loopback address, e.g. `127.0.0.1:30200`, port 0 for any) with `arm`,
+    /// `cfg` and `injector`; any other address is refused (the protocol has no MAC yet).
     pub fn bind(
         addr: SocketAddr,
         arm: SimulatedArm,
         cfg: ServerConfig,
         injector: Injector,
     ) -> std::io::Result<Self> {
+        if !addr.ip().is_loopback() {
+            return Err(std::io::Error::new(
+                std::io::ErrorKind::PermissionDenied,
+                format!("{addr} is not a loopback address: the protocol authenticates its peer by a session token only, which does not protect a network"),
+            ));
+        }
         let socket = UdpSocket::bind(addr)?;
         socket.set_nonblocking(true)?;
+        let hello = Hello::of(arm.model());
         Ok(Self {
             socket,
             arm,
             cfg,
             injector,
             client: None,
+            token: 0,
+            hello,
+            out: [0; MAX_LEN],
             buf: [0; MAX_LEN + 1],
             queue: VecDeque::new(),
             held: None,
@@ -122,22 +156,72 @@ impl RobotSim {
         let _ = self.socket.send_to(buf, to);
     }
 
+    /// Sends `refusal` to `to`.
+    fn refuse(&mut self, to: SocketAddr, refusal: &Refusal) {
+        let len = protocol::encode_refusal(refusal, self.hello.joints, &mut self.out);
+        let _ = self.socket.send_to(&self.out[..len], to);
+    }
+
+    /// A hello from `from`: binds the session if none is bound and the model matches (a fresh
+    /// token), refuses it otherwise. Whether it bound the session.
+    fn hello(&mut self, len: usize, from: SocketAddr) -> bool {
+        if let Some(client) = self.client {
+            if client != from {
+                self.summary.foreign += 1;
+                let busy = Refusal {
+                    reason: RefusalReason::Busy,
+                    joint: 0,
+                    robot: 0.0,
+                    client: 0.0,
+                };
+                self.refuse(from, &busy);
+            }
+            return false;
+        }
+        let mut h = Hello::of(self.arm.model());
+        if protocol::decode_hello(&self.buf[..len], &mut h).is_err() {
+            self.summary.malformed += 1;
+            return false;
+        }
+        if let Some(r) = h.differs(&self.hello) {
+            self.summary.refused_hellos += 1;
+            self.refuse(from, &r);
+            return false;
+        }
+        self.client = Some(from);
+        self.token = loop {
+            let t: u64 = rand::random();
+            if t != 0 {
+                break t;
+            }
+        };
+        true
+    }
+
     /// Waits for a client's hello (until `stop`); false if stopped first.
     fn wait_for_client(&mut self, stop: &AtomicBool) -> std::io::Result<bool> {
         while !stop.load(Ordering::Relaxed) {
             crate::net::wait_readable(&self.socket, Duration::from_millis(50))?;
             if let Ok((len, from)) = self.socket.recv_from(&mut self.buf) {
                 match protocol::peek(&self.buf[..len]) {
-                    Ok((Kind::Hello, _, n)) if n == self.arm.joints() => {
-                        self.client = Some(from);
-                        return Ok(true);
+                    Ok(h) if h.kind == Kind::Hello => {
+                        if self.hello(len, from) {
+                            return Ok(true);
+                        }
                     }
-                    Ok(_) => {}
+                    Ok(_) => self.summary.foreign += 1,
                     Err(_) => self.summary.malformed += 1,
                 }
             }
         }
         Ok(false)
+    }
+
+    /// Counts what the arm's safety layer did.
+    fn applied(&mut self, a: Applied) {
+        self.summary.commands_refused += a.refused as u64;
+        self.summary.commands_clamped += a.clamped as u64;
+        self.summary.commands_rate_limited += a.rate_limited as u64;
     }
 
     /// Runs until `cfg.duration` of robot time after the client's hello, a bye, or `stop`.
@@ -168,6 +252,7 @@ impl RobotSim {
             let Some(client) = self.client else { break };
             // The state, with the state faults.
             self.arm.state(session, &mut state);
+            state.token = self.token;
             let (misses, rtt) = recent
                 .iter()
                 .fold((0u32, 0.0), |(m, r), (ok, x)| (m + !ok as u32, r + x));
@@ -239,9 +324,16 @@ impl RobotSim {
                     recent.push_back((true, rtt));
                     missing_streak = 0;
                     self.summary.commands_applied += 1;
+                    let a = self.arm.apply(Some(&command));
+                    self.applied(a);
+                    if a.refused {
+                        command.mode = protocol::Mode::Hold;
+                        self.summary.hold_periods += 1;
+                        session = Session::Monitoring;
+                    } else {
+                        session = Session::Commanding;
+                    }
                     self.last = Some(command);
-                    self.arm.apply(Some(&command));
-                    session = Session::Commanding;
                 }
                 false => {
                     recent.push_back((false, 0.0));
@@ -249,7 +341,8 @@ impl RobotSim {
                     self.summary.commands_missing += 1;
                     if missing_streak <= self.cfg.hold_after && self.last.is_some() {
                         let last = self.last;
-                        self.arm.apply(last.as_ref());
+                        let a = self.arm.apply(last.as_ref());
+                        self.applied(a);
                     } else {
                         let hold = self.last.map(|mut c| {
                             c.mode = protocol::Mode::Hold;
@@ -269,6 +362,11 @@ impl RobotSim {
             if self.client.is_none() {
                 break;
             }
+        }
+        // The session's end, said to the client (which then ends without waiting).
+        if let Some(client) = self.client {
+            let len = protocol::encode_bye(self.hello.joints, self.token, &mut self.out);
+            let _ = self.socket.send_to(&self.out[..len], client);
         }
         self.summary.mean_round_trip_us = if rtt_n > 0 {
             rtt_sum / rtt_n as f64
@@ -321,13 +419,31 @@ impl RobotSim {
                 Err(_) => continue,
             };
             let t = k as f64 * self.arm.period();
-            match protocol::peek(&self.buf[..len]) {
-                Ok((Kind::Hello, _, _)) => self.client = Some(from),
-                Ok((Kind::Bye, _, _)) => {
+            let header = match protocol::peek(&self.buf[..len]) {
+                Ok(h) => h,
+                Err(_) => {
+                    self.summary.malformed += 1;
+                    continue;
+                }
+            };
+            if header.kind == Kind::Hello {
+                self.hello(len, from);
+                continue;
+            }
+            if from != client {
+                self.summary.foreign += 1;
+                continue;
+            }
+            match header.kind {
+                Kind::Bye | Kind::Command if header.token != self.token => {
+                    self.summary.bad_token += 1;
+                }
+                Kind::Bye => {
                     self.client = None;
                     return Ok(got);
                 }
-                Ok((Kind::Command, seq, _)) => {
+                Kind::Command => {
+                    let seq = header.sequence;
                     if self
                         .injector
                         .hits(FaultKind::Drop, Direction::Command, t)
@@ -372,8 +488,7 @@ impl RobotSim {
                         return Ok(true);
                     }
                 }
-                Ok(_) => self.summary.malformed += 1,
-                Err(_) => self.summary.malformed += 1,
+                _ => self.summary.malformed += 1,
             }
         }
     }

@@ -1,24 +1,98 @@
-//! The UDP client backend: connects to a robot speaking the wire protocol and exchanges one
-//! command per state. Preallocated buffers; `read` and `write` allocate nothing.
+//! The UDP client backend: connects to a robot speaking the wire protocol, says which arm its
+//! controller is for (the robot refuses another), and exchanges one command per state of its
+//! session. Preallocated buffers; `read` and `write` allocate nothing.
 
-use crate::protocol::{self, Command, Kind, State, MAX_LEN};
+use crate::protocol::{self, Command, Hello, Kind, State, MAX_LEN};
 use crate::robot::{RobotError, TorqueRobot};
+use serde::Serialize;
 use std::net::{SocketAddr, UdpSocket};
 use std::time::{Duration, Instant};
+
+/// Datagrams the client dropped, by why.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct Dropped {
+    /// A length not its kind's.
+    pub length: u64,
+    /// Not the protocol's magic.
+    pub magic: u64,
+    /// Another protocol version.
+    pub version: u64,
+    /// An unknown kind, or not a state.
+    pub kind: u64,
+    /// A CRC-32 that does not match.
+    pub checksum: u64,
+    /// Another joint count.
+    pub joints: u64,
+    /// A session, quality or mode byte out of range.
+    pub field: u64,
+    /// A state without the session's token.
+    pub token: u64,
+}
+
+impl Dropped {
+    /// All of them.
+    pub fn total(&self) -> u64 {
+        self.length
+            + self.magic
+            + self.version
+            + self.kind
+            + self.checksum
+            + self.joints
+            + self.field
+            + self.token
+    }
+
+    /// "1001 checksum, 3 length" (the non-zero counts, largest first).
+    pub fn describe(&self) -> String {
+        let mut v = [
+            (self.length, "length"),
+            (self.magic, "magic"),
+            (self.version, "version"),
+            (self.kind, "kind"),
+            (self.checksum, "checksum"),
+            (self.joints, "joint count"),
+            (self.field, "field out of range"),
+            (self.token, "wrong session token"),
+        ];
+        v.sort_by(|a, b| b.0.cmp(&a.0));
+        let parts: Vec<String> = v
+            .iter()
+            .filter(|(n, _)| *n > 0)
+            .map(|(n, w)| format!("{n} {w}"))
+            .collect();
+        parts.join(", ")
+    }
+
+    fn count(&mut self, e: protocol::DecodeError) {
+        use protocol::DecodeError as E;
+        *match e {
+            E::Length(_) => &mut self.length,
+            E::Magic => &mut self.magic,
+            E::Version(_) => &mut self.version,
+            E::Kind(_) => &mut self.kind,
+            E::Checksum => &mut self.checksum,
+            E::Joints(_) => &mut self.joints,
+            E::Field(_) => &mut self.field,
+        } += 1;
+    }
+}
 
 /// A robot at a UDP address.
 pub struct UdpRobot {
     socket: UdpSocket,
     joints: usize,
+    joint_names: Vec<String>,
+    token: u64,
     buf: [u8; MAX_LEN + 1],
     out: [u8; MAX_LEN],
-    malformed: u64,
+    command: Command,
+    dropped: Dropped,
 }
 
 impl UdpRobot {
-    /// Connects to the robot at `addr` (e.g. `127.0.0.1:30200`) for `joints` joints and asks
-    /// it to stream (hello).
-    pub fn connect(addr: SocketAddr, joints: usize) -> Result<Self, RobotError> {
+    /// Connects to the robot at `addr` (e.g. `127.0.0.1:30200`) for a controller of `model`
+    /// and asks it to stream (a hello with the model's joints, which the robot checks).
+    pub fn connect(addr: SocketAddr, model: &rbd::Model) -> Result<Self, RobotError> {
         let local: SocketAddr = if addr.is_ipv4() {
             "0.0.0.0:0".parse().expect("an address")
         } else {
@@ -29,20 +103,22 @@ impl UdpRobot {
         socket.set_nonblocking(true)?;
         let mut r = Self {
             socket,
-            joints,
+            joints: model.nv(),
+            joint_names: model.joints.iter().map(|j| j.name.clone()).collect(),
+            token: 0,
             buf: [0; MAX_LEN + 1],
             out: [0; MAX_LEN],
-            malformed: 0,
+            command: Command::default(),
+            dropped: Dropped::default(),
         };
-        r.hello(Kind::Hello)?;
+        let len = protocol::encode_hello(&Hello::of(model), &mut r.out);
+        r.socket.send(&r.out[..len])?;
         Ok(r)
     }
 
-    /// Sends a hello (start streaming) or a bye (stop).
-    pub fn hello(&mut self, kind: Kind) -> Result<(), RobotError> {
-        let len = protocol::encode_hello(kind, self.joints, &mut self.out);
-        self.socket.send(&self.out[..len])?;
-        Ok(())
+    /// Datagrams dropped so far, by why.
+    pub fn dropped(&self) -> &Dropped {
+        &self.dropped
     }
 }
 
@@ -68,15 +144,34 @@ impl TorqueRobot for UdpRobot {
                 Err(e) if e.kind() == std::io::ErrorKind::ConnectionRefused => continue,
                 Err(e) => return Err(e.into()),
             };
-            match protocol::decode_state(&self.buf[..len], state) {
-                Ok(()) if state.joints == self.joints => return Ok(true),
-                _ => self.malformed += 1,
+            let buf = &self.buf[..len];
+            if let Ok(h) = protocol::peek(buf) {
+                if h.kind == Kind::Bye && self.token != 0 && h.token == self.token {
+                    return Err(RobotError::Closed);
+                }
+                if h.kind == Kind::Refusal {
+                    let r = protocol::decode_refusal(buf)
+                        .map_err(|e| RobotError::Robot(format!("a malformed refusal: {e}")))?;
+                    return Err(RobotError::Refused(r.describe(&self.joint_names)));
+                }
+            }
+            match protocol::decode_state(buf, state) {
+                Ok(()) if state.joints != self.joints => self.dropped.joints += 1,
+                // The first state's token is the session's; a state without it is not ours.
+                Ok(()) if self.token != 0 && state.token != self.token => self.dropped.token += 1,
+                Ok(()) => {
+                    self.token = state.token;
+                    return Ok(true);
+                }
+                Err(e) => self.dropped.count(e),
             }
         }
     }
 
     fn write(&mut self, command: &Command) -> Result<(), RobotError> {
-        let len = protocol::encode_command(command, &mut self.out);
+        self.command = *command;
+        self.command.token = self.token;
+        let len = protocol::encode_command(&self.command, &mut self.out);
         match self.socket.send(&self.out[..len]) {
             Ok(_) => Ok(()),
             Err(e) if e.kind() == std::io::ErrorKind::ConnectionRefused => Ok(()),
@@ -85,12 +180,17 @@ impl TorqueRobot for UdpRobot {
     }
 
     fn malformed(&self) -> u64 {
-        self.malformed
+        self.dropped.total()
+    }
+
+    fn dropped(&self) -> Dropped {
+        self.dropped
     }
 }
 
 impl Drop for UdpRobot {
     fn drop(&mut self) {
-        let _ = self.hello(Kind::Bye);
+        let len = protocol::encode_bye(self.joints, self.token, &mut self.out);
+        let _ = self.socket.send(&self.out[..len]);
     }
 }

@@ -7,6 +7,7 @@ fn state(seed: u64) -> State {
     let mut s = State {
         sequence: seed,
         joints: 7,
+        token: 0x5eed ^ seed,
         time_s: seed as f64 * 0.005,
         session: Session::Commanding,
         quality: Quality::Good,
@@ -35,6 +36,7 @@ fn messages_round_trip_at_their_fixed_sizes() {
     let c = Command {
         sequence: 77,
         joints: 7,
+        token: 0xabc,
         mode: Mode::Torque,
         tau: [1.25; MAX_JOINTS],
         q_hold: [-0.5; MAX_JOINTS],
@@ -43,13 +45,43 @@ fn messages_round_trip_at_their_fixed_sizes() {
     let mut cb = Command::default();
     decode_command(&buf[..COMMAND_LEN], &mut cb).unwrap();
     assert_eq!(cb, c);
-    assert_eq!(encode_hello(Kind::Hello, 7, &mut buf), HELLO_LEN);
-    assert_eq!(peek(&buf[..HELLO_LEN]).unwrap(), (Kind::Hello, 0, 7));
+    let model = rbd::builtin::iiwa7(0.06);
+    let hello = Hello::of(&model);
+    assert_eq!(encode_hello(&hello, &mut buf), HELLO_LEN);
+    let h = peek(&buf[..HELLO_LEN]).unwrap();
+    assert_eq!(
+        (h.kind, h.sequence, h.joints, h.token),
+        (Kind::Hello, 0, 7, 0)
+    );
+    let mut back = Hello::of(&rbd::builtin::planar3r());
+    decode_hello(&buf[..HELLO_LEN], &mut back).unwrap();
+    assert_eq!(back, hello);
+    assert_eq!(encode_bye(7, 0xfeed, &mut buf), BYE_LEN);
+    assert_eq!(peek(&buf[..BYE_LEN]).unwrap().token, 0xfeed);
+    // A refusal names the difference in the client's words.
+    let mut other = rbd::builtin::iiwa7(0.06);
+    other.joints[2].limits.lower = -2.0;
+    let r = Hello::of(&other).differs(&hello).unwrap();
+    assert_eq!(encode_refusal(&r, 7, &mut buf), REFUSAL_LEN);
+    let back = decode_refusal(&buf[..REFUSAL_LEN]).unwrap();
+    assert_eq!(back, r);
+    let names: Vec<String> = other.joints.iter().map(|j| j.name.clone()).collect();
+    let text = back.describe(&names);
+    assert!(
+        text.starts_with(&format!("joint 2 ({}): lower limit", names[2])),
+        "{text}"
+    );
+    assert!(text.contains("-2 in this controller's model"), "{text}");
+    assert!(Hello::of(&rbd::builtin::planar3r())
+        .differs(&hello)
+        .is_some());
+    assert_eq!(hello.differs(&hello), None);
     // Little-endian on the wire, whatever the host.
     encode_state(&s, &mut buf);
     assert_eq!(&buf[..4], b"RDNT");
     assert_eq!(u16::from_le_bytes([buf[4], buf[5]]), VERSION);
     assert_eq!(u64::from_le_bytes(buf[8..16].try_into().unwrap()), 9);
+    assert_eq!(u64::from_le_bytes(buf[24..32].try_into().unwrap()), s.token);
 }
 
 #[test]
@@ -71,10 +103,10 @@ fn each_malformation_is_named() {
     bad[0] = b'X';
     assert_eq!(decode_state(&bad[..len], &mut out), Err(DecodeError::Magic));
     let mut bad = buf;
-    bad[4] = 2;
+    bad[4] = 1;
     assert_eq!(
         decode_state(&bad[..len], &mut out),
-        Err(DecodeError::Version(2))
+        Err(DecodeError::Version(1))
     );
     let mut bad = buf;
     bad[100] ^= 1;

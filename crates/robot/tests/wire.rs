@@ -49,14 +49,19 @@ fn drive(cfg: &TrialConfig, addr: std::net::SocketAddr) -> ControlLoop {
     let model = lp.controller().model().clone();
     let limits = model.effort_limits();
     let rate = robot::LoopConfig::new(lp.controller()).torque_rate;
-    let mut robot = UdpRobot::connect(addr, model.nv()).unwrap();
+    let mut robot = UdpRobot::connect(addr, &model).unwrap();
     let mut last: Option<Vec<f64>> = None;
     let mut idle = 0;
     let start = std::time::Instant::now();
     while lp.summary.robot_time_s < cfg.duration - 1.5 * cfg.control_dt
         && start.elapsed() < Duration::from_secs_f64(cfg.duration + 10.0)
     {
-        if lp.step(&mut robot).unwrap() {
+        let came = match lp.step(&mut robot) {
+            // The robot ends its run at cfg.duration and says so.
+            Err(robot::RobotError::Closed) => break,
+            other => other.unwrap(),
+        };
+        if came {
             idle = 0;
             let c = lp.last_command();
             let tau = &c.tau[..model.nv()];
@@ -277,7 +282,7 @@ fn the_loop_allocates_nothing_after_setup() {
     let cfg = trial(2.0, 0.002);
     let (addr, robot) = spawn_robot(&cfg, fault(FaultKind::Drop, 0.05, 0.2, None), None);
     let mut lp = ControlLoop::new(&cfg, 2000).unwrap();
-    let mut udp = UdpRobot::connect(addr, 7).unwrap();
+    let mut udp = UdpRobot::connect(addr, lp.controller().model()).unwrap();
     for _ in 0..50 {
         lp.step(&mut udp).unwrap();
     }

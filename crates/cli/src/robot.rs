@@ -177,7 +177,7 @@ pub fn robot_sim(a: &RobotSimArgs) -> Result<()> {
             "commands_duplicated": s.commands_duplicated, "malformed": s.malformed,
             "refused_hellos": s.refused_hellos, "foreign": s.foreign, "bad_token": s.bad_token,
             "commands_refused": s.commands_refused, "commands_clamped": s.commands_clamped,
-            "commands_rate_limited": s.commands_rate_limited,
+            "commands_rate_limited": s.commands_rate_limited, "reflexes": s.reflexes,
             "hold_periods": s.hold_periods, "injected": s.injected,
             "mean_round_trip_us": s.mean_round_trip_us,
         }))?

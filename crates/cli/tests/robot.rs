@@ -190,3 +190,105 @@ fn bad_robot_arguments_are_named() {
         assert!(!ok && err.contains(words), "{args:?}: {err}");
     }
 }
+
+#[test]
+fn control_exits_with_the_status_that_says_why() {
+    let bin = env!("CARGO_BIN_EXE_redundancy");
+    let dir = std::env::temp_dir().join(format!("redundancy-exit-{}", std::process::id()));
+    let out = dir.to_str().unwrap();
+    // Nobody there: robot lost (3), within the deadline.
+    let t = std::time::Instant::now();
+    let r = Command::new(bin)
+        .args([
+            "control",
+            "--robot",
+            "udp://127.0.0.1:9",
+            "--duration",
+            "0.5",
+        ])
+        .args(["--no-realtime", "--out", out])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(3), "{err}");
+    assert!(
+        err.contains("robot lost: no valid state came from udp://127.0.0.1:9"),
+        "{err}"
+    );
+    assert!(
+        t.elapsed().as_secs_f64() < 0.5 + 1.0 + 1.0,
+        "{:?}",
+        t.elapsed()
+    );
+    // A controller for another arm (the Panda's file against the iiwa7): refused (6), named.
+    let port = "30941";
+    let child = Command::new(bin)
+        .args(["robot-sim", "--port", port, "--duration", "1"])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    let panda = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/panda/panda.toml"
+    );
+    let url = format!("udp://127.0.0.1:{port}");
+    let r = Command::new(bin)
+        .args([
+            "control",
+            "--robot",
+            &url,
+            "--config",
+            panda,
+            "--duration",
+            "1",
+        ])
+        .args(["--no-realtime", "--out", out])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(6), "{err}");
+    assert!(
+        err.contains("refused the session: the robot has")
+            || err.contains("joint 0 (panda_joint1)"),
+        "{err}"
+    );
+    // The robot-sim's --model is refused with a --config rather than ignored.
+    let r = Command::new(bin)
+        .args([
+            "robot-sim",
+            "--config",
+            panda,
+            "--model",
+            "iiwa7",
+            "--duration",
+            "1",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(r.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&r.stderr).contains("--model"));
+    // A fault window after the end of the run is refused.
+    let faults = dir.join("late.toml");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(&faults, "[[fault]]\nkind = \"drop\"\nstart_s = 5.0\n").unwrap();
+    let r = Command::new(bin)
+        .args([
+            "robot-sim",
+            "--faults",
+            faults.to_str().unwrap(),
+            "--duration",
+            "1",
+        ])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(
+        !r.status.success() && err.contains("start_s = 5 is not inside the run of 1 s"),
+        "{err}"
+    );
+    let mut child = child;
+    let _ = child.kill();
+    let _ = child.wait();
+}

@@ -10,6 +10,13 @@ use sim::{Simulator, TrialConfig};
 /// controller's default, so that it acts only on commands no controller of ours sends.
 pub const ROBOT_TORQUE_RATE_PER_S: f64 = 20.0;
 
+/// The robot's joint-range reflex (ours): a torque command is refused, and the robot holds,
+/// while a joint would come within [`REFLEX_MARGIN`] of a limit within this time at its
+/// velocity [s].
+pub const REFLEX_HORIZON_S: f64 = 0.05;
+/// How close to a limit the reflex keeps a joint [rad or m] (2°).
+pub const REFLEX_MARGIN: f64 = 0.035;
+
 /// What the robot's safety layer did with a command.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Applied {
@@ -19,6 +26,8 @@ pub struct Applied {
     pub clamped: bool,
     /// A torque step beyond [`ROBOT_TORQUE_RATE_PER_S`], limited.
     pub rate_limited: bool,
+    /// A joint heading out of its range: the robot held instead ([`REFLEX_HORIZON_S`]).
+    pub reflex: bool,
 }
 
 /// A simulated torque-controlled arm, stepped one control period at a time.
@@ -61,8 +70,12 @@ impl SimulatedArm {
         let mass = rbd::crba(&model, &mut data, &rest).clone();
         // The robot's own safety layer (ours): the generic joint impedance sized from its model.
         let (hold_stiffness, hold_damping) = control::sizing::joint(&model, &mass);
+        // Before any command the robot compensates its own gravity (the rate limit's start).
+        let mut sim = s.stepper.sim;
+        let g = rbd::gravity(&model, &mut data, &sim.q).clone();
+        sim.tau_command.copy_from(&g);
         Ok(Self {
-            sim: s.stepper.sim,
+            sim,
             substeps: s.stepper.substeps,
             dt: cfg.control_dt,
             k: 0,
@@ -141,16 +154,31 @@ impl SimulatedArm {
         let n = self.n;
         let mut applied = Applied::default();
         let valid = |c: &Command| (0..n).all(|j| c.tau[j].is_finite() && c.q_hold[j].is_finite());
+        let heading_out = (0..n).any(|j| {
+            let ahead = self.qm[j] + self.qdm[j] * REFLEX_HORIZON_S;
+            ahead < self.lower[j] + REFLEX_MARGIN || ahead > self.upper[j] - REFLEX_MARGIN
+        });
         let command = match command {
             Some(c) if !valid(c) => {
                 applied.refused = true;
+                None
+            }
+            Some(c) if c.mode == Mode::Torque && heading_out => {
+                applied.reflex = true;
+                for j in 0..n {
+                    let (lo, hi) = (self.lower[j] + REFLEX_MARGIN, self.upper[j] - REFLEX_MARGIN);
+                    self.q_hold[j] = if lo < hi {
+                        self.qm[j].clamp(lo, hi)
+                    } else {
+                        self.qm[j]
+                    };
+                }
                 None
             }
             other => other,
         };
         match command {
             Some(c) if c.mode == Mode::Torque => {
-                let first = !self.started;
                 for j in 0..n {
                     let mut x = c.tau[j];
                     if x.abs() > self.effort[j] {
@@ -159,14 +187,14 @@ impl SimulatedArm {
                     }
                     let step = ROBOT_TORQUE_RATE_PER_S * self.effort[j] * self.dt;
                     let d = x - self.sim.tau_command[j];
-                    if !first && d.abs() > step {
+                    if d.abs() > step {
                         x = self.sim.tau_command[j] + step.copysign(d);
                         applied.rate_limited = true;
                     }
                     self.sim.tau_command[j] = x;
                 }
                 self.hold_at(c);
-                if first {
+                if !self.started {
                     self.sim.settle_actuators();
                     self.started = true;
                 }

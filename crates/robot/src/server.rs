@@ -72,6 +72,8 @@ pub struct ServerSummary {
     pub commands_clamped: u64,
     /// Commands whose torque step the robot limited.
     pub commands_rate_limited: u64,
+    /// Commands refused by the joint-range reflex (the robot held).
+    pub reflexes: u64,
     /// Periods in the robot's own hold.
     pub hold_periods: u64,
     /// Faults injected, by kind (and `command_` for the command direction).
@@ -222,6 +224,7 @@ impl RobotSim {
         self.summary.commands_refused += a.refused as u64;
         self.summary.commands_clamped += a.clamped as u64;
         self.summary.commands_rate_limited += a.rate_limited as u64;
+        self.summary.reflexes += a.reflex as u64;
     }
 
     /// Runs until `cfg.duration` of robot time after the client's hello, a bye, or `stop`.
@@ -326,7 +329,7 @@ impl RobotSim {
                     self.summary.commands_applied += 1;
                     let a = self.arm.apply(Some(&command));
                     self.applied(a);
-                    if a.refused {
+                    if a.refused || a.reflex {
                         command.mode = protocol::Mode::Hold;
                         self.summary.hold_periods += 1;
                         session = Session::Monitoring;

@@ -54,7 +54,7 @@ impl Dropped {
             (self.field, "field out of range"),
             (self.token, "wrong session token"),
         ];
-        v.sort_by(|a, b| b.0.cmp(&a.0));
+        v.sort_by_key(|x| std::cmp::Reverse(x.0));
         let parts: Vec<String> = v
             .iter()
             .filter(|(n, _)| *n > 0)

@@ -1,0 +1,383 @@
+//! The robot link against a second process on loopback, bounded in time: an attacker who
+//! knows the protocol but not the session's token cannot take, end or poison a session; a
+//! controller for another arm is refused at the hello; and whatever a robot streams, the
+//! controller ends within its deadline with the exit status that says why.
+
+use robot::protocol::{self, Command, Hello, Kind, Mode, State, MAX_LEN};
+use robot::{ControlLoop, Ended, RobotError, ServerConfig, ServerSummary, TorqueRobot, UdpRobot};
+use sim::TrialConfig;
+use std::net::{SocketAddr, UdpSocket};
+use std::sync::atomic::AtomicBool;
+use std::time::{Duration, Instant};
+
+fn trial(duration: f64) -> TrialConfig {
+    let mut cfg = TrialConfig::new("iiwa7", duration);
+    cfg.control_dt = 0.002;
+    cfg
+}
+
+fn robot_sim(cfg: &TrialConfig) -> (SocketAddr, std::thread::JoinHandle<ServerSummary>) {
+    let mut scfg = ServerConfig::new(Duration::from_secs_f64(cfg.control_dt));
+    scfg.duration = Some(cfg.duration);
+    let (addr, h) = robot::spawn_local(cfg, robot::Faults::default(), scfg).unwrap();
+    (addr, std::thread::spawn(move || h.join().unwrap().unwrap()))
+}
+
+/// A socket of another process (another port on loopback).
+fn attacker() -> UdpSocket {
+    let s = UdpSocket::bind("127.0.0.1:0").unwrap();
+    s.set_read_timeout(Some(Duration::from_millis(200)))
+        .unwrap();
+    s
+}
+
+fn command(seq: u64, token: u64, tau: f64) -> Vec<u8> {
+    let c = Command {
+        sequence: seq,
+        joints: 7,
+        token,
+        mode: Mode::Torque,
+        tau: [tau; robot::MAX_JOINTS],
+        q_hold: [0.0; robot::MAX_JOINTS],
+    };
+    let mut buf = [0u8; MAX_LEN];
+    let len = protocol::encode_command(&c, &mut buf);
+    buf[..len].to_vec()
+}
+
+fn hello(model: &rbd::Model) -> Vec<u8> {
+    let mut buf = [0u8; MAX_LEN];
+    let len = protocol::encode_hello(&Hello::of(model), &mut buf);
+    buf[..len].to_vec()
+}
+
+fn bye(token: u64) -> Vec<u8> {
+    let mut buf = [0u8; MAX_LEN];
+    let len = protocol::encode_bye(7, token, &mut buf);
+    buf[..len].to_vec()
+}
+
+/// Every logged joint position within the joint's range.
+fn stayed_in_range(lp: &ControlLoop) {
+    let m = lp.controller().model();
+    for row in lp.log() {
+        for (j, joint) in m.joints.iter().enumerate() {
+            let q = row[1 + j];
+            assert!(
+                q >= joint.limits.lower - 1e-6 && q <= joint.limits.upper + 1e-6,
+                "joint {j} at {q} left its range"
+            );
+        }
+    }
+}
+
+#[test]
+fn an_attacker_cannot_take_end_or_poison_a_session() {
+    let cfg = trial(1.5);
+    let (addr, server) = robot_sim(&cfg);
+    let mut lp = ControlLoop::new(&cfg, 1000).unwrap();
+    let model = lp.controller().model().clone();
+    let controller = std::thread::spawn(move || {
+        let mut udp = UdpRobot::connect(addr, lp.controller().model()).unwrap();
+        let stop = AtomicBool::new(false);
+        let ended = lp.run(&mut udp, 1.5, Duration::from_secs(5), &stop);
+        drop(udp);
+        lp.finish();
+        (ended, lp)
+    });
+    std::thread::sleep(Duration::from_millis(300));
+    let evil = attacker();
+    let mut sent = 0u64;
+    // A hijacking hello: refused as busy, back to the sender.
+    evil.send_to(&hello(&model), addr).unwrap();
+    sent += 1;
+    let mut buf = [0u8; MAX_LEN];
+    let (len, _) = evil.recv_from(&mut buf).expect("a refusal");
+    let r = protocol::decode_refusal(&buf[..len]).unwrap();
+    assert_eq!(r.reason, protocol::RefusalReason::Busy);
+    // Spoofed byes, and a spray of NaN and 1e300 N·m commands with guessed sequences and
+    // tokens.
+    for token in [0, 1, u64::MAX] {
+        evil.send_to(&bye(token), addr).unwrap();
+        sent += 1;
+    }
+    // (Paced: a flood beyond the socket's buffer is dropped by the kernel, uncounted.)
+    for seq in 100..400u64 {
+        let tau = if seq % 2 == 0 { f64::NAN } else { 1e300 };
+        evil.send_to(&command(seq, seq.wrapping_mul(0x9e37), tau), addr)
+            .unwrap();
+        sent += 1;
+        std::thread::sleep(Duration::from_micros(200));
+    }
+    // A second controller, properly written: refused, it learns why.
+    let mut second = UdpRobot::connect(addr, &model).unwrap();
+    let mut state = State::default();
+    let e = match second.read(Duration::from_millis(500), &mut state) {
+        Err(e) => e,
+        Ok(true) => panic!("the second controller got a state of the session"),
+        Ok(false) => panic!("no refusal came"),
+    };
+    assert!(
+        matches!(&e, RobotError::Refused(why) if why.contains("another client holds")),
+        "{e}"
+    );
+    sent += 1;
+    let (ended, lp) = controller.join().unwrap();
+    let s = server.join().unwrap();
+    drop(second);
+    // The session went on to its end; nothing of the attacker's was applied.
+    assert_eq!(ended.unwrap(), Ended::Duration);
+    assert!(s.foreign >= sent, "{} of {sent} refused", s.foreign);
+    assert_eq!(s.commands_refused, 0);
+    assert_eq!(s.commands_clamped, 0);
+    assert!(
+        lp.summary.states as f64 >= 0.95 * 1.5 / 0.002,
+        "{}",
+        lp.summary.states
+    );
+    stayed_in_range(&lp);
+}
+
+#[test]
+fn the_robot_protects_itself_from_its_own_client() {
+    let cfg = trial(1.0);
+    let (addr, server) = robot_sim(&cfg);
+    let model = rbd::builtin::iiwa7(0.06);
+    let me = attacker();
+    me.send_to(&hello(&model), addr).unwrap();
+    let mut buf = [0u8; MAX_LEN];
+    let mut state = State::default();
+    let mut lowest_margin = f64::INFINITY;
+    let (mut wrong, mut nan, mut huge) = (0, 0, 0);
+    let start = Instant::now();
+    while start.elapsed() < Duration::from_secs(3) {
+        let Ok((len, _)) = me.recv_from(&mut buf) else {
+            break;
+        };
+        match protocol::peek(&buf[..len]).unwrap().kind {
+            Kind::Bye => break,
+            Kind::State => {}
+            k => panic!("{k:?}"),
+        }
+        protocol::decode_state(&buf[..len], &mut state).unwrap();
+        for (j, joint) in model.joints.iter().enumerate() {
+            let m = (state.q[j] - joint.limits.lower).min(joint.limits.upper - state.q[j]);
+            lowest_margin = lowest_margin.min(m);
+        }
+        let k = state.sequence;
+        let (token, tau) = match k % 4 {
+            0 => {
+                wrong += 1;
+                (state.token ^ 1, 0.0)
+            }
+            1 => {
+                nan += 1;
+                (state.token, f64::NAN)
+            }
+            2 => {
+                huge += 1;
+                (state.token, 1e300)
+            }
+            _ => (state.token, -1e300),
+        };
+        me.send_to(&command(k, token, tau), addr).unwrap();
+        if k == 200 {
+            // A bye without the token does not end the session.
+            me.send_to(&bye(state.token.wrapping_add(1)), addr).unwrap();
+            wrong += 1;
+        }
+    }
+    let s = server.join().unwrap();
+    assert_eq!(s.bad_token, wrong, "{s:?}");
+    assert_eq!(s.commands_refused, nan, "{s:?}");
+    assert!(s.commands_clamped >= 2 * huge - 1, "{s:?}");
+    assert!(s.commands_rate_limited > 0, "{s:?}");
+    assert_eq!(s.periods, 500, "the session ran to its end: {s:?}");
+    // Held and clamped, the arm never left its range (nor died of a packet).
+    assert!(lowest_margin > 0.0, "{lowest_margin}");
+}
+
+#[test]
+fn a_controller_for_another_arm_is_refused_at_the_hello() {
+    let cfg = trial(1.0);
+    let (addr, server) = robot_sim(&cfg);
+    let mut other = rbd::builtin::iiwa7(0.06);
+    other.joints[3].limits.upper = 1.0;
+    let mut state = State::default();
+    for (model, want) in [
+        (
+            rbd::builtin::planar3r(),
+            "the robot has 7 joints, this controller's model 3",
+        ),
+        (other, "joint 3 (A4): upper limit"),
+    ] {
+        let mut udp = UdpRobot::connect(addr, &model).unwrap();
+        match udp.read(Duration::from_millis(500), &mut state) {
+            Err(RobotError::Refused(why)) => assert!(why.contains(want), "{why}"),
+            other => panic!("{other:?}"),
+        }
+    }
+    // Then the right arm's controller gets the session.
+    let mut udp = UdpRobot::connect(addr, &rbd::builtin::iiwa7(0.06)).unwrap();
+    assert!(udp.read(Duration::from_millis(500), &mut state).unwrap());
+    drop(udp);
+    let s = server.join().unwrap();
+    assert_eq!(s.refused_hellos, 2);
+}
+
+/// A fake robot on loopback: waits for a hello, then every 2 ms sends state k as `script(k)`
+/// makes it (None: send nothing), for at most `seconds`.
+fn fake_robot(
+    seconds: f64,
+    script: fn(u64, &mut State) -> bool,
+) -> (SocketAddr, std::thread::JoinHandle<()>) {
+    let socket = UdpSocket::bind("127.0.0.1:0").unwrap();
+    let addr = socket.local_addr().unwrap();
+    let handle = std::thread::spawn(move || {
+        let mut buf = [0u8; MAX_LEN];
+        socket
+            .set_read_timeout(Some(Duration::from_secs(2)))
+            .unwrap();
+        let (_, client) = socket.recv_from(&mut buf).unwrap();
+        socket.set_nonblocking(true).unwrap();
+        let rest = rbd::builtin::iiwa7(0.06).home;
+        let start = Instant::now();
+        let mut k = 0u64;
+        while start.elapsed().as_secs_f64() < seconds {
+            let mut s = State {
+                sequence: k,
+                joints: 7,
+                token: 42,
+                time_s: k as f64 * 0.002,
+                ..State::default()
+            };
+            s.q[..7].copy_from_slice(&rest);
+            if script(k, &mut s) {
+                let len = protocol::encode_state(&s, &mut buf);
+                let _ = socket.send_to(&buf[..len], client);
+            }
+            while socket.recv_from(&mut buf).is_ok() {}
+            k += 1;
+            let next = Duration::from_secs_f64(k as f64 * 0.002);
+            if let Some(w) = next.checked_sub(start.elapsed()) {
+                std::thread::sleep(w);
+            }
+        }
+    });
+    (addr, handle)
+}
+
+#[test]
+fn whatever_a_robot_streams_the_controller_ends_in_time_and_says_why() {
+    type Script = fn(u64, &mut State) -> bool;
+    let duration = 1.0;
+    let cases: [(&str, Script, Ended); 9] = [
+        ("fault-free", |_, _| true, Ended::Duration),
+        (
+            "replays one state",
+            |k, s| {
+                if k > 100 {
+                    s.sequence = 100;
+                    s.time_s = 0.2;
+                }
+                true
+            },
+            Ended::Stall,
+        ),
+        (
+            "freezes its clock",
+            |k, s| {
+                s.time_s = s.time_s.min(0.2);
+                k < u64::MAX
+            },
+            Ended::Stall,
+        ),
+        (
+            "counts down",
+            |k, s| {
+                if k > 100 {
+                    s.sequence = 200 - k.min(200);
+                }
+                true
+            },
+            Ended::Stall,
+        ),
+        (
+            "sends one state of sequence 2^64 - 1",
+            |k, s| {
+                if k == 100 {
+                    s.sequence = u64::MAX;
+                }
+                true
+            },
+            Ended::Duration,
+        ),
+        (
+            "sends one state stamped t = 1e9",
+            |k, s| {
+                if k == 100 {
+                    s.time_s = 1e9;
+                }
+                true
+            },
+            Ended::Duration,
+        ),
+        (
+            "jumps its clock for good",
+            |k, s| {
+                if k >= 100 {
+                    s.time_s += 1e9;
+                }
+                true
+            },
+            Ended::Jump,
+        ),
+        (
+            "sends NaN",
+            |k, s| {
+                if k > 100 {
+                    s.q[0] = f64::NAN;
+                }
+                true
+            },
+            Ended::Stall,
+        ),
+        ("goes quiet", |k, _| k < 100, Ended::Lost),
+    ];
+    let margin =
+        robot::LoopConfig::new(ControlLoop::new(&trial(duration), 0).unwrap().controller())
+            .deadline_margin_s;
+    for (what, script, want) in cases {
+        let (addr, fake) = fake_robot(duration + 2.0, script);
+        let mut lp = ControlLoop::new(&trial(duration), 1000).unwrap();
+        let mut udp = UdpRobot::connect(addr, lp.controller().model()).unwrap();
+        let start = Instant::now();
+        let ended = lp
+            .run(
+                &mut udp,
+                duration,
+                Duration::from_secs(5),
+                &AtomicBool::new(false),
+            )
+            .unwrap();
+        let took = start.elapsed().as_secs_f64();
+        drop(udp);
+        fake.join().unwrap();
+        assert_eq!(ended, want, "a robot that {what}: {:?}", lp.summary);
+        // Within the deadline, and a stall ends half a second after it began.
+        assert!(
+            took <= duration + margin + 0.1,
+            "{what}: ended after {took:.2} s"
+        );
+        if want != Ended::Duration {
+            assert!(ended.status() != 0, "{what}");
+        }
+        if what.contains("2^64") {
+            assert_eq!(lp.summary.sequence_jumps, 1, "{what}");
+            assert!(lp.summary.lost < 10, "{what}: lost {}", lp.summary.lost);
+        }
+        if what.contains("1e9") {
+            assert_eq!(lp.summary.clock_jumps, 1, "{what}");
+        }
+    }
+}

@@ -22,6 +22,7 @@ mod net;
 pub mod protocol;
 pub mod realtime;
 mod robot;
+pub mod scripted;
 pub mod server;
 mod sim_robot;
 pub mod stats;

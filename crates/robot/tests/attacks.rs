@@ -225,130 +225,15 @@ fn a_controller_for_another_arm_is_refused_at_the_hello() {
     assert_eq!(s.refused_hellos, 2);
 }
 
-/// A fake robot on loopback: waits for a hello, then every 2 ms sends state k as `script(k)`
-/// makes it (None: send nothing), for at most `seconds`.
-fn fake_robot(
-    seconds: f64,
-    script: fn(u64, &mut State) -> bool,
-) -> (SocketAddr, std::thread::JoinHandle<()>) {
-    let socket = UdpSocket::bind("127.0.0.1:0").unwrap();
-    let addr = socket.local_addr().unwrap();
-    let handle = std::thread::spawn(move || {
-        let mut buf = [0u8; MAX_LEN];
-        socket
-            .set_read_timeout(Some(Duration::from_secs(2)))
-            .unwrap();
-        let (_, client) = socket.recv_from(&mut buf).unwrap();
-        socket.set_nonblocking(true).unwrap();
-        let rest = rbd::builtin::iiwa7(0.06).home;
-        let start = Instant::now();
-        let mut k = 0u64;
-        while start.elapsed().as_secs_f64() < seconds {
-            let mut s = State {
-                sequence: k,
-                joints: 7,
-                token: 42,
-                time_s: k as f64 * 0.002,
-                ..State::default()
-            };
-            s.q[..7].copy_from_slice(&rest);
-            if script(k, &mut s) {
-                let len = protocol::encode_state(&s, &mut buf);
-                let _ = socket.send_to(&buf[..len], client);
-            }
-            while socket.recv_from(&mut buf).is_ok() {}
-            k += 1;
-            let next = Duration::from_secs_f64(k as f64 * 0.002);
-            if let Some(w) = next.checked_sub(start.elapsed()) {
-                std::thread::sleep(w);
-            }
-        }
-    });
-    (addr, handle)
-}
-
 #[test]
 fn whatever_a_robot_streams_the_controller_ends_in_time_and_says_why() {
-    type Script = fn(u64, &mut State) -> bool;
     let duration = 1.0;
-    let cases: [(&str, Script, Ended); 9] = [
-        ("fault-free", |_, _| true, Ended::Duration),
-        (
-            "replays one state",
-            |k, s| {
-                if k > 100 {
-                    s.sequence = 100;
-                    s.time_s = 0.2;
-                }
-                true
-            },
-            Ended::Stall,
-        ),
-        (
-            "freezes its clock",
-            |k, s| {
-                s.time_s = s.time_s.min(0.2);
-                k < u64::MAX
-            },
-            Ended::Stall,
-        ),
-        (
-            "counts down",
-            |k, s| {
-                if k > 100 {
-                    s.sequence = 200 - k.min(200);
-                }
-                true
-            },
-            Ended::Stall,
-        ),
-        (
-            "sends one state of sequence 2^64 - 1",
-            |k, s| {
-                if k == 100 {
-                    s.sequence = u64::MAX;
-                }
-                true
-            },
-            Ended::Duration,
-        ),
-        (
-            "sends one state stamped t = 1e9",
-            |k, s| {
-                if k == 100 {
-                    s.time_s = 1e9;
-                }
-                true
-            },
-            Ended::Duration,
-        ),
-        (
-            "jumps its clock for good",
-            |k, s| {
-                if k >= 100 {
-                    s.time_s += 1e9;
-                }
-                true
-            },
-            Ended::Jump,
-        ),
-        (
-            "sends NaN",
-            |k, s| {
-                if k > 100 {
-                    s.q[0] = f64::NAN;
-                }
-                true
-            },
-            Ended::Stall,
-        ),
-        ("goes quiet", |k, _| k < 100, Ended::Lost),
-    ];
     let margin =
         robot::LoopConfig::new(ControlLoop::new(&trial(duration), 0).unwrap().controller())
             .deadline_margin_s;
-    for (what, script, want) in cases {
-        let (addr, fake) = fake_robot(duration + 2.0, script);
+    let rest = rbd::builtin::iiwa7(0.06).home;
+    for (what, script, want) in robot::scripted::STREAM_FAULTS {
+        let (addr, fake) = robot::scripted::spawn(&rest, 0.002, duration + 2.0, script).unwrap();
         let mut lp = ControlLoop::new(&trial(duration), 1000).unwrap();
         let mut udp = UdpRobot::connect(addr, lp.controller().model()).unwrap();
         let start = Instant::now();
@@ -364,19 +249,17 @@ fn whatever_a_robot_streams_the_controller_ends_in_time_and_says_why() {
         drop(udp);
         fake.join().unwrap();
         assert_eq!(ended, want, "a robot that {what}: {:?}", lp.summary);
-        // Within the deadline, and a stall ends half a second after it began.
+        // Within the deadline, whatever came.
         assert!(
             took <= duration + margin + 0.1,
             "{what}: ended after {took:.2} s"
         );
-        if want != Ended::Duration {
-            assert!(ended.status() != 0, "{what}");
-        }
+        assert_eq!(ended.status() == 0, want == Ended::Duration, "{what}");
         if what.contains("2^64") {
             assert_eq!(lp.summary.sequence_jumps, 1, "{what}");
             assert!(lp.summary.lost < 10, "{what}: lost {}", lp.summary.lost);
         }
-        if what.contains("1e9") {
+        if what.contains("stamped") {
             assert_eq!(lp.summary.clock_jumps, 1, "{what}");
         }
     }

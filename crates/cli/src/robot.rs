@@ -27,9 +27,22 @@ pub struct TrialArgs {
     /// Control period: 1ms, 2ms or 5ms (default: the config's control_dt, else 5ms).
     #[arg(long)]
     period: Option<String>,
+    /// The link's key file (64 or more hex digits, e.g. `openssl rand -hex 32`): every
+    /// datagram authenticated by HMAC-SHA256. Give both sides the same file; required off
+    /// loopback.
+    #[arg(long)]
+    key: Option<PathBuf>,
 }
 
 impl TrialArgs {
+    fn key(&self) -> Result<Option<robot::protocol::Key>> {
+        self.key
+            .as_deref()
+            .map(robot::protocol::Key::from_file)
+            .transpose()
+            .map_err(|e| anyhow::anyhow!("--key: {e}"))
+    }
+
     fn config(&self, duration: f64) -> Result<TrialConfig> {
         let mut cfg = match &self.config {
             Some(p) => TrialConfig::from_file(p).map_err(|e| anyhow::anyhow!("--config: {e}"))?,
@@ -78,9 +91,12 @@ static STOP: std::sync::OnceLock<Arc<AtomicBool>> = std::sync::OnceLock::new();
 pub struct RobotSimArgs {
     #[command(flatten)]
     trial: TrialArgs,
-    /// UDP port on 127.0.0.1 (0: any, printed).
+    /// UDP port (0: any, printed).
     #[arg(long, default_value_t = 30200)]
     port: u16,
+    /// The address to listen on; off loopback only with --key.
+    #[arg(long, default_value = "127.0.0.1")]
+    listen: std::net::IpAddr,
     /// Fault injection file (TOML; see `robot::faults`).
     #[arg(long)]
     faults: Option<PathBuf>,
@@ -158,9 +174,10 @@ pub fn robot_sim(a: &RobotSimArgs) -> Result<()> {
     let period = Duration::from_secs_f64(cfg.control_dt);
     let mut scfg = ServerConfig::new(period);
     scfg.duration = a.duration;
-    let addr: SocketAddr = ([127, 0, 0, 1], a.port).into();
+    scfg.key = a.trial.key()?;
+    let addr = SocketAddr::new(a.listen, a.port);
     let mut server = RobotSim::bind(addr, arm, scfg, Injector::new(faults))
-        .with_context(|| format!("--port: cannot bind {addr}"))?;
+        .with_context(|| format!("--listen, --port: cannot serve {addr}"))?;
     eprintln!(
         "robot-sim: {} on udp://{} every {} ms; waiting for a client (Ctrl-C stops)",
         cfg.robot.model,
@@ -178,6 +195,7 @@ pub fn robot_sim(a: &RobotSimArgs) -> Result<()> {
             "refused_hellos": s.refused_hellos, "foreign": s.foreign, "bad_token": s.bad_token,
             "commands_refused": s.commands_refused, "commands_clamped": s.commands_clamped,
             "commands_rate_limited": s.commands_rate_limited, "reflexes": s.reflexes,
+            "unauthenticated": s.unauthenticated, "replayed_hellos": s.replayed_hellos,
             "hold_periods": s.hold_periods, "injected": s.injected,
             "mean_round_trip_us": s.mean_round_trip_us,
         }))?
@@ -218,6 +236,9 @@ pub fn control(a: &ControlArgs) -> Result<()> {
     let steps = (cfg.duration / cfg.control_dt).round() as usize + 2;
     let mut lp = ControlLoop::new(&cfg, steps).map_err(anyhow::Error::msg)?;
     let n = lp.controller().model().nv();
+    if a.robot == "sim" && a.trial.key.is_some() {
+        bail!("--key authenticates a robot over udp://; --robot sim is in this process");
+    }
     let mut robot: Box<dyn TorqueRobot> = if a.robot == "sim" {
         Box::new(SimRobot::new(
             robot::SimulatedArm::new(&cfg).map_err(anyhow::Error::msg)?,
@@ -226,7 +247,11 @@ pub fn control(a: &ControlArgs) -> Result<()> {
         let addr: SocketAddr = addr
             .parse()
             .with_context(|| format!("--robot: \"{addr}\" is not HOST:PORT"))?;
-        Box::new(UdpRobot::connect(addr, lp.controller().model())?)
+        Box::new(UdpRobot::connect(
+            addr,
+            lp.controller().model(),
+            a.trial.key()?,
+        )?)
     } else {
         bail!("--robot: \"{}\" is not udp://HOST:PORT or sim", a.robot);
     };

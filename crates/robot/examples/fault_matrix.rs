@@ -37,7 +37,7 @@ fn main() {
         let mut lp = ControlLoop::new(&cfg, 2000).unwrap();
         let limits = lp.controller().model().effort_limits();
         let rate_limit = LoopConfig::new(lp.controller()).torque_rate;
-        let mut robot = UdpRobot::connect(addr, lp.controller().model()).unwrap();
+        let mut robot = UdpRobot::connect(addr, lp.controller().model(), None).unwrap();
         let (mut finite, mut peak, mut peak_rate) = (true, 0.0f64, 0.0f64);
         let mut last: Option<[f64; 7]> = None;
         let start = Instant::now();

@@ -15,7 +15,7 @@ fn main() {
     for (what, script, _) in robot::scripted::STREAM_FAULTS {
         let (addr, robot) = robot::scripted::spawn(&rest, 0.002, 3.0, script).unwrap();
         let mut lp = ControlLoop::new(&cfg, 1000).unwrap();
-        let mut udp = UdpRobot::connect(addr, lp.controller().model()).unwrap();
+        let mut udp = UdpRobot::connect(addr, lp.controller().model(), None).unwrap();
         let start = Instant::now();
         let ended = lp
             .run(

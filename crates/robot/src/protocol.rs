@@ -23,8 +23,103 @@ pub const REFUSAL_LEN: usize = HEADER_LEN + 24 + 4;
 pub const STATE_LEN: usize = HEADER_LEN + 24 + 4 * 8 * MAX_JOINTS + 6 * 8 + 4;
 /// Bytes of a command message.
 pub const COMMAND_LEN: usize = HEADER_LEN + 8 + 2 * 8 * MAX_JOINTS + 4;
-/// The largest message.
-pub const MAX_LEN: usize = STATE_LEN;
+/// Bytes of the HMAC-SHA256 tag a keyed message carries after its CRC.
+pub const MAC_LEN: usize = 32;
+/// The largest message (a keyed state).
+pub const MAX_LEN: usize = STATE_LEN + MAC_LEN;
+/// The header flag of a keyed message (an HMAC-SHA256 tag follows the CRC).
+pub const FLAG_MAC: u16 = 1;
+/// The offset of the flags in the header.
+const FLAGS_AT: usize = 18;
+/// How far a keyed hello's timestamp may be from the robot's clock [ms] (ours).
+pub const HELLO_WINDOW_MS: u64 = 5_000;
+
+/// A shared key: both sides of a keyed link hold it; every datagram carries an HMAC-SHA256 tag
+/// under it.
+#[derive(Clone)]
+pub struct Key(hmac::Hmac<sha2::Sha256>);
+
+impl std::fmt::Debug for Key {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("Key(…)")
+    }
+}
+
+impl Key {
+    /// A key of 32 bytes or more.
+    pub fn new(bytes: &[u8]) -> Result<Self, String> {
+        use hmac::Mac;
+        if bytes.len() < 32 {
+            return Err(format!("{} bytes: a key has at least 32", bytes.len()));
+        }
+        Ok(Self(
+            hmac::Hmac::<sha2::Sha256>::new_from_slice(bytes).map_err(|e| e.to_string())?,
+        ))
+    }
+
+    /// The key in a file of 64 or more hex digits (`openssl rand -hex 32 > link.key`), at most
+    /// 4 KiB; errors name the file.
+    pub fn from_file(path: &std::path::Path) -> Result<Self, String> {
+        let at = |e: String| format!("{}: {e}", path.display());
+        let text = rbd::read_text(path, 4096, "a key file").map_err(at)?;
+        let hex = text.trim();
+        if hex.len() % 2 != 0 || !hex.bytes().all(|b| b.is_ascii_hexdigit()) {
+            return Err(at(format!(
+                "not a key: expected hex digits (64 or more), got {} characters",
+                hex.len()
+            )));
+        }
+        let bytes: Vec<u8> = (0..hex.len())
+            .step_by(2)
+            .map(|i| u8::from_str_radix(&hex[i..i + 2], 16).expect("hex digits"))
+            .collect();
+        Self::new(&bytes).map_err(at)
+    }
+
+    fn tag(&self, bytes: &[u8]) -> [u8; MAC_LEN] {
+        use hmac::Mac;
+        let mut m = self.0.clone();
+        m.update(bytes);
+        m.finalize().into_bytes().into()
+    }
+}
+
+/// Seals the message of `len` bytes in `buf` under `key` (sets [`FLAG_MAC`], renews the CRC,
+/// appends the tag); returns its new length. Without a key, the message as it is.
+pub fn seal(buf: &mut [u8; MAX_LEN], len: usize, key: Option<&Key>) -> usize {
+    let Some(key) = key else {
+        return len;
+    };
+    let flags = u16::from_le_bytes([buf[FLAGS_AT], buf[FLAGS_AT + 1]]) | FLAG_MAC;
+    buf[FLAGS_AT..FLAGS_AT + 2].copy_from_slice(&flags.to_le_bytes());
+    let crc = crc32fast::hash(&buf[..len - 4]);
+    buf[len - 4..len].copy_from_slice(&crc.to_le_bytes());
+    let tag = key.tag(&buf[..len]);
+    buf[len..len + MAC_LEN].copy_from_slice(&tag);
+    len + MAC_LEN
+}
+
+/// The message inside a received datagram: with a key, its tag checked (in constant time) and
+/// removed; without one, a keyed datagram is refused (it cannot be checked).
+pub fn open<'a>(buf: &'a [u8], key: Option<&Key>) -> Result<&'a [u8], DecodeError> {
+    if buf.len() < BYE_LEN {
+        return Err(DecodeError::Length(buf.len()));
+    }
+    let keyed = u16::from_le_bytes([buf[FLAGS_AT], buf[FLAGS_AT + 1]]) & FLAG_MAC != 0;
+    match key {
+        None if keyed => Err(DecodeError::Mac),
+        None => Ok(buf),
+        Some(_) if !keyed || buf.len() < BYE_LEN + MAC_LEN => Err(DecodeError::Mac),
+        Some(key) => {
+            use hmac::Mac;
+            let (body, tag) = buf.split_at(buf.len() - MAC_LEN);
+            let mut m = key.0.clone();
+            m.update(body);
+            m.verify_slice(tag).map_err(|_| DecodeError::Mac)?;
+            Ok(body)
+        }
+    }
+}
 
 /// What a message is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -319,6 +414,10 @@ pub enum DecodeError {
     /// A field out of its range (session, quality, mode).
     #[error("field {0} out of range")]
     Field(&'static str),
+    /// A keyed message whose tag does not verify, one without a tag on a keyed link, or a keyed
+    /// one on a link without a key.
+    #[error("message authentication failed")]
+    Mac,
 }
 
 impl DecodeError {
@@ -332,6 +431,7 @@ impl DecodeError {
             Self::Checksum => "checksum",
             Self::Joints(_) => "joints",
             Self::Field(_) => "field",
+            Self::Mac => "mac",
         }
     }
 }
@@ -458,7 +558,9 @@ pub fn peek(buf: &[u8]) -> Result<Header, DecodeError> {
     if joints > MAX_JOINTS {
         return Err(DecodeError::Joints(joints));
     }
-    r.u16();
+    if r.u16() & !FLAG_MAC != 0 {
+        return Err(DecodeError::Field("flags"));
+    }
     r.u32();
     let token = r.u64();
     Ok(Header {
@@ -469,10 +571,11 @@ pub fn peek(buf: &[u8]) -> Result<Header, DecodeError> {
     })
 }
 
-/// Writes a hello into `buf`; returns its length ([`HELLO_LEN`]).
-pub fn encode_hello(h: &Hello, buf: &mut [u8; MAX_LEN]) -> usize {
+/// Writes a hello into `buf`, stamped `time_ms` (the sender's clock, ms since the Unix epoch:
+/// a keyed robot refuses an old or replayed one); returns its length ([`HELLO_LEN`]).
+pub fn encode_hello(h: &Hello, time_ms: u64, buf: &mut [u8; MAX_LEN]) -> usize {
     let mut w = Writer { buf, at: 0 };
-    w.header(Kind::Hello, 0, h.joints, 0);
+    w.header(Kind::Hello, time_ms, h.joints, 0);
     w.f64s(&h.lower);
     w.f64s(&h.upper);
     w.f64s(&h.effort);

@@ -7,12 +7,14 @@
 //! mismatch is refused, naming the difference) and to a random token sent in every state:
 //! hellos, commands and byes from any other address, and commands or byes without the token,
 //! are refused and counted, never acted on. Commands pass the arm's safety layer
-//! ([`SimulatedArm::apply`]). Only loopback is served (the protocol has no MAC yet).
+//! ([`SimulatedArm::apply`]). With a key every datagram carries an HMAC-SHA256 tag and a
+//! hello must be fresh (its timestamp within [`protocol::HELLO_WINDOW_MS`] and later than the
+//! last one accepted); without one only loopback is served.
 
 use crate::arm::{Applied, SimulatedArm};
 use crate::faults::{Direction, FaultKind, Injector};
 use crate::protocol::{
-    self, Command, Hello, Kind, Quality, Refusal, RefusalReason, Session, State, MAX_LEN,
+    self, Command, Hello, Key, Kind, Quality, Refusal, RefusalReason, Session, State, MAX_LEN,
 };
 use std::collections::{BTreeMap, VecDeque};
 use std::net::{SocketAddr, UdpSocket};
@@ -30,6 +32,8 @@ pub struct ServerConfig {
     pub hold_after: u32,
     /// Stop after this much robot time [s] once a client connected (None: until stopped).
     pub duration: Option<f64>,
+    /// The link's key: every datagram authenticated (HMAC-SHA256); None: loopback only.
+    pub key: Option<Key>,
 }
 
 impl ServerConfig {
@@ -39,6 +43,7 @@ impl ServerConfig {
             command_timeout: period.mul_f64(0.9),
             hold_after: 3,
             duration: None,
+            key: None,
         }
     }
 }
@@ -74,6 +79,10 @@ pub struct ServerSummary {
     pub commands_rate_limited: u64,
     /// Commands refused by the joint-range reflex (the robot held).
     pub reflexes: u64,
+    /// Datagrams whose authentication failed (keyed link: a bad or missing tag).
+    pub unauthenticated: u64,
+    /// Keyed hellos refused as replayed or stale.
+    pub replayed_hellos: u64,
     /// Periods in the robot's own hold.
     pub hold_periods: u64,
     /// Faults injected, by kind (and `command_` for the command direction).
@@ -96,6 +105,7 @@ pub struct RobotSim {
     injector: Injector,
     client: Option<SocketAddr>,
     token: u64,
+    last_hello_ms: u64,
     hello: Hello,
     out: [u8; MAX_LEN],
     buf: [u8; MAX_LEN + 1],
@@ -107,18 +117,18 @@ pub struct RobotSim {
 }
 
 impl RobotSim {
-    /// Binds `addr` (a loopback address, e.g. `127.0.0.1:30200`, port 0 for any) with `arm`,
-    /// `cfg` and `injector`; any other address is refused (the protocol has no MAC yet).
+    /// Binds `addr` (e.g. `127.0.0.1:30200`, port 0 for any) with `arm`, `cfg` and
+    /// `injector`; an address off loopback only with `cfg.key`.
     pub fn bind(
         addr: SocketAddr,
         arm: SimulatedArm,
         cfg: ServerConfig,
         injector: Injector,
     ) -> std::io::Result<Self> {
-        if !addr.ip().is_loopback() {
+        if !addr.ip().is_loopback() && cfg.key.is_none() {
             return Err(std::io::Error::new(
                 std::io::ErrorKind::PermissionDenied,
-                format!("{addr} is not a loopback address: the protocol authenticates its peer by a session token only, which does not protect a network"),
+                format!("{addr} is not a loopback address, and no key was given: off loopback every datagram must be authenticated (a key file on both sides)"),
             ));
         }
         let socket = UdpSocket::bind(addr)?;
@@ -131,6 +141,7 @@ impl RobotSim {
             injector,
             client: None,
             token: 0,
+            last_hello_ms: 0,
             hello,
             out: [0; MAX_LEN],
             buf: [0; MAX_LEN + 1],
@@ -161,7 +172,20 @@ impl RobotSim {
     /// Sends `refusal` to `to`.
     fn refuse(&mut self, to: SocketAddr, refusal: &Refusal) {
         let len = protocol::encode_refusal(refusal, self.hello.joints, &mut self.out);
+        let len = protocol::seal(&mut self.out, len, self.cfg.key.as_ref());
         let _ = self.socket.send_to(&self.out[..len], to);
+    }
+
+    /// The message inside the datagram of `len` bytes in the buffer (its tag checked on a keyed
+    /// link), counted when it does not authenticate.
+    fn opened(&mut self, len: usize) -> Option<usize> {
+        match protocol::open(&self.buf[..len], self.cfg.key.as_ref()) {
+            Ok(m) => Some(m.len()),
+            Err(_) => {
+                self.summary.unauthenticated += 1;
+                None
+            }
+        }
     }
 
     /// A hello from `from`: binds the session if none is bound and the model matches (a fresh
@@ -185,6 +209,18 @@ impl RobotSim {
             self.summary.malformed += 1;
             return false;
         }
+        if self.cfg.key.is_some() {
+            // Fresh: within the window of the robot's clock and later than the last accepted.
+            let stamp = protocol::peek(&self.buf[..len]).map_or(0, |h| h.sequence);
+            let now = std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map_or(0, |d| d.as_millis() as u64);
+            if stamp.abs_diff(now) > protocol::HELLO_WINDOW_MS || stamp <= self.last_hello_ms {
+                self.summary.replayed_hellos += 1;
+                return false;
+            }
+            self.last_hello_ms = stamp;
+        }
         if let Some(r) = h.differs(&self.hello) {
             self.summary.refused_hellos += 1;
             self.refuse(from, &r);
@@ -205,6 +241,9 @@ impl RobotSim {
         while !stop.load(Ordering::Relaxed) {
             crate::net::wait_readable(&self.socket, Duration::from_millis(50))?;
             if let Ok((len, from)) = self.socket.recv_from(&mut self.buf) {
+                let Some(len) = self.opened(len) else {
+                    continue;
+                };
                 match protocol::peek(&self.buf[..len]) {
                     Ok(h) if h.kind == Kind::Hello => {
                         if self.hello(len, from) {
@@ -299,6 +338,7 @@ impl RobotSim {
                     buf: [0; MAX_LEN],
                 };
                 p.len = protocol::encode_state(&state, &mut p.buf);
+                p.len = protocol::seal(&mut p.buf, p.len, self.cfg.key.as_ref());
                 if corrupt {
                     let i = (k as usize * 7919) % (p.len - 4);
                     p.buf[i] ^= 0x5a;
@@ -369,6 +409,7 @@ impl RobotSim {
         // The session's end, said to the client (which then ends without waiting).
         if let Some(client) = self.client {
             let len = protocol::encode_bye(self.hello.joints, self.token, &mut self.out);
+            let len = protocol::seal(&mut self.out, len, self.cfg.key.as_ref());
             let _ = self.socket.send_to(&self.out[..len], client);
         }
         self.summary.mean_round_trip_us = if rtt_n > 0 {
@@ -422,6 +463,9 @@ impl RobotSim {
                 Err(_) => continue,
             };
             let t = k as f64 * self.arm.period();
+            let Some(len) = self.opened(len) else {
+                continue;
+            };
             let header = match protocol::peek(&self.buf[..len]) {
                 Ok(h) => h,
                 Err(_) => {

@@ -2,7 +2,7 @@
 //! controller is for (the robot refuses another), and exchanges one command per state of its
 //! session. Preallocated buffers; `read` and `write` allocate nothing.
 
-use crate::protocol::{self, Command, Hello, Kind, State, MAX_LEN};
+use crate::protocol::{self, Command, Hello, Key, Kind, State, MAX_LEN};
 use crate::robot::{RobotError, TorqueRobot};
 use serde::Serialize;
 use std::net::{SocketAddr, UdpSocket};
@@ -27,6 +27,8 @@ pub struct Dropped {
     pub field: u64,
     /// A state without the session's token.
     pub token: u64,
+    /// A datagram that did not authenticate (keyed link).
+    pub mac: u64,
 }
 
 impl Dropped {
@@ -40,6 +42,7 @@ impl Dropped {
             + self.joints
             + self.field
             + self.token
+            + self.mac
     }
 
     /// "1001 checksum, 3 length" (the non-zero counts, largest first).
@@ -53,6 +56,7 @@ impl Dropped {
             (self.joints, "joint count"),
             (self.field, "field out of range"),
             (self.token, "wrong session token"),
+            (self.mac, "failed authentication"),
         ];
         v.sort_by_key(|x| std::cmp::Reverse(x.0));
         let parts: Vec<String> = v
@@ -73,6 +77,7 @@ impl Dropped {
             E::Checksum => &mut self.checksum,
             E::Joints(_) => &mut self.joints,
             E::Field(_) => &mut self.field,
+            E::Mac => &mut self.mac,
         } += 1;
     }
 }
@@ -83,6 +88,7 @@ pub struct UdpRobot {
     joints: usize,
     joint_names: Vec<String>,
     token: u64,
+    key: Option<Key>,
     buf: [u8; MAX_LEN + 1],
     out: [u8; MAX_LEN],
     command: Command,
@@ -91,8 +97,13 @@ pub struct UdpRobot {
 
 impl UdpRobot {
     /// Connects to the robot at `addr` (e.g. `127.0.0.1:30200`) for a controller of `model`
-    /// and asks it to stream (a hello with the model's joints, which the robot checks).
-    pub fn connect(addr: SocketAddr, model: &rbd::Model) -> Result<Self, RobotError> {
+    /// and asks it to stream (a hello with the model's joints, which the robot checks); with
+    /// `key`, every datagram either way is authenticated under it.
+    pub fn connect(
+        addr: SocketAddr,
+        model: &rbd::Model,
+        key: Option<Key>,
+    ) -> Result<Self, RobotError> {
         let local: SocketAddr = if addr.is_ipv4() {
             "0.0.0.0:0".parse().expect("an address")
         } else {
@@ -106,12 +117,17 @@ impl UdpRobot {
             joints: model.nv(),
             joint_names: model.joints.iter().map(|j| j.name.clone()).collect(),
             token: 0,
+            key,
             buf: [0; MAX_LEN + 1],
             out: [0; MAX_LEN],
             command: Command::default(),
             dropped: Dropped::default(),
         };
-        let len = protocol::encode_hello(&Hello::of(model), &mut r.out);
+        let now = std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.as_millis() as u64);
+        let len = protocol::encode_hello(&Hello::of(model), now, &mut r.out);
+        let len = protocol::seal(&mut r.out, len, r.key.as_ref());
         r.socket.send(&r.out[..len])?;
         Ok(r)
     }
@@ -144,7 +160,13 @@ impl TorqueRobot for UdpRobot {
                 Err(e) if e.kind() == std::io::ErrorKind::ConnectionRefused => continue,
                 Err(e) => return Err(e.into()),
             };
-            let buf = &self.buf[..len];
+            let buf = match protocol::open(&self.buf[..len], self.key.as_ref()) {
+                Ok(b) => b,
+                Err(e) => {
+                    self.dropped.count(e);
+                    continue;
+                }
+            };
             if let Ok(h) = protocol::peek(buf) {
                 if h.kind == Kind::Bye && self.token != 0 && h.token == self.token {
                     return Err(RobotError::Closed);
@@ -172,6 +194,7 @@ impl TorqueRobot for UdpRobot {
         self.command = *command;
         self.command.token = self.token;
         let len = protocol::encode_command(&self.command, &mut self.out);
+        let len = protocol::seal(&mut self.out, len, self.key.as_ref());
         match self.socket.send(&self.out[..len]) {
             Ok(_) => Ok(()),
             Err(e) if e.kind() == std::io::ErrorKind::ConnectionRefused => Ok(()),
@@ -191,6 +214,7 @@ impl TorqueRobot for UdpRobot {
 impl Drop for UdpRobot {
     fn drop(&mut self) {
         let len = protocol::encode_bye(self.joints, self.token, &mut self.out);
+        let len = protocol::seal(&mut self.out, len, self.key.as_ref());
         let _ = self.socket.send(&self.out[..len]);
     }
 }

@@ -47,7 +47,7 @@ fn command(seq: u64, token: u64, tau: f64) -> Vec<u8> {
 
 fn hello(model: &rbd::Model) -> Vec<u8> {
     let mut buf = [0u8; MAX_LEN];
-    let len = protocol::encode_hello(&Hello::of(model), &mut buf);
+    let len = protocol::encode_hello(&Hello::of(model), 0, &mut buf);
     buf[..len].to_vec()
 }
 
@@ -78,7 +78,7 @@ fn an_attacker_cannot_take_end_or_poison_a_session() {
     let mut lp = ControlLoop::new(&cfg, 1000).unwrap();
     let model = lp.controller().model().clone();
     let controller = std::thread::spawn(move || {
-        let mut udp = UdpRobot::connect(addr, lp.controller().model()).unwrap();
+        let mut udp = UdpRobot::connect(addr, lp.controller().model(), None).unwrap();
         let stop = AtomicBool::new(false);
         let ended = lp.run(&mut udp, 1.5, Duration::from_secs(5), &stop);
         drop(udp);
@@ -110,7 +110,7 @@ fn an_attacker_cannot_take_end_or_poison_a_session() {
         std::thread::sleep(Duration::from_micros(200));
     }
     // A second controller, properly written: refused, it learns why.
-    let mut second = UdpRobot::connect(addr, &model).unwrap();
+    let mut second = UdpRobot::connect(addr, &model, None).unwrap();
     let mut state = State::default();
     let e = match second.read(Duration::from_millis(500), &mut state) {
         Err(e) => e,
@@ -211,14 +211,14 @@ fn a_controller_for_another_arm_is_refused_at_the_hello() {
         ),
         (other, "joint 3 (A4): upper limit"),
     ] {
-        let mut udp = UdpRobot::connect(addr, &model).unwrap();
+        let mut udp = UdpRobot::connect(addr, &model, None).unwrap();
         match udp.read(Duration::from_millis(500), &mut state) {
             Err(RobotError::Refused(why)) => assert!(why.contains(want), "{why}"),
             other => panic!("{other:?}"),
         }
     }
     // Then the right arm's controller gets the session.
-    let mut udp = UdpRobot::connect(addr, &rbd::builtin::iiwa7(0.06)).unwrap();
+    let mut udp = UdpRobot::connect(addr, &rbd::builtin::iiwa7(0.06), None).unwrap();
     assert!(udp.read(Duration::from_millis(500), &mut state).unwrap());
     drop(udp);
     let s = server.join().unwrap();
@@ -235,7 +235,7 @@ fn whatever_a_robot_streams_the_controller_ends_in_time_and_says_why() {
     for (what, script, want) in robot::scripted::STREAM_FAULTS {
         let (addr, fake) = robot::scripted::spawn(&rest, 0.002, duration + 2.0, script).unwrap();
         let mut lp = ControlLoop::new(&trial(duration), 1000).unwrap();
-        let mut udp = UdpRobot::connect(addr, lp.controller().model()).unwrap();
+        let mut udp = UdpRobot::connect(addr, lp.controller().model(), None).unwrap();
         let start = Instant::now();
         let ended = lp
             .run(
@@ -263,4 +263,126 @@ fn whatever_a_robot_streams_the_controller_ends_in_time_and_says_why() {
             assert_eq!(lp.summary.clock_jumps, 1, "{what}");
         }
     }
+}
+
+fn key(byte: u8) -> protocol::Key {
+    protocol::Key::new(&[byte; 32]).unwrap()
+}
+
+#[test]
+fn a_keyed_link_authenticates_every_datagram_and_refuses_stale_hellos() {
+    let mut cfg = trial(1.0);
+    cfg.duration = 1.0;
+    let mut scfg = ServerConfig::new(Duration::from_secs_f64(cfg.control_dt));
+    scfg.duration = Some(cfg.duration);
+    scfg.key = Some(key(7));
+    let (addr, h) = robot::spawn_local(&cfg, robot::Faults::default(), scfg).unwrap();
+    let server = std::thread::spawn(move || h.join().unwrap().unwrap());
+    let model = rbd::builtin::iiwa7(0.06);
+    // Without the key, or with another, a controller gets nothing: its hello does not
+    // authenticate.
+    let mut state = State::default();
+    for k in [None, Some(key(8))] {
+        let mut udp = UdpRobot::connect(addr, &model, k).unwrap();
+        assert!(!udp.read(Duration::from_millis(150), &mut state).unwrap());
+    }
+    // A stale hello under the right key (10 s old): refused as replayed.
+    let evil = attacker();
+    let mut buf = [0u8; MAX_LEN];
+    let now = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .unwrap()
+        .as_millis() as u64;
+    let len = protocol::encode_hello(&Hello::of(&model), now - 10_000, &mut buf);
+    let len = protocol::seal(&mut buf, len, Some(&key(7)));
+    evil.send_to(&buf[..len], addr).unwrap();
+    std::thread::sleep(Duration::from_millis(50));
+    // The controller with the key runs its session.
+    let mut lp = ControlLoop::new(&cfg, 1000).unwrap();
+    let controller = std::thread::spawn(move || {
+        let mut udp = UdpRobot::connect(addr, lp.controller().model(), Some(key(7))).unwrap();
+        let ended = lp.run(
+            &mut udp,
+            1.0,
+            Duration::from_secs(5),
+            &AtomicBool::new(false),
+        );
+        (ended, lp)
+    });
+    std::thread::sleep(Duration::from_millis(300));
+    // Tampered: a command sealed under the key with one byte flipped after sealing.
+    let mut tampered = 0;
+    for at in [10usize, 40, 200, 299] {
+        let mut c = [0u8; MAX_LEN];
+        let raw = command(100, 1, 0.0);
+        c[..raw.len()].copy_from_slice(&raw);
+        let len = protocol::seal(&mut c, raw.len(), Some(&key(7)));
+        c[at] ^= 0x20;
+        evil.send_to(&c[..len], addr).unwrap();
+        tampered += 1;
+    }
+    // Unkeyed, well-formed commands: refused before anything else is looked at.
+    for seq in 0..20 {
+        evil.send_to(&command(seq, 0, 1e300), addr).unwrap();
+        tampered += 1;
+    }
+    let (ended, lp) = controller.join().unwrap();
+    let s = server.join().unwrap();
+    assert_eq!(ended.unwrap(), Ended::Duration);
+    assert!(lp.summary.states >= 450, "{}", lp.summary.states);
+    assert_eq!(lp.summary.malformed, 0);
+    assert_eq!(s.replayed_hellos, 1, "{s:?}");
+    // The two keyless or wrongly keyed hellos and the attacker's datagrams.
+    assert!(s.unauthenticated >= 2 + tampered, "{s:?}");
+    assert_eq!(s.commands_clamped, 0);
+    stayed_in_range(&lp);
+}
+
+#[test]
+fn off_loopback_the_robot_listens_only_with_a_key() {
+    let cfg = trial(1.0);
+    let arm = || robot::SimulatedArm::new(&cfg).unwrap();
+    let period = Duration::from_secs_f64(cfg.control_dt);
+    let any: SocketAddr = "0.0.0.0:0".parse().unwrap();
+    let e = robot::RobotSim::bind(
+        any,
+        arm(),
+        ServerConfig::new(period),
+        robot::Injector::new(robot::Faults::default()),
+    )
+    .err()
+    .expect("refused without a key");
+    assert!(e.to_string().contains("no key was given"), "{e}");
+    let mut keyed = ServerConfig::new(period);
+    keyed.key = Some(key(1));
+    assert!(robot::RobotSim::bind(
+        any,
+        arm(),
+        keyed,
+        robot::Injector::new(robot::Faults::default())
+    )
+    .is_ok());
+}
+
+#[test]
+fn key_files_are_checked() {
+    let dir = std::env::temp_dir().join(format!("redundancy-keys-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (text, want) in [
+        ("00ff", "2 bytes: a key has at least 32"),
+        ("xyz", "not a key: expected hex digits"),
+        (&"ab".repeat(32), ""),
+    ] {
+        let p = dir.join("k");
+        std::fs::write(&p, format!("{text}\n")).unwrap();
+        match protocol::Key::from_file(&p) {
+            Ok(_) => assert!(want.is_empty()),
+            Err(e) => assert!(
+                !want.is_empty() && e.contains(want) && e.contains("/k"),
+                "{e}"
+            ),
+        }
+    }
+    let e = protocol::Key::from_file(std::path::Path::new("/dev/zero")).unwrap_err();
+    assert!(e.contains("larger than the limit"), "{e}");
 }

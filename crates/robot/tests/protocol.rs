@@ -47,7 +47,7 @@ fn messages_round_trip_at_their_fixed_sizes() {
     assert_eq!(cb, c);
     let model = rbd::builtin::iiwa7(0.06);
     let hello = Hello::of(&model);
-    assert_eq!(encode_hello(&hello, &mut buf), HELLO_LEN);
+    assert_eq!(encode_hello(&hello, 0, &mut buf), HELLO_LEN);
     let h = peek(&buf[..HELLO_LEN]).unwrap();
     assert_eq!(
         (h.kind, h.sequence, h.joints, h.token),
@@ -93,7 +93,7 @@ fn each_malformation_is_named() {
         decode_state(&buf[..len - 1], &mut out),
         Err(DecodeError::Length(len - 1))
     );
-    let mut long = buf.to_vec();
+    let mut long = buf[..len].to_vec();
     long.push(0);
     assert_eq!(
         decode_state(&long, &mut out),
@@ -119,6 +119,33 @@ fn each_malformation_is_named() {
         decode_state(&buf[..clen], &mut out),
         Err(DecodeError::Kind(3))
     );
+}
+
+#[test]
+fn a_sealed_message_opens_only_under_its_key_and_untouched() {
+    let key = Key::new(&[3; 32]).unwrap();
+    let mut buf = [0u8; MAX_LEN];
+    let len = encode_state(&state(5), &mut buf);
+    let sealed = seal(&mut buf, len, Some(&key));
+    assert_eq!(sealed, STATE_LEN + MAC_LEN);
+    let mut out = State::default();
+    let inner = open(&buf[..sealed], Some(&key)).unwrap();
+    decode_state(inner, &mut out).unwrap();
+    assert_eq!(out, state(5));
+    assert_eq!(open(&buf[..sealed], None), Err(DecodeError::Mac));
+    let other = Key::new(&[4; 32]).unwrap();
+    assert_eq!(open(&buf[..sealed], Some(&other)), Err(DecodeError::Mac));
+    for at in 0..sealed {
+        let mut bad = buf;
+        bad[at] ^= 0x01;
+        assert!(
+            open(&bad[..sealed], Some(&key)).and_then(peek).is_err(),
+            "byte {at} flipped"
+        );
+    }
+    // An unkeyed message on a keyed link.
+    let len = encode_state(&state(5), &mut buf);
+    assert_eq!(open(&buf[..len], Some(&key)), Err(DecodeError::Mac));
 }
 
 proptest! {

@@ -49,7 +49,7 @@ fn drive(cfg: &TrialConfig, addr: std::net::SocketAddr) -> ControlLoop {
     let model = lp.controller().model().clone();
     let limits = model.effort_limits();
     let rate = robot::LoopConfig::new(lp.controller()).torque_rate;
-    let mut robot = UdpRobot::connect(addr, &model).unwrap();
+    let mut robot = UdpRobot::connect(addr, &model, None).unwrap();
     let mut last: Option<Vec<f64>> = None;
     let mut idle = 0;
     let start = std::time::Instant::now();
@@ -282,7 +282,7 @@ fn the_loop_allocates_nothing_after_setup() {
     let cfg = trial(2.0, 0.002);
     let (addr, robot) = spawn_robot(&cfg, fault(FaultKind::Drop, 0.05, 0.2, None), None);
     let mut lp = ControlLoop::new(&cfg, 2000).unwrap();
-    let mut udp = UdpRobot::connect(addr, lp.controller().model()).unwrap();
+    let mut udp = UdpRobot::connect(addr, lp.controller().model(), None).unwrap();
     for _ in 0..50 {
         lp.step(&mut udp).unwrap();
     }

@@ -53,23 +53,34 @@ fn robot_sim_flags_equal_their_config_and_faults_are_counted() {
     // The plant, environment and period by flags on the robot's side, by the file on the
     // controller's: the same trial as the file on both sides.
     let (o1, o2) = (out("a"), out("b"));
-    let (_, by_flags) = pair(
-        30931,
-        &[
-            "--plant",
-            "hardware",
-            "--environment",
-            "spring",
-            "--period",
-            "2ms",
-        ],
-        &["--config", cfg, "--out", &o1, "--no-realtime"],
-    );
-    let (_, by_file) = pair(
-        30932,
-        &["--config", cfg],
-        &["--config", cfg, "--out", &o2, "--no-realtime"],
-    );
+    // Equal when the link was clean: a virtual machine that stalls a process for longer than
+    // the robot waits costs a command now and then (robot's commands_missing), and then the
+    // two real-time runs differ; such a pair is run again, up to three times.
+    let clean = |r: &serde_json::Value| r["commands_missing"] == 0 && r["commands_late"] == 0;
+    let (mut by_flags, mut by_file) = (serde_json::Value::Null, serde_json::Value::Null);
+    for attempt in 0..3u16 {
+        let (r1, c1) = pair(
+            30931 + 10 * attempt,
+            &[
+                "--plant",
+                "hardware",
+                "--environment",
+                "spring",
+                "--period",
+                "2ms",
+            ],
+            &["--config", cfg, "--out", &o1, "--no-realtime"],
+        );
+        let (r2, c2) = pair(
+            30932 + 10 * attempt,
+            &["--config", cfg],
+            &["--config", cfg, "--out", &o2, "--no-realtime"],
+        );
+        (by_flags, by_file) = (c1, c2);
+        if clean(&r1) && clean(&r2) {
+            break;
+        }
+    }
     let m = |v: &serde_json::Value, k: &str| v["measures"][k].as_f64().unwrap();
     for k in ["task_rmse_m", "force_rmse_n", "joint_rmse_rad"] {
         assert!(
@@ -221,7 +232,7 @@ fn control_exits_with_the_status_that_says_why() {
         t.elapsed()
     );
     // A controller for another arm (the Panda's file against the iiwa7): refused (6), named.
-    let port = "30941";
+    let port = "30971";
     let child = Command::new(bin)
         .args(["robot-sim", "--port", port, "--duration", "1"])
         .stdout(Stdio::null())

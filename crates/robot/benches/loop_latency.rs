@@ -48,5 +48,31 @@ fn bench(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, bench);
+/// A keyed link's cost per datagram: sealing a state and opening it (HMAC-SHA256 each way).
+fn keyed(c: &mut Criterion) {
+    use robot::protocol::{self, Key, MAX_LEN};
+    let key = Key::new(&[7; 32]).unwrap();
+    let state = State {
+        joints: 7,
+        ..State::default()
+    };
+    let mut buf = [0u8; MAX_LEN];
+    let mut out = State::default();
+    c.bench_function("state encode + decode, unkeyed", |b| {
+        b.iter(|| {
+            let len = protocol::encode_state(&state, &mut buf);
+            protocol::decode_state(&buf[..len], &mut out).unwrap();
+        })
+    });
+    c.bench_function("state encode + seal + open + decode, keyed", |b| {
+        b.iter(|| {
+            let len = protocol::encode_state(&state, &mut buf);
+            let len = protocol::seal(&mut buf, len, Some(&key));
+            let m = protocol::open(&buf[..len], Some(&key)).unwrap();
+            protocol::decode_state(m, &mut out).unwrap();
+        })
+    });
+}
+
+criterion_group!(benches, bench, keyed);
 criterion_main!(benches);

@@ -10,17 +10,25 @@ use sim::{Simulator, TrialConfig};
 /// controller's default, so that it acts only on commands no controller of ours sends.
 pub const ROBOT_TORQUE_RATE_PER_S: f64 = 20.0;
 
-/// The robot's joint-range reflex (ours): a torque command is refused, and the robot holds,
-/// while a joint would come within [`REFLEX_MARGIN`] of a limit within this time at its
-/// velocity [s].
+/// The robot's joint-range reflex (ours): while a joint would come within [`REFLEX_MARGIN`]
+/// of a limit within this time at its velocity [s], torque commands are refused, that joint
+/// brakes with its full effort and the others hold.
 pub const REFLEX_HORIZON_S: f64 = 0.05;
 /// How close to a limit the reflex keeps a joint [rad or m] (2°).
 pub const REFLEX_MARGIN: f64 = 0.035;
+/// Below this speed the reflex's braking torque fades in proportion (no chatter at rest)
+/// [rad/s or m/s].
+pub const REFLEX_BRAKE_VELOCITY: f64 = 0.1;
+
+/// A command with a torque beyond this many times a joint's effort limit is out of limit:
+/// refused, the robot holds (ours; one up to it is clamped).
+pub const OUT_OF_LIMIT: f64 = 2.0;
 
 /// What the robot's safety layer did with a command.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Applied {
-    /// A non-finite torque or position to hold: refused, the robot held instead.
+    /// A non-finite torque or position to hold, or a torque beyond [`OUT_OF_LIMIT`] × τ̄:
+    /// refused, the robot held instead.
     pub refused: bool,
     /// A torque beyond a joint's effort limit, clamped to it.
     pub clamped: bool,
@@ -146,18 +154,22 @@ impl SimulatedArm {
     }
 
     /// Sets the torque for the next period: the command's, through the robot's safety layer
-    /// (a non-finite torque or position to hold is refused and the robot holds; a torque is
-    /// clamped to the effort limits and its step to [`ROBOT_TORQUE_RATE_PER_S`], a position to
+    /// (a non-finite torque or position to hold, or a torque beyond [`OUT_OF_LIMIT`] × τ̄, is
+    /// refused and the robot holds; a torque is clamped to the effort limits and its step to [`ROBOT_TORQUE_RATE_PER_S`], a position to
     /// hold to the joint limits); or (None, a hold command, a refused one) the
     /// robot's own joint impedance at the last position to hold, with gravity compensation.
     pub fn apply(&mut self, command: Option<&Command>) -> Applied {
         let n = self.n;
         let mut applied = Applied::default();
-        let valid = |c: &Command| (0..n).all(|j| c.tau[j].is_finite() && c.q_hold[j].is_finite());
-        let heading_out = (0..n).any(|j| {
+        let valid = |c: &Command| {
+            (0..n)
+                .all(|j| c.tau[j].abs() <= OUT_OF_LIMIT * self.effort[j] && c.q_hold[j].is_finite())
+        };
+        let heading = |j: usize| {
             let ahead = self.qm[j] + self.qdm[j] * REFLEX_HORIZON_S;
             ahead < self.lower[j] + REFLEX_MARGIN || ahead > self.upper[j] - REFLEX_MARGIN
-        });
+        };
+        let heading_out = (0..n).any(heading);
         let command = match command {
             Some(c) if !valid(c) => {
                 applied.refused = true;
@@ -206,9 +218,17 @@ impl SimulatedArm {
                 }
                 let g = rbd::gravity(&self.model, &mut self.data, &self.qm);
                 for j in 0..n {
-                    self.sim.tau_command[j] = g[j]
-                        + self.hold_stiffness[j] * (self.q_hold[j] - self.qm[j])
-                        - self.hold_damping[j] * self.qdm[j];
+                    let ahead = self.qm[j] + self.qdm[j] * REFLEX_HORIZON_S;
+                    let out = ahead < self.lower[j] + REFLEX_MARGIN
+                        || ahead > self.upper[j] - REFLEX_MARGIN;
+                    self.sim.tau_command[j] = if out {
+                        // Braking with the joint's full effort against its motion.
+                        g[j] - self.effort[j]
+                            * (self.qdm[j] / REFLEX_BRAKE_VELOCITY).clamp(-1.0, 1.0)
+                    } else {
+                        g[j] + self.hold_stiffness[j] * (self.q_hold[j] - self.qm[j])
+                            - self.hold_damping[j] * self.qdm[j]
+                    };
                 }
                 self.commanded = false;
             }

@@ -71,7 +71,8 @@ pub struct ServerSummary {
     pub foreign: u64,
     /// Commands and byes from the session's address without its token: refused.
     pub bad_token: u64,
-    /// Commands with a non-finite torque or position to hold: refused, the robot held.
+    /// Commands with a non-finite torque or position to hold, or a torque beyond twice the
+    /// effort limit: refused, the robot held.
     pub commands_refused: u64,
     /// Commands with a torque beyond the effort limits: clamped.
     pub commands_clamped: u64,

@@ -165,7 +165,8 @@ fn the_robot_protects_itself_from_its_own_client() {
             lowest_margin = lowest_margin.min(m);
         }
         let k = state.sequence;
-        let (token, tau) = match k % 4 {
+        // Per joint: 0, NaN, 1e300 (refused), 1.5 τ̄ (clamped), by turns.
+        let (token, scale) = match k % 5 {
             0 => {
                 wrong += 1;
                 (state.token ^ 1, 0.0)
@@ -178,9 +179,22 @@ fn the_robot_protects_itself_from_its_own_client() {
                 huge += 1;
                 (state.token, 1e300)
             }
-            _ => (state.token, -1e300),
+            3 => (state.token, 1.5),
+            _ => (state.token, -1.5),
         };
-        me.send_to(&command(k, token, tau), addr).unwrap();
+        let mut c = [0u8; MAX_LEN];
+        let cmd = Command {
+            sequence: k,
+            joints: 7,
+            token,
+            mode: Mode::Torque,
+            tau: std::array::from_fn(|j| {
+                model.joints.get(j).map_or(0.0, |x| scale * x.limits.effort)
+            }),
+            q_hold: std::array::from_fn(|j| state.q[j]),
+        };
+        let len = protocol::encode_command(&cmd, &mut c);
+        me.send_to(&c[..len], addr).unwrap();
         if k == 200 {
             // A bye without the token does not end the session.
             me.send_to(&bye(state.token.wrapping_add(1)), addr).unwrap();
@@ -189,8 +203,12 @@ fn the_robot_protects_itself_from_its_own_client() {
     }
     let s = server.join().unwrap();
     assert_eq!(s.bad_token, wrong, "{s:?}");
-    assert_eq!(s.commands_refused, nan, "{s:?}");
-    assert!(s.commands_clamped >= 2 * huge - 1, "{s:?}");
+    assert_eq!(
+        s.commands_refused,
+        nan + huge,
+        "NaN and 1e300 refused: {s:?}"
+    );
+    assert!(s.commands_clamped >= 2 * huge - 2, "1.5 τ̄ clamped: {s:?}");
     assert!(s.commands_rate_limited > 0, "{s:?}");
     assert_eq!(s.periods, 500, "the session ran to its end: {s:?}");
     // Held and clamped, the arm never left its range (nor died of a packet).
@@ -385,4 +403,44 @@ fn key_files_are_checked() {
     }
     let e = protocol::Key::from_file(std::path::Path::new("/dev/zero")).unwrap_err();
     assert!(e.contains("larger than the limit"), "{e}");
+}
+
+#[test]
+fn a_client_at_full_torque_cannot_drive_the_arm_out_of_its_range() {
+    let cfg = trial(1.5);
+    let (addr, server) = robot_sim(&cfg);
+    let model = rbd::builtin::iiwa7(0.06);
+    let me = attacker();
+    me.send_to(&hello(&model), addr).unwrap();
+    let mut buf = [0u8; MAX_LEN];
+    let mut state = State::default();
+    let mut lowest_margin = f64::INFINITY;
+    while let Ok((len, _)) = me.recv_from(&mut buf) {
+        if protocol::peek(&buf[..len]).unwrap().kind != Kind::State {
+            break;
+        }
+        protocol::decode_state(&buf[..len], &mut state).unwrap();
+        for (j, joint) in model.joints.iter().enumerate() {
+            let m = (state.q[j] - joint.limits.lower).min(joint.limits.upper - state.q[j]);
+            lowest_margin = lowest_margin.min(m);
+        }
+        // Every joint pushed at its effort limit, away from zero, all the time.
+        let cmd = Command {
+            sequence: state.sequence,
+            joints: 7,
+            token: state.token,
+            mode: Mode::Torque,
+            tau: std::array::from_fn(|j| model.joints.get(j).map_or(0.0, |x| x.limits.effort)),
+            q_hold: std::array::from_fn(|j| state.q[j]),
+        };
+        let len = protocol::encode_command(&cmd, &mut buf);
+        me.send_to(&buf[..len], addr).unwrap();
+    }
+    let s = server.join().unwrap();
+    assert_eq!(s.periods, 750, "the robot ran its whole session: {s:?}");
+    assert!(s.reflexes > 0, "{s:?}");
+    assert!(
+        lowest_margin > 0.0,
+        "a joint reached its limit: margin {lowest_margin}"
+    );
 }

@@ -109,6 +109,10 @@ pub struct RobotSimArgs {
     /// Stop after this much robot time once a client connected [s] (default: at Ctrl-C).
     #[arg(long, allow_hyphen_values = true)]
     duration: Option<f64>,
+    /// How long the robot waits for each command [ms] (default 90 % of the period, real time;
+    /// longer makes the robot wait for a slow client, lockstep).
+    #[arg(long, allow_hyphen_values = true)]
+    command_timeout_ms: Option<f64>,
 }
 
 /// A run that ended in a failure with its own exit status (`crates/robot/PROTOCOL.md`).
@@ -174,6 +178,12 @@ pub fn robot_sim(a: &RobotSimArgs) -> Result<()> {
     let period = Duration::from_secs_f64(cfg.control_dt);
     let mut scfg = ServerConfig::new(period);
     scfg.duration = a.duration;
+    if let Some(t) = a.command_timeout_ms {
+        if !(t.is_finite() && t > 0.0 && t <= 1000.0) {
+            bail!("--command-timeout-ms: {t} must be in (0, 1000] ms");
+        }
+        scfg.command_timeout = Duration::from_secs_f64(t * 1e-3);
+    }
     scfg.key = a.trial.key()?;
     let addr = SocketAddr::new(a.listen, a.port);
     let mut server = RobotSim::bind(addr, arm, scfg, Injector::new(faults))
@@ -215,6 +225,9 @@ pub struct ControlArgs {
     /// Robot time to run [s] (default: the config's duration, else 10 s).
     #[arg(long, allow_hyphen_values = true)]
     duration: Option<f64>,
+    /// Periods without a valid state before the watchdog trips (1 to 1000; default 3).
+    #[arg(long)]
+    watchdog_periods: Option<u32>,
     /// Output directory for series.csv and summary.json.
     #[arg(long, default_value = "out/control")]
     out: PathBuf,
@@ -235,6 +248,14 @@ pub fn control(a: &ControlArgs) -> Result<()> {
     }
     let steps = (cfg.duration / cfg.control_dt).round() as usize + 2;
     let mut lp = ControlLoop::new(&cfg, steps).map_err(anyhow::Error::msg)?;
+    if let Some(w) = a.watchdog_periods {
+        if !(1..=1000).contains(&w) {
+            bail!("--watchdog-periods: {w} must be 1 to 1000");
+        }
+        let mut safety = robot::LoopConfig::new(lp.controller());
+        safety.watchdog_periods = w;
+        lp.set_config(safety);
+    }
     let n = lp.controller().model().nv();
     if a.robot == "sim" && a.trial.key.is_some() {
         bail!("--key authenticates a robot over udp://; --robot sim is in this process");
@@ -329,8 +350,7 @@ pub fn control(a: &ControlArgs) -> Result<()> {
 
 /// What was received, for a message: the refused states by why and the dropped datagrams.
 fn received(s: &robot::LoopSummary) -> String {
-    let mut parts = vec![format!("{} valid states", s.states)];
-    for (n, what) in [
+    let refused = robot::stats::counts(&[
         (s.duplicates, "repeated"),
         (s.reordered, "older than one received"),
         (s.sequence_jumps, "jumped in sequence beyond the window"),
@@ -338,19 +358,15 @@ fn received(s: &robot::LoopSummary) -> String {
         (s.stale, "with a clock that did not advance"),
         (s.rejected_non_finite, "non-finite"),
         (s.rejected_out_of_range, "out of range"),
-    ] {
-        if n > 0 {
-            parts.push(format!("{n} {what}"));
-        }
+    ]);
+    let mut text = format!("{} valid states", s.states);
+    if !refused.is_empty() {
+        text += &format!(", {refused}");
     }
     if s.malformed > 0 {
-        parts.push(format!(
-            "{} malformed ({})",
-            s.malformed,
-            s.dropped.describe()
-        ));
+        text += &format!(", {} malformed ({})", s.malformed, s.dropped.describe());
     }
-    parts.join(", ")
+    text
 }
 
 /// The exit status and message of a run that failed, if it did.

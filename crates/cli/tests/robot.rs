@@ -53,14 +53,14 @@ fn robot_sim_flags_equal_their_config_and_faults_are_counted() {
     // The plant, environment and period by flags on the robot's side, by the file on the
     // controller's: the same trial as the file on both sides.
     let (o1, o2) = (out("a"), out("b"));
-    // Equal when the link was clean: a virtual machine that stalls a process for longer than
-    // the robot waits costs a command now and then (robot's commands_missing), and then the
-    // two real-time runs differ; such a pair is run again, up to three times.
-    let clean = |r: &serde_json::Value| r["commands_missing"] == 0 && r["commands_late"] == 0;
-    let (mut by_flags, mut by_file) = (serde_json::Value::Null, serde_json::Value::Null);
-    for attempt in 0..3u16 {
-        let (r1, c1) = pair(
-            30931 + 10 * attempt,
+    // Lockstep (the robot waits up to 40 ms for each command, the watchdog 25 periods): a
+    // virtual machine that stalls a process now and then costs no command, so the two runs
+    // are the same trial to the bit.
+    let lockstep = ["--command-timeout-ms", "40"];
+    let patient = ["--watchdog-periods", "25"];
+    let (r1, by_flags) = pair(
+        30931,
+        &[
             &[
                 "--plant",
                 "hardware",
@@ -68,25 +68,31 @@ fn robot_sim_flags_equal_their_config_and_faults_are_counted() {
                 "spring",
                 "--period",
                 "2ms",
-            ],
-            &["--config", cfg, "--out", &o1, "--no-realtime"],
-        );
-        let (r2, c2) = pair(
-            30932 + 10 * attempt,
-            &["--config", cfg],
-            &["--config", cfg, "--out", &o2, "--no-realtime"],
-        );
-        (by_flags, by_file) = (c1, c2);
-        if clean(&r1) && clean(&r2) {
-            break;
-        }
+            ][..],
+            &lockstep,
+        ]
+        .concat(),
+        &[
+            &["--config", cfg, "--out", &o1, "--no-realtime"][..],
+            &patient,
+        ]
+        .concat(),
+    );
+    let (r2, by_file) = pair(
+        30932,
+        &[&["--config", cfg][..], &lockstep].concat(),
+        &[
+            &["--config", cfg, "--out", &o2, "--no-realtime"][..],
+            &patient,
+        ]
+        .concat(),
+    );
+    for r in [&r1, &r2] {
+        assert_eq!(r["commands_missing"], 0, "{r}");
     }
     let m = |v: &serde_json::Value, k: &str| v["measures"][k].as_f64().unwrap();
     for k in ["task_rmse_m", "force_rmse_n", "joint_rmse_rad"] {
-        assert!(
-            (m(&by_flags, k) - m(&by_file, k)).abs() <= 1e-6 * m(&by_file, k).abs().max(1e-3),
-            "{k}"
-        );
+        assert_eq!(m(&by_flags, k), m(&by_file, k), "{k}");
     }
     assert_eq!(by_file["states"], 500);
     assert_eq!(by_file["period_s"], 0.002);
@@ -120,7 +126,15 @@ fn robot_sim_flags_equal_their_config_and_faults_are_counted() {
     let (robot, ctl) = pair(
         30934,
         &["--config", cfg, "--faults", faults.to_str().unwrap()],
-        &["--config", cfg, "--out", &out("d"), "--no-realtime"],
+        &[
+            "--config",
+            cfg,
+            "--out",
+            &out("d"),
+            "--no-realtime",
+            "--watchdog-periods",
+            "25",
+        ],
     );
     let dropped = robot["injected"]["drop"].as_u64().unwrap();
     assert!(dropped > 20);
@@ -178,6 +192,30 @@ fn bad_robot_arguments_are_named() {
         (
             vec!["robot-sim", "--duration", "-1"],
             "--duration: -1 must be in (0, 3600] s",
+        ),
+        (
+            vec!["robot-sim", "--command-timeout-ms", "0"],
+            "--command-timeout-ms: 0 must be in (0, 1000] ms",
+        ),
+        (
+            vec!["control", "--robot", "sim", "--watchdog-periods", "0"],
+            "--watchdog-periods: 0 must be 1 to 1000",
+        ),
+        (
+            vec!["control", "--robot", "sim", "--key", "/dev/null"],
+            "--key authenticates a robot over udp://",
+        ),
+        (
+            vec![
+                "robot-sim",
+                "--listen",
+                "0.0.0.0",
+                "--port",
+                "0",
+                "--duration",
+                "1",
+            ],
+            "no key was given",
         ),
         (
             vec!["control", "--robot", "sim", "--duration", "nan"],

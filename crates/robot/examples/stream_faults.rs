@@ -29,27 +29,19 @@ fn main() {
         drop(udp);
         robot.join().unwrap();
         let s = &lp.summary;
-        let refused: Vec<String> = [
+        let refused = robot::stats::counts(&[
             (s.duplicates, "repeated"),
             (s.reordered, "older"),
             (s.stale, "stale clock"),
             (s.sequence_jumps, "sequence jump"),
             (s.clock_jumps, "clock jump"),
             (s.rejected_non_finite, "non-finite"),
-        ]
-        .iter()
-        .filter(|(n, _)| *n > 0)
-        .map(|(n, w)| format!("{n} {w}"))
-        .collect();
+        ]);
         println!(
             "| {what} | {ended:?} | {} | {took:.2} | {} | {} |",
             ended.status(),
             s.states,
-            if refused.is_empty() {
-                "—".into()
-            } else {
-                refused.join(", ")
-            }
+            if refused.is_empty() { "—" } else { &refused }
         );
     }
 }

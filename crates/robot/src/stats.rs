@@ -37,3 +37,14 @@ impl Latency {
         }
     }
 }
+
+/// The non-zero counts with their words, in the order given: "249 repeated, 1 clock jump"
+/// ("" when all are zero).
+pub fn counts(items: &[(u64, &str)]) -> String {
+    let parts: Vec<String> = items
+        .iter()
+        .filter(|(n, _)| *n > 0)
+        .map(|(n, w)| format!("{n} {w}"))
+        .collect();
+    parts.join(", ")
+}

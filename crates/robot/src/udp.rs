@@ -59,12 +59,7 @@ impl Dropped {
             (self.mac, "failed authentication"),
         ];
         v.sort_by_key(|x| std::cmp::Reverse(x.0));
-        let parts: Vec<String> = v
-            .iter()
-            .filter(|(n, _)| *n > 0)
-            .map(|(n, w)| format!("{n} {w}"))
-            .collect();
-        parts.join(", ")
+        crate::stats::counts(&v)
     }
 
     fn count(&mut self, e: protocol::DecodeError) {

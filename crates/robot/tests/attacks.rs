@@ -160,10 +160,7 @@ fn the_robot_protects_itself_from_its_own_client() {
             k => panic!("{k:?}"),
         }
         protocol::decode_state(&buf[..len], &mut state).unwrap();
-        for (j, joint) in model.joints.iter().enumerate() {
-            let m = (state.q[j] - joint.limits.lower).min(joint.limits.upper - state.q[j]);
-            lowest_margin = lowest_margin.min(m);
-        }
+        lowest_margin = lowest_margin.min(margin(&model, &state));
         let k = state.sequence;
         // Per joint: 0, NaN, 1e300 (refused), 1.5 τ̄ (clamped), by turns.
         let (token, scale) = match k % 5 {
@@ -281,6 +278,16 @@ fn whatever_a_robot_streams_the_controller_ends_in_time_and_says_why() {
             assert_eq!(lp.summary.clock_jumps, 1, "{what}");
         }
     }
+}
+
+/// The least distance of any joint of `state` from its limits.
+fn margin(model: &rbd::Model, state: &State) -> f64 {
+    model
+        .joints
+        .iter()
+        .enumerate()
+        .map(|(j, x)| (state.q[j] - x.limits.lower).min(x.limits.upper - state.q[j]))
+        .fold(f64::INFINITY, f64::min)
 }
 
 fn key(byte: u8) -> protocol::Key {
@@ -420,10 +427,7 @@ fn a_client_at_full_torque_cannot_drive_the_arm_out_of_its_range() {
             break;
         }
         protocol::decode_state(&buf[..len], &mut state).unwrap();
-        for (j, joint) in model.joints.iter().enumerate() {
-            let m = (state.q[j] - joint.limits.lower).min(joint.limits.upper - state.q[j]);
-            lowest_margin = lowest_margin.min(m);
-        }
+        lowest_margin = lowest_margin.min(margin(&model, &state));
         // Every joint pushed at its effort limit, away from zero, all the time.
         let cmd = Command {
             sequence: state.sequence,

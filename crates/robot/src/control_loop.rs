@@ -555,6 +555,7 @@ impl ControlLoop {
                     (None, true) => Ended::Stall,
                 });
             }
+            let malformed = self.summary.malformed;
             let step = match self.step(robot) {
                 Err(RobotError::Closed) => {
                     let early = self.summary.robot_time_s < duration - self.cfg.stall_s;
@@ -566,7 +567,8 @@ impl ControlLoop {
                 }
                 other => other?,
             };
-            if step || robot.malformed() > self.summary.malformed {
+            // Garbage is something heard: a stall, not a lost robot.
+            if step || self.summary.malformed > malformed {
                 heard = Instant::now();
                 heard_any = true;
             }

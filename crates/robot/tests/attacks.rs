@@ -448,3 +448,68 @@ fn a_client_at_full_torque_cannot_drive_the_arm_out_of_its_range() {
         "a joint reached its limit: margin {lowest_margin}"
     );
 }
+
+#[test]
+fn a_robot_of_garbage_ends_the_run_saying_what_came() {
+    // After the hello: states whose checksum is broken, truncated ones, and another version.
+    let socket = UdpSocket::bind("127.0.0.1:0").unwrap();
+    let addr = socket.local_addr().unwrap();
+    let fake = std::thread::spawn(move || {
+        let mut buf = [0u8; MAX_LEN];
+        let (_, client) = socket.recv_from(&mut buf).unwrap();
+        let s = State {
+            joints: 7,
+            ..State::default()
+        };
+        let start = Instant::now();
+        let mut k = 0usize;
+        while start.elapsed() < Duration::from_millis(1500) {
+            let len = protocol::encode_state(&s, &mut buf);
+            let bad: &[u8] = match k % 3 {
+                0 => {
+                    buf[100] ^= 1;
+                    &buf[..len]
+                }
+                1 => &buf[..len - 10],
+                _ => {
+                    buf[4] = 9;
+                    &buf[..len]
+                }
+            };
+            let _ = socket.send_to(bad, client);
+            k += 1;
+            std::thread::sleep(Duration::from_millis(2));
+        }
+    });
+    let mut lp = ControlLoop::new(&trial(0.5), 1000).unwrap();
+    let mut udp = UdpRobot::connect(addr, lp.controller().model(), None).unwrap();
+    let ended = lp
+        .run(
+            &mut udp,
+            0.5,
+            Duration::from_secs(5),
+            &AtomicBool::new(false),
+        )
+        .unwrap();
+    drop(udp);
+    fake.join().unwrap();
+    // Datagrams came, none valid: a stall (not "lost"), each kind of garbage counted by why.
+    assert_eq!(ended, Ended::Stall, "{:?}", lp.summary);
+    let d = lp.summary.dropped;
+    assert!(d.checksum > 50 && d.length > 50 && d.version > 50, "{d:?}");
+    let text = d.describe();
+    assert!(
+        text.contains("checksum") && text.contains("length") && text.contains("version"),
+        "{text}"
+    );
+}
+
+#[test]
+fn a_controller_that_faults_too_often_fails_the_run() {
+    let mut lp = ControlLoop::new(&trial(1.0), 0).unwrap();
+    lp.summary.commands = 1000;
+    lp.summary.controller_faults = 10;
+    assert!(!lp.too_many_faults(), "1 % is the limit, not over it");
+    lp.summary.controller_faults = 11;
+    assert!(lp.too_many_faults());
+}

@@ -4,12 +4,12 @@
 mod args;
 mod inspect;
 mod nullspace;
+mod progress;
 mod reproduce;
 mod robot;
 mod run;
 mod study;
 mod torque;
-mod trial;
 
 use clap::{Parser, Subcommand};
 

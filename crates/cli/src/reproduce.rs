@@ -1,6 +1,6 @@
 //! `redundancy reproduce`: the project's main job.
 
-use crate::run::progress_bar;
+use crate::progress::progress_bar;
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use hermus2021::reproduce::{reproduce, Options};

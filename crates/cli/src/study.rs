@@ -1,7 +1,7 @@
 //! `redundancy study FILE.toml`: a grid of trials declared by config path; `study merge`
 //! joins the shards of a cluster run.
 
-use crate::run::progress_bar;
+use crate::progress::progress_bar;
 use anyhow::{bail, Context, Result};
 use clap::{Args, Subcommand};
 use hermus2021::experiment::study::Crank;

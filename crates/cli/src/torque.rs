@@ -42,7 +42,7 @@ pub struct TorqueArgs {
 /// either trial) or of `--model` and `--preset`.
 fn arm_and_controller(a: &TorqueArgs) -> Result<(rbd::Model, ControllerConfig)> {
     if let Some(path) = &a.config {
-        return crate::trial::arm_and_controller(Path::new(path));
+        return crate::run::general::arm_and_controller(Path::new(path));
     }
     let model = a.robot.load()?;
     if a.preset.is_none() && !a.robot.model.starts_with("iiwa7") {

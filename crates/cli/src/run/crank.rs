@@ -1,79 +1,14 @@
-//! `redundancy run`: one trial of the paper's crank experiment, or (see [`crate::trial`]) of any
-//! controller on any arm.
+//! `redundancy run` of the paper's crank trial (a config with a `[condition]`, or the crank's
+//! flags).
 
+use super::{write_summary, RunArgs};
+use crate::progress::progress_bar;
 use anyhow::{bail, Context, Result};
-use clap::Args;
 use hermus2021::experiment::crank::{
     Condition, ControllerKind, Nullspace, TrialConfig, TrialError, TrialResult,
 };
-use indicatif::{ProgressBar, ProgressStyle};
 use sim::PlantKind;
-use std::io::IsTerminal;
-use std::path::{Path, PathBuf};
-
-/// Options of `run`. Each flag overrides the same key of `--config` (or of the defaults).
-#[derive(Args, Debug)]
-pub struct RunArgs {
-    /// Weighting matrix: 0 (superposition), I, M, B or K. Default I.
-    #[arg(long)]
-    pub(crate) weighting: Option<String>,
-    /// Nullspace dimension: 1d (6D task) or 4d (translation only). Default 1d.
-    #[arg(long)]
-    pub(crate) nullspace: Option<String>,
-    /// Controller: standard (Kq, 13 s/rev), fast (Kq, 4 s/rev), low (Kq,low, 13 s/rev).
-    #[arg(long)]
-    pub(crate) controller: Option<String>,
-    /// Render the circular constraint (measure the force instead of the position).
-    #[arg(long)]
-    pub(crate) constrained: bool,
-    /// Plant: ideal or hardware (with its default imperfections, coupling and noise). Default hardware.
-    #[arg(long)]
-    pub(crate) plant: Option<String>,
-    /// Seed of the robot's errors. Default 1.
-    #[arg(long)]
-    pub(crate) seed: Option<u64>,
-    /// Repetition of the trial (draws its friction level, sensor offsets and noise). Default 0.
-    #[arg(long)]
-    pub(crate) replicate: Option<u32>,
-    /// Robot: iiwa7-explicit (the paper's authors' parameters, default) or iiwa7 (lbr-stack)
-    /// for the crank; any other built-in or a URDF file runs the general trial on it.
-    #[arg(long)]
-    pub(crate) model: Option<String>,
-    /// General trial: what the task frame touches: free, handle, plane or spring (default free).
-    #[arg(long)]
-    pub(crate) environment: Option<String>,
-    /// General trial: the target's path: circle, line, minimum_jerk or hold (default circle).
-    #[arg(long)]
-    pub(crate) trajectory: Option<String>,
-    /// General trial: simulated time [s] (default 13).
-    #[arg(long)]
-    pub(crate) duration: Option<f64>,
-    /// General trial: the task frame (default the tip of the longest chain).
-    #[arg(long)]
-    pub(crate) frame: Option<String>,
-    /// Distance from the flange to the end-effector point [m]. Default 0.06.
-    #[arg(long)]
-    pub(crate) tool_length: Option<f64>,
-    /// Full trial configuration (TOML, as printed by --print-config); flags override it.
-    #[arg(long)]
-    pub(crate) config: Option<PathBuf>,
-    /// Output directory for series.csv and summary.json.
-    #[arg(long, default_value = "out/run")]
-    pub(crate) out: PathBuf,
-    /// Print the summary as JSON.
-    #[arg(long)]
-    pub(crate) json: bool,
-    /// Print the full configuration (with the flags applied, the controller resolved) and exit.
-    #[arg(long)]
-    pub(crate) print_config: bool,
-    /// Also write replay.html: the arm in 3D with synchronized plots, one file that opens from
-    /// disk (the crank trial: its first motion).
-    #[arg(long)]
-    pub(crate) html: bool,
-    /// With --html: a second trial with this weighting matrix (0, I, M, B, K), side by side.
-    #[arg(long, requires = "html")]
-    pub(crate) compare: Option<String>,
-}
+use std::path::Path;
 
 fn parse_nullspace(s: &str) -> Result<Nullspace> {
     match s {
@@ -225,35 +160,6 @@ pub fn write_series(path: &Path, r: &TrialResult, joints: &[String]) -> Result<(
     Ok(())
 }
 
-/// Writes `summary.json` (the summary and the error, null if none) into `dir`; returns its text.
-pub fn write_summary(
-    dir: &Path,
-    summary: &impl serde::Serialize,
-    error: Option<&str>,
-) -> Result<String> {
-    let mut v = serde_json::to_value(summary)?;
-    v["error"] = serde_json::json!(error);
-    let text = serde_json::to_string_pretty(&v)?;
-    std::fs::write(dir.join("summary.json"), &text)
-        .with_context(|| format!("cannot write {}/summary.json", dir.display()))?;
-    Ok(text)
-}
-
-/// A progress bar on a terminal, nothing otherwise.
-pub fn progress_bar(len: u64, what: &str) -> ProgressBar {
-    if !std::io::stderr().is_terminal() {
-        return ProgressBar::hidden();
-    }
-    let pb = ProgressBar::new(len);
-    pb.set_style(
-        ProgressStyle::with_template("{msg} [{bar:40}] {percent}% ({elapsed} / ~{duration})")
-            .expect("valid template")
-            .progress_chars("=> "),
-    );
-    pb.set_message(what.to_string());
-    pb
-}
-
 /// Writes `replay.html` of the crank trial's first motion (and, with --compare, of the same
 /// condition with another W): f_n against f_expected, the constraint when it is rendered.
 fn write_replay(a: &RunArgs, cfg: &TrialConfig, r: &TrialResult) -> Result<()> {
@@ -299,11 +205,8 @@ fn write_replay(a: &RunArgs, cfg: &TrialConfig, r: &TrialResult) -> Result<()> {
     Ok(())
 }
 
-/// Runs `run`.
+/// Runs `run` of the crank trial.
 pub fn run(a: &RunArgs) -> Result<()> {
-    if crate::trial::wanted(a)? {
-        return crate::trial::run(a);
-    }
     let mut cfg = config(a)?;
     if a.print_config {
         cfg.controller = Some(cfg.controller_config());

@@ -2,7 +2,8 @@
 //! `--model` (anything but the crank's iiwa7), by `--environment`, `--trajectory`, `--duration`
 //! or `--frame`, or by a config file without a `[condition]`.
 
-use crate::run::{progress_bar, write_summary, RunArgs};
+use super::{write_summary, RunArgs};
+use crate::progress::progress_bar;
 use anyhow::{bail, Context, Result};
 use control::{ControllerConfig, TrajectoryConfig, TrajectoryKind, WeightingSpec};
 use sim::{EnvironmentConfig, TrialConfig, TrialError, TrialResult};

@@ -303,14 +303,9 @@ pub fn control(a: &ControlArgs) -> Result<()> {
     let summary = lp.finish().clone();
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("--out: cannot create {}", a.out.display()))?;
-    let path = a.out.join("series.csv");
-    let mut w = csv::Writer::from_path(&path)
-        .with_context(|| format!("cannot write {}", path.display()))?;
-    w.write_record(sim::series_columns(lp.controller().model()))?;
-    for row in lp.log() {
-        w.write_record(row.iter().map(|x| x.to_string()))?;
-    }
-    w.flush()?;
+    let columns = sim::series_columns(lp.controller().model());
+    let rows = lp.log().map(|r| r.iter().copied());
+    sim::write_series(&a.out.join("series.csv"), &columns, rows).map_err(anyhow::Error::msg)?;
     let mut v = serde_json::to_value(&summary)?;
     v["realtime"] = serde_json::json!(note);
     v["ended"] = serde_json::json!(format!("{ended:?}").to_lowercase());

@@ -282,11 +282,5 @@ pub fn run(a: &RunArgs) -> Result<()> {
         );
         println!("wrote {}/series.csv and summary.json", a.out.display());
     }
-    if let Some(e) = error {
-        bail!(
-            "the trial failed: {e} (the record up to then is in {})",
-            a.out.display()
-        );
-    }
-    Ok(())
+    super::outcome(&a.out, error)
 }

@@ -185,18 +185,9 @@ fn environment(kind: &str) -> Result<EnvironmentConfig> {
 /// Writes the series, one column per joint named by the joint, units in every name
 /// ([`sim::series_columns`]).
 pub fn write_series(path: &Path, r: &TrialResult, model: &rbd::Model) -> Result<()> {
-    let mut w =
-        csv::Writer::from_path(path).with_context(|| format!("cannot write {}", path.display()))?;
-    let head = sim::series_columns(model);
-    w.write_record(&head)?;
-    let mut row: Vec<String> = Vec::with_capacity(head.len());
-    for s in &r.samples {
-        row.clear();
-        row.extend(s.values().map(|x| x.to_string()));
-        w.write_record(&row)?;
-    }
-    w.flush()?;
-    Ok(())
+    let columns = sim::series_columns(model);
+    sim::write_series(path, &columns, r.samples.iter().map(|s| s.values()))
+        .map_err(anyhow::Error::msg)
 }
 
 /// Writes `replay.html` of the trial (and, with --compare, of the same trial with another W).
@@ -303,11 +294,5 @@ pub fn run(a: &RunArgs) -> Result<()> {
         );
         println!("wrote {}/series.csv and summary.json", a.out.display());
     }
-    if let Some(e) = error {
-        bail!(
-            "the trial failed: {e} (the record up to then is in {})",
-            a.out.display()
-        );
-    }
-    Ok(())
+    super::outcome(&a.out, error)
 }

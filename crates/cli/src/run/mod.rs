@@ -86,6 +86,17 @@ pub fn write_summary(
     Ok(text)
 }
 
+/// A run's end: Err with the failure, if any, and where the record up to it is.
+fn outcome(out: &Path, error: Option<String>) -> Result<()> {
+    match error {
+        Some(e) => anyhow::bail!(
+            "the trial failed: {e} (the record up to then is in {})",
+            out.display()
+        ),
+        None => Ok(()),
+    }
+}
+
 /// Runs `run`: the general trial where [`general::wanted`], else the crank's.
 pub fn run(a: &RunArgs) -> Result<()> {
     if general::wanted(a)? {

@@ -14,7 +14,7 @@ pub use config::{EnvironmentConfig, RobotConfig, TrialConfig, MAX_CONFIG_BYTES, 
 pub use engine::{Measure, Observation, Protocol, Start, Step, Stepper};
 pub use general::{run_trial, setup, TrialSetup, SINGULAR_REST};
 pub use measures::{Accumulator, ExpectedForce, Measures, TaskMeasures};
-pub use series::series_columns;
+pub use series::{series_columns, write_series};
 
 use crate::environment::Reading;
 use crate::simulator::Divergence;

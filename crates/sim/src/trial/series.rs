@@ -61,3 +61,24 @@ impl Sample {
             .chain([self.damped as u8 as f64, self.saturated as u8 as f64])
     }
 }
+
+/// Writes a series as CSV: `columns` (e.g. [`series_columns`]), then one row per item of
+/// `rows`, each value as Rust prints an f64 (shortest round-trip). The one writer of
+/// `series.csv` for the in-process trial and the real-time loop alike.
+pub fn write_series<R: IntoIterator<Item = f64>>(
+    path: &std::path::Path,
+    columns: &[String],
+    rows: impl IntoIterator<Item = R>,
+) -> Result<(), String> {
+    let at = |e: csv::Error| format!("cannot write {}: {e}", path.display());
+    let mut w = csv::Writer::from_path(path).map_err(at)?;
+    w.write_record(columns).map_err(at)?;
+    let mut row: Vec<String> = Vec::with_capacity(columns.len());
+    for r in rows {
+        row.clear();
+        row.extend(r.into_iter().map(|x| x.to_string()));
+        w.write_record(&row).map_err(at)?;
+    }
+    w.flush()
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))
+}

@@ -1,15 +1,15 @@
 //! The same question under the dynamics, where W = I and W = M differ: the iiwa7 (its reflected
 //! rotor inertia as armature, known to the controller, as the crank's ideal plant has it) at the
 //! study's rest poses, task subsets of 6 … 1 directions with Table II's gains, following a
-//! 0.1 m circle through the rest position in 13 s, simulated (`sim::run_trial`, ideal plant,
+//! 0.1 m circle through the rest position in 13 s, simulated (general trials run as a study's points, ideal plant,
 //! free space) for two revolutions, the second measured; W = 0, I and M.
 
 use super::{arm, Case, SMALL_M};
 use crate::experiment::table2::{BQ, BX, KQ, KX};
-use rayon::prelude::*;
 use serde::Serialize;
 use std::fmt::Write as _;
 use std::path::Path;
+use study::Experiment;
 
 /// The weightings simulated.
 pub const WEIGHTINGS: [&str; 3] = ["0", "I", "M"];
@@ -64,15 +64,36 @@ fn trial(case: &Case, weighting: &str, seed: u64) -> Result<sim::TrialConfig, St
     Ok(cfg)
 }
 
-/// The iiwa7 cases of `cases` (K_q × 1), each with W = 0, I, M; rows in case order.
+/// The iiwa7 cases of `cases` (K_q × 1), each with W = 0, I, M; rows in case order. The
+/// trials run as a study's points of general trials ([`study::trials::Trials`]), in parallel.
 pub fn run(cases: &[Case], seed: u64) -> Vec<DynamicRow> {
     let jobs: Vec<(&Case, &'static str)> = cases
         .iter()
         .filter(|c| c.family.starts_with("iiwa7") && c.kq_scale == 1.0)
         .flat_map(|c| WEIGHTINGS.iter().map(move |w| (c, *w)))
         .collect();
-    jobs.par_iter()
-        .map(|(c, w)| {
+    let configs: Vec<Result<sim::TrialConfig, String>> =
+        jobs.iter().map(|(c, w)| trial(c, w, seed)).collect();
+    let points: Vec<study::Point<sim::TrialConfig>> = configs
+        .iter()
+        .enumerate()
+        .filter_map(|(index, c)| {
+            c.as_ref().ok().map(|config| study::Point {
+                index,
+                levels: Vec::new(),
+                replicate: 0,
+                config: config.clone(),
+            })
+        })
+        .collect();
+    let outcomes = study::trials::Trials::default()
+        .run(&points, None, &|| {})
+        .expect("no pages are written");
+    let mut outcomes = points.iter().map(|p| p.index).zip(outcomes);
+    jobs.iter()
+        .zip(&configs)
+        .enumerate()
+        .map(|(i, ((c, w), config))| {
             let row = |task_rmse_m, conflict_energy_j, error| DynamicRow {
                 task_dims: c.rows.len(),
                 nullspace_dim: 7 - c.rows.len(),
@@ -82,15 +103,17 @@ pub fn run(cases: &[Case], seed: u64) -> Vec<DynamicRow> {
                 conflict_energy_j,
                 error,
             };
-            match trial(c, w, seed)
-                .and_then(|t| sim::run_trial(&t, &mut |_| {}).map_err(|e| e.to_string()))
-            {
-                Ok(r) => row(
-                    r.summary.measures.task_rmse_m,
-                    Some(r.summary.measures.conflict_energy_j),
+            if let Err(e) = config {
+                return row(None, None, Some(e.clone()));
+            }
+            let (_, o) = outcomes.next().filter(|(k, _)| *k == i).expect("in order");
+            match (o.summary, o.error) {
+                (Some(s), None) => row(
+                    s.measures.task_rmse_m,
+                    Some(s.measures.conflict_energy_j),
                     None,
                 ),
-                Err(e) => row(None, None, Some(e)),
+                (_, e) => row(None, None, e),
             }
         })
         .collect()

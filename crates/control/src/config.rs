@@ -9,7 +9,7 @@ use crate::projector::{
 use crate::sizing;
 use crate::stack::{Level, Stack, StackMethod};
 pub use crate::trajectory_config::{
-    TrajectoryConfig, TrajectoryKind, MAX_WAYPOINTS, MIN_STEPS_PER_MOTION,
+    TrajectoryConfig, TrajectoryKind, MAX_WAYPOINTS, MAX_WAYPOINT_BYTES, MIN_STEPS_PER_MOTION,
 };
 use nalgebra::{DMatrix, DVector, Vector6};
 use rbd::{Data, Directions, Model, Reference};

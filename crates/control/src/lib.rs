@@ -25,7 +25,7 @@ mod trajectory_config;
 pub use config::{
     default_rest, CompensationConfig, ConfigError, ControllerConfig, FrictionConfig, JointConfig,
     LimitsConfig, ProjectorConfig, TaskConfig, TrajectoryConfig, TrajectoryKind, Weighting,
-    WeightingSpec, MAX_WAYPOINTS, MIN_STEPS_PER_MOTION,
+    WeightingSpec, MAX_WAYPOINTS, MAX_WAYPOINT_BYTES, MIN_STEPS_PER_MOTION,
 };
 pub use conflict::conflict_power;
 pub use controller::{Command, ControlError, Controller, FrictionCompensation, TargetSource};

@@ -35,10 +35,30 @@ pub fn read_bounded(path: &Path) -> Result<String, ModelError> {
 /// file in the message. Every file the toolkit reads goes through here.
 pub fn read_text(path: &Path, limit: u64, what: &str) -> Result<String, String> {
     let file = std::fs::File::open(path).map_err(|e| e.to_string())?;
-    let mut bytes = Vec::new();
-    file.take(limit + 1)
-        .read_to_end(&mut bytes)
-        .map_err(|e| e.to_string())?;
+    // A regular file's size is known: one allocation of it. Anything else (a pipe, a device)
+    // grows by doubling, never past limit + 1: the peak stays under 2 × (limit + 1).
+    let cap = (limit + 1) as usize;
+    let known = file
+        .metadata()
+        .ok()
+        .filter(|m| m.is_file())
+        .map(|m| m.len());
+    let mut bytes = Vec::with_capacity(known.map_or(0, |n| (n as usize + 1).min(cap)));
+    let mut input = file.take(limit + 1);
+    let mut chunk = [0u8; 1 << 16];
+    loop {
+        let n = match input.read(&mut chunk) {
+            Ok(0) => break,
+            Ok(n) => n,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+            Err(e) => return Err(e.to_string()),
+        };
+        if bytes.len() + n > bytes.capacity() {
+            let want = (2 * bytes.capacity()).max(bytes.len() + n).min(cap);
+            bytes.reserve_exact(want - bytes.len());
+        }
+        bytes.extend_from_slice(&chunk[..n]);
+    }
     if bytes.len() as u64 > limit {
         return Err(format!(
             "larger than the limit of {} for {what}",
@@ -71,7 +91,8 @@ pub fn strip_elements(text: &str, source: &str, ignored: &[&str]) -> Result<Stri
         message: format!("line {}: {message}", line_at(text, pos as usize)),
     };
     let mut reader = Reader::from_str(text);
-    let mut writer = Writer::new(Vec::with_capacity(text.len()));
+    // Grown as it is written: a text refused early costs little.
+    let mut writer = Writer::new(Vec::new());
     let (mut depth, mut skipping) = (0usize, None::<usize>);
     let (mut elements, mut moving) = (0usize, 0usize);
     loop {

@@ -24,6 +24,13 @@ pub const REFLEX_BRAKE_VELOCITY: f64 = 0.1;
 /// refused, the robot holds (ours; one up to it is clamped).
 pub const OUT_OF_LIMIT: f64 = 2.0;
 
+/// Whether a joint at `q` moving at `qd` would come within [`REFLEX_MARGIN`] of its limits
+/// `[lower, upper]` within [`REFLEX_HORIZON_S`]: the reflex's trigger.
+fn heading_out(q: f64, qd: f64, lower: f64, upper: f64) -> bool {
+    let ahead = q + qd * REFLEX_HORIZON_S;
+    ahead < lower + REFLEX_MARGIN || ahead > upper - REFLEX_MARGIN
+}
+
 /// What the robot's safety layer did with a command.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Applied {
@@ -34,7 +41,8 @@ pub struct Applied {
     pub clamped: bool,
     /// A torque step beyond [`ROBOT_TORQUE_RATE_PER_S`], limited.
     pub rate_limited: bool,
-    /// A joint heading out of its range: the robot held instead ([`REFLEX_HORIZON_S`]).
+    /// A joint heading out of its range: refused, that joint braked and the others held
+    /// ([`REFLEX_HORIZON_S`]).
     pub reflex: bool,
 }
 
@@ -155,9 +163,10 @@ impl SimulatedArm {
 
     /// Sets the torque for the next period: the command's, through the robot's safety layer
     /// (a non-finite torque or position to hold, or a torque beyond [`OUT_OF_LIMIT`] × τ̄, is
-    /// refused and the robot holds; a torque is clamped to the effort limits and its step to [`ROBOT_TORQUE_RATE_PER_S`], a position to
-    /// hold to the joint limits); or (None, a hold command, a refused one) the
-    /// robot's own joint impedance at the last position to hold, with gravity compensation.
+    /// refused and the robot holds; a torque is clamped to the effort limits and its step to
+    /// [`ROBOT_TORQUE_RATE_PER_S`], a position to hold to the joint limits); or (None, a hold
+    /// command, a refused one) the robot's own joint impedance at the last position to hold,
+    /// with gravity compensation, a joint heading out of its range braking instead.
     pub fn apply(&mut self, command: Option<&Command>) -> Applied {
         let n = self.n;
         let mut applied = Applied::default();
@@ -165,17 +174,14 @@ impl SimulatedArm {
             (0..n)
                 .all(|j| c.tau[j].abs() <= OUT_OF_LIMIT * self.effort[j] && c.q_hold[j].is_finite())
         };
-        let heading = |j: usize| {
-            let ahead = self.qm[j] + self.qdm[j] * REFLEX_HORIZON_S;
-            ahead < self.lower[j] + REFLEX_MARGIN || ahead > self.upper[j] - REFLEX_MARGIN
-        };
-        let heading_out = (0..n).any(heading);
+        let reflex =
+            (0..n).any(|j| heading_out(self.qm[j], self.qdm[j], self.lower[j], self.upper[j]));
         let command = match command {
             Some(c) if !valid(c) => {
                 applied.refused = true;
                 None
             }
-            Some(c) if c.mode == Mode::Torque && heading_out => {
+            Some(c) if c.mode == Mode::Torque && reflex => {
                 applied.reflex = true;
                 for j in 0..n {
                     let (lo, hi) = (self.lower[j] + REFLEX_MARGIN, self.upper[j] - REFLEX_MARGIN);
@@ -218,9 +224,7 @@ impl SimulatedArm {
                 }
                 let g = rbd::gravity(&self.model, &mut self.data, &self.qm);
                 for j in 0..n {
-                    let ahead = self.qm[j] + self.qdm[j] * REFLEX_HORIZON_S;
-                    let out = ahead < self.lower[j] + REFLEX_MARGIN
-                        || ahead > self.upper[j] - REFLEX_MARGIN;
+                    let out = heading_out(self.qm[j], self.qdm[j], self.lower[j], self.upper[j]);
                     self.sim.tau_command[j] = if out {
                         // Braking with the joint's full effort against its motion.
                         g[j] - self.effort[j]

@@ -361,8 +361,8 @@ impl ControlLoop {
     pub fn step(&mut self, robot: &mut dyn TorqueRobot) -> Result<bool, RobotError> {
         let timeout = Duration::from_secs_f64(self.period);
         let came = robot.read(timeout, &mut self.state)?;
-        self.summary.malformed = robot.malformed();
         self.summary.dropped = robot.dropped();
+        self.summary.malformed = self.summary.dropped.total();
         if !came {
             self.watch();
             return Ok(false);
@@ -548,11 +548,9 @@ impl ControlLoop {
                 return Ok(Ended::Stopped);
             }
             if start.elapsed() > deadline {
-                return Ok(match (self.last_valid, heard_any) {
-                    (Some(_), _) => Ended::Deadline,
-                    (None, false) => Ended::Lost,
-                    (None, true) if self.jumping => Ended::Jump,
-                    (None, true) => Ended::Stall,
+                return Ok(match self.last_valid {
+                    Some(_) => Ended::Deadline,
+                    None => self.silence(heard_any),
                 });
             }
             let malformed = self.summary.malformed;
@@ -577,14 +575,20 @@ impl ControlLoop {
                 None => (start.elapsed(), give_up),
             };
             if since > limit {
-                return Ok(if !heard_any || heard.elapsed() > stall {
-                    Ended::Lost
-                } else if self.jumping {
-                    Ended::Jump
-                } else {
-                    Ended::Stall
-                });
+                return Ok(self.silence(heard_any && heard.elapsed() <= stall));
             }
+        }
+    }
+
+    /// How a run without a valid, advancing state ends: a lost robot if nothing was heard
+    /// lately, a jump if the last refusals jumped their window, else a stall.
+    fn silence(&self, heard: bool) -> Ended {
+        if !heard {
+            Ended::Lost
+        } else if self.jumping {
+            Ended::Jump
+        } else {
+            Ended::Stall
         }
     }
 

@@ -142,6 +142,9 @@ pub enum Kind {
 pub struct Hello {
     /// Joints n.
     pub joints: usize,
+    /// The client's clock when it sent the hello [ms since the Unix epoch] (the header's
+    /// sequence field): a keyed robot refuses an old or replayed one.
+    pub time_ms: u64,
     /// Lower position limits [rad or m].
     pub lower: [f64; MAX_JOINTS],
     /// Upper position limits [rad or m].
@@ -153,10 +156,11 @@ pub struct Hello {
 }
 
 impl Hello {
-    /// The hello of a controller for `model` (at most [`MAX_JOINTS`] joints).
+    /// The hello of a controller for `model` (at most [`MAX_JOINTS`] joints), unstamped.
     pub fn of(model: &rbd::Model) -> Self {
         let mut h = Self {
             joints: model.nv().min(MAX_JOINTS),
+            time_ms: 0,
             lower: [0.0; MAX_JOINTS],
             upper: [0.0; MAX_JOINTS],
             effort: [0.0; MAX_JOINTS],
@@ -571,11 +575,11 @@ pub fn peek(buf: &[u8]) -> Result<Header, DecodeError> {
     })
 }
 
-/// Writes a hello into `buf`, stamped `time_ms` (the sender's clock, ms since the Unix epoch:
-/// a keyed robot refuses an old or replayed one); returns its length ([`HELLO_LEN`]).
-pub fn encode_hello(h: &Hello, time_ms: u64, buf: &mut [u8; MAX_LEN]) -> usize {
+/// Writes a hello into `buf` (its stamp in the sequence field); returns its length
+/// ([`HELLO_LEN`]).
+pub fn encode_hello(h: &Hello, buf: &mut [u8; MAX_LEN]) -> usize {
     let mut w = Writer { buf, at: 0 };
-    w.header(Kind::Hello, time_ms, h.joints, 0);
+    w.header(Kind::Hello, h.time_ms, h.joints, 0);
     w.f64s(&h.lower);
     w.f64s(&h.upper);
     w.f64s(&h.effort);
@@ -596,6 +600,7 @@ pub fn decode_hello(buf: &[u8], out: &mut Hello) -> Result<(), DecodeError> {
         at: HEADER_LEN,
     };
     out.joints = h.joints;
+    out.time_ms = h.sequence;
     r.f64s(&mut out.lower);
     r.f64s(&mut out.upper);
     r.f64s(&mut out.effort);

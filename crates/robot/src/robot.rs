@@ -36,11 +36,7 @@ pub trait TorqueRobot {
     fn read(&mut self, timeout: Duration, state: &mut State) -> Result<bool, RobotError>;
     /// Sends the command answering the last state read.
     fn write(&mut self, command: &Command) -> Result<(), RobotError>;
-    /// Datagrams dropped as malformed so far.
-    fn malformed(&self) -> u64 {
-        0
-    }
-    /// Datagrams dropped so far, by why.
+    /// Datagrams dropped so far, by why (malformed, wrong token, unauthenticated).
     fn dropped(&self) -> crate::udp::Dropped {
         crate::udp::Dropped::default()
     }

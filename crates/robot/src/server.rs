@@ -205,14 +205,14 @@ impl RobotSim {
             }
             return false;
         }
-        let mut h = Hello::of(self.arm.model());
+        let mut h = self.hello;
         if protocol::decode_hello(&self.buf[..len], &mut h).is_err() {
             self.summary.malformed += 1;
             return false;
         }
         if self.cfg.key.is_some() {
             // Fresh: within the window of the robot's clock and later than the last accepted.
-            let stamp = protocol::peek(&self.buf[..len]).map_or(0, |h| h.sequence);
+            let stamp = h.time_ms;
             let now = std::time::SystemTime::now()
                 .duration_since(std::time::UNIX_EPOCH)
                 .map_or(0, |d| d.as_millis() as u64);

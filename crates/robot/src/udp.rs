@@ -121,15 +121,14 @@ impl UdpRobot {
         let now = std::time::SystemTime::now()
             .duration_since(std::time::UNIX_EPOCH)
             .map_or(0, |d| d.as_millis() as u64);
-        let len = protocol::encode_hello(&Hello::of(model), now, &mut r.out);
+        let hello = Hello {
+            time_ms: now,
+            ..Hello::of(model)
+        };
+        let len = protocol::encode_hello(&hello, &mut r.out);
         let len = protocol::seal(&mut r.out, len, r.key.as_ref());
         r.socket.send(&r.out[..len])?;
         Ok(r)
-    }
-
-    /// Datagrams dropped so far, by why.
-    pub fn dropped(&self) -> &Dropped {
-        &self.dropped
     }
 }
 
@@ -195,10 +194,6 @@ impl TorqueRobot for UdpRobot {
             Err(e) if e.kind() == std::io::ErrorKind::ConnectionRefused => Ok(()),
             Err(e) => Err(e.into()),
         }
-    }
-
-    fn malformed(&self) -> u64 {
-        self.dropped.total()
     }
 
     fn dropped(&self) -> Dropped {

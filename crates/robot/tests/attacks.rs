@@ -47,7 +47,7 @@ fn command(seq: u64, token: u64, tau: f64) -> Vec<u8> {
 
 fn hello(model: &rbd::Model) -> Vec<u8> {
     let mut buf = [0u8; MAX_LEN];
-    let len = protocol::encode_hello(&Hello::of(model), 0, &mut buf);
+    let len = protocol::encode_hello(&Hello::of(model), &mut buf);
     buf[..len].to_vec()
 }
 
@@ -138,17 +138,36 @@ fn an_attacker_cannot_take_end_or_poison_a_session() {
     stayed_in_range(&lp);
 }
 
-#[test]
-fn the_robot_protects_itself_from_its_own_client() {
-    let cfg = trial(1.0);
-    let (addr, server) = robot_sim(&cfg);
+/// A command for `state` under `token`: each joint's torque `scale` × its effort limit, the
+/// position to hold where it is.
+fn scaled(state: &State, token: u64, scale: f64, model: &rbd::Model) -> Vec<u8> {
+    let c = Command {
+        sequence: state.sequence,
+        joints: 7,
+        token,
+        mode: Mode::Torque,
+        tau: std::array::from_fn(|j| model.joints.get(j).map_or(0.0, |x| scale * x.limits.effort)),
+        q_hold: std::array::from_fn(|j| state.q[j]),
+    };
+    let mut buf = [0u8; MAX_LEN];
+    let len = protocol::encode_command(&c, &mut buf);
+    buf[..len].to_vec()
+}
+
+/// The session's client played from a raw socket against a robot-sim of `cfg`: a hello for
+/// the iiwa7, then the datagrams `answer` makes for each state, until the robot's bye (3 s at
+/// most). The robot's summary and the least distance of any joint from its limits.
+fn play_client(
+    cfg: &TrialConfig,
+    mut answer: impl FnMut(&State, &rbd::Model) -> Vec<Vec<u8>>,
+) -> (ServerSummary, f64) {
+    let (addr, server) = robot_sim(cfg);
     let model = rbd::builtin::iiwa7(0.06);
     let me = attacker();
     me.send_to(&hello(&model), addr).unwrap();
     let mut buf = [0u8; MAX_LEN];
     let mut state = State::default();
     let mut lowest_margin = f64::INFINITY;
-    let (mut wrong, mut nan, mut huge) = (0, 0, 0);
     let start = Instant::now();
     while start.elapsed() < Duration::from_secs(3) {
         let Ok((len, _)) = me.recv_from(&mut buf) else {
@@ -161,6 +180,17 @@ fn the_robot_protects_itself_from_its_own_client() {
         }
         protocol::decode_state(&buf[..len], &mut state).unwrap();
         lowest_margin = lowest_margin.min(margin(&model, &state));
+        for d in answer(&state, &model) {
+            me.send_to(&d, addr).unwrap();
+        }
+    }
+    (server.join().unwrap(), lowest_margin)
+}
+
+#[test]
+fn the_robot_protects_itself_from_its_own_client() {
+    let (mut wrong, mut nan, mut huge) = (0, 0, 0);
+    let (s, lowest_margin) = play_client(&trial(1.0), |state, model| {
         let k = state.sequence;
         // Per joint: 0, NaN, 1e300 (refused), 1.5 τ̄ (clamped), by turns.
         let (token, scale) = match k % 5 {
@@ -179,26 +209,14 @@ fn the_robot_protects_itself_from_its_own_client() {
             3 => (state.token, 1.5),
             _ => (state.token, -1.5),
         };
-        let mut c = [0u8; MAX_LEN];
-        let cmd = Command {
-            sequence: k,
-            joints: 7,
-            token,
-            mode: Mode::Torque,
-            tau: std::array::from_fn(|j| {
-                model.joints.get(j).map_or(0.0, |x| scale * x.limits.effort)
-            }),
-            q_hold: std::array::from_fn(|j| state.q[j]),
-        };
-        let len = protocol::encode_command(&cmd, &mut c);
-        me.send_to(&c[..len], addr).unwrap();
+        let mut out = vec![scaled(state, token, scale, model)];
         if k == 200 {
             // A bye without the token does not end the session.
-            me.send_to(&bye(state.token.wrapping_add(1)), addr).unwrap();
+            out.push(bye(state.token.wrapping_add(1)));
             wrong += 1;
         }
-    }
-    let s = server.join().unwrap();
+        out
+    });
     assert_eq!(s.bad_token, wrong, "{s:?}");
     assert_eq!(
         s.commands_refused,
@@ -318,7 +336,11 @@ fn a_keyed_link_authenticates_every_datagram_and_refuses_stale_hellos() {
         .duration_since(std::time::UNIX_EPOCH)
         .unwrap()
         .as_millis() as u64;
-    let len = protocol::encode_hello(&Hello::of(&model), now - 10_000, &mut buf);
+    let stale = Hello {
+        time_ms: now - 10_000,
+        ..Hello::of(&model)
+    };
+    let len = protocol::encode_hello(&stale, &mut buf);
     let len = protocol::seal(&mut buf, len, Some(&key(7)));
     evil.send_to(&buf[..len], addr).unwrap();
     std::thread::sleep(Duration::from_millis(50));
@@ -414,33 +436,10 @@ fn key_files_are_checked() {
 
 #[test]
 fn a_client_at_full_torque_cannot_drive_the_arm_out_of_its_range() {
-    let cfg = trial(1.5);
-    let (addr, server) = robot_sim(&cfg);
-    let model = rbd::builtin::iiwa7(0.06);
-    let me = attacker();
-    me.send_to(&hello(&model), addr).unwrap();
-    let mut buf = [0u8; MAX_LEN];
-    let mut state = State::default();
-    let mut lowest_margin = f64::INFINITY;
-    while let Ok((len, _)) = me.recv_from(&mut buf) {
-        if protocol::peek(&buf[..len]).unwrap().kind != Kind::State {
-            break;
-        }
-        protocol::decode_state(&buf[..len], &mut state).unwrap();
-        lowest_margin = lowest_margin.min(margin(&model, &state));
-        // Every joint pushed at its effort limit, away from zero, all the time.
-        let cmd = Command {
-            sequence: state.sequence,
-            joints: 7,
-            token: state.token,
-            mode: Mode::Torque,
-            tau: std::array::from_fn(|j| model.joints.get(j).map_or(0.0, |x| x.limits.effort)),
-            q_hold: std::array::from_fn(|j| state.q[j]),
-        };
-        let len = protocol::encode_command(&cmd, &mut buf);
-        me.send_to(&buf[..len], addr).unwrap();
-    }
-    let s = server.join().unwrap();
+    // Every joint pushed at its effort limit, away from zero, all the time.
+    let (s, lowest_margin) = play_client(&trial(1.5), |state, model| {
+        vec![scaled(state, state.token, 1.0, model)]
+    });
     assert_eq!(s.periods, 750, "the robot ran its whole session: {s:?}");
     assert!(s.reflexes > 0, "{s:?}");
     assert!(

@@ -47,7 +47,7 @@ fn messages_round_trip_at_their_fixed_sizes() {
     assert_eq!(cb, c);
     let model = rbd::builtin::iiwa7(0.06);
     let hello = Hello::of(&model);
-    assert_eq!(encode_hello(&hello, 0, &mut buf), HELLO_LEN);
+    assert_eq!(encode_hello(&hello, &mut buf), HELLO_LEN);
     let h = peek(&buf[..HELLO_LEN]).unwrap();
     assert_eq!(
         (h.kind, h.sequence, h.joints, h.token),

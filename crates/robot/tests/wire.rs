@@ -291,7 +291,7 @@ fn the_loop_allocates_nothing_after_setup() {
         lp.step(&mut udp).unwrap();
     }
     assert_eq!(alloc_counter::allocations() - before, 0);
-    assert!(udp.malformed() == 0);
+    assert!(udp.dropped().total() == 0);
     drop(udp);
     robot.join().unwrap();
 }

@@ -252,7 +252,7 @@ pub fn control(a: &ControlArgs) -> Result<()> {
         if !(1..=1000).contains(&w) {
             bail!("--watchdog-periods: {w} must be 1 to 1000");
         }
-        let mut safety = robot::LoopConfig::new(lp.controller());
+        let mut safety = lp.config().clone();
         safety.watchdog_periods = w;
         lp.set_config(safety);
     }
@@ -374,14 +374,16 @@ fn failure(
 ) -> Option<(i32, String)> {
     use robot::Ended as E;
     let what = received(s);
-    let stall = 1e3 * robot::LoopConfig::new(lp.controller()).stall_s;
+    let stall = 1e3 * lp.config().stall_s;
     let message = match ended {
         E::Duration | E::Stopped if lp.too_many_faults() => {
             return Some((
                 7,
                 format!(
-                    "the controller faulted on {} of {} commands, over the limit of 1 %",
-                    s.controller_faults, s.commands
+                    "the controller faulted on {} of {} commands, over the limit of {} %",
+                    s.controller_faults,
+                    s.commands,
+                    100.0 * lp.config().max_fault_share
                 ),
             ))
         }

@@ -281,6 +281,11 @@ impl ControlLoop {
         self.cfg = cfg;
     }
 
+    /// The safety settings in force.
+    pub fn config(&self) -> &LoopConfig {
+        &self.cfg
+    }
+
     /// The controller.
     pub fn controller(&self) -> &control::Controller {
         &self.controller

@@ -261,9 +261,10 @@ fn a_controller_for_another_arm_is_refused_at_the_hello() {
 #[test]
 fn whatever_a_robot_streams_the_controller_ends_in_time_and_says_why() {
     let duration = 1.0;
-    let margin =
-        robot::LoopConfig::new(ControlLoop::new(&trial(duration), 0).unwrap().controller())
-            .deadline_margin_s;
+    let margin = ControlLoop::new(&trial(duration), 0)
+        .unwrap()
+        .config()
+        .deadline_margin_s;
     let rest = rbd::builtin::iiwa7(0.06).home;
     for (what, script, want) in robot::scripted::STREAM_FAULTS {
         let (addr, fake) = robot::scripted::spawn(&rest, 0.002, duration + 2.0, script).unwrap();

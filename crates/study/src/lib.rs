@@ -62,8 +62,8 @@ pub trait Experiment: Sync {
     /// An outcome for `study.json`: its summary and error.
     fn json(&self, outcome: &Self::Outcome) -> serde_json::Value;
     /// The outcome of the trial of `config` back from its [`json`](Self::json) (to merge
-    /// shards into what one run writes); Err for JSON this experiment could not have written
-    /// (see [`checked_outcome`]).
+    /// shards into what one run writes); Err when the JSON does not deserialize.
+    /// [`checked_outcome`] checks the rest before a merge takes it.
     fn outcome(
         &self,
         config: &Self::Config,
@@ -86,8 +86,8 @@ pub trait Experiment: Sync {
 
 /// Checks a trial's JSON read back from a shard before it is merged as data: it holds a
 /// summary or an error, exactly one, in this experiment's schema (written again it is what
-/// was read), and every value of the outcome made from it is finite
-/// and, unless its column is one of [`Experiment::signed`], non-negative (RMSEs, peaks, ratios, energies).
+/// was read), and every value of the outcome made from it is finite and, unless its column
+/// is one of [`Experiment::signed`], non-negative (RMSEs, peaks, ratios, energies).
 pub fn checked_outcome<E: Experiment>(
     experiment: &E,
     config: &E::Config,

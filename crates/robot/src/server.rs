@@ -386,7 +386,11 @@ impl RobotSim {
                     if missing_streak <= self.cfg.hold_after && self.last.is_some() {
                         let last = self.last;
                         let a = self.arm.apply(last.as_ref());
-                        self.applied(a);
+                        // A repeat of a command refused when it came is not refused again.
+                        self.applied(Applied {
+                            refused: false,
+                            ..a
+                        });
                     } else {
                         let hold = self.last.map(|mut c| {
                             c.mode = protocol::Mode::Hold;

@@ -22,8 +22,10 @@ pub use environment::{
 pub use plant::{in_range, Plant, PlantKind, PlantParams};
 pub use simulator::{end_effector, Divergence, Simulator};
 pub use trial::{
-    engine, run_trial, series_columns, setup, write_series, Accumulator, Counts, EnvironmentConfig,
-    ExpectedForce, Head, Measure, Measures, Observation, Protocol, RobotConfig, Sample, Start,
-    Step, Stepper, TaskMeasures, TrialConfig, TrialError, TrialResult, TrialSetup, TrialSummary,
-    MAX_CONFIG_BYTES, MAX_DURATION, MAX_SAMPLES, SINGULAR_REST,
+    engine, equilibrium, run_trial, series_columns, setup, write_series, Accumulator, Counts,
+    EnvironmentConfig, ExpectedForce, FaultConfig, Head, Measure, Measures, MeasuresConfig,
+    Observation, PerPeriod, PeriodMeasures, PeriodTally, Protocol, Quantity, RobotConfig, Sample,
+    SensorNoise, Sensors, Start, StartAt, Step, Stepper, TaskMeasures, TrialConfig, TrialError,
+    TrialResult, TrialSetup, TrialSummary, MAX_CONFIG_BYTES, MAX_DURATION, MAX_MOTIONS,
+    MAX_SAMPLES, SINGULAR_REST,
 };

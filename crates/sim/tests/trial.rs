@@ -34,6 +34,7 @@ fn variant(name: &str, weighting: &str, constrained: bool) -> TrialConfig {
         (true, _) => EnvironmentConfig::Handle {
             constrained: true,
             params: None,
+            sensors: Default::default(),
         },
     };
     c
@@ -442,11 +443,13 @@ fn the_robot_and_timing_keys_change_the_trial() {
             constraint_stiffness: 1000.0,
             ..HandleParams::ideal()
         }),
+        sensors: Default::default(),
     };
     let mut d = c.clone();
     d.environment = EnvironmentConfig::Handle {
         constrained: true,
         params: None,
+        sensors: Default::default(),
     };
     assert_ne!(
         run(&c).summary.measures,
@@ -540,6 +543,7 @@ fn the_handles_registration_error_moves_its_centre() {
             registration_error: reg,
             ..HandleParams::ideal()
         }),
+        sensors: Default::default(),
     };
     base.environment = handle([0.0, 0.0]);
     let run = |c: &TrialConfig| run_trial(c, &mut |_| {}).unwrap().summary.measures;

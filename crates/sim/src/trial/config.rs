@@ -12,6 +12,10 @@
 //! [plant]
 //! kind = "hardware"                 # ideal | hardware; any sim::PlantParams key overrides
 //! ```
+//!
+//! A protocol of several motions from one start (`motions`, `start = "equilibrium"`) and
+//! measures per period of a circular path (`[measures.per_period]`) describe a repeated
+//! experiment in the same schema (`docs/design.md` §6).
 
 use crate::environment::{Environment, FreeSpace, HandleParams, PlanarHandle, Plane, Spring};
 use crate::plant::{in_range, PlantKind, PlantParams};
@@ -66,7 +70,107 @@ pub struct TrialConfig {
     /// Keep every k-th control sample in the series (0: none).
     #[serde(default = "one_usize")]
     pub record_every: usize,
+    /// The trial's name: with `seed` and `replicate` it seeds the noise streams, so that
+    /// differently named trials of one design are runs of their own.
+    #[serde(default)]
+    pub label: String,
+    /// Motions, each `duration` long from the same start (the controller reset, its clock at 0).
+    #[serde(default = "one_usize")]
+    pub motions: usize,
+    /// Where each motion starts.
+    #[serde(default)]
+    pub start: StartAt,
+    /// Kinetic energy above which the plant is declared diverged [J].
+    #[serde(default = "max_kinetic_energy")]
+    pub max_kinetic_energy: f64,
+    /// Share of control steps with a controller fault above which the trial fails.
+    #[serde(default = "one_f64")]
+    pub max_fault_share: f64,
+    /// Faults injected to exercise the controller's fault path.
+    #[serde(default)]
+    pub faults: FaultConfig,
+    /// Measures taken besides the task measures.
+    #[serde(default)]
+    pub measures: MeasuresConfig,
 }
+
+/// Where each motion starts.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StartAt {
+    /// At rest at the controller's rest pose (where the robot's encoders read it).
+    #[default]
+    Rest,
+    /// At rest where the controller's torque, the environment and gravity balance with the
+    /// target held at its pose at t = 0 ([`crate::trial::equilibrium`]).
+    Equilibrium,
+}
+
+/// Faults injected into a trial.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FaultConfig {
+    /// Every k-th control step the measured joint state is NaN (a sensor dropout); 0: never.
+    #[serde(default)]
+    pub nan_state_every: usize,
+}
+
+/// Measures besides the task measures.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MeasuresConfig {
+    /// Per period of a circular trajectory, from the handle's sensors
+    /// ([`crate::trial::PeriodMeasures`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub per_period: Option<PerPeriod>,
+}
+
+/// The per-period measures' window.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PerPeriod {
+    /// Periods left out at the start of each motion.
+    #[serde(default)]
+    pub discard: usize,
+}
+
+/// What the handle's sensors add to what they measure: white noise and an encoder's
+/// quantisation.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SensorNoise {
+    /// Position noise [m].
+    #[serde(default)]
+    pub position_std: f64,
+    /// Force noise [N].
+    #[serde(default)]
+    pub force_std: f64,
+    /// Quantum of the position per axis [m] (0: none).
+    #[serde(default)]
+    pub position_quantum: f64,
+}
+
+impl SensorNoise {
+    /// Checks every field.
+    pub fn validate(&self) -> Result<(), String> {
+        in_range(
+            "environment.sensors.position_std",
+            self.position_std,
+            0.0,
+            0.01,
+        )?;
+        in_range("environment.sensors.force_std", self.force_std, 0.0, 100.0)?;
+        in_range(
+            "environment.sensors.position_quantum",
+            self.position_quantum,
+            0.0,
+            0.01,
+        )
+    }
+}
+
+/// The most motions of one trial.
+pub const MAX_MOTIONS: usize = 1000;
 
 fn one() -> u64 {
     1
@@ -79,6 +183,12 @@ fn physics_dt() -> f64 {
 }
 fn control_dt() -> f64 {
     0.005
+}
+fn one_f64() -> f64 {
+    1.0
+}
+fn max_kinetic_energy() -> f64 {
+    1e3
 }
 
 /// The arm: a built-in model (`rbd::builtin::NAMES`) or a URDF file.
@@ -95,6 +205,14 @@ pub struct RobotConfig {
     /// generic controller and where it is sized; default the model's own (`rbd::Model::home`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub home_deg: Option<Vec<f64>>,
+    /// Mass of a tool as a point at the model's tip frame ([`rbd::Model::tip_frame`]) [kg];
+    /// the controller knows it, as a user who enters the load data would.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub tool_mass: f64,
+}
+
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
 }
 
 impl RobotConfig {
@@ -131,6 +249,22 @@ impl RobotConfig {
                 model.home[j] = x;
             }
         }
+        in_range("robot.tool_mass", self.tool_mass, 0.0, 100.0)?;
+        if self.tool_mass > 0.0 {
+            let tool = &model.frames[model.tip_frame()];
+            let Some(body) = tool.body else {
+                return Err(format!(
+                    "robot.tool_mass = {}: the tip frame {} is not on a moving link",
+                    self.tool_mass, tool.name
+                ));
+            };
+            let point = rbd::spatial::Inertia {
+                mass: self.tool_mass,
+                com: tool.placement.translation,
+                inertia_com: nalgebra::Matrix3::zeros(),
+            };
+            model.inertias[body] = model.inertias[body].merged(&point);
+        }
         Ok(model)
     }
 
@@ -158,6 +292,9 @@ pub enum EnvironmentConfig {
         /// The handle's parameters; default [`HandleParams::ideal`].
         #[serde(default, skip_serializing_if = "Option::is_none")]
         params: Option<HandleParams>,
+        /// What its sensors add to the position and force they read; default none.
+        #[serde(default)]
+        sensors: SensorNoise,
     },
     /// A stiff one-sided plane ([`Plane`]).
     Plane {
@@ -221,6 +358,41 @@ impl EnvironmentConfig {
         }
     }
 
+    /// The handle, if the environment is one: its centre at `center` (the rest position
+    /// `rest` without one) plus its registration error, its sensors checked.
+    pub fn handle(
+        &self,
+        rest: Vector3<f64>,
+        center: Option<Vector3<f64>>,
+    ) -> Result<Option<PlanarHandle>, String> {
+        let Self::Handle {
+            constrained,
+            params,
+            sensors,
+        } = self
+        else {
+            return Ok(None);
+        };
+        let mut p = params.clone().unwrap_or_else(HandleParams::ideal);
+        p.validate()
+            .map_err(|e| format!("environment.params: {e}"))?;
+        sensors.validate()?;
+        p.constrained = *constrained;
+        let reg = p.registration_error;
+        Ok(Some(PlanarHandle {
+            params: p,
+            center: center.unwrap_or(rest) + Vector3::new(reg[0], reg[1], 0.0),
+        }))
+    }
+
+    /// The handle's sensors (none for other environments).
+    pub fn sensors(&self) -> SensorNoise {
+        match self {
+            Self::Handle { sensors, .. } => sensors.clone(),
+            _ => SensorNoise::default(),
+        }
+    }
+
     /// The environment about `rest` (the task frame's position at the rest pose); `center` is
     /// the trajectory's circle centre, if it is a circle.
     pub fn build(
@@ -236,20 +408,7 @@ impl EnvironmentConfig {
         };
         Ok(match self {
             Self::Free {} => Box::new(FreeSpace),
-            Self::Handle {
-                constrained,
-                params,
-            } => {
-                let mut p = params.clone().unwrap_or_else(HandleParams::ideal);
-                p.validate()
-                    .map_err(|e| format!("environment.params: {e}"))?;
-                p.constrained = *constrained;
-                let reg = p.registration_error;
-                Box::new(PlanarHandle {
-                    params: p,
-                    center: center.unwrap_or(rest) + Vector3::new(reg[0], reg[1], 0.0),
-                })
-            }
+            Self::Handle { .. } => Box::new(self.handle(rest, center)?.expect("a handle")),
             Self::Plane {
                 offset,
                 normal,
@@ -298,6 +457,7 @@ impl TrialConfig {
                 model: model.into(),
                 tool_length: None,
                 home_deg: None,
+                tool_mass: 0.0,
             },
             controller: None,
             environment: EnvironmentConfig::Free {},
@@ -306,6 +466,13 @@ impl TrialConfig {
             physics_dt: physics_dt(),
             control_dt: control_dt(),
             record_every: 1,
+            label: String::new(),
+            motions: 1,
+            start: StartAt::Rest,
+            max_kinetic_energy: max_kinetic_energy(),
+            max_fault_share: 1.0,
+            faults: FaultConfig::default(),
+            measures: MeasuresConfig::default(),
         }
     }
 
@@ -384,9 +551,23 @@ impl TrialConfig {
             .unwrap_or_else(|| ControllerConfig::generic(model))
     }
 
-    /// Checks the timing.
+    /// Checks the timing and the protocol.
     pub fn validate_timing(&self) -> Result<(), String> {
         in_range("duration", self.duration, 1e-3, MAX_DURATION)?;
+        if !(1..=MAX_MOTIONS).contains(&self.motions) {
+            return Err(format!(
+                "motions = {}: must be 1 to {MAX_MOTIONS}",
+                self.motions
+            ));
+        }
+        if self.motions as f64 * self.duration > MAX_DURATION {
+            return Err(format!(
+                "motions × duration = {} × {} s exceeds the limit of {MAX_DURATION} s of simulated time",
+                self.motions, self.duration
+            ));
+        }
+        in_range("max_kinetic_energy", self.max_kinetic_energy, 1e-6, 1e12)?;
+        in_range("max_fault_share", self.max_fault_share, 0.0, 1.0)?;
         in_range("settle", self.settle, 0.0, self.duration)?;
         in_range("physics_dt", self.physics_dt, 1e-5, 0.01)?;
         in_range("control_dt", self.control_dt, self.physics_dt, 0.1)?;

@@ -13,8 +13,11 @@
 //! - the conflict power P_conf = ẋᵀ Λ J M⁻¹ τ₂ of the joint level's (projected) torque through
 //!   the task ([`control::conflict_power`]), integrated: ∫ |P_conf| dt and ∫ P_conf dt [J].
 
-use super::engine::{self, Protocol, Stepper};
+use super::config::{PerPeriod, StartAt};
+use super::engine::{self, Protocol, Start, Stepper};
+use super::equilibrium::equilibrium;
 use super::measures::{Accumulator, ExpectedForce, TaskMeasures};
+use super::periods::{PeriodTally, Quantity, Sensors};
 use super::{Head, TrialConfig, TrialError, TrialResult};
 use crate::client::Client;
 use crate::plant::Plant;
@@ -101,6 +104,11 @@ pub struct TrialSetup {
 }
 
 /// Builds a trial's [`TrialSetup`] (checks the configuration).
+///
+/// The plant starts at rest where its encoders read the controller's rest pose (its zero
+/// offsets and, under gravity, its elastic deflection between), and the environment is
+/// placed about where that puts the real task frame, as an experimenter places a fixture
+/// under the real arm; the controller's path is about where its model puts it.
 pub fn setup(cfg: &TrialConfig) -> Result<TrialSetup, TrialError> {
     let bad = TrialError::Config;
     cfg.validate_timing().map_err(bad)?;
@@ -108,7 +116,7 @@ pub fn setup(cfg: &TrialConfig) -> Result<TrialSetup, TrialError> {
     let n = nominal.nv();
     let params = cfg.plant_params(&nominal).map_err(bad)?;
     let ccfg = cfg.controller_config(&nominal);
-    let trial_seed = cfg.seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ cfg.replicate as u64;
+    let (noise_seed, trial_seed) = seeds(cfg);
     let plant = Plant::new(&nominal, &params, cfg.seed, trial_seed);
     let mut controller = ccfg
         .build(&cfg.client.controller_model(&plant.nominal))
@@ -121,15 +129,24 @@ pub fn setup(cfg: &TrialConfig) -> Result<TrialSetup, TrialError> {
     let frame = controller.task.frame;
     let rest = controller.joint.rest.clone();
     let at_rest = rbd::frame_pose_at(controller.model(), frame, &rest).translation;
-    let center = match &controller.target {
+    let q_true = registered_pose(&plant, &rest);
+    let real = rbd::frame_pose_at(&plant.model, frame, &q_true).translation;
+    let circle = match &controller.target {
         control::TargetSource::Trajectory(t) => match t.path {
-            control::Path::Circle { center, .. } => Some(center),
+            control::Path::Circle {
+                center,
+                radius,
+                period,
+                ..
+            } => Some((center, radius, period)),
             _ => None,
         },
         control::TargetSource::Fixed(_) => None,
     };
-    let env = cfg.environment.build(at_rest, center).map_err(bad)?;
-    let expected = ExpectedForce::new(&cfg.environment, &controller, at_rest, center);
+    let center = circle.map(|(c, ..)| real + (c - at_rest));
+    let env = cfg.environment.build(real, center).map_err(bad)?;
+    let handle = cfg.environment.handle(real, center).map_err(bad)?;
+    let expected = ExpectedForce::new(&cfg.environment, &controller, real, center);
     let mut head = Head::new(
         &nominal,
         &controller,
@@ -142,27 +159,131 @@ pub fn setup(cfg: &TrialConfig) -> Result<TrialSetup, TrialError> {
             "the rest pose is singular for the task (σ_min/σ_max of its Jacobian {conditioning:.1e} < {SINGULAR_REST:.0e}): the projector falls back to its damped form and the task cannot move in every direction it names; give robot.home_deg (or controller.joint.rest_deg) away from the singularity"
         ));
     }
-    let sim = Simulator::new(plant, env, frame, cfg.physics_dt, &rest, cfg.seed ^ 0x5eed);
+    let periods = match &cfg.measures.per_period {
+        None => None,
+        Some(w) => Some(per_period(cfg, w, &controller, circle, handle.as_ref()).map_err(bad)?),
+    };
+    let mut sim = Simulator::new(plant, env, frame, cfg.physics_dt, &q_true, noise_seed);
+    sim.max_kinetic_energy = cfg.max_kinetic_energy;
+    let start = match cfg.start {
+        StartAt::Equilibrium => {
+            let (q, s) = equilibrium(&mut sim, &mut controller, handle.as_ref())
+                .map_err(TrialError::Equilibrium)?;
+            Some(Start { q, s })
+        }
+        StartAt::Rest if cfg.motions > 1 => Some(Start {
+            q: sim.q.clone(),
+            s: sim.s.clone(),
+        }),
+        StartAt::Rest => None,
+    };
     let client = Client::new(&cfg.client, n, params.command_delay, cfg.control_dt);
     let measures = TaskMeasures {
         accumulator: Accumulator::new(&controller, cfg.control_dt),
         expected,
         settle: cfg.settle,
+        sensors: handle.is_some().then(|| Sensors(cfg.environment.sensors())),
+        periods,
     };
     Ok(TrialSetup {
         stepper: Stepper::new(controller, sim, client, cfg.control_dt),
         measures,
         protocol: Protocol {
-            motions: 1,
+            motions: cfg.motions,
             steps: (cfg.duration / cfg.control_dt).round() as usize,
             record_every: cfg.record_every,
-            start: None,
-            nan_state_every: 0,
-            max_fault_share: 1.0,
+            start,
+            nan_state_every: cfg.faults.nan_state_every,
+            max_fault_share: cfg.max_fault_share,
         },
         head,
         nominal,
     })
+}
+
+/// The seeds of a trial's noise stream and of its per-trial draws (friction level, sensor
+/// offsets): from the robot seed, the label and the repetition, so that every trial of a
+/// design is a run of its own and the same inputs give the same numbers.
+fn seeds(cfg: &TrialConfig) -> (u64, u64) {
+    let name = if cfg.replicate > 0 {
+        format!("{} #{}", cfg.label, cfg.replicate)
+    } else {
+        cfg.label.clone()
+    };
+    let base = cfg.seed ^ fnv1a(&name);
+    (base, base.rotate_left(17) ^ 0x9e37_79b9_7f4a_7c15)
+}
+
+/// FNV-1a of a text.
+fn fnv1a(s: &str) -> u64 {
+    s.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
+        (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3)
+    })
+}
+
+/// The true joint angles at rest where the encoders read `q_measured`: q + offset + g(q)/K =
+/// q_measured, by fixed-point iteration (the deflection is a few mrad: it converges at once).
+fn registered_pose(plant: &Plant, q_measured: &DVector<f64>) -> DVector<f64> {
+    let mut data = rbd::Data::new(&plant.model);
+    let mut q = q_measured - &plant.joint_offset;
+    if plant.joint_compliance.iter().all(|c| *c == 0.0) {
+        return q;
+    }
+    for _ in 0..5 {
+        let g = rbd::gravity(&plant.model, &mut data, &q).clone();
+        q = q_measured - &plant.joint_offset - g.component_mul(&plant.joint_compliance);
+    }
+    q
+}
+
+/// The per-period sums of `measures.per_period`: a circular path, a handle, whole periods.
+fn per_period(
+    cfg: &TrialConfig,
+    window: &PerPeriod,
+    controller: &control::Controller,
+    circle: Option<(nalgebra::Vector3<f64>, f64, f64)>,
+    handle: Option<&crate::PlanarHandle>,
+) -> Result<PeriodTally, String> {
+    let (Some((_, radius, period)), Some(handle)) = (circle, handle) else {
+        return Err(
+            "measures.per_period measures a circle against a handle: it needs controller.trajectory.kind = \"circle\" and environment.kind = \"handle\"".into(),
+        );
+    };
+    let periods = cfg.duration / period;
+    if (periods - periods.round()).abs() > 1e-9 {
+        return Err(format!(
+            "measures.per_period: duration = {} s is not a whole number of periods of {period} s",
+            cfg.duration
+        ));
+    }
+    let periods = periods.round() as usize;
+    if window.discard >= periods {
+        return Err(format!(
+            "measures.per_period.discard = {} leaves no period of {periods}",
+            window.discard
+        ));
+    }
+    let p = &handle.params;
+    let (measure, f_expected) = {
+        let kx = controller.task.stiffness[0];
+        let kc = p.constraint_stiffness;
+        let f = (radius - p.constraint_radius) * kx * kc / (kx + kc);
+        if p.constrained {
+            (Quantity::ForceN, f)
+        } else {
+            (Quantity::PositionM, f)
+        }
+    };
+    Ok(PeriodTally::new(
+        controller,
+        measure,
+        f_expected,
+        radius,
+        period,
+        periods,
+        window.discard,
+        cfg.motions,
+    ))
 }
 
 /// Runs one trial; `progress(fraction)` is called now and then.

@@ -2,6 +2,7 @@
 
 use super::config::EnvironmentConfig;
 use super::engine::{Measure, Observation, Step, Stepper};
+use super::periods::{PeriodMeasures, PeriodTally, Sensors};
 use crate::environment::Reading;
 use control::Controller;
 use nalgebra::{DMatrix, DVector, Vector3};
@@ -31,6 +32,9 @@ pub struct Measures {
     pub conflict_undefined_steps: usize,
     /// Largest |τ_j| / τ̄_j of the command.
     pub peak_torque_ratio: f64,
+    /// The per-period measures, where the trial takes them (`measures.per_period`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub periods: Option<PeriodMeasures>,
 }
 
 /// What force the task spring alone would give, in series with the environment.
@@ -86,6 +90,7 @@ impl ExpectedForce {
             EnvironmentConfig::Handle {
                 constrained,
                 params,
+                ..
             } => {
                 if !constrained {
                     return Self::None;
@@ -163,8 +168,8 @@ impl ExpectedForce {
     }
 }
 
-/// The task measures of a trial ([`Measures`]): the accumulator, the expected force and the
-/// time after which steps count.
+/// The measures of a trial ([`Measures`]): the task accumulator, the expected force, the
+/// time after which steps count, the handle's sensors and the per-period sums if any.
 pub struct TaskMeasures {
     /// The sums.
     pub accumulator: Accumulator,
@@ -172,13 +177,24 @@ pub struct TaskMeasures {
     pub expected: ExpectedForce,
     /// Steps before this time [s] are not measured.
     pub settle: f64,
+    /// The sensors the environment's reading passes through (a handle's).
+    pub sensors: Option<Sensors>,
+    /// The per-period sums.
+    pub periods: Option<PeriodTally>,
 }
 
 impl Measure for TaskMeasures {
     type Output = Measures;
 
     fn observe(&mut self, step: &Step, st: &mut Stepper) -> Observation {
-        let reading = st.sim.reading();
+        let truth = st.sim.env.measure(&step.ee, &st.sim.s);
+        let reading = match (&self.sensors, truth) {
+            (Some(sensors), Some(r)) => Some(sensors.read(&r, st)),
+            (_, r) => r,
+        };
+        if let (Some(p), Some(r)) = (&mut self.periods, &reading) {
+            p.add(step.motion, step.t, r, &st.sim.q);
+        }
         let conflict_power_w = self.accumulator.add(
             step.t >= self.settle,
             &st.controller,
@@ -197,7 +213,10 @@ impl Measure for TaskMeasures {
     }
 
     fn finish(&self) -> Measures {
-        self.accumulator.finish()
+        Measures {
+            periods: self.periods.as_ref().map(PeriodTally::finish),
+            ..self.accumulator.finish()
+        }
     }
 }
 
@@ -364,6 +383,7 @@ impl Accumulator {
             conflict_work_j: self.conflict,
             conflict_undefined_steps: self.conflict_undefined,
             peak_torque_ratio: self.peak_torque,
+            periods: None,
         }
     }
 }

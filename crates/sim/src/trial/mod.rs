@@ -6,14 +6,21 @@
 
 mod config;
 pub mod engine;
+mod equilibrium;
 mod general;
 mod measures;
+mod periods;
 mod series;
 
-pub use config::{EnvironmentConfig, RobotConfig, TrialConfig, MAX_CONFIG_BYTES, MAX_DURATION};
+pub use config::{
+    EnvironmentConfig, FaultConfig, MeasuresConfig, PerPeriod, RobotConfig, SensorNoise, StartAt,
+    TrialConfig, MAX_CONFIG_BYTES, MAX_DURATION, MAX_MOTIONS,
+};
 pub use engine::{Measure, Observation, Protocol, Start, Step, Stepper};
+pub use equilibrium::equilibrium;
 pub use general::{run_trial, setup, TrialSetup, SINGULAR_REST};
 pub use measures::{Accumulator, ExpectedForce, Measures, TaskMeasures};
+pub use periods::{PeriodMeasures, PeriodTally, Quantity, Sensors};
 pub use series::{series_columns, write_series};
 
 use crate::environment::Reading;

@@ -201,6 +201,56 @@ impl TrialConfig {
         (c.trajectory.radius() - self.handle.constraint_radius) * kx * kc / (kx + kc)
     }
 
+    /// The general trial this condition's trial is (`sim::TrialConfig`): the protocol as
+    /// motions from static equilibrium, the revolutions as the duration, the measures per
+    /// revolution.
+    pub fn general(&self) -> Result<sim::TrialConfig, String> {
+        let p = &self.protocol;
+        let controller = self.controller_config();
+        let condition = Condition {
+            replicate: 0,
+            ..self.condition.clone()
+        };
+        Ok(sim::TrialConfig {
+            duration: p.revolutions as f64 * controller.trajectory.period(),
+            settle: 0.0,
+            seed: self.condition.seed,
+            replicate: self.condition.replicate,
+            robot: sim::RobotConfig {
+                model: self.robot.model.clone(),
+                tool_length: Some(self.robot.tool_length),
+                home_deg: None,
+                tool_mass: self.robot.tool_mass,
+            },
+            controller: Some(controller),
+            environment: sim::EnvironmentConfig::Handle {
+                constrained: self.condition.constrained,
+                params: Some(self.handle.clone()),
+                sensors: sim::SensorNoise {
+                    position_std: self.handle_noise.position_std,
+                    force_std: self.handle_noise.force_std,
+                    position_quantum: self.handle_noise.position_quantum,
+                },
+            },
+            plant: toml::Table::try_from(&self.plant).map_err(|e| e.to_string())?,
+            client: self.client.clone(),
+            physics_dt: p.physics_dt,
+            control_dt: p.control_dt,
+            record_every: p.record_every,
+            label: condition.label(),
+            motions: p.motions,
+            start: sim::StartAt::Equilibrium,
+            max_kinetic_energy: p.max_kinetic_energy,
+            max_fault_share: p.max_fault_share,
+            faults: sim::FaultConfig {
+                nan_state_every: self.faults.nan_state_every,
+            },
+            measures: sim::MeasuresConfig {
+                per_period: Some(sim::PerPeriod { discard: p.discard }),
+            },
+        })
+    }
+
     /// Checks every field for an arm of `n` joints.
     pub fn validate(&self, n: usize) -> Result<(), String> {
         if self.plant.kind != self.condition.plant {

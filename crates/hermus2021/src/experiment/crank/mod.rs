@@ -4,7 +4,6 @@
 
 mod condition;
 mod config;
-mod equilibrium;
 pub mod plant;
 mod trial;
 
@@ -14,8 +13,8 @@ pub use config::{
     MAX_RECORDED_SAMPLES, MAX_REVOLUTIONS, TRIAL_MODELS,
 };
 pub use control::Weighting;
-pub use equilibrium::equilibrium;
 pub use plant::IIWA7_REFLECTED_ROTOR_INERTIA;
+pub use sim::equilibrium;
 pub use sim::Sample;
 pub use trial::{
     crank_angle, handle_reading, run_trial, CrankMeasures, Measure, TrialError, TrialResult,

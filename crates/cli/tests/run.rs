@@ -12,7 +12,7 @@ fn tmp(name: &str) -> std::path::PathBuf {
 }
 
 fn rmse(v: &Value) -> Vec<f64> {
-    v["rmse"]
+    v["periods"]["rmse"]
         .as_array()
         .unwrap()
         .iter()
@@ -32,16 +32,13 @@ fn summary(args: &[&str], out: &std::path::Path) -> Value {
 /// The sweep's own trial of a condition, with an optional change: its per-revolution RMSE.
 fn sweep_cell(
     c: hermus2021::experiment::crank::Condition,
-    edit: impl Fn(&mut hermus2021::experiment::crank::TrialConfig),
+    edit: impl Fn(&mut sim::TrialConfig),
 ) -> Vec<f64> {
     let cfg = hermus2021::experiment::sweep::SweepConfig::new(vec![c.plant], 1);
     let mut t = hermus2021::experiment::sweep::trial_config(&c, &cfg);
-    edit(&mut t);
-    hermus2021::experiment::crank::run_trial(&t, &mut |_| {})
-        .unwrap()
-        .summary
-        .measures
-        .rmse
+    edit(&mut t.config);
+    let r = hermus2021::experiment::crank::run_trial(&t, &mut |_| {}).unwrap();
+    r.summary.measures.periods.unwrap().rmse
 }
 
 fn condition(
@@ -70,7 +67,7 @@ fn every_flag_equals_its_toml_key_and_the_sweeps_cell() {
     let dir = tmp("flags");
     let (ok, defaults, _) = run(&["run", "--print-config"]);
     assert!(ok);
-    type Edit = fn(&mut hermus2021::experiment::crank::TrialConfig);
+    type Edit = fn(&mut sim::TrialConfig);
     let none: Edit = |_| {};
     // (flags, the same as a TOML edit of the defaults, the sweep's condition and change)
     type Case<'a> = (
@@ -132,7 +129,7 @@ fn every_flag_equals_its_toml_key_and_the_sweeps_cell() {
             vec!["--tool-length", "0.1", "--controller", "fast"],
             vec![("tool_length = 0.06", "tool_length = 0.1")],
             condition("I", OneD, Fast, false, Hardware),
-            |t| t.robot.tool_length = 0.1,
+            |t| t.robot.tool_length = Some(0.1),
         ),
     ];
     for (flags, edits, cond, edit) in cases {
@@ -159,8 +156,9 @@ fn every_flag_equals_its_toml_key_and_the_sweeps_cell() {
             }
             if flags.contains(&"fast") {
                 text = text
-                    .replace("controller = \"standard\"", "controller = \"fast\"")
-                    .replace("period = 13.0", "period = 4.0");
+                    .replace(" standard ", " fast ")
+                    .replace("period = 13.0", "period = 4.0")
+                    .replace("duration = 39.0", "duration = 12.0");
             }
             std::fs::write(&path, text).unwrap();
             assert_eq!(
@@ -175,7 +173,7 @@ fn every_flag_equals_its_toml_key_and_the_sweeps_cell() {
         &["--plant", "ideal", "--weighting", "0", "--nullspace", "4d"],
         &dir,
     );
-    let m = v["rmse_mean"].as_f64().unwrap();
+    let m = v["periods"]["rmse_mean"].as_f64().unwrap();
     assert!(m > 2e-3 && m < 5e-3, "4D superposition {m}");
 }
 
@@ -193,7 +191,7 @@ fn the_printed_config_agrees_with_itself_and_its_keys_are_honoured() {
     ]);
     assert!(ok);
     assert!(
-        text.contains("controller = \"fast\"") && text.contains("period = 4.0"),
+        text.contains("label = \"W=B 4d fast") && text.contains("period = 4.0"),
         "{text}"
     );
     assert!(
@@ -203,32 +201,25 @@ fn the_printed_config_agrees_with_itself_and_its_keys_are_honoured() {
     assert!(!text.contains("constrained = true\nconstraint_radius"));
     let dir = tmp("keys");
     let path = dir.join("c.toml");
-    // A controller key that contradicts the condition is refused, naming both.
+    // The file is what runs: a period that no longer fits the duration's whole revolutions
+    // is refused by the measures that count them, naming both.
     std::fs::write(&path, text.replace("period = 4.0", "period = 13.0")).unwrap();
     let (ok, _, err) = run(&["run", "--config", path.to_str().unwrap()]);
     assert!(
-        !ok && err.contains("controller.trajectory.period = 13")
-            && err.contains("condition.controller = fast"),
+        !ok && err.contains("duration = 12 s is not a whole number of periods of 13 s"),
         "{err}"
     );
+    // Under a handle, a key it does not have is refused.
     std::fs::write(
         &path,
-        text.replace("weighting = \"B\"\nmin", "weighting = \"M\"\nmin"),
+        text.replace(
+            "[environment.sensors]\n",
+            "[environment.sensors]\nstifness = 1.0\n",
+        ),
     )
     .unwrap();
     let (ok, _, err) = run(&["run", "--config", path.to_str().unwrap()]);
-    assert!(
-        !ok && err.contains("controller.projector.weighting = \"M\""),
-        "{err}"
-    );
-    // The handle's constraint is the condition's: not a handle key.
-    std::fs::write(
-        &path,
-        text.replace("[handle]\n", "[handle]\nconstrained = true\n"),
-    )
-    .unwrap();
-    let (ok, _, err) = run(&["run", "--config", path.to_str().unwrap()]);
-    assert!(!ok && err.contains("unknown field `constrained`"), "{err}");
+    assert!(!ok && err.contains("unknown field `stifness`"), "{err}");
     // A flag that picks a preset cannot silently replace the file's controller.
     std::fs::write(&path, &text).unwrap();
     let (ok, _, err) = run(&[
@@ -255,20 +246,14 @@ fn the_printed_config_agrees_with_itself_and_its_keys_are_honoured() {
 fn a_trial_writes_its_series_and_summary() {
     let out = tmp("ok");
     let v = summary(&["--plant", "ideal", "--weighting", "0"], &out);
-    for k in [
-        "condition",
-        "measure",
-        "rmse",
-        "rmse_mean",
-        "f_expected_n",
-        "peak_error",
-        "fault_steps",
-        "control_steps",
-    ] {
+    for k in ["measure", "rmse", "rmse_mean", "f_expected_n", "peak_error"] {
+        assert!(v["periods"].get(k).is_some(), "missing {k}");
+    }
+    for k in ["fault_steps", "control_steps", "task_rmse_m"] {
         assert!(v.get(k).is_some(), "missing {k}");
     }
-    assert_eq!(v["measure"], "position_m");
-    assert_eq!(v["rmse"].as_array().unwrap().len(), 4);
+    assert_eq!(v["periods"]["measure"], "position_m");
+    assert_eq!(v["periods"]["rmse"].as_array().unwrap().len(), 4);
     assert_eq!(v["fault_steps"], 0);
     let on_disk: Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
@@ -277,14 +262,14 @@ fn a_trial_writes_its_series_and_summary() {
     let head: Vec<String> = r.headers().unwrap().iter().map(String::from).collect();
     for col in [
         "t_s",
-        "phi_rad",
+        "motion",
         "q_A1_rad",
         "qd_A7_rad_s",
         "tau_A3_nm",
-        "ee_x_m",
-        "handle_y_m",
-        "force_x_n",
-        "f_n_n",
+        "frame_x_m",
+        "reading_y_m",
+        "reading_force_x_n",
+        "reading_normal_force_n",
     ] {
         assert!(
             head.iter().any(|h| h == col),
@@ -304,7 +289,10 @@ fn bad_input_and_divergence_are_reported() {
     let (ok, _, err) = run(&["run", "--nullspace", "2d"]);
     assert!(!ok && err.contains("--nullspace"), "{err}");
     let (ok, _, err) = run(&["run", "--tool-length", "nan"]);
-    assert!(!ok && err.contains("robot.tool_length = NaN"), "{err}");
+    assert!(
+        !ok && err.contains("robot.tool_length: tool length NaN"),
+        "{err}"
+    );
     let (ok, _, err) = run(&["inspect", "--tool-length", "nan"]);
     assert!(!ok && err.contains("--tool-length"), "{err}");
     let (ok, _, err) = run(&["run", "--model", "ur5"]);
@@ -313,7 +301,10 @@ fn bad_input_and_divergence_are_reported() {
     let path = dir.join("bad.toml");
     std::fs::write(&path, "[condition]\nweighting = \"I\"\n").unwrap();
     let (ok, _, err) = run(&["run", "--config", path.to_str().unwrap()]);
-    assert!(!ok && err.contains("missing field"), "{err}");
+    assert!(
+        !ok && (err.contains("missing field") || err.contains("unknown field `condition`")),
+        "{err}"
+    );
     let (_, text, _) = run(&["run", "--print-config", "--plant", "ideal"]);
     for (from, to, msg) in [
         (
@@ -321,11 +312,15 @@ fn bad_input_and_divergence_are_reported() {
             "joint_offset_std = inf",
             "plant.joint_offset_std = inf",
         ),
-        ("motions = 2", "motions = 0", "protocol.motions = 0"),
+        (
+            "motions = 2",
+            "motions = 0",
+            "motions = 0: must be 1 to 1000",
+        ),
         (
             "motions = 2",
             "motions = 100000",
-            "limit of 1000 revolutions",
+            "motions = 100000: must be 1 to 1000",
         ),
         (
             "free_play = 0.0",
@@ -335,7 +330,7 @@ fn bad_input_and_divergence_are_reported() {
         (
             "force_std = 0.0",
             "force_std = -0.5",
-            "handle_noise.force_std = -0.5",
+            "environment.sensors.force_std = -0.5",
         ),
         (
             "coulomb = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]",
@@ -345,7 +340,7 @@ fn bad_input_and_divergence_are_reported() {
         (
             "record_every = 1",
             "record_every = 0",
-            "protocol.record_every = 0",
+            "record_every = 0 would record nothing",
         ),
     ] {
         assert!(text.contains(from), "{from}");

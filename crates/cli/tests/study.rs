@@ -124,6 +124,8 @@ fn a_study_cell_is_the_sweeps_cell_bit_for_bit() {
         .unwrap()
         .summary
         .measures
+        .periods
+        .unwrap()
         .rmse;
         let got: Vec<f64> = rows
             .iter()

@@ -179,10 +179,19 @@ fn a_preset_means_the_same_controller_however_the_arm_was_loaded() {
 /// The series' first control sample of `run --config cfg`: t, q, qd and τ (columns named
 /// `q_*_rad`, `qd_*`, `tau_*_nm` in either trial's series).
 fn first_sample(cfg: &str, out: &std::path::Path) -> (f64, Vec<f64>, Vec<f64>, Vec<f64>) {
+    // A 0.05 s run: the crank file's per-revolution measures (whole revolutions) left out;
+    // they measure, they do not change the command.
+    let text = std::fs::read_to_string(cfg).unwrap();
+    let short = std::path::Path::new(cfg).with_extension("short.toml");
+    std::fs::write(
+        &short,
+        text.replace("[measures.per_period]\ndiscard = 1\n", ""),
+    )
+    .unwrap();
     let (ok, _, err) = run(&[
         "run",
         "--config",
-        cfg,
+        short.to_str().unwrap(),
         "--duration",
         "0.05",
         "--out",

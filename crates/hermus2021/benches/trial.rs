@@ -15,7 +15,7 @@ fn bench(c: &mut Criterion) {
         ("I", PlantKind::Hardware),
         ("M", PlantKind::Hardware),
     ] {
-        let mut cfg = TrialConfig::new(Condition {
+        let mut cfg = Condition {
             weighting: w.parse().unwrap(),
             nullspace: Nullspace::OneD,
             controller: ControllerKind::Standard,
@@ -23,15 +23,16 @@ fn bench(c: &mut Criterion) {
             plant,
             seed: 1,
             replicate: 0,
-        });
-        cfg.protocol.record_every = 0;
+        }
+        .job();
+        cfg.config.record_every = 0;
         g.bench_function(format!("slow_trial_78s_W={w}_{plant:?}"), |b| {
             b.iter(|| {
                 black_box(
                     run_trial(&cfg, &mut |_| {})
                         .unwrap()
                         .summary
-                        .measures
+                        .crank()
                         .rmse_mean,
                 )
             })

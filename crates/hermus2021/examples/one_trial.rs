@@ -26,8 +26,8 @@ fn main() {
         seed: 1,
         replicate: 0,
     };
-    let mut cfg = TrialConfig::new(condition);
-    cfg.protocol.record_every = 0;
+    let mut cfg = condition.job();
+    cfg.config.record_every = 0;
     let t0 = std::time::Instant::now();
     match run_trial(&cfg, &mut |_| {}) {
         Ok(r) => println!("{:.3} s wall\n{:#?}", t0.elapsed().as_secs_f64(), r.summary),

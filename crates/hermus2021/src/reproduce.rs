@@ -8,7 +8,7 @@ use crate::analysis::findings::{self, Finding, Thresholds};
 use crate::analysis::sensitivity;
 use crate::analysis::statistics::{analyse, Design, PlantStats};
 use crate::experiment::crank::Weighting::Identity as WI;
-use crate::experiment::crank::{ControllerKind, Nullspace};
+use crate::experiment::crank::{ControllerKind, Nullspace, Revolutions};
 use crate::experiment::study::{Crank, REPRODUCTION};
 use crate::experiment::sweep::{Run, SweepConfig, CONTROLLERS, NULLSPACES, WEIGHTINGS};
 use crate::outputs::output;
@@ -222,10 +222,7 @@ pub fn reproduce(opts: &Options, tick: &(dyn Fn() + Sync)) -> Result<Outcome, St
         };
         per_plant.push((plant, t, fs, stats));
     }
-    let frequencies = appendix_a::appendix_a(
-        &joint_path(&runs),
-        crate::experiment::crank::RobotConfig::default().tool_length,
-    );
+    let frequencies = appendix_a::appendix_a(&joint_path(&runs), rbd::builtin::DEFAULT_TOOL_LENGTH);
     let trial_frequencies = trial_frequencies(&runs, &opts.sweep.plants);
     use rayon::prelude::*;
     per_plant
@@ -393,7 +390,7 @@ fn trial_frequencies(runs: &[Run], plants: &[PlantKind]) -> Vec<(String, Vec<f64
                 .filter_map(|r| {
                     r.summary
                         .as_ref()
-                        .map(|s| &s.measures.natural_frequencies_hz)
+                        .map(|s| &s.crank().natural_frequencies_hz)
                 })
                 .collect();
             let n = v.first().map_or(0, |f| f.len());

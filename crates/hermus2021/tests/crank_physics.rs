@@ -1,6 +1,7 @@
 //! The crank trial in the simulator: the paper's basic effects in the ideal plant, the static
 //! force, determinism, divergence reporting.
 
+use hermus2021::experiment::crank::Revolutions;
 use hermus2021::experiment::crank::*;
 use nalgebra::DVector;
 use sim::{HandleParams, PlanarHandle, Plant, PlantKind, Simulator};
@@ -24,8 +25,8 @@ fn condition(
 }
 
 fn run(c: Condition) -> TrialResult {
-    let mut cfg = TrialConfig::new(c);
-    cfg.protocol.record_every = 20;
+    let mut cfg = c.job();
+    cfg.config.record_every = 20;
     run_trial(&cfg, &mut |_| {}).unwrap()
 }
 
@@ -34,26 +35,26 @@ fn projection_removes_the_task_conflict_that_superposition_shows() {
     // Ideal plant, 13 s/rev, unconstrained, 1D nullspace.
     let proj = run(condition("I", Nullspace::OneD, false, PlantKind::Ideal, 1)).summary;
     let sup = run(condition("0", Nullspace::OneD, false, PlantKind::Ideal, 1)).summary;
-    assert_eq!(proj.measures.rmse.len(), 4);
+    assert_eq!(proj.crank().rmse.len(), 4);
     // Projection: the residual comes from the handle's 2 kg and 2 N·s/m dragged around the
     // circle (measured 0.21 mm); superposition: the joint spring's quasi-static conflict
     // (docs/design.md §8: about 11.5 mm).
     assert!(
-        proj.measures.rmse_mean < 0.5e-3,
+        proj.crank().rmse_mean < 0.5e-3,
         "projection RMSE {} m",
-        proj.measures.rmse_mean
+        proj.crank().rmse_mean
     );
     assert!(
-        sup.measures.rmse_mean > 10e-3 && sup.measures.rmse_mean < 13e-3,
+        sup.crank().rmse_mean > 10e-3 && sup.crank().rmse_mean < 13e-3,
         "superposition RMSE {} m",
-        sup.measures.rmse_mean
+        sup.crank().rmse_mean
     );
     for w in ["M", "B", "K"] {
         let s = run(condition(w, Nullspace::OneD, false, PlantKind::Ideal, 1)).summary;
         assert!(
-            s.measures.rmse_mean < 0.5e-3,
+            s.crank().rmse_mean < 0.5e-3,
             "W={w}: {} m",
-            s.measures.rmse_mean
+            s.crank().rmse_mean
         );
     }
 }
@@ -66,7 +67,7 @@ fn held_target_gives_the_expected_normal_force() {
         let r = run(condition(w, Nullspace::OneD, true, PlantKind::Ideal, 1));
         let first = &r.samples[0];
         let (_, f_n) = hermus2021::experiment::crank::handle_reading(first);
-        let fe = r.summary.measures.f_expected_n;
+        let fe = r.summary.crank().f_expected_n;
         assert!((fe - 20.930232558139537).abs() < 1e-9);
         // f_expected is the rigid-coupling value; the ideal coupling's 1e6 N/m adds a third
         // spring in series: 0.02 / (1/1800 + 1/2500 + 1/1e6) = 20.908 N, 0.1 % below it.
@@ -110,14 +111,14 @@ fn same_seed_same_result_other_seed_other_robot() {
         PlantKind::Hardware,
         8,
     ));
-    assert_ne!(a.summary.measures.rmse, c.summary.measures.rmse);
+    assert_ne!(a.summary.crank().rmse, c.summary.crank().rmse);
 }
 
 #[test]
 fn a_diverging_trial_says_when_and_why_and_keeps_its_record() {
-    let mut cfg = TrialConfig::new(condition("I", Nullspace::OneD, false, PlantKind::Ideal, 1));
+    let mut cfg = condition("I", Nullspace::OneD, false, PlantKind::Ideal, 1).job();
     // A physics step far beyond RK4's stability for the 1e6 N/m coupling.
-    cfg.protocol.physics_dt = 0.005;
+    cfg.config.physics_dt = 0.005;
     match run_trial(&cfg, &mut |_| {}) {
         Err(TrialError::Diverged {
             reason, partial, ..

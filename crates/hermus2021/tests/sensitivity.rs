@@ -3,7 +3,7 @@
 use hermus2021::analysis::budget::{error_budget, IMPERFECTIONS};
 use hermus2021::analysis::findings::Thresholds;
 use hermus2021::analysis::sensitivity::{self, Level};
-use hermus2021::experiment::crank::{Condition, ControllerKind, Nullspace, TrialConfig};
+use hermus2021::experiment::crank::{Condition, ControllerKind, Nullspace, Revolutions};
 use hermus2021::experiment::sweep::{run_sweep, SweepConfig};
 use hermus2021::outputs::table::Table;
 use sim::PlantKind;
@@ -22,7 +22,7 @@ fn strict_csv(path: &std::path::Path, rows: usize) {
 }
 
 fn ideal_trial(constrained: bool) -> f64 {
-    let mut c = TrialConfig::new(Condition {
+    let mut c = Condition {
         weighting: hermus2021::experiment::crank::Weighting::Identity,
         nullspace: Nullspace::OneD,
         controller: ControllerKind::Standard,
@@ -30,13 +30,14 @@ fn ideal_trial(constrained: bool) -> f64 {
         plant: PlantKind::Ideal,
         seed: 1,
         replicate: 0,
-    });
-    c.protocol.record_every = 0;
-    c.protocol.revolutions = 2;
+    }
+    .job();
+    c.config.record_every = 0;
+    hermus2021::experiment::crank::set_revolutions(&mut c.config, 2);
     hermus2021::experiment::crank::run_trial(&c, &mut |_| {})
         .unwrap()
         .summary
-        .measures
+        .crank()
         .rmse_mean
 }
 
@@ -93,7 +94,7 @@ fn a_level_reruns_the_sweep_and_reports_every_finding() {
         parameter: "tool length",
         value: "0.15 m".into(),
         plants: vec![PlantKind::Ideal],
-        adjust: Arc::new(|c: &mut TrialConfig| c.robot.tool_length = 0.15),
+        adjust: Arc::new(|c: &mut sim::TrialConfig| c.robot.tool_length = Some(0.15)),
     }];
     let rows = sensitivity::run(&levels, (&ideal, &hardware), &th, 1, true, &|| {});
     // Findings 1–7 on the ideal plant; 7 is undetermined without the hardware table.

@@ -524,6 +524,9 @@ impl ControlLoop {
                     .extend_from_slice(cmd.tau_joint_projected.as_slice());
                 self.log.push(cmd.projector.is_damped() as u8 as f64);
                 self.log.push(cmd.saturated as u8 as f64);
+                // One motion; the wire carries no environment reading.
+                self.log.push(0.0);
+                self.log.extend_from_slice(&[f64::NAN; 5]);
             }
         }
         Ok(true)

@@ -1,6 +1,5 @@
-//! `redundancy run` on any arm: the general trial of `sim` ([`sim::TrialConfig`]), chosen by
-//! `--model` (anything but the crank's iiwa7), by `--environment`, `--trajectory`, `--duration`
-//! or `--frame`, or by a config file without a `[condition]`.
+//! `redundancy run`: one trial ([`sim::TrialConfig`]) of a config file, of the paper's crank
+//! condition (the default base, from its flags) or of a model's generic controller.
 
 use super::{write_summary, RunArgs};
 use crate::progress::progress_bar;
@@ -9,42 +8,24 @@ use control::{ControllerConfig, TrajectoryConfig, TrajectoryKind, WeightingSpec}
 use sim::{EnvironmentConfig, TrialConfig, TrialError, TrialResult};
 use std::path::Path;
 
-/// Whether these options ask for the general trial rather than the paper's crank.
-pub fn wanted(a: &RunArgs) -> Result<bool> {
-    if let Some(path) = &a.config {
-        return Ok(crank_file(path)?.is_none());
-    }
+/// Whether, without a config file, the base is the paper's crank condition (the default)
+/// rather than a model's generic trial: a crank model (or none), and none of the flags that
+/// describe another trial.
+fn crank_base(a: &RunArgs) -> bool {
     let crank_model = a
         .model
         .as_deref()
         .is_none_or(|m| hermus2021::experiment::crank::TRIAL_MODELS.contains(&m));
-    Ok(!crank_model
-        || a.environment.is_some()
-        || a.trajectory.is_some()
-        || a.duration.is_some()
-        || a.frame.is_some())
+    crank_model
+        && a.environment.is_none()
+        && a.trajectory.is_none()
+        && a.duration.is_none()
+        && a.frame.is_none()
 }
 
-/// The text of a trial file if it declares the crank trial (it has a `[condition]`).
-fn crank_file(path: &Path) -> Result<Option<String>> {
-    let text = rbd::read_text(path, sim::MAX_CONFIG_BYTES, "a configuration file")
-        .map_err(|e| anyhow::anyhow!("--config: cannot read {}: {e}", path.display()))?;
-    let table: toml::Table =
-        toml::from_str(&text).with_context(|| format!("in {}", path.display()))?;
-    Ok(table.contains_key("condition").then_some(text))
-}
-
-/// The arm and the controller of a trial file, of either trial, as `run` would build them:
-/// what `torque --config` takes from it.
+/// The arm and the controller of a trial file as `run` would build them: what
+/// `torque --config` takes from it.
 pub fn arm_and_controller(path: &Path) -> Result<(rbd::Model, ControllerConfig)> {
-    if let Some(text) = crank_file(path)? {
-        let cfg: hermus2021::experiment::crank::TrialConfig =
-            toml::from_str(&text).with_context(|| format!("in {}", path.display()))?;
-        let model = cfg.robot.model().map_err(anyhow::Error::msg)?;
-        cfg.validate(model.nv())
-            .map_err(|e| anyhow::anyhow!("in {}: {e}", path.display()))?;
-        return Ok((model, cfg.controller_config()));
-    }
     let cfg = TrialConfig::from_file(path).map_err(|e| anyhow::anyhow!("--config: {e}"))?;
     let model = cfg.robot.load().map_err(anyhow::Error::msg)?;
     for w in &model.warnings {
@@ -56,16 +37,18 @@ pub fn arm_and_controller(path: &Path) -> Result<(rbd::Model, ControllerConfig)>
 
 /// The general trial from the file (if any) and the flags, and its robot's model.
 pub fn config(a: &RunArgs) -> Result<(TrialConfig, rbd::Model)> {
+    let crank = a.config.is_none() && crank_base(a);
     for (given, flag) in [
         (a.nullspace.is_some(), "--nullspace"),
         (a.controller.is_some(), "--controller"),
     ] {
-        if given {
-            bail!("{flag} chooses a condition of the paper's crank trial (Table III); this is a general trial (--model, --environment, --trajectory, --duration, --frame or a config without [condition]): set the controller in its [controller] section instead");
+        if given && !crank {
+            bail!("{flag} chooses a condition of the paper's crank trial (Table III) as the trial's base; with --config, --model of another arm, --environment, --trajectory, --duration or --frame there is none: set the controller in the [controller] section instead");
         }
     }
     let mut cfg = match &a.config {
         Some(path) => TrialConfig::from_file(path).map_err(|e| anyhow::anyhow!("--config: {e}"))?,
+        None if crank => super::crank::condition(a)?.trial(),
         None => TrialConfig::new(
             a.model
                 .as_deref()
@@ -218,7 +201,7 @@ fn write_replay(a: &RunArgs, cfg: &TrialConfig, model: &rbd::Model, r: &TrialRes
             model,
             frame,
             circle,
-            expected_normal_force: None,
+            expected_normal_force: x.summary.measures.periods.as_ref().map(|p| p.f_expected_n),
         })
         .collect();
     let title = format!(
@@ -231,7 +214,8 @@ fn write_replay(a: &RunArgs, cfg: &TrialConfig, model: &rbd::Model, r: &TrialRes
     Ok(())
 }
 
-/// Runs the general trial.
+/// Runs `run`: the trial of the file, of the crank condition or of the model's generic
+/// controller.
 pub fn run(a: &RunArgs) -> Result<()> {
     let (mut cfg, model) = config(a)?;
     if a.print_config {
@@ -249,6 +233,13 @@ pub fn run(a: &RunArgs) -> Result<()> {
         Err(TrialError::Diverged {
             reason, partial, ..
         }) => (*partial, Some(format!("diverged: {reason}"))),
+        Err(e @ TrialError::Faults { .. }) => {
+            let msg = e.to_string();
+            match e {
+                TrialError::Faults { partial, .. } => (*partial, Some(msg)),
+                _ => unreachable!("matched above"),
+            }
+        }
         Err(e) => return Err(e.into()),
     };
     for w in &result.summary.head.warnings {
@@ -292,6 +283,23 @@ pub fn run(a: &RunArgs) -> Result<()> {
             s.counts.fault_steps,
             s.counts.control_steps
         );
+        if let Some(p) = &m.periods {
+            let (unit, k) = match p.measure {
+                sim::Quantity::PositionM => ("mm", 1e3),
+                sim::Quantity::ForceN => ("N", 1.0),
+            };
+            println!(
+                "per period: RMSE [{unit}] {:?}, mean {:.3} {unit}; mean f_n {:.3} N (f_expected {:.3} N), min f_n {:.3} N",
+                p.rmse
+                    .iter()
+                    .map(|x| format!("{:.3}", x * k))
+                    .collect::<Vec<_>>(),
+                p.rmse_mean * k,
+                p.mean_normal_force_n,
+                p.f_expected_n,
+                p.min_normal_force_n
+            );
+        }
         println!("wrote {}/series.csv and summary.json", a.out.display());
     }
     super::outcome(&a.out, error)

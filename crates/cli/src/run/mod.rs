@@ -1,5 +1,5 @@
-//! `redundancy run`: one trial, of the paper's crank experiment ([`crank`]) or of any
-//! controller on any arm ([`general`]); which one, from the config file or the flags.
+//! `redundancy run`: one trial of the one schema ([`general`]); without a file its base is the
+//! paper's crank condition of the flags ([`crank`]) or the model's generic trial.
 
 pub mod crank;
 pub mod general;
@@ -97,11 +97,4 @@ fn outcome(out: &Path, error: Option<String>) -> Result<()> {
     }
 }
 
-/// Runs `run`: the general trial where [`general::wanted`], else the crank's.
-pub fn run(a: &RunArgs) -> Result<()> {
-    if general::wanted(a)? {
-        general::run(a)
-    } else {
-        crank::run(a)
-    }
-}
+pub use general::run;

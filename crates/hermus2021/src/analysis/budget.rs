@@ -3,62 +3,65 @@
 //! RMSE is not additive, so neither column is a share of the total; both are what they are.
 
 use crate::experiment::crank::Weighting::Identity as WI;
-use crate::experiment::crank::{Condition, ControllerKind, Nullspace, TrialConfig};
+use crate::experiment::crank::{
+    handle, plant, sensors, set_revolutions, Condition, ControllerKind, Nullspace, Revolutions,
+    Trial,
+};
 use crate::experiment::sweep::run_jobs;
 use serde::Serialize;
 use sim::{HandleParams, PlantKind};
 
 /// Switches one imperfection off in a trial's configuration.
-pub type SwitchOff = fn(&mut TrialConfig);
+pub type SwitchOff = fn(&mut sim::TrialConfig);
 
 /// The imperfections of the hardware-like plant, by group: (name, switch it off).
 pub const IMPERFECTIONS: [(&str, SwitchOff); 13] = [
     ("kinematic errors (joint offsets, link lengths)", |c| {
-        c.plant.joint_offset_std = 0.0;
-        c.plant.link_length_std = 0.0;
+        plant(c).joint_offset_std = 0.0;
+        plant(c).link_length_std = 0.0;
     }),
     ("inertial errors (masses, COMs)", |c| {
-        c.plant.mass_rel_std = 0.0;
-        c.plant.com_std = 0.0;
+        plant(c).mass_rel_std = 0.0;
+        plant(c).com_std = 0.0;
     }),
     ("rotor inertia unknown to the controller", |c| {
-        c.plant.controller_knows_rotor = true
+        plant(c).controller_knows_rotor = true
     }),
     (
         "friction (uncompensated part, Stribeck, trial variation)",
         |c| {
-            c.plant.coulomb.iter_mut().for_each(|x| *x = 0.0);
-            c.plant.viscous.iter_mut().for_each(|x| *x = 0.0);
-            c.plant.stiction_ratio = 1.0;
-            c.plant.friction_trial_rel_std = 0.0;
+            plant(c).coulomb.iter_mut().for_each(|x| *x = 0.0);
+            plant(c).viscous.iter_mut().for_each(|x| *x = 0.0);
+            plant(c).stiction_ratio = 1.0;
+            plant(c).friction_trial_rel_std = 0.0;
         },
     ),
     ("torque noise and slow disturbance", |c| {
-        c.plant.torque_noise_std = 0.0;
-        c.plant.disturbance_std = 0.0;
+        plant(c).torque_noise_std = 0.0;
+        plant(c).disturbance_std = 0.0;
     }),
     ("torque-sensor offset", |c| {
-        c.plant.torque_sensor_offset_std = 0.0
+        plant(c).torque_sensor_offset_std = 0.0
     }),
-    ("command delay (one period)", |c| c.plant.command_delay = 0),
+    ("command delay (one period)", |c| plant(c).command_delay = 0),
     ("inner torque-loop lag", |c| {
-        c.plant.torque_loop_time_constant = 0.0
+        plant(c).torque_loop_time_constant = 0.0
     }),
-    ("joint elasticity", |c| c.plant.joint_stiffness.clear()),
+    ("joint elasticity", |c| plant(c).joint_stiffness.clear()),
     ("joint sensor noise", |c| {
-        c.plant.position_noise_std = 0.0;
-        c.plant.velocity_noise_std = 0.0;
+        plant(c).position_noise_std = 0.0;
+        plant(c).velocity_noise_std = 0.0;
     }),
-    ("free play of the coupling", |c| c.handle.free_play = 0.0),
+    ("free play of the coupling", |c| handle(c).free_play = 0.0),
     ("coupling compliance (1e5 instead of 1e6 N/m)", |c| {
         let ideal = HandleParams::ideal();
-        c.handle.coupling_stiffness = ideal.coupling_stiffness;
-        c.handle.coupling_damping = ideal.coupling_damping;
+        handle(c).coupling_stiffness = ideal.coupling_stiffness;
+        handle(c).coupling_damping = ideal.coupling_damping;
     }),
     ("InMotion sensor noise and quantisation", |c| {
-        c.handle_noise.position_std = 0.0;
-        c.handle_noise.force_std = 0.0;
-        c.handle_noise.position_quantum = 0.0;
+        sensors(c).position_std = 0.0;
+        sensors(c).force_std = 0.0;
+        sensors(c).position_quantum = 0.0;
     }),
 ];
 
@@ -84,8 +87,8 @@ pub struct Budget {
     pub rows: Vec<BudgetRow>,
 }
 
-fn base(constrained: bool, seed: u64, quick: bool) -> TrialConfig {
-    let mut c = TrialConfig::new(Condition {
+fn base(constrained: bool, seed: u64, quick: bool) -> Trial {
+    let mut c = Condition {
         weighting: WI,
         nullspace: Nullspace::OneD,
         controller: ControllerKind::Standard,
@@ -93,10 +96,11 @@ fn base(constrained: bool, seed: u64, quick: bool) -> TrialConfig {
         plant: PlantKind::Hardware,
         seed,
         replicate: 0,
-    });
-    c.protocol.record_every = 0;
+    }
+    .job();
+    c.config.record_every = 0;
     if quick {
-        c.protocol.revolutions = 2;
+        set_revolutions(&mut c.config, 2);
     }
     c
 }
@@ -107,24 +111,26 @@ pub fn error_budget(seed: u64, quick: bool, tick: &(dyn Fn() + Sync)) -> Budget 
     for k in [false, true] {
         let all = base(k, seed, quick);
         let mut none = all.clone();
-        IMPERFECTIONS.iter().for_each(|(_, off)| off(&mut none));
+        IMPERFECTIONS
+            .iter()
+            .for_each(|(_, off)| off(&mut none.config));
         jobs.push(none.clone());
         jobs.push(all.clone());
         for (i, _) in IMPERFECTIONS.iter().enumerate() {
             let mut alone = all.clone();
             for (j, (_, off)) in IMPERFECTIONS.iter().enumerate() {
                 if j != i {
-                    off(&mut alone);
+                    off(&mut alone.config);
                 }
             }
             let mut all_but = all.clone();
-            (IMPERFECTIONS[i].1)(&mut all_but);
+            (IMPERFECTIONS[i].1)(&mut all_but.config);
             jobs.push(alone);
             jobs.push(all_but);
         }
     }
     let runs = run_jobs(jobs, &|_, _, _| {}, tick);
-    let rmse = |i: usize| runs[i].summary.as_ref().map(|s| s.measures.rmse_mean);
+    let rmse = |i: usize| runs[i].summary.as_ref().map(|s| s.crank().rmse_mean);
     let per = 2 + 2 * IMPERFECTIONS.len();
     let mut totals = Vec::new();
     let mut rows = Vec::new();

@@ -4,7 +4,7 @@
 
 use crate::analysis::appendix_b;
 use crate::analysis::findings::{self, Finding, Thresholds};
-use crate::experiment::crank::TrialConfig;
+use crate::experiment::crank::{handle, plant, sensors, Trial};
 use crate::experiment::sweep::{jobs, run_jobs, Adjust, SweepConfig};
 use crate::outputs::table::Table;
 use serde::Serialize;
@@ -27,7 +27,7 @@ fn level(
     parameter: &'static str,
     value: impl Into<String>,
     plants: &[PlantKind],
-    f: impl Fn(&mut TrialConfig) + Send + Sync + 'static,
+    f: impl Fn(&mut sim::TrialConfig) + Send + Sync + 'static,
 ) -> Level {
     Level {
         parameter,
@@ -45,7 +45,7 @@ pub fn levels() -> Vec<Level> {
     let mut v = Vec::new();
     for l in [0.0, 0.03, 0.10, 0.15] {
         v.push(level("tool length", format!("{l} m"), &both, move |c| {
-            c.robot.tool_length = l
+            c.robot.tool_length = Some(l)
         }));
     }
     v.push(level("robot model", "iiwa7 (lbr-stack)", &both, |c| {
@@ -61,7 +61,7 @@ pub fn levels() -> Vec<Level> {
             "registration error (x)",
             format!("{} mm", e * 1e3),
             &both,
-            move |c| c.handle.registration_error = [e, 0.0],
+            move |c| handle(c).registration_error = [e, 0.0],
         ));
     }
     for s in [0.0, 0.5, 1.5, 2.0] {
@@ -70,8 +70,8 @@ pub fn levels() -> Vec<Level> {
             format!("{s} × default"),
             &hw,
             move |c| {
-                c.plant.coulomb.iter_mut().for_each(|x| *x *= s);
-                c.plant.viscous.iter_mut().for_each(|x| *x *= s);
+                plant(c).coulomb.iter_mut().for_each(|x| *x *= s);
+                plant(c).viscous.iter_mut().for_each(|x| *x *= s);
             },
         ));
     }
@@ -80,37 +80,37 @@ pub fn levels() -> Vec<Level> {
             "friction compensated",
             format!("{f}"),
             &hw,
-            move |c| c.plant.friction_compensated = f,
+            move |c| plant(c).friction_compensated = f,
         ));
     }
     v.push(level("command delay", "0 periods", &hw, |c| {
-        c.plant.command_delay = 0
+        plant(c).command_delay = 0
     }));
     for t in [0.0, 0.005] {
         v.push(level(
             "torque-loop time constant",
             format!("{} ms", t * 1e3),
             &hw,
-            move |c| c.plant.torque_loop_time_constant = t,
+            move |c| plant(c).torque_loop_time_constant = t,
         ));
     }
     v.push(level("joint elasticity", "rigid", &hw, |c| {
-        c.plant.joint_stiffness.clear()
+        plant(c).joint_stiffness.clear()
     }));
     for r in [1.0, 2.0] {
         v.push(level("stiction ratio", format!("{r}"), &hw, move |c| {
-            c.plant.stiction_ratio = r
+            plant(c).stiction_ratio = r
         }));
     }
     v.push(level("InMotion quantisation", "none", &hw, |c| {
-        c.handle_noise.position_quantum = 0.0
+        sensors(c).position_quantum = 0.0
     }));
     for s in [0.0, 0.3] {
         v.push(level(
             "torque-sensor offset std",
             format!("{s} N·m"),
             &hw,
-            move |c| c.plant.torque_sensor_offset_std = s,
+            move |c| plant(c).torque_sensor_offset_std = s,
         ));
     }
     for s in [0.0, 0.15] {
@@ -118,7 +118,7 @@ pub fn levels() -> Vec<Level> {
             "slow disturbance std",
             format!("{s} N·m"),
             &hw,
-            move |c| c.plant.disturbance_std = s,
+            move |c| plant(c).disturbance_std = s,
         ));
     }
     v.push(level("client: q̇ by finite difference", "on", &hw, |c| {
@@ -135,7 +135,7 @@ pub fn levels() -> Vec<Level> {
     }));
     for seed in [2u64, 3] {
         v.push(level("robot seed", format!("{seed}"), &hw, move |c| {
-            c.condition.seed = seed
+            c.seed = seed
         }));
     }
     v
@@ -224,8 +224,7 @@ pub fn run(
             adjust: Some(l.adjust.clone()),
         })
         .collect();
-    let batches: Vec<Vec<crate::experiment::crank::TrialConfig>> =
-        configs.iter().map(jobs).collect();
+    let batches: Vec<Vec<Trial>> = configs.iter().map(jobs).collect();
     let sizes: Vec<usize> = batches.iter().map(Vec::len).collect();
     let mut all =
         run_jobs(batches.into_iter().flatten().collect(), &|_, _, _| {}, tick).into_iter();

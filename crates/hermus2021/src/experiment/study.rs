@@ -1,7 +1,8 @@
 //! The crank trial as a [`study::Experiment`]: a study file with a `[condition]` base (a
-//! [`Condition`]); any key of the crank's [`TrialConfig`] is a factor
-//! (`"condition.weighting" = ["0", "I", "M"]`, `"robot.tool_length" = [0.0, 0.15]`,
-//! `"condition.seed" = "1..8"`). The reproduction itself is such a study:
+//! [`Condition`]); a `condition.` path is a factor of the condition, any other path a key of
+//! the general trial it expands to ([`sim::TrialConfig`], as `run --print-config` prints it):
+//! `"condition.weighting" = ["0", "I", "M"]`, `"robot.tool_length" = [0.0, 0.15]`,
+//! `"condition.seed" = "1..8"`, `"environment.params.free_play" = [0.0, 0.001]`. The reproduction itself is such a study:
 //! `studies/hermus2021.toml` ([`REPRODUCTION`]).
 //!
 //! ```toml
@@ -15,13 +16,13 @@
 //! plant = "hardware"
 //! seed = 1
 //! [set]                           # fixed changes to the defaults, by path
-//! "protocol.revolutions" = 2
+//! "motions" = 1
 //! [factors]                       # the grid, by path (sorted by path; the last varies fastest)
 //! "condition.weighting" = ["0", "I"]
 //! "condition.controller" = ["standard", "fast"]
 //! ```
 
-use crate::experiment::crank::{Condition, Measure, TrialConfig};
+use crate::experiment::crank::{Condition, Measure, Revolutions, Trial};
 use crate::experiment::sweep::{run_jobs, trial_config, Run, SweepConfig};
 use crate::outputs::output::{measure_rows, MEASURE_COLUMNS};
 use study::pages::Pages;
@@ -47,11 +48,12 @@ impl Default for Crank {
     }
 }
 
-/// Sections of the crank configuration that may be left out.
-const OPTIONAL: [&str; 3] = ["controller", "client", "faults"];
+/// Sections of the trial whose keys may be left out (a misspelt key is refused when the
+/// configuration is read).
+const OPTIONAL: [&str; 4] = ["controller", "client", "faults", "measures"];
 
 impl Experiment for Crank {
-    type Config = TrialConfig;
+    type Config = Trial;
     type Outcome = Run;
 
     fn section(&self) -> &'static str {
@@ -65,7 +67,7 @@ impl Experiment for Crank {
         base: &toml::Value,
         settings: &[(&str, &toml::Value)],
         replicate: u32,
-    ) -> Result<TrialConfig, String> {
+    ) -> Result<Trial, String> {
         let mut cond = study::expanded::<Condition>(base);
         for (path, v) in settings {
             if let Some(p) = path.strip_prefix("condition.") {
@@ -77,33 +79,32 @@ impl Experiment for Crank {
             .map_err(|e: toml::de::Error| format!("condition: {e}"))?;
         condition.replicate = replicate;
         let t = trial_config(&condition, &self.sweep);
-        let mut root = toml::Value::try_from(&t).map_err(|e| e.to_string())?;
+        let mut root = toml::Value::try_from(&t.config).map_err(|e| e.to_string())?;
         for (path, v) in settings {
-            if path.starts_with("condition.") {
-                continue;
+            if !path.starts_with("condition.") {
+                set_path(&mut root, path, v, &OPTIONAL)?;
             }
-            if path.starts_with("controller.") && root.get("controller").is_none() {
-                let c = toml::Value::try_from(t.condition.controller_config())
-                    .map_err(|e| e.to_string())?;
-                root.as_table_mut()
-                    .expect("table")
-                    .insert("controller".into(), c);
-            }
-            set_path(&mut root, path, v, &OPTIONAL)?;
         }
-        let mut t: TrialConfig = root
-            .try_into()
-            .map_err(|e: toml::de::Error| e.to_string())?;
-        t.handle.constrained = t.condition.constrained;
-        let n = t.robot.model()?.nv();
-        t.validate(n)?;
+        let t = Trial {
+            condition: t.condition,
+            config: root
+                .try_into()
+                .map_err(|e: toml::de::Error| e.to_string())?,
+        };
+        t.validate()?;
         Ok(t)
     }
 
-    fn varies(&self, t: &TrialConfig) -> bool {
-        t.plant.varies_between_trials()
-            || t.handle_noise.position_std > 0.0
-            || t.handle_noise.force_std > 0.0
+    fn varies(&self, t: &Trial) -> bool {
+        let sensors = t.config.environment.sensors();
+        let plant = t
+            .config
+            .robot
+            .load()
+            .and_then(|m| t.config.plant_params(&m));
+        plant.map_or(true, |p| p.varies_between_trials())
+            || sensors.position_std > 0.0
+            || sensors.force_std > 0.0
     }
 
     /// With `pages`: each trial's first motion on its page, recorded at the page's rate
@@ -111,7 +112,7 @@ impl Experiment for Crank {
     /// keep); the first replicate's page data stays in [`Run::replay`], to show again.
     fn run(
         &self,
-        trials: &[Point<TrialConfig>],
+        trials: &[Point<Trial>],
         pages: Option<&Pages>,
         tick: &(dyn Fn() + Sync),
     ) -> Result<Vec<Run>, String> {
@@ -124,10 +125,10 @@ impl Experiment for Crank {
         let every: Vec<(usize, usize)> = trials
             .iter()
             .map(|p| {
-                let pr = &p.config.protocol;
+                let c = &p.config.config;
                 (
-                    pr.record_every,
-                    study::pages::record_every(pr.control_dt, pr.record_every),
+                    c.record_every,
+                    study::pages::record_every(c.control_dt, c.record_every),
                 )
             })
             .collect();
@@ -136,7 +137,7 @@ impl Experiment for Crank {
             .zip(&every)
             .map(|(p, &(_, page))| {
                 let mut c = p.config.clone();
-                c.protocol.record_every = page;
+                c.config.record_every = page;
                 c
             })
             .collect();
@@ -175,13 +176,13 @@ impl Experiment for Crank {
         let Some(s) = &r.summary else {
             return Vec::new();
         };
-        let (unit, k) = match s.measures.measure {
+        let (unit, k) = match s.crank().measure {
             Measure::PositionM => ("position_mm", 1e3),
             Measure::ForceN => ("force_n", 1.0),
         };
         vec![
-            (format!("rmse_{unit}"), s.measures.rmse_mean * k),
-            (format!("peak_error_{unit}"), s.measures.peak_error * k),
+            (format!("rmse_{unit}"), s.crank().rmse_mean * k),
+            (format!("peak_error_{unit}"), s.crank().peak_error * k),
         ]
     }
 
@@ -189,7 +190,7 @@ impl Experiment for Crank {
         serde_json::json!({ "summary": r.summary, "error": r.error })
     }
 
-    fn outcome(&self, config: &TrialConfig, json: &serde_json::Value) -> Result<Run, String> {
+    fn outcome(&self, config: &Trial, json: &serde_json::Value) -> Result<Run, String> {
         Ok(Run {
             condition: config.condition.clone(),
             summary: serde_json::from_value(json["summary"].clone()).map_err(|e| e.to_string())?,
@@ -211,11 +212,11 @@ impl Experiment for Crank {
 /// Writes trial `p`'s page (its configuration as run, `config`), returns its data.
 fn page(
     pages: &Pages,
-    p: &Point<TrialConfig>,
-    config: &TrialConfig,
+    p: &Point<Trial>,
+    config: &Trial,
     run: &Run,
 ) -> Result<replay::Encoded, String> {
-    let model = config.robot.model()?;
+    let model = config.config.robot.load()?;
     let trace = crate::outputs::replays::trace(
         format!(
             "W = {} ({} plant)",

@@ -2,7 +2,7 @@
 
 use crate::experiment::crank::Weighting::{Identity as WI, Zero as W0};
 use crate::experiment::crank::{
-    Condition, ControllerKind, Nullspace, Sample, TrialConfig, TrialError, TrialSummary,
+    set_revolutions, Condition, ControllerKind, Nullspace, Sample, Trial, TrialError, TrialSummary,
 };
 use rayon::prelude::*;
 use serde::Serialize;
@@ -22,7 +22,7 @@ pub const CONTROLLERS: [ControllerKind; 3] = [
 ];
 
 /// A change applied to every trial's configuration (a sensitivity level, a diagnostic).
-pub type Adjust = Arc<dyn Fn(&mut TrialConfig) + Send + Sync>;
+pub type Adjust = Arc<dyn Fn(&mut sim::TrialConfig) + Send + Sync>;
 
 /// What to run.
 #[derive(Clone)]
@@ -110,20 +110,20 @@ pub fn drawn(c: &Condition) -> bool {
 }
 
 /// The trial configuration of a condition in a sweep.
-pub fn trial_config(c: &Condition, cfg: &SweepConfig) -> TrialConfig {
-    let mut t = TrialConfig::new(c.clone());
-    t.protocol.record_every = if cfg.keep_series && drawn(c) { 10 } else { 0 };
+pub fn trial_config(c: &Condition, cfg: &SweepConfig) -> Trial {
+    let mut t = c.job();
+    t.config.record_every = if cfg.keep_series && drawn(c) { 10 } else { 0 };
     if cfg.quick {
-        t.protocol.revolutions = 2;
+        set_revolutions(&mut t.config, 2);
     }
     if let Some(f) = &cfg.adjust {
-        f(&mut t);
+        f(&mut t.config);
     }
     t
 }
 
 /// Every trial of the sweep, in a fixed order.
-pub fn jobs(cfg: &SweepConfig) -> Vec<TrialConfig> {
+pub fn jobs(cfg: &SweepConfig) -> Vec<Trial> {
     let mut out = Vec::new();
     for &plant in &cfg.plants {
         for r in 0..cfg.replicates_for(plant) {
@@ -139,12 +139,12 @@ pub fn jobs(cfg: &SweepConfig) -> Vec<TrialConfig> {
 /// Runs the trials in parallel; results in the order given. `each(i, run)` is called on the
 /// i-th job's run as it finishes, then `tick`, from any thread.
 pub fn run_jobs(
-    jobs: Vec<TrialConfig>,
-    each: &(dyn Fn(usize, &TrialConfig, &mut Run) + Sync),
+    jobs: Vec<Trial>,
+    each: &(dyn Fn(usize, &Trial, &mut Run) + Sync),
     tick: &(dyn Fn() + Sync),
 ) -> Vec<Run> {
     // Longest first (the slow trials take three times the fast ones).
-    let mut jobs: Vec<(usize, TrialConfig)> = jobs.into_iter().enumerate().collect();
+    let mut jobs: Vec<(usize, Trial)> = jobs.into_iter().enumerate().collect();
     jobs.sort_by_key(|(_, c)| c.condition.controller == ControllerKind::Fast);
     let mut runs: Vec<(usize, Run)> = jobs
         .into_par_iter()

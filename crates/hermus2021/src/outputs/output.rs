@@ -4,6 +4,7 @@
 use crate::analysis::findings::Finding;
 use crate::analysis::statistics::PlantStats;
 use crate::experiment::crank::Measure;
+use crate::experiment::crank::Revolutions;
 use crate::experiment::sweep::Run;
 use std::path::Path;
 
@@ -42,20 +43,20 @@ pub fn measure_rows(r: &Run) -> Vec<Vec<String>> {
         row.push(r.error.clone().unwrap_or_default());
         return vec![row];
     };
-    let split = |v: f64| match s.measures.measure {
+    let split = |v: f64| match s.crank().measure {
         Measure::PositionM => [(v * 1e3).to_string(), String::new()],
         Measure::ForceN => [String::new(), v.to_string()],
     };
-    s.measures
+    s.crank()
         .rmse
         .iter()
         .enumerate()
         .map(|(i, v)| {
             let mut row = vec![i.to_string()];
             row.extend(split(*v));
-            row.extend(split(s.measures.peak_error));
+            row.extend(split(s.crank().peak_error));
             row.extend([
-                s.measures.min_normal_force_n.to_string(),
+                s.crank().min_normal_force_n.to_string(),
                 s.counts.fault_steps.to_string(),
                 String::new(),
             ]);

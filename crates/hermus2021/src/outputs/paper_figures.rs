@@ -6,6 +6,7 @@ use crate::analysis::appendix_b::PlanarRun;
 use crate::analysis::statistics::{
     constraint_name, gap_test_name, weighting_test_name, PlantStats,
 };
+use crate::experiment::crank::Revolutions;
 use crate::experiment::crank::Weighting::{
     Damping as WB, Identity as WI, Mass as WM, Stiffness as WK, Zero as W0,
 };
@@ -153,7 +154,7 @@ impl Source<'_> {
         let mut fe = f64::NAN;
         for (w, color) in [(W0, 1), (WI, 2)] {
             if let Some(r) = self.run(w, n, c, true) {
-                fe = r.summary.as_ref().map_or(fe, |s| s.measures.f_expected_n);
+                fe = r.summary.as_ref().map_or(fe, |s| s.crank().f_expected_n);
                 let label = if w == W0 { "W⁻¹ = 0" } else { "W = I" };
                 lines.push(Line {
                     label: label.into(),

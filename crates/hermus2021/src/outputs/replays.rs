@@ -1,8 +1,9 @@
 //! The crank trial on a replay page: its first motion, the constraint's circle when it is
 //! rendered, f_n against f_expected.
 
+use crate::experiment::crank::Revolutions;
 use crate::experiment::crank::{
-    ControllerKind, Measure, Nullspace, Sample, TrialConfig, TrialSummary, Weighting,
+    ControllerKind, Measure, Nullspace, Sample, Trial, TrialSummary, Weighting,
 };
 use crate::experiment::sweep::{Run, CONTROLLERS, NULLSPACES};
 use sim::PlantKind;
@@ -14,18 +15,18 @@ pub fn first_motion(samples: &[Sample]) -> &[Sample] {
 }
 
 /// A heading line: the condition and its RMSE (or why it failed).
-pub fn caption(cfg: &TrialConfig, summary: Option<&TrialSummary>, error: Option<&str>) -> String {
+pub fn caption(cfg: &Trial, summary: Option<&TrialSummary>, error: Option<&str>) -> String {
     let label = cfg.condition.label();
     match (summary, error) {
         (_, Some(e)) => format!("{label}: failed: {e}"),
         (Some(s), None) => {
-            let (v, unit) = match s.measures.measure {
-                Measure::PositionM => (1e3 * s.measures.rmse_mean, "mm"),
-                Measure::ForceN => (s.measures.rmse_mean, "N"),
+            let (v, unit) = match s.crank().measure {
+                Measure::PositionM => (1e3 * s.crank().rmse_mean, "mm"),
+                Measure::ForceN => (s.crank().rmse_mean, "N"),
             };
             format!(
                 "{label}: RMSE {v:.3} {unit} (mean over the kept revolutions), f_expected {:.2} N",
-                s.measures.f_expected_n
+                s.crank().f_expected_n
             )
         }
         (None, None) => label,
@@ -35,7 +36,7 @@ pub fn caption(cfg: &TrialConfig, summary: Option<&TrialSummary>, error: Option<
 /// The page's trace of a crank trial titled `name`: `frames` of it on `model` (the tool frame).
 pub fn trace<'a>(
     name: String,
-    cfg: &TrialConfig,
+    cfg: &Trial,
     summary: Option<&TrialSummary>,
     error: Option<&str>,
     frames: &'a [Sample],
@@ -58,9 +59,19 @@ pub fn trace<'a>(
         circle: cfg
             .condition
             .constrained
-            .then_some((centre, cfg.handle.constraint_radius)),
-        expected_normal_force: summary.map(|s| s.measures.f_expected_n),
+            .then_some((centre, constraint_radius(&cfg.config))),
+        expected_normal_force: summary.map(|s| s.crank().f_expected_n),
     })
+}
+
+/// The radius of the handle's constraint [m].
+fn constraint_radius(cfg: &sim::TrialConfig) -> f64 {
+    match &cfg.environment {
+        sim::EnvironmentConfig::Handle {
+            params: Some(p), ..
+        } => p.constraint_radius,
+        _ => sim::HandleParams::ideal().constraint_radius,
+    }
 }
 
 /// The comparison page of a cell: W = 0, I and M of (plant, nullspace, controller,
@@ -208,14 +219,14 @@ pub fn comparisons(
                     .summary
                     .as_ref()
                     .map_or((String::new(), String::new()), |s| {
-                        let k = if matches!(s.measures.measure, Measure::PositionM) {
+                        let k = if matches!(s.crank().measure, Measure::PositionM) {
                             1e3
                         } else {
                             1.0
                         };
                         (
-                            format!("{:.3}", k * s.measures.rmse_mean),
-                            format!("{:.3}", k * s.measures.peak_error),
+                            format!("{:.3}", k * s.crank().rmse_mean),
+                            format!("{:.3}", k * s.crank().peak_error),
                         )
                     });
                 let file = Pages::file(i);

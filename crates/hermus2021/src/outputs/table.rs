@@ -1,6 +1,7 @@
 //! The results of one plant's sweep as cells of Table III, looked up by their factors. A cell
 //! is missing when any of its trials failed: an analysis that needs it is then undetermined.
 
+use crate::experiment::crank::Revolutions;
 use crate::experiment::crank::{ControllerKind, Nullspace, Weighting};
 use crate::experiment::sweep::Run;
 use sim::PlantKind;
@@ -87,10 +88,10 @@ impl Table {
             t.insert(
                 key,
                 Cell {
-                    revolutions: first.measures.rmse.clone(),
-                    trials: sums.iter().map(|s| s.measures.rmse_mean).collect(),
-                    peak_error: first.measures.peak_error,
-                    min_normal_force: first.measures.min_normal_force_n,
+                    revolutions: first.crank().rmse.clone(),
+                    trials: sums.iter().map(|s| s.crank().rmse_mean).collect(),
+                    peak_error: first.crank().peak_error,
+                    min_normal_force: first.crank().min_normal_force_n,
                 },
             );
         }

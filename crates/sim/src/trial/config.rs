@@ -207,12 +207,8 @@ pub struct RobotConfig {
     pub home_deg: Option<Vec<f64>>,
     /// Mass of a tool as a point at the model's tip frame ([`rbd::Model::tip_frame`]) [kg];
     /// the controller knows it, as a user who enters the load data would.
-    #[serde(default, skip_serializing_if = "is_zero")]
+    #[serde(default)]
     pub tool_mass: f64,
-}
-
-fn is_zero(x: &f64) -> bool {
-    *x == 0.0
 }
 
 impl RobotConfig {
@@ -542,6 +538,35 @@ impl TrialConfig {
             .map_err(|e| format!("plant: {e}"))?;
         p.validate(model.nv())?;
         Ok(p)
+    }
+
+    /// Changes the plant's parameters through `f`: the table is written out whole (every key
+    /// of the kind's defaults for this robot, with the file's on top), then edited.
+    pub fn edit_plant(&mut self, f: impl FnOnce(&mut PlantParams)) -> Result<(), String> {
+        let model = self.robot.load()?;
+        let mut p = self.plant_params(&model)?;
+        f(&mut p);
+        self.plant = toml::Table::try_from(&p).map_err(|e| e.to_string())?;
+        Ok(())
+    }
+
+    /// The handle's parameters, written out (its defaults) if the file gave none; None if
+    /// the environment is not a handle.
+    pub fn handle_mut(&mut self) -> Option<&mut HandleParams> {
+        match &mut self.environment {
+            EnvironmentConfig::Handle { params, .. } => {
+                Some(params.get_or_insert_with(HandleParams::ideal))
+            }
+            _ => None,
+        }
+    }
+
+    /// The handle's sensors; None if the environment is not a handle.
+    pub fn sensors_mut(&mut self) -> Option<&mut SensorNoise> {
+        match &mut self.environment {
+            EnvironmentConfig::Handle { sensors, .. } => Some(sensors),
+            _ => None,
+        }
     }
 
     /// The controller's description for `model`.

@@ -6,8 +6,9 @@ use rbd::{JointType, Model};
 /// The series' column names: `t_s`, then `q_<joint>_rad` (`_m` for a prismatic joint),
 /// `qd_<joint>_rad_s`, `tau_<joint>_nm` (`_n`), the frame, target and force along x, y, z,
 /// `conflict_power_w`, then the torque's parts `tau_task_<joint>_nm` (Jᵀf) and
-/// `tau_null_<joint>_nm` (N τ_q) and the flags `damped` and `saturated` (0 or 1) — the order of
-/// [`Sample::values`].
+/// `tau_null_<joint>_nm` (N τ_q), the flags `damped` and `saturated` (0 or 1), the motion, and
+/// the environment's reading as its sensors gave it (position x, y, force x, y, normal force;
+/// NaN without one) — the order of [`Sample::values`].
 pub fn series_columns(model: &Model) -> Vec<String> {
     let mut head: Vec<String> = vec!["t_s".into()];
     for (k, rev, pri) in [
@@ -40,8 +41,19 @@ pub fn series_columns(model: &Model) -> Vec<String> {
             format!("{k}_{}_{unit}", j.name)
         }));
     }
-    head.push("damped".into());
-    head.push("saturated".into());
+    head.extend(
+        [
+            "damped",
+            "saturated",
+            "motion",
+            "reading_x_m",
+            "reading_y_m",
+            "reading_force_x_n",
+            "reading_force_y_n",
+            "reading_normal_force_n",
+        ]
+        .map(String::from),
+    );
     head
 }
 
@@ -59,6 +71,22 @@ impl Sample {
             .chain(self.tau_task.iter().copied())
             .chain(self.tau_null.iter().copied())
             .chain([self.damped as u8 as f64, self.saturated as u8 as f64])
+            .chain(std::iter::once(self.motion as f64))
+            .chain(self.reading_values())
+    }
+
+    /// The reading's position x, y, force x, y and normal force (NaN without a reading).
+    fn reading_values(&self) -> [f64; 5] {
+        match &self.reading {
+            Some(r) => [
+                r.position.x,
+                r.position.y,
+                r.force.x,
+                r.force.y,
+                r.normal_force.unwrap_or(f64::NAN),
+            ],
+            None => [f64::NAN; 5],
+        }
     }
 }
 

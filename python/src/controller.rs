@@ -75,7 +75,8 @@ impl Controller {
 
 #[pymethods]
 impl Controller {
-    /// A controller for `model`: `config` a dict, a TOML file or TOML text, or `preset` one
+    /// A controller for `model`: `config` a dict, a TOML file or TOML text (a controller
+    /// section, or a whole trial file as `run --print-config` writes it), or `preset` one
     /// of paper-1d, paper-4d, paper-1d-low, paper-4d-low (Table II, for the iiwa7) or generic
     /// (sized from any model); neither: paper-1d on the built-in iiwa7 models, generic
     /// otherwise (as `redundancy torque`). `weighting` (0, I, M, B, K) and `frame` override.
@@ -95,7 +96,13 @@ impl Controller {
             }
             (Some(c), None) => {
                 config_text(c, |t| {
-                    control::ControllerConfig::from_toml(t).map_err(|e| e.to_string())
+                    // A trial file (it names its robot): its [controller], as `run` builds it.
+                    let table: toml::Table = toml::from_str(t).map_err(|e| e.to_string())?;
+                    if table.contains_key("robot") {
+                        Ok(sim::TrialConfig::from_toml(t)?.controller_config(m))
+                    } else {
+                        control::ControllerConfig::from_toml(t).map_err(|e| e.to_string())
+                    }
                 })?
                 .0
             }

@@ -41,7 +41,7 @@ def test_a_trial_equals_run_json(cli, tmp_path):
     assert rows[0] == list(res.series)
     table = np.array(rows[1:], dtype=np.float64)
     for k, name in enumerate(rows[0]):
-        assert np.array_equal(res.series[name], table[:, k]), name
+        assert np.array_equal(res.series[name], table[:, k], equal_nan=True), name
     df = res.dataframe()
     assert list(df.columns) == rows[0] and len(df) == len(table)
 
@@ -192,3 +192,25 @@ def test_html_writes_the_pages_the_cli_writes_and_only_then(cli, tmp_path):
     index = (tmp_path / "rep" / "replays" / "index.html").read_text()
     assert index.count('href="trial-') == 60
     assert "](replays/compare-ideal-1d-standard-constrained.html)" in (tmp_path / "rep" / "report.md").read_text()
+
+
+def test_a_printed_crank_file_runs_unchanged_and_equals_run(cli, tmp_path):
+    path = tmp_path / "crank.toml"
+    path.write_text(cli("run", "--plant", "ideal", "--controller", "fast", "--print-config"))
+    out = json.loads(cli("run", "--config", path, "--json", "--out", tmp_path))
+    res = r.run_trial(path)
+    assert out.pop("error") is None and res.error is None
+    assert jsonable(res.summary) == out
+    assert len(res.summary["periods"]["rmse"]) == 4
+    with open(tmp_path / "series.csv", newline="") as f:
+        rows = list(csv.reader(f))
+    table = np.array(rows[1:], dtype=np.float64)
+    for k, name in enumerate(rows[0]):
+        assert np.array_equal(res.series[name], table[:, k], equal_nan=True), name
+    # Its controller in Python, from the same file: run's first command.
+    c = r.Controller(r.Model("iiwa7-explicit"), path)
+    first = {name: res.series[name][0] for name in res.series}
+    q = np.array([first[f"q_A{j}_rad"] for j in range(1, 8)])
+    qd = np.array([first[f"qd_A{j}_rad_s"] for j in range(1, 8)])
+    tau = np.array([first[f"tau_A{j}_nm"] for j in range(1, 8)])
+    assert np.allclose(c.torque(q, qd, first["t_s"]), tau, rtol=1e-9, atol=1e-9)

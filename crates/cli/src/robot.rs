@@ -48,6 +48,9 @@ impl TrialArgs {
             Some(p) => TrialConfig::from_file(p).map_err(|e| anyhow::anyhow!("--config: {e}"))?,
             None => TrialConfig::new(self.model.as_deref().unwrap_or("iiwa7"), duration),
         };
+        for note in cfg.for_a_wire() {
+            eprintln!("note: {note}");
+        }
         if let Some(p) = &self.period {
             cfg.control_dt = match p.as_str() {
                 "1ms" => 0.001,

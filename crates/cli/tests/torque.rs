@@ -266,60 +266,54 @@ fn a_trial_file_is_the_same_controller_in_run_and_in_torque() {
             );
         }
     }
-    // The URDF arm's file on both sides of the wire: control's first command against
-    // robot-sim (lockstep) is run's first sample too. (A crank file is not yet read there.)
-    let (_, _, _, tau_run) = first_sample(panda, &dir.join("run"));
-    let port = "30981";
-    let mut robot = std::process::Command::new(env!("CARGO_BIN_EXE_redundancy"))
-        .args([
-            "robot-sim",
+    // Both files on both sides of the wire, unchanged: control's first command against
+    // robot-sim (lockstep) is run's first sample too.
+    for (cfg, port) in [(panda, "30981"), (crank_file.to_str().unwrap(), "30982")] {
+        let (_, _, _, tau_run) = first_sample(cfg, &dir.join("run"));
+        let mut robot = std::process::Command::new(env!("CARGO_BIN_EXE_redundancy"))
+            .args(["robot-sim", "--config", cfg, "--port", port])
+            .args(["--duration", "0.3", "--command-timeout-ms", "40"])
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .unwrap();
+        std::thread::sleep(std::time::Duration::from_millis(300));
+        let out = dir.join("control");
+        let url = format!("udp://127.0.0.1:{port}");
+        let (ok, _, err) = run(&[
+            "control",
+            "--robot",
+            &url,
             "--config",
-            panda,
-            "--port",
-            port,
+            cfg,
             "--duration",
             "0.3",
-        ])
-        .args(["--command-timeout-ms", "40"])
-        .stdout(std::process::Stdio::null())
-        .stderr(std::process::Stdio::null())
-        .spawn()
-        .unwrap();
-    std::thread::sleep(std::time::Duration::from_millis(300));
-    let out = dir.join("control");
-    let url = format!("udp://127.0.0.1:{port}");
-    let (ok, _, err) = run(&[
-        "control",
-        "--robot",
-        &url,
-        "--config",
-        panda,
-        "--duration",
-        "0.3",
-        "--no-realtime",
-        "--watchdog-periods",
-        "25",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    let _ = robot.wait();
-    assert!(ok, "{err}");
-    let mut r = csv::Reader::from_path(out.join("series.csv")).unwrap();
-    let head = r.headers().unwrap().clone();
-    let row = r.records().next().unwrap().unwrap();
-    let tau_wire: Vec<f64> = head
-        .iter()
-        .zip(row.iter())
-        .filter(|(h, _)| h.starts_with("tau_panda"))
-        .map(|(_, v)| v.parse().unwrap())
-        .collect();
-    assert_eq!(tau_wire.len(), 7);
-    for j in 0..7 {
-        assert!(
-            (tau_wire[j] - tau_run[j]).abs() < 1e-9 * (1.0 + tau_run[j].abs()),
-            "joint {j}: over the wire {} vs run {}",
-            tau_wire[j],
-            tau_run[j]
-        );
+            "--no-realtime",
+            "--watchdog-periods",
+            "25",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        let _ = robot.wait();
+        assert!(ok, "{cfg}: {err}");
+        let mut r = csv::Reader::from_path(out.join("series.csv")).unwrap();
+        let head = r.headers().unwrap().clone();
+        let row = r.records().next().unwrap().unwrap();
+        let tau_wire: Vec<f64> = head
+            .iter()
+            .zip(row.iter())
+            .filter(|(h, _)| h.starts_with("tau_") && h.ends_with("_nm"))
+            .map(|(_, v)| v.parse().unwrap())
+            .take(7)
+            .collect();
+        assert_eq!(tau_wire.len(), 7);
+        for j in 0..7 {
+            assert!(
+                (tau_wire[j] - tau_run[j]).abs() < 1e-9 * (1.0 + tau_run[j].abs()),
+                "{cfg}: joint {j}: over the wire {} vs run {}",
+                tau_wire[j],
+                tau_run[j]
+            );
+        }
     }
 }

@@ -24,8 +24,8 @@ pub use simulator::{end_effector, Divergence, Simulator};
 pub use trial::{
     engine, equilibrium, run_trial, series_columns, setup, write_series, Accumulator, Counts,
     EnvironmentConfig, ExpectedForce, FaultConfig, Head, Measure, Measures, MeasuresConfig,
-    Observation, PerPeriod, PeriodMeasures, PeriodTally, Protocol, Quantity, RobotConfig, Sample,
-    SensorNoise, Sensors, Start, StartAt, Step, Stepper, TaskMeasures, TrialConfig, TrialError,
-    TrialResult, TrialSetup, TrialSummary, MAX_CONFIG_BYTES, MAX_DURATION, MAX_MOTIONS,
-    MAX_SAMPLES, SINGULAR_REST,
+    Observation, PerPeriod, PeriodMeasures, PeriodTally, PeriodWindow, Protocol, Quantity,
+    RobotConfig, Sample, SensorNoise, Sensors, Start, StartAt, Step, Stepper, TaskMeasures,
+    TrialConfig, TrialError, TrialResult, TrialSetup, TrialSummary, MAX_CONFIG_BYTES, MAX_DURATION,
+    MAX_MOTIONS, MAX_SAMPLES, SINGULAR_REST,
 };

@@ -540,6 +540,34 @@ impl TrialConfig {
         Ok(p)
     }
 
+    /// Leaves out what only the in-process trial runs, for a loop that puts a wire between the
+    /// controller and the plant (one motion, timed by the robot's clock; the loop's own task
+    /// measures; no sensors' reading on the wire): repeated motions, per-period measures and
+    /// injected faults. Returns one note per key left out, to say so where it runs.
+    pub fn for_a_wire(&mut self) -> Vec<String> {
+        let mut notes = Vec::new();
+        if self.motions > 1 {
+            notes.push(format!(
+                "motions = {}: a loop over the wire runs one motion",
+                self.motions
+            ));
+            self.motions = 1;
+        }
+        if self.measures.per_period.take().is_some() {
+            notes.push(
+                "measures.per_period: taken by the in-process trial (run) only; the loop over the wire measures the task".into(),
+            );
+        }
+        if self.faults.nan_state_every > 0 {
+            notes.push(format!(
+                "faults.nan_state_every = {}: injected by the in-process trial only (robot-sim --faults injects faults on the wire)",
+                self.faults.nan_state_every
+            ));
+            self.faults = FaultConfig::default();
+        }
+        notes
+    }
+
     /// Changes the plant's parameters through `f`: the table is written out whole (every key
     /// of the kind's defaults for this robot, with the file's on top), then edited.
     pub fn edit_plant(&mut self, f: impl FnOnce(&mut PlantParams)) -> Result<(), String> {

@@ -17,7 +17,7 @@ use super::config::{PerPeriod, StartAt};
 use super::engine::{self, Protocol, Start, Stepper};
 use super::equilibrium::equilibrium;
 use super::measures::{Accumulator, ExpectedForce, TaskMeasures};
-use super::periods::{PeriodTally, Quantity, Sensors};
+use super::periods::{PeriodTally, PeriodWindow, Quantity, Sensors};
 use super::{Head, TrialConfig, TrialError, TrialResult};
 use crate::client::Client;
 use crate::plant::Plant;
@@ -169,6 +169,8 @@ pub fn setup(cfg: &TrialConfig) -> Result<TrialSetup, TrialError> {
         StartAt::Equilibrium => {
             let (q, s) = equilibrium(&mut sim, &mut controller, handle.as_ref())
                 .map_err(TrialError::Equilibrium)?;
+            // The plant is left there, for a loop that steps it itself.
+            sim.s.copy_from_slice(&s);
             Some(Start { q, s })
         }
         StartAt::Rest if cfg.motions > 1 => Some(Start {
@@ -276,13 +278,15 @@ fn per_period(
     };
     Ok(PeriodTally::new(
         controller,
-        measure,
-        f_expected,
-        radius,
-        period,
-        periods,
-        window.discard,
-        cfg.motions,
+        PeriodWindow {
+            measure,
+            f_expected,
+            radius,
+            period,
+            periods,
+            discard: window.discard,
+            motions: cfg.motions,
+        },
     ))
 }
 

@@ -20,7 +20,7 @@ pub use engine::{Measure, Observation, Protocol, Start, Step, Stepper};
 pub use equilibrium::equilibrium;
 pub use general::{run_trial, setup, TrialSetup, SINGULAR_REST};
 pub use measures::{Accumulator, ExpectedForce, Measures, TaskMeasures};
-pub use periods::{PeriodMeasures, PeriodTally, Quantity, Sensors};
+pub use periods::{PeriodMeasures, PeriodTally, PeriodWindow, Quantity, Sensors};
 pub use series::{series_columns, write_series};
 
 use crate::environment::Reading;

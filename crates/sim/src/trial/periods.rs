@@ -88,15 +88,30 @@ fn quantise(x: f64, quantum: f64) -> f64 {
     }
 }
 
+/// What the per-period measures count: `motions` of `periods` periods of a circle of `radius`
+/// [m] in `period` [s], measuring `measure` (against `f_expected` [N] for the force), the first
+/// `discard` of each motion left out.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PeriodWindow {
+    /// What is measured.
+    pub measure: Quantity,
+    /// f_expected [N].
+    pub f_expected: f64,
+    /// The circle's radius r₀ [m].
+    pub radius: f64,
+    /// Its period [s].
+    pub period: f64,
+    /// Periods per motion.
+    pub periods: usize,
+    /// Periods left out at the start of each motion.
+    pub discard: usize,
+    /// Motions.
+    pub motions: usize,
+}
+
 /// The per-period sums.
 pub struct PeriodTally {
-    measure: Quantity,
-    f_expected: f64,
-    radius: f64,
-    period: f64,
-    periods: usize,
-    discard: usize,
-    motions: usize,
+    window: PeriodWindow,
     /// (Σ err², count) per motion and period.
     squares: Vec<(f64, usize)>,
     peak_error: f64,
@@ -108,28 +123,11 @@ pub struct PeriodTally {
 }
 
 impl PeriodTally {
-    /// For `motions` of `periods` periods of a circle of `radius` [m] in `period` [s],
-    /// measuring `measure` (f_expected [N] for the force), the first `discard` left out.
-    #[allow(clippy::too_many_arguments)]
-    pub fn new(
-        controller: &Controller,
-        measure: Quantity,
-        f_expected: f64,
-        radius: f64,
-        period: f64,
-        periods: usize,
-        discard: usize,
-        motions: usize,
-    ) -> Self {
+    /// The sums of `window` (preallocated), with the natural frequencies of `controller`.
+    pub fn new(controller: &Controller, window: PeriodWindow) -> Self {
         Self {
-            measure,
-            f_expected,
-            radius,
-            period,
-            periods,
-            discard,
-            motions,
-            squares: vec![(0.0, 0); periods * motions],
+            squares: vec![(0.0, 0); window.periods * window.motions],
+            window,
             peak_error: 0.0,
             normal_force_sum: 0.0,
             normal_force_min: f64::INFINITY,
@@ -142,17 +140,18 @@ impl PeriodTally {
     /// Adds the sensed `reading` of a step at `t` into `motion`, the true q.
     pub fn add(&mut self, motion: usize, t: f64, reading: &Reading, q: &DVector<f64>) {
         let (p, f_n) = (reading.position, reading.normal_force.unwrap_or(0.0));
+        let w = &self.window;
         let r = (p.x * p.x + p.y * p.y).sqrt();
-        let k = ((t / self.period) + 1e-9).floor() as usize;
-        let err = match self.measure {
-            Quantity::PositionM => self.radius - r,
-            Quantity::ForceN => self.f_expected - f_n,
+        let k = ((t / w.period) + 1e-9).floor() as usize;
+        let err = match w.measure {
+            Quantity::PositionM => w.radius - r,
+            Quantity::ForceN => w.f_expected - f_n,
         };
-        if k < self.periods {
-            let a = &mut self.squares[motion * self.periods + k];
+        if k < w.periods {
+            let a = &mut self.squares[motion * w.periods + k];
             a.0 += err * err;
             a.1 += 1;
-            if k >= self.discard {
+            if k >= w.discard {
                 self.peak_error = self.peak_error.max(err.abs());
                 self.normal_force_sum += f_n;
                 self.normal_force_min = self.normal_force_min.min(f_n);
@@ -165,8 +164,9 @@ impl PeriodTally {
 
     /// The measures so far.
     pub fn finish(&self) -> PeriodMeasures {
-        let rmse: Vec<f64> = (0..self.motions)
-            .flat_map(|m| (self.discard..self.periods).map(move |r| m * self.periods + r))
+        let w = &self.window;
+        let rmse: Vec<f64> = (0..w.motions)
+            .flat_map(|m| (w.discard..w.periods).map(move |r| m * w.periods + r))
             .filter(|&i| self.squares[i].1 > 0)
             .map(|i| (self.squares[i].0 / self.squares[i].1 as f64).sqrt())
             .collect();
@@ -178,10 +178,10 @@ impl PeriodTally {
             }
         };
         PeriodMeasures {
-            measure: self.measure,
+            measure: w.measure,
             rmse_mean: rmse.iter().sum::<f64>() / rmse.len().max(1) as f64,
             rmse,
-            f_expected_n: self.f_expected,
+            f_expected_n: w.f_expected,
             peak_error: self.peak_error,
             mean_normal_force_n: mean(self.normal_force_sum),
             min_normal_force_n: self.normal_force_min,

@@ -401,10 +401,10 @@ fn html_writes_every_trials_page_and_their_index_and_changes_nothing_else() {
 }
 
 #[test]
-fn a_printed_crank_file_is_a_one_point_study_that_equals_run() {
+fn a_trial_file_is_a_one_point_study_that_equals_run() {
     let dir = std::env::temp_dir().join(format!("redundancy-one-point-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let (ok, text, err) = run(&[
+    let (ok, crank, err) = run(&[
         "run",
         "--plant",
         "ideal",
@@ -413,41 +413,50 @@ fn a_printed_crank_file_is_a_one_point_study_that_equals_run() {
         "--print-config",
     ]);
     assert!(ok, "{err}");
-    let file = dir.join("crank.toml");
-    std::fs::write(&file, &text).unwrap();
-    // The file unchanged under [trial]: its top-level keys, then its tables as [trial.…].
-    let mut study = String::from("replicates = 1\nanova = []\n[trial]\n");
-    for line in text.lines() {
-        match line.strip_prefix('[') {
-            Some(rest) => study.push_str(&format!("[trial.{rest}\n")),
-            None => study.push_str(&format!("{line}\n")),
+    // The Panda's file as written, its URDF named where it is.
+    let examples = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/panda");
+    let panda = std::fs::read_to_string(format!("{examples}/panda.toml"))
+        .unwrap()
+        .replace("\"panda.urdf\"", &format!("\"{examples}/panda.urdf\""));
+    for (name, text) in [("crank", crank), ("panda", panda)] {
+        let file = dir.join(format!("{name}.toml"));
+        std::fs::write(&file, &text).unwrap();
+        // The file unchanged under [trial]: its top-level keys, then its tables as [trial.…].
+        let mut study = String::from("replicates = 1\nanova = []\n[trial]\n");
+        for line in text.lines() {
+            match line.strip_prefix('[') {
+                Some(rest) => study.push_str(&format!("[trial.{rest}\n")),
+                None => study.push_str(&format!("{line}\n")),
+            }
+        }
+        study.push_str("[factors]\n\"seed\" = [1]\n");
+        let study_file = dir.join(format!("{name}-study.toml"));
+        std::fs::write(&study_file, study).unwrap();
+        let out = dir.join(format!("{name}-study"));
+        let (ok, _, err) = run(&[
+            "study",
+            study_file.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(ok, "{name}: {err}");
+        let json: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("study.json")).unwrap())
+                .unwrap();
+        let (ok, stdout, err) = run(&[
+            "run",
+            "--config",
+            file.to_str().unwrap(),
+            "--json",
+            "--out",
+            dir.join(format!("{name}-run")).to_str().unwrap(),
+        ]);
+        assert!(ok, "{name}: {err}");
+        let mut from_run: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+        from_run.as_object_mut().unwrap().remove("error");
+        assert_eq!(json["trials"][0]["summary"], from_run, "{name}");
+        if name == "crank" {
+            assert_eq!(from_run["periods"]["rmse"].as_array().unwrap().len(), 4);
         }
     }
-    study.push_str("[factors]\n\"seed\" = [1]\n");
-    let study_file = dir.join("one.toml");
-    std::fs::write(&study_file, study).unwrap();
-    let out = dir.join("study");
-    let (ok, _, err) = run(&[
-        "study",
-        study_file.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(ok, "{err}");
-    let json: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("study.json")).unwrap()).unwrap();
-    let from_study = &json["trials"][0]["summary"];
-    let (ok, stdout, err) = run(&[
-        "run",
-        "--config",
-        file.to_str().unwrap(),
-        "--json",
-        "--out",
-        dir.join("run").to_str().unwrap(),
-    ]);
-    assert!(ok, "{err}");
-    let mut from_run: serde_json::Value = serde_json::from_str(&stdout).unwrap();
-    from_run.as_object_mut().unwrap().remove("error");
-    assert_eq!(from_study, &from_run);
-    assert_eq!(from_run["periods"]["rmse"].as_array().unwrap().len(), 4);
 }

@@ -14,10 +14,10 @@ pub struct RunArgs {
     /// Weighting matrix: 0 (superposition), I, M, B or K. Default I.
     #[arg(long)]
     pub(crate) weighting: Option<String>,
-    /// Nullspace dimension: 1d (6D task) or 4d (translation only). Default 1d.
+    /// Crank condition: nullspace dimension 1d (6D task) or 4d (translation only). Default 1d.
     #[arg(long)]
     pub(crate) nullspace: Option<String>,
-    /// Controller: standard (Kq, 13 s/rev), fast (Kq, 4 s/rev), low (Kq,low, 13 s/rev).
+    /// Crank condition: standard (Kq, 13 s/rev), fast (Kq, 4 s/rev), low (Kq,low, 13 s/rev).
     #[arg(long)]
     pub(crate) controller: Option<String>,
     /// Render the circular constraint (measure the force instead of the position).
@@ -33,19 +33,24 @@ pub struct RunArgs {
     #[arg(long)]
     pub(crate) replicate: Option<u32>,
     /// Robot: iiwa7-explicit (the paper's authors' parameters, default) or iiwa7 (lbr-stack)
-    /// for the crank; any other built-in or a URDF file runs the general trial on it.
+    /// keep the crank condition as the base; any other built-in or a URDF file runs its
+    /// model's generic controller.
     #[arg(long)]
     pub(crate) model: Option<String>,
-    /// General trial: what the task frame touches: free, handle, plane or spring (default free).
+    /// What the task frame touches: free, handle, plane or spring (without --config: the
+    /// model's generic trial, in free space by default).
     #[arg(long)]
     pub(crate) environment: Option<String>,
-    /// General trial: the target's path: circle, line, minimum_jerk or hold (default circle).
+    /// The target's path: circle, line, minimum_jerk or hold (without --config: the model's
+    /// generic trial, a circle by default).
     #[arg(long)]
     pub(crate) trajectory: Option<String>,
-    /// General trial: simulated time [s] (default 13).
+    /// Simulated time of a motion [s] (without --config: the model's generic trial, 13 s by
+    /// default).
     #[arg(long)]
     pub(crate) duration: Option<f64>,
-    /// General trial: the task frame (default the tip of the longest chain).
+    /// The task frame (without --config: the model's generic trial, at the tip of the longest
+    /// chain by default).
     #[arg(long)]
     pub(crate) frame: Option<String>,
     /// Distance from the flange to the end-effector point [m]. Default 0.06.

@@ -6,10 +6,12 @@
 
 mod config;
 pub mod engine;
+mod environment_config;
 mod equilibrium;
 mod general;
 mod measures;
 mod periods;
+mod robot_config;
 mod series;
 
 pub use config::{

@@ -1,0 +1,87 @@
+//! The arm of a trial ([`RobotConfig`]): a built-in model or a URDF file, its home and tool.
+
+use crate::plant::in_range;
+use rbd::Model;
+use serde::{Deserialize, Serialize};
+
+/// The arm: a built-in model (`rbd::builtin::NAMES`) or a URDF file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RobotConfig {
+    /// Built-in name or URDF path.
+    pub model: String,
+    /// Tool length of a built-in model with a tool frame [m]; default
+    /// [`rbd::builtin::DEFAULT_TOOL_LENGTH`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tool_length: Option<f64>,
+    /// The model's home configuration [deg, or m for prismatic joints]: the rest pose of the
+    /// generic controller and where it is sized; default the model's own (`rbd::Model::home`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub home_deg: Option<Vec<f64>>,
+    /// Mass of a tool as a point at the model's tip frame ([`rbd::Model::tip_frame`]) [kg];
+    /// the controller knows it, as a user who enters the load data would.
+    #[serde(default)]
+    pub tool_mass: f64,
+}
+
+impl RobotConfig {
+    /// The model (its load warnings in `Model::warnings`).
+    pub fn load(&self) -> Result<Model, String> {
+        let mut model = self.named()?;
+        if let Some(home) = &self.home_deg {
+            if home.len() != model.nv() {
+                return Err(format!(
+                    "robot.home_deg has {} values: expected {} (one per joint: {})",
+                    home.len(),
+                    model.nv(),
+                    model
+                        .joints
+                        .iter()
+                        .map(|j| j.name.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ));
+            }
+            for (j, (v, joint)) in home.iter().zip(&model.joints).enumerate() {
+                let x = if joint.joint_type == rbd::JointType::Prismatic {
+                    *v
+                } else {
+                    v.to_radians()
+                };
+                let (lo, hi) = (joint.limits.lower, joint.limits.upper);
+                if !(x.is_finite() && x >= lo && x <= hi) {
+                    return Err(format!(
+                        "robot.home_deg[{j}] = {v}: joint {} must stay within its limits [{lo:.4}, {hi:.4}] (rad or m)",
+                        joint.name
+                    ));
+                }
+                model.home[j] = x;
+            }
+        }
+        in_range("robot.tool_mass", self.tool_mass, 0.0, 100.0)?;
+        if self.tool_mass > 0.0 {
+            let tool = &model.frames[model.tip_frame()];
+            let Some(body) = tool.body else {
+                return Err(format!(
+                    "robot.tool_mass = {}: the tip frame {} is not on a moving link",
+                    self.tool_mass, tool.name
+                ));
+            };
+            let point = rbd::spatial::Inertia {
+                mass: self.tool_mass,
+                com: tool.placement.translation,
+                inertia_com: nalgebra::Matrix3::zeros(),
+            };
+            model.inertias[body] = model.inertias[body].merged(&point);
+        }
+        Ok(model)
+    }
+
+    fn named(&self) -> Result<Model, String> {
+        rbd::builtin::resolve(&self.model, self.tool_length).map_err(|e| match e {
+            rbd::ModelError::UnknownModel { .. } => format!("robot.model = {e}"),
+            rbd::ModelError::BadToolLength { .. } => format!("robot.tool_length: {e}"),
+            e => format!("robot.model: {e}"),
+        })
+    }
+}

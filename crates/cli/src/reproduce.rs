@@ -77,13 +77,26 @@ pub fn run(a: &ReproduceArgs) -> Result<()> {
         .build()
         .context("cannot start the worker threads")?;
     let pb = progress_bar(trials as u64, "reproduce");
+    let ran = std::sync::atomic::AtomicUsize::new(0);
     let outcome = pool
-        .install(|| reproduce(&opts, &|| pb.inc(1)))
+        .install(|| {
+            reproduce(&opts, &|| {
+                ran.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                pb.inc(1)
+            })
+        })
         .map_err(anyhow::Error::msg)?;
     pb.finish_and_clear();
+    let ran = ran.into_inner();
+    let extra = match ran.saturating_sub(trials) {
+        0 => String::new(),
+        k => format!(" ({trials} of the reproduction, {k} of its sensitivity and budget)"),
+    };
     println!(
-        "{trials} trials (plus the sensitivity runs, if asked) in {:.1} s; wrote {}/report.md and its tables and figures",
+        "{ran} trials{extra} in {:.1} s, {:.1} trials/s on {} threads; wrote {}/report.md and its tables and figures",
         outcome.wall_s,
+        ran as f64 / outcome.wall_s.max(1e-9),
+        pool.current_num_threads(),
         a.out.display()
     );
     let mut last = String::new();

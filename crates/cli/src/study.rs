@@ -142,10 +142,11 @@ fn run_with<E: Experiment>(a: &StudyArgs, file: &Path, text: &str, e: &E) -> Res
     .map_err(anyhow::Error::msg)?;
     pb.finish_and_clear();
     println!(
-        "{} of {} trials in {:.1} s ({} failed); wrote {}/study.csv and study.json{}",
+        "{} of {} trials in {:.1} s ({:.1} trials/s; {} failed); wrote {}/study.csv and study.json{}",
         r.trials,
         r.total,
         r.wall_s,
+        r.trials as f64 / r.wall_s.max(1e-9),
         r.failed,
         a.out.display(),
         if a.html {

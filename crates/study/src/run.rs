@@ -309,3 +309,53 @@ pub fn merge<E: Experiment>(
         0.0,
     )
 }
+
+/// `f` of every item in parallel, the costliest first (`cost`, e.g. a trial's physics steps) so
+/// that no core is left with a long trial at the end; results in the order of `items`.
+pub fn largest_first<T: Sync, R: Send>(
+    items: &[T],
+    cost: impl Fn(&T) -> f64 + Sync,
+    f: impl Fn(usize, &T) -> R + Sync + Send,
+) -> Vec<R> {
+    use rayon::prelude::*;
+    let mut order: Vec<usize> = (0..items.len()).collect();
+    order.sort_by(|&a, &b| cost(&items[b]).total_cmp(&cost(&items[a])));
+    let mut done: Vec<(usize, R)> = order
+        .into_par_iter()
+        .with_max_len(1)
+        .map(|i| (i, f(i, &items[i])))
+        .collect();
+    done.sort_by_key(|(i, _)| *i);
+    done.into_iter().map(|(_, r)| r).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::largest_first;
+
+    #[test]
+    fn the_costliest_start_first_and_the_results_keep_their_order() {
+        let costs = [3.0, 10.0, 1.0, 7.0, 7.5];
+        let started = std::sync::Mutex::new(Vec::new());
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .unwrap();
+        let out = pool.install(|| {
+            largest_first(
+                &costs,
+                |c| *c,
+                |i, c| {
+                    started.lock().unwrap().push(*c);
+                    (i, *c * 2.0)
+                },
+            )
+        });
+        assert_eq!(started.into_inner().unwrap(), [10.0, 7.5, 7.0, 3.0, 1.0]);
+        assert_eq!(
+            out,
+            [(0, 6.0), (1, 20.0), (2, 2.0), (3, 14.0), (4, 15.0)],
+            "in the items' order"
+        );
+    }
+}

@@ -3,7 +3,6 @@
 
 use crate::pages::Pages;
 use crate::{expanded, set_path, Experiment, Point};
-use rayon::prelude::*;
 use sim::{TrialConfig, TrialError, TrialSummary};
 use std::path::PathBuf;
 
@@ -138,9 +137,10 @@ impl Experiment for Trials {
         pages: Option<&Pages>,
         tick: &(dyn Fn() + Sync),
     ) -> Result<Vec<Outcome>, String> {
-        trials
-            .par_iter()
-            .map(|p| {
+        crate::run::largest_first(
+            trials,
+            |p| p.config.physics_steps(),
+            |_, p| {
                 let mut c = p.config.clone();
                 if pages.is_some() {
                     c.record_every = crate::pages::record_every(c.control_dt, c.record_every);
@@ -175,8 +175,10 @@ impl Experiment for Trials {
                 }
                 tick();
                 Ok(o)
-            })
-            .collect()
+            },
+        )
+        .into_iter()
+        .collect()
     }
 
     fn columns(&self) -> Vec<String> {

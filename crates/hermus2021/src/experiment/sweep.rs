@@ -4,7 +4,6 @@ use crate::experiment::crank::Weighting::{Identity as WI, Zero as W0};
 use crate::experiment::crank::{
     set_revolutions, Condition, ControllerKind, Nullspace, Sample, Trial, TrialError, TrialSummary,
 };
-use rayon::prelude::*;
 use serde::Serialize;
 use sim::PlantKind;
 use std::sync::Arc;
@@ -143,14 +142,12 @@ pub fn run_jobs(
     each: &(dyn Fn(usize, &Trial, &mut Run) + Sync),
     tick: &(dyn Fn() + Sync),
 ) -> Vec<Run> {
-    // Longest first (the slow trials take three times the fast ones).
-    let mut jobs: Vec<(usize, Trial)> = jobs.into_iter().enumerate().collect();
-    jobs.sort_by_key(|(_, c)| c.condition.controller == ControllerKind::Fast);
-    let mut runs: Vec<(usize, Run)> = jobs
-        .into_par_iter()
-        .map(|(i, tc)| {
+    study::run::largest_first(
+        &jobs,
+        |t| t.config.physics_steps(),
+        |i, tc| {
             let condition = tc.condition.clone();
-            let mut run = match crate::experiment::crank::run_trial(&tc, &mut |_| {}) {
+            let mut run = match crate::experiment::crank::run_trial(tc, &mut |_| {}) {
                 Ok(r) => Run {
                     condition,
                     summary: Some(r.summary),
@@ -173,13 +170,11 @@ pub fn run_jobs(
                     }
                 }
             };
-            each(i, &tc, &mut run);
+            each(i, tc, &mut run);
             tick();
-            (i, run)
-        })
-        .collect();
-    runs.sort_by_key(|(i, _)| *i);
-    runs.into_iter().map(|(_, r)| r).collect()
+            run
+        },
+    )
 }
 
 /// Every trial of the sweep.

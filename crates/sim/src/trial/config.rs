@@ -320,6 +320,12 @@ impl TrialConfig {
             .unwrap_or_else(|| ControllerConfig::generic(model))
     }
 
+    /// What the trial costs to run, in physics steps (motions × duration / physics_dt): the
+    /// order in which a batch runs its trials, the costliest first.
+    pub fn physics_steps(&self) -> f64 {
+        self.motions as f64 * self.duration / self.physics_dt
+    }
+
     /// Checks the timing and the protocol.
     pub fn validate_timing(&self) -> Result<(), String> {
         in_range("duration", self.duration, 1e-3, MAX_DURATION)?;

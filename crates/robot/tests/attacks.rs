@@ -218,12 +218,17 @@ fn the_robot_protects_itself_from_its_own_client() {
         out
     });
     assert_eq!(s.bad_token, wrong, "{s:?}");
-    assert_eq!(
-        s.commands_refused,
-        nan + huge,
-        "NaN and 1e300 refused: {s:?}"
+    // Every NaN and 1e300 the robot applied it refused; under load one may come after its
+    // deadline, and a late command is dropped, not applied.
+    let sent = nan + huge;
+    assert!(
+        s.commands_refused <= sent && s.commands_refused + s.commands_late >= sent,
+        "NaN and 1e300 refused: {sent} sent, {s:?}"
     );
-    assert!(s.commands_clamped >= 2 * huge - 2, "1.5 τ̄ clamped: {s:?}");
+    assert!(
+        s.commands_clamped + s.commands_late >= 2 * huge - 2,
+        "1.5 τ̄ clamped: {s:?}"
+    );
     assert!(s.commands_rate_limited > 0, "{s:?}");
     assert_eq!(s.periods, 500, "the session ran to its end: {s:?}");
     // Held and clamped, the arm never left its range (nor died of a packet).

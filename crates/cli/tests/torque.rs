@@ -180,14 +180,13 @@ fn a_preset_means_the_same_controller_however_the_arm_was_loaded() {
 /// `q_*_rad`, `qd_*`, `tau_*_nm` in either trial's series).
 fn first_sample(cfg: &str, out: &std::path::Path) -> (f64, Vec<f64>, Vec<f64>, Vec<f64>) {
     // A 0.05 s run: the crank file's per-revolution measures (whole revolutions) left out;
-    // they measure, they do not change the command.
-    let text = std::fs::read_to_string(cfg).unwrap();
-    let short = std::path::Path::new(cfg).with_extension("short.toml");
-    std::fs::write(
-        &short,
-        text.replace("[measures.per_period]\ndiscard = 1\n", ""),
-    )
-    .unwrap();
+    // they measure, they do not change the command. Written beside the run, its paths
+    // resolved.
+    let mut short_cfg = sim::TrialConfig::from_file(std::path::Path::new(cfg)).unwrap();
+    short_cfg.measures.per_period = None;
+    std::fs::create_dir_all(out).unwrap();
+    let short = out.join("short.toml");
+    std::fs::write(&short, toml::to_string(&short_cfg).unwrap()).unwrap();
     let (ok, _, err) = run(&[
         "run",
         "--config",

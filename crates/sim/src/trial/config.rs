@@ -284,16 +284,6 @@ impl TrialConfig {
         notes
     }
 
-    /// Changes the plant's parameters through `f`: the table is written out whole (every key
-    /// of the kind's defaults for this robot, with the file's on top), then edited.
-    pub fn edit_plant(&mut self, f: impl FnOnce(&mut PlantParams)) -> Result<(), String> {
-        let model = self.robot.load()?;
-        let mut p = self.plant_params(&model)?;
-        f(&mut p);
-        self.plant = toml::Table::try_from(&p).map_err(|e| e.to_string())?;
-        Ok(())
-    }
-
     /// The handle's parameters, written out (its defaults) if the file gave none; None if
     /// the environment is not a handle.
     pub fn handle_mut(&mut self) -> Option<&mut HandleParams> {

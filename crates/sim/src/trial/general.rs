@@ -144,8 +144,11 @@ pub fn setup(cfg: &TrialConfig) -> Result<TrialSetup, TrialError> {
         control::TargetSource::Fixed(_) => None,
     };
     let center = circle.map(|(c, ..)| real + (c - at_rest));
-    let env = cfg.environment.build(real, center).map_err(bad)?;
     let handle = cfg.environment.handle(real, center).map_err(bad)?;
+    let env: Box<dyn crate::Environment> = match &handle {
+        Some(h) => Box::new(h.clone()),
+        None => cfg.environment.build(real, center).map_err(bad)?,
+    };
     let expected = ExpectedForce::new(&cfg.environment, &controller, real, center);
     let mut head = Head::new(
         &nominal,
@@ -266,15 +269,12 @@ fn per_period(
         ));
     }
     let p = &handle.params;
-    let (measure, f_expected) = {
-        let kx = controller.task.stiffness[0];
-        let kc = p.constraint_stiffness;
-        let f = (radius - p.constraint_radius) * kx * kc / (kx + kc);
-        if p.constrained {
-            (Quantity::ForceN, f)
-        } else {
-            (Quantity::PositionM, f)
-        }
+    let (kx, kc) = (controller.task.stiffness[0], p.constraint_stiffness);
+    let f_expected = (radius - p.constraint_radius) * kx * kc / (kx + kc);
+    let measure = if p.constrained {
+        Quantity::ForceN
+    } else {
+        Quantity::PositionM
     };
     Ok(PeriodTally::new(
         controller,

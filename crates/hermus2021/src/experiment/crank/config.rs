@@ -6,8 +6,7 @@ use crate::experiment::crank::condition::{Condition, Nullspace};
 
 use control::WeightingSpec;
 use sim::{
-    EnvironmentConfig, FaultConfig, HandleParams, MeasuresConfig, PerPeriod, PlantKind,
-    SensorNoise, StartAt,
+    EnvironmentConfig, HandleParams, MeasuresConfig, PerPeriod, PlantKind, SensorNoise, StartAt,
 };
 
 /// The model the reproduction runs on: the one whose Appendix A matches the paper's.
@@ -58,6 +57,9 @@ impl Condition {
             } else {
                 HandleParams::ideal()
             }),
+            // The InMotion's sensors on the hardware-like plant (ours; the paper gives none):
+            // 10 µm position and 0.1 N force noise, and a 20 µm position quantum (a 17-bit
+            // encoder on a ≈ 0.4 m link).
             sensors: SensorNoise {
                 position_std: if hardware { 1e-5 } else { 0.0 },
                 force_std: if hardware { 0.1 } else { 0.0 },
@@ -67,9 +69,7 @@ impl Condition {
         cfg.plant = toml::Table::try_from(super::plant::for_kind(self.plant)).expect("plain data");
         cfg.motions = MOTIONS;
         cfg.start = StartAt::Equilibrium;
-        cfg.max_kinetic_energy = 1e3;
         cfg.max_fault_share = 0.01;
-        cfg.faults = FaultConfig::default();
         cfg.measures = MeasuresConfig {
             per_period: Some(PerPeriod { discard: DISCARD }),
         };

@@ -1,25 +1,35 @@
 #!/usr/bin/env bash
-# The reproduction's grid (studies/hermus2021.toml) at several physics steps, against RK4 at
-# 0.25 ms: per cell and revolution, whether each RMSE is within 0.5 % or 0.01 mm / 0.01 N (the
-# larger) of the reference. Twice: the full plants, and the hardware-like plant without its
-# per-step noise (torque ripple, slow disturbance, encoder and InMotion sensor noise), which
-# separates integration error from a different noise realisation.
-# Usage: bash bench/integration_accuracy.sh [OUT]   (≈ 6 min on 2 cores)
+# The reproduction's grid (studies/hermus2021.toml) at several integrations, against a
+# converged reference (Dormand–Prince at a tolerance of 1e-10; the ideal plant against 1e-8):
+# per cell, repetition and revolution, whether each RMSE is within 0.5 % or 0.01 mm / 0.01 N
+# (the larger). A run with the handle's mass changed by 5e-8 marks the revolutions that are
+# sensitive to any perturbation (no integration can be held to the tolerance there). The
+# plant's noise is drawn once per control period, so every integration sees one realisation.
+# Usage: bash bench/integration_accuracy.sh [OUT]   (≈ 15 min on 2 cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/integration_accuracy}
 mkdir -p "$out"
 cargo build --release -p redundancy -q
 exe=target/release/redundancy
-quiet='"plant.torque_noise_std" = 0.0\n"plant.disturbance_std" = 0.0\n"plant.position_noise_std" = 0.0\n"plant.velocity_noise_std" = 0.0\n"environment.sensors.position_std" = 0.0\n"environment.sensors.force_std" = 0.0\n'
+grid() { # NAME PLANTS SET-LINES
+  sed "s/^\[factors\]/[set]\n$3\n[factors]/; s/^\"condition.plant\" = .*/\"condition.plant\" = $2/" \
+    studies/hermus2021.toml >"$out/$1.toml"
+  "$exe" study "$out/$1.toml" --out "$out/$1" | tail -1 | tee "$out/$1.log"
+}
+both='["ideal", "hardware"]'
+hw='["hardware"]'
+grid dopri5_1e-10 "$hw" '"integrator" = "dopri5"\n"tolerance" = 1e-10'
+grid mass_perturbed "$hw" '"integrator" = "dopri5"\n"tolerance" = 1e-10\n"environment.params.mass" = 2.0000001'
+for tol in 1e-8 1e-6 1e-5 1e-4; do
+  grid "dopri5_$tol" "$both" "\"integrator\" = \"dopri5\"\n\"tolerance\" = $tol"
+done
+grid rk4_0.000125 "$hw" '"integrator" = "rk4"\n"physics_dt" = 0.000125'
 for dt in 0.00025 0.001 0.0025 0.005; do
-  sed "s/^\[factors\]/[set]\n\"physics_dt\" = $dt\n\n[factors]/" studies/hermus2021.toml >"$out/full_$dt.toml"
-  "$exe" study "$out/full_$dt.toml" --out "$out/full_$dt" | tail -1
+  grid "rk4_$dt" "$both" "\"integrator\" = \"rk4\"\n\"physics_dt\" = $dt"
 done
-for dt in 0.00025 0.001 0.0025; do
-  sed "s/^\[factors\]/[set]\n\"physics_dt\" = $dt\n$quiet\n[factors]/; s/^\"condition.plant\" = .*/\"condition.plant\" = [\"hardware\"]/; s/^replicates = 2/replicates = 1/" \
-    studies/hermus2021.toml >"$out/quiet_$dt.toml"
-  "$exe" study "$out/quiet_$dt.toml" --out "$out/quiet_$dt" | tail -1
-done
-python3 bench/integration_accuracy.py "$out" full 0.00025 0.001 0.0025 0.005
-python3 bench/integration_accuracy.py "$out" quiet 0.00025 0.001 0.0025
+python3 bench/integration_accuracy.py "$out" dopri5_1e-10 mass_perturbed \
+  dopri5_1e-8 dopri5_1e-6 dopri5_1e-5 dopri5_1e-4 rk4_0.000125 rk4_0.00025 rk4_0.001 rk4_0.0025 rk4_0.005
+echo "(ideal plant, against dopri5_1e-8)"
+python3 bench/integration_accuracy.py "$out" dopri5_1e-8 dopri5_1e-8 \
+  dopri5_1e-6 dopri5_1e-5 dopri5_1e-4 rk4_0.00025 rk4_0.001 rk4_0.0025 rk4_0.005 | grep -E "ideal|---|integration"

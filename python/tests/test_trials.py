@@ -60,7 +60,7 @@ def test_a_trial_from_a_dict_equals_the_file():
 
 
 def test_a_diverging_trial_raises_with_its_record():
-    cfg = {"robot": {"model": "planar3r"}, "duration": 2.0, "physics_dt": 0.005, "control_dt": 0.005,
+    cfg = {"robot": {"model": "planar3r"}, "duration": 2.0, "integrator": "rk4", "physics_dt": 0.005, "control_dt": 0.005,
            "controller": {"task": {"directions": ["x", "y"], "stiffness": [1e9, 1e9], "damping": [0.0, 0.0]},
                           "limits": {"torque": [1e12, 1e12, 1e12]}}}
     try:

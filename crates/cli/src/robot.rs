@@ -58,7 +58,6 @@ impl TrialArgs {
                 "5ms" => 0.005,
                 other => bail!("--period: \"{other}\" is not 1ms, 2ms or 5ms"),
             };
-            cfg.physics_dt = cfg.physics_dt.min(cfg.control_dt);
         }
         if ![0.001, 0.002, 0.005].contains(&cfg.control_dt) {
             bail!(

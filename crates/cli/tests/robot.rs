@@ -8,7 +8,6 @@ use std::process::{Command, Stdio};
 const TRIAL: &str = r#"
 duration = 1.0
 control_dt = 0.002
-physics_dt = 0.001
 [robot]
 model = "iiwa7"
 [environment]

@@ -356,7 +356,9 @@ fn bad_input_and_divergence_are_reported() {
     }
     std::fs::write(
         &path,
-        text.replace("physics_dt = 0.001", "physics_dt = 0.005"),
+        // A fixed RK4 step beyond its stability for the handle's coupling.
+        text.replace("physics_dt = 0.0025", "physics_dt = 0.005")
+            .replace("integrator = \"dopri5\"", "integrator = \"rk4\""),
     )
     .unwrap();
     let (ok, _, err) = run(&[

@@ -50,8 +50,10 @@ fn every_new_key_changes_the_result() {
         ("plant.command_delay", "I", |c| {
             plant(&mut c.config).command_delay = 0
         }),
+        // 6 ms with the one-period delay destabilises the fast trial since the lag is solved
+        // exactly (it used to lead by a physics step).
         ("plant.torque_loop_time_constant", "I", |c| {
-            plant(&mut c.config).torque_loop_time_constant = 0.006
+            plant(&mut c.config).torque_loop_time_constant = 0.004
         }),
         ("plant.joint_stiffness", "I", |c| {
             plant(&mut c.config).joint_stiffness.clear()
@@ -218,8 +220,15 @@ fn bad_values_are_refused_naming_the_field() {
             "exceeds the limit of 3600 s",
         ),
         (
-            |c| c.config.control_dt = 0.0055,
-            "control_dt = 0.0055 is not a multiple",
+            |c| c.config.physics_dt = 0.02,
+            "physics_dt = 0.02: must be a finite number in [0.00001, 0.01]",
+        ),
+        (
+            |c| {
+                c.config.integrator = sim::IntegratorKind::Rk4;
+                c.config.tolerance = Some(1e-6);
+            },
+            "integrator = \"rk4\" steps a fixed physics_dt and has no tolerance",
         ),
         (
             |c| c.config.robot.tool_length = Some(f64::NAN),

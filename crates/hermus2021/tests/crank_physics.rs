@@ -117,7 +117,8 @@ fn same_seed_same_result_other_seed_other_robot() {
 #[test]
 fn a_diverging_trial_says_when_and_why_and_keeps_its_record() {
     let mut cfg = condition("I", Nullspace::OneD, false, PlantKind::Ideal, 1).job();
-    // A physics step far beyond RK4's stability for the 1e6 N/m coupling.
+    // A fixed RK4 step far beyond its stability for the 1e6 N/m coupling.
+    cfg.config.integrator = sim::IntegratorKind::Rk4;
     cfg.config.physics_dt = 0.005;
     match run_trial(&cfg, &mut |_| {}) {
         Err(TrialError::Diverged {

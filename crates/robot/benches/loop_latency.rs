@@ -30,6 +30,7 @@ fn bench(c: &mut Criterion) {
     for (name, w) in [("W=I", "I"), ("W=M", "M")] {
         let mut cfg = sim::TrialConfig::new("iiwa7", 1000.0);
         cfg.control_dt = 0.001;
+        cfg.integrator = sim::IntegratorKind::Rk4;
         cfg.physics_dt = 0.001;
         let mut controller = cfg.controller_config(&cfg.robot.load().unwrap());
         controller.projector.weighting = control::WeightingSpec::Name(w.parse().unwrap());

@@ -49,7 +49,6 @@ pub struct Applied {
 /// A simulated torque-controlled arm, stepped one control period at a time.
 pub struct SimulatedArm {
     sim: Simulator,
-    substeps: usize,
     dt: f64,
     k: u64,
     n: usize,
@@ -92,7 +91,6 @@ impl SimulatedArm {
         sim.tau_command.copy_from(&g);
         Ok(Self {
             sim,
-            substeps: s.stepper.substeps,
             dt: cfg.control_dt,
             k: 0,
             n,
@@ -248,9 +246,7 @@ impl SimulatedArm {
 
     /// Integrates one control period.
     pub fn advance(&mut self) -> Result<(), String> {
-        for _ in 0..self.substeps {
-            self.sim.step().map_err(|e| e.to_string())?;
-        }
+        self.sim.advance(self.dt).map_err(|e| e.to_string())?;
         self.k += 1;
         Ok(())
     }

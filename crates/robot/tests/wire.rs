@@ -10,7 +10,6 @@ use std::time::Duration;
 fn trial(duration: f64, period: f64) -> TrialConfig {
     let mut cfg = TrialConfig::new("iiwa7", duration);
     cfg.control_dt = period;
-    cfg.physics_dt = cfg.physics_dt.min(period);
     cfg
 }
 

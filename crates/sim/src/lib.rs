@@ -1,7 +1,7 @@
 //! # sim — physics of a torque-controlled arm and what it touches
 //!
-//! The arm's true model integrated with its environment (RK4, the controller sampled with a
-//! zero-order hold), an ideal and a hardware-like [`Plant`] sized from the arm's own model,
+//! The arm's true model integrated with its environment (Dormand–Prince 5(4) with error
+//! control, or RK4; the controller sampled with a zero-order hold), an ideal and a hardware-like [`Plant`] sized from the arm's own model,
 //! environments (free space, a handle on a circular constraint, a stiff plane, a spring to a
 //! point), and a [`trial`](run_trial) of any controller on any arm along any trajectory,
 //! declared in TOML ([`TrialConfig`]).
@@ -20,12 +20,15 @@ pub use environment::{
     EndEffector, Environment, FreeSpace, HandleParams, PlanarHandle, Plane, Reading, Spring, Wrench,
 };
 pub use plant::{in_range, Plant, PlantKind, PlantParams};
-pub use simulator::{end_effector, Divergence, Simulator};
+pub use simulator::{
+    end_effector, Divergence, Integrator, IntegratorStats, Simulator, MAX_STEPS_PER_PERIOD,
+    MIN_STEP,
+};
 pub use trial::{
     engine, equilibrium, run_trial, series_columns, setup, write_series, Accumulator, Counts,
-    EnvironmentConfig, ExpectedForce, FaultConfig, Head, Measure, Measures, MeasuresConfig,
-    Observation, PerPeriod, PeriodMeasures, PeriodTally, PeriodWindow, Protocol, Quantity,
-    RobotConfig, Sample, SensorNoise, Sensors, Start, StartAt, Step, Stepper, TaskMeasures,
-    TrialConfig, TrialError, TrialResult, TrialSetup, TrialSummary, MAX_CONFIG_BYTES, MAX_DURATION,
-    MAX_MOTIONS, MAX_SAMPLES, SINGULAR_REST,
+    EnvironmentConfig, ExpectedForce, FaultConfig, Head, IntegratorKind, Measure, Measures,
+    MeasuresConfig, Observation, PerPeriod, PeriodMeasures, PeriodTally, PeriodWindow, Protocol,
+    Quantity, RobotConfig, Sample, SensorNoise, Sensors, Start, StartAt, Step, Stepper,
+    TaskMeasures, TrialConfig, TrialError, TrialResult, TrialSetup, TrialSummary, DEFAULT_STEP,
+    DEFAULT_TOLERANCE, MAX_CONFIG_BYTES, MAX_DURATION, MAX_MOTIONS, MAX_SAMPLES, SINGULAR_REST,
 };

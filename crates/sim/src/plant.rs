@@ -67,7 +67,8 @@ pub struct PlantParams {
     pub stribeck_velocity: f64,
     /// Relative standard deviation of the friction of a trial about its nominal value.
     pub friction_trial_rel_std: f64,
-    /// Torque noise per joint, white at the physics step [N·m].
+    /// Torque ripple per joint [N·m]: a Gaussian sample held over each control period
+    /// ([`crate::Simulator::advance`]), so that it does not change with the integration step.
     pub torque_noise_std: f64,
     /// Stationary standard deviation of the slowly varying joint torque disturbance [N·m].
     pub disturbance_std: f64,
@@ -133,7 +134,8 @@ impl PlantParams {
     /// - friction: Coulomb 0.5 % τ̄_j, viscous 0.2 % τ̄_j per rad/s, 60 % compensated, stiction
     ///   1.3× the Coulomb level, 10 % trial to trial;
     /// - joint stiffness 60 τ̄_j per rad (τ̄_j deflects a joint by about 1°);
-    /// - torque noise and slow disturbance 0.1 % τ̄_min, torque-sensor offsets 0.06 % τ̄_min
+    /// - torque ripple 0.045 % τ̄_min per 5 ms sample (the power of 0.1 % white at 1 kHz), slow
+    ///   disturbance 0.1 % τ̄_min, torque-sensor offsets 0.06 % τ̄_min
     ///   (one level for all joints, from the weakest, so that no wrist is swamped);
     /// - kinematics and inertia: 0.1° zero offsets, 0.5 mm link lengths, 5 % masses, 5 mm CoM;
     /// - one control period of command delay, a 2 ms torque loop, 2e-5 rad encoders and
@@ -180,7 +182,7 @@ impl PlantParams {
             friction_compensated: 0.6,
             stiction_ratio: 1.3,
             friction_trial_rel_std: 0.1,
-            torque_noise_std: Self::per_effort(0.001, min),
+            torque_noise_std: Self::per_effort(0.00045, min),
             disturbance_std: Self::per_effort(0.001, min),
             torque_sensor_offset_std: Self::per_effort(0.0006, min),
             command_delay: 1,

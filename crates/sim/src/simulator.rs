@@ -1,11 +1,17 @@
 //! The coupled arm–environment dynamics and their integrator.
 //!
-//! Classic RK4 on the joint state and the environment state together, the commanded torque held
-//! over the step. Why RK4: the couplings are stiff (1e5–1e6 N/m on a 2 kg handle, ω ≈ 700 rad/s,
-//! ωh ≈ 0.7 at 1 ms, inside RK4's stability interval of 2.8) and undamped modes must not gain
-//! energy; semi-implicit Euler at 1 ms diverges on the free-falling arm (docs/design.md §5) and an implicit
-//! scheme would need Jacobians of the non-smooth free play. RK4's energy error is O(h⁴) and
-//! measured in the tests.
+//! The joint state and the environment state integrated together over each control period,
+//! the commanded torque and the plant's noise held over it and the torque loop's lag solved
+//! exactly, so that the right-hand side is smooth within a period and the integration step
+//! changes nothing but the integration error ([`Integrator`]): Dormand–Prince 5(4) with error
+//! control (the trial's default), or classic RK4 at a fixed step. Explicit schemes: the
+//! couplings are stiff (1e5–1e6 N/m on a 2 kg handle, ω ≈ 800 rad/s, ωh ≈ 2 at 2.5 ms, inside
+//! RK4's stability interval of 2.8) and undamped modes must not gain energy; semi-implicit
+//! Euler at 1 ms diverges on the free-falling arm (docs/design.md §5) and an implicit scheme
+//! would need Jacobians of the non-smooth free play. The adaptive pair earns its keep on the
+//! hardware-like plant, whose friction turning over near q̇ = 0 is stiff for a moment: it
+//! shortens its step there and nowhere else (BENCHMARKS.md). Energy drift is measured in the
+//! tests.
 
 use crate::environment::{EndEffector, Environment, Reading, Wrench};
 use crate::plant::Plant;
@@ -14,6 +20,10 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 use rbd::{Data, Reference};
+
+mod integrator;
+use integrator::STAGES;
+pub use integrator::{Integrator, IntegratorStats, MAX_STEPS_PER_PERIOD, MIN_STEP};
 
 /// Why a simulation stopped.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -33,6 +43,18 @@ pub enum Divergence {
         energy: f64,
         /// The bound [J].
         limit: f64,
+    },
+    /// The adaptive integrator's step fell below [`MIN_STEP`], or a control period took more
+    /// than [`MAX_STEPS_PER_PERIOD`] steps: the dynamics are too stiff (or too fast) for its
+    /// tolerance.
+    #[error("too stiff at t = {t:.4} s: the adaptive step reached {min:.1e} s after {steps} steps in one control period (a stiffer coupling or gain than the integrator resolves at its tolerance; try a looser tolerance, or integrator = \"rk4\" with a small physics_dt)")]
+    Stiff {
+        /// Time [s].
+        t: f64,
+        /// The step it reached [s].
+        min: f64,
+        /// Steps taken in the period.
+        steps: u64,
     },
     /// A joint left its position range.
     #[error("joint {joint} ({name}) at {value_deg:.2}° left its range [{lower_deg:.1}°, {upper_deg:.1}°] at t = {t:.4} s")]
@@ -77,8 +99,9 @@ pub struct Simulator {
     pub s: Vec<f64>,
     /// Commanded torque, held (zero-order hold) until changed.
     pub tau_command: DVector<f64>,
-    /// What the inner torque loop delivers: the command through a first-order lag, minus the
-    /// torque-sensor offset [N·m].
+    /// What the inner torque loop delivers at the start of the step: the command through a
+    /// first-order lag, minus the torque-sensor offset [N·m]. Within a step it follows the
+    /// lag's exact solution (the command is constant over a step).
     pub tau_actuator: DVector<f64>,
     /// The slowly varying joint torque disturbance (Ornstein–Uhlenbeck) [N·m].
     pub disturbance: DVector<f64>,
@@ -87,12 +110,21 @@ pub struct Simulator {
     pub tau_joint: DVector<f64>,
     data: Data,
     rng: ChaCha8Rng,
+    /// How [`advance`](Self::advance) integrates (RK4 by default).
+    pub integrator: Integrator,
+    /// Steps taken and rejected so far.
+    pub stats: IntegratorStats,
+    /// The adaptive integrator's next step [s].
+    h_next: f64,
     tau_noise: DVector<f64>,
+    /// The joint torque of the last evaluation (→ `tau_joint` at a step's start).
+    tau_eval: DVector<f64>,
     tau: DVector<f64>,
     friction: DVector<f64>,
-    kq: [DVector<f64>; 4],
-    kv: [DVector<f64>; 4],
-    ks: [Vec<f64>; 4],
+    kq: [DVector<f64>; STAGES],
+    kv: [DVector<f64>; STAGES],
+    ks: [Vec<f64>; STAGES],
+
     q_tmp: DVector<f64>,
     v_tmp: DVector<f64>,
     s_tmp: Vec<f64>,
@@ -129,12 +161,17 @@ impl Simulator {
             tau_joint: z(),
             data,
             rng: ChaCha8Rng::seed_from_u64(seed),
+            integrator: Integrator::Rk4,
+            stats: IntegratorStats::default(),
+            h_next: dt,
             tau_noise: z(),
+            tau_eval: z(),
             tau: z(),
             friction: z(),
-            kq: [z(), z(), z(), z()],
-            kv: [z(), z(), z(), z()],
-            ks: [vec![0.0; k], vec![0.0; k], vec![0.0; k], vec![0.0; k]],
+            kq: std::array::from_fn(|_| z()),
+            kv: std::array::from_fn(|_| z()),
+            ks: std::array::from_fn(|_| vec![0.0; k]),
+
             q_tmp: z(),
             v_tmp: z(),
             s_tmp: vec![0.0; k],
@@ -205,27 +242,48 @@ impl Simulator {
         }
     }
 
-    /// The actuator and disturbance states one physics step on: the exact discrete first-order
-    /// lag τ_a ← τ_a + (1 − e^{−h/T})(τ_cmd − offset − τ_a) and the Ornstein–Uhlenbeck step
-    /// d ← a d + σ√(1 − a²) ξ, a = e^{−h/T_d}.
-    fn advance_actuators(&mut self) {
+    /// Draws the noise held over the next `period` [s]: the torque ripple τ_n ~ N(0, σ²) and
+    /// the Ornstein–Uhlenbeck step d ← a d + σ_d √(1 − a²) ξ, a = e^{−P/T_d}, exact for the
+    /// period P. Drawn once per control period by [`advance`](Self::advance), so that the
+    /// realisation does not depend on the integration step.
+    fn draw_noise(&mut self, period: f64) {
         let p = &self.plant.params;
-        let h = self.dt;
-        let lag = if p.torque_loop_time_constant > 0.0 {
-            1.0 - (-h / p.torque_loop_time_constant).exp()
-        } else {
-            1.0
-        };
-        let a = (-h / p.disturbance_time_constant).exp();
+        let a = (-period / p.disturbance_time_constant).exp();
         let kick = p.disturbance_std * (1.0 - a * a).sqrt();
         let (noise_std, dist_std) = (p.torque_noise_std, p.disturbance_std);
-        for j in 0..self.tau_actuator.len() {
-            let target = self.tau_command[j] - self.plant.torque_sensor_offset[j];
-            self.tau_actuator[j] += lag * (target - self.tau_actuator[j]);
+        for j in 0..self.tau_noise.len() {
             if dist_std > 0.0 {
                 self.disturbance[j] = a * self.disturbance[j] + kick * noise(&mut self.rng, 1.0);
             }
             self.tau_noise[j] = self.disturbance[j] + noise(&mut self.rng, noise_std);
+        }
+    }
+
+    /// The torque loop's output a time c into the step, `decay` = e^{−c/T}: the exact
+    /// solution of T τ̇_a = τ_cmd − offset − τ_a from its value at the step's start (the
+    /// command is constant over a step; T = 0, an ideal torque source, gives decay 0).
+    fn actuator(&self, decay: f64, j: usize) -> f64 {
+        let target = self.tau_command[j] - self.plant.torque_sensor_offset[j];
+        target + (self.tau_actuator[j] - target) * decay
+    }
+
+    /// e^{−c/T} of the torque loop for an offset c into the step.
+    fn lag(&self, c: f64) -> f64 {
+        let t = self.plant.params.torque_loop_time_constant;
+        if t > 0.0 {
+            (-c / t).exp()
+        } else if c > 0.0 {
+            0.0
+        } else {
+            1.0
+        }
+    }
+
+    /// The torque loop's state at the end of a step of length `h`.
+    fn settle_lag(&mut self, h: f64) {
+        let decay = self.lag(h);
+        for j in 0..self.q.len() {
+            self.tau_actuator[j] = self.actuator(decay, j);
         }
     }
 
@@ -234,8 +292,10 @@ impl Simulator {
         noise(&mut self.rng, std)
     }
 
-    /// The accelerations (q̈, ṡ) at (q, q̇, s) under the held command.
-    fn derivative(&mut self, stage: usize, use_tmp: bool) {
+    /// The accelerations (q̈, ṡ) at (q, q̇, s) under the held command, a time `c` into the
+    /// step, into stage buffer `stage`.
+    fn derivative(&mut self, stage: usize, use_tmp: bool, c: f64) {
+        let decay = self.lag(c);
         let (q, v, s) = if use_tmp {
             (&self.q_tmp, &self.v_tmp, &self.s_tmp)
         } else {
@@ -256,10 +316,8 @@ impl Simulator {
                 + col[3] * w.moment.x
                 + col[4] * w.moment.y
                 + col[5] * w.moment.z;
-            let joint = self.tau_actuator[j] + self.tau_noise[j] + self.friction[j];
-            if stage == 0 {
-                self.tau_joint[j] = joint;
-            }
+            let joint = self.actuator(decay, j) + self.tau_noise[j] + self.friction[j];
+            self.tau_eval[j] = joint;
             self.tau[j] = joint + ext;
         }
         rbd::aba_from_kinematics(model, &mut self.data, v, &self.tau);
@@ -267,38 +325,7 @@ impl Simulator {
         self.kv[stage].copy_from(&self.data.ddq);
     }
 
-    /// One physics step of length dt (RK4), then the divergence checks.
-    pub fn step(&mut self) -> Result<(), Divergence> {
-        self.advance_actuators();
-        let h = self.dt;
-        self.derivative(0, false);
-        for (stage, c) in [(1, 0.5 * h), (2, 0.5 * h), (3, h)] {
-            let prev = stage - 1;
-            for j in 0..self.q.len() {
-                self.q_tmp[j] = self.q[j] + c * self.kq[prev][j];
-                self.v_tmp[j] = self.qd[j] + c * self.kv[prev][j];
-            }
-            for i in 0..self.s.len() {
-                self.s_tmp[i] = self.s[i] + c * self.ks[prev][i];
-            }
-            self.derivative(stage, true);
-        }
-        let w = h / 6.0;
-        for j in 0..self.q.len() {
-            self.q[j] +=
-                w * (self.kq[0][j] + 2.0 * self.kq[1][j] + 2.0 * self.kq[2][j] + self.kq[3][j]);
-            self.qd[j] +=
-                w * (self.kv[0][j] + 2.0 * self.kv[1][j] + 2.0 * self.kv[2][j] + self.kv[3][j]);
-        }
-        for i in 0..self.s.len() {
-            self.s[i] +=
-                w * (self.ks[0][i] + 2.0 * self.ks[1][i] + 2.0 * self.ks[2][i] + self.ks[3][i]);
-        }
-        self.t += h;
-        self.check()
-    }
-
-    fn check(&mut self) -> Result<(), Divergence> {
+    pub(crate) fn check(&mut self) -> Result<(), Divergence> {
         let t = self.t;
         if self
             .q

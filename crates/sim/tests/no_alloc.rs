@@ -1,4 +1,5 @@
-//! One physics step, and one controller-plus-physics sample, allocate nothing.
+//! One physics step, one control period of either integrator, and one controller-plus-physics
+//! sample allocate nothing.
 
 use alloc_counter::allocations;
 use nalgebra::DVector;
@@ -24,15 +25,20 @@ fn physics_step_does_not_allocate() {
         .unwrap();
     let mut s = Simulator::new(plant, Box::new(env), frame, 0.001, &q0, 1);
     let (mut qm, mut qdm) = (DVector::zeros(7), DVector::zeros(7));
-    let before = allocations();
-    for k in 0..10 {
-        s.measure_joints(&mut qm, &mut qdm);
-        let _ = controller.step(&qm, &qdm, k as f64 * 0.005);
-        s.tau_command.copy_from(&controller.command().tau);
-        for _ in 0..5 {
+    let adaptive = Integrator::Dopri5 {
+        tolerance: DEFAULT_TOLERANCE,
+    };
+    for integrator in [Integrator::Rk4, adaptive] {
+        s.integrator = integrator;
+        let before = allocations();
+        for k in 0..10 {
+            s.measure_joints(&mut qm, &mut qdm);
+            let _ = controller.step(&qm, &qdm, k as f64 * 0.005);
+            s.tau_command.copy_from(&controller.command().tau);
+            s.advance(0.005).unwrap();
             s.step().unwrap();
+            let _ = s.reading();
         }
-        let _ = s.reading();
+        assert_eq!(allocations() - before, 0, "{integrator:?}");
     }
-    assert_eq!(allocations() - before, 0);
 }

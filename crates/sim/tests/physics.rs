@@ -54,6 +54,43 @@ fn unforced_undamped_arm_conserves_energy_over_80_s() {
     assert!(worst < 3e-5, "|ΔE| = {worst:e} J");
 }
 
+/// The trial's integrations on the same swing, a control period (5 ms) at a time: the default
+/// Dormand–Prince at its tolerance and RK4 at the default largest step. MuJoCo's RK4 at 1 ms
+/// drifts by 1.2e-3 J here (BENCHMARKS.md).
+#[test]
+fn the_trial_integrators_conserve_energy_over_80_s() {
+    let q = rbd::builtin::iiwa7_home();
+    let qd = DVector::from_vec(vec![0.3, -0.2, 0.4, 0.1, -0.5, 0.6, -0.8]);
+    let armature: Vec<f64> = serde_json::from_value(mujoco_fixture()["armature"].clone()).unwrap();
+    for (integrator, bound) in [
+        (
+            Integrator::Dopri5 {
+                tolerance: DEFAULT_TOLERANCE,
+            },
+            // Measured 1.5e-6 J.
+            5e-6,
+        ),
+        // Measured 3.7e-4 J: still under MuJoCo's RK4 at 1 ms.
+        (Integrator::Rk4, 1e-3),
+    ] {
+        let mut s = free_arm(&q, &qd, Some(&armature));
+        s.dt = DEFAULT_STEP;
+        s.integrator = integrator;
+        let e0 = s.energy();
+        let mut worst: f64 = 0.0;
+        for _ in 0..16_000 {
+            s.advance(0.005).unwrap();
+            worst = worst.max((s.energy() - e0).abs());
+        }
+        eprintln!(
+            "{integrator:?}, largest step {DEFAULT_STEP} s, 80 s: max |ΔE| = {worst:.3e} J, {:?}",
+            s.stats
+        );
+        assert!(worst < bound, "{integrator:?}: |ΔE| = {worst:e} J");
+        assert!((s.t - 80.0).abs() < 1e-9, "t = {}", s.t);
+    }
+}
+
 #[test]
 fn free_swing_matches_mujoco() {
     let fx = mujoco_fixture();

@@ -170,9 +170,12 @@ fn every_key_changes_the_trial_and_bad_ones_are_named() {
     c.robot.model = "no/such/arm.urdf".into();
     refused(&c, "neither a built-in model");
     let mut c = base.clone();
-    c.control_dt = 0.0025;
-    c.physics_dt = 0.001;
-    refused(&c, "not a multiple of physics_dt");
+    c.integrator = sim::IntegratorKind::Rk4;
+    c.tolerance = Some(1e-6);
+    refused(&c, "has no tolerance");
+    let mut c = base.clone();
+    c.tolerance = Some(0.5);
+    refused(&c, "tolerance = 0.5");
     let mut c = base.clone();
     let mut ctl = c.controller.clone().unwrap();
     ctl.trajectory.displacement = Some([0.1, 0.0, 0.0]);
@@ -428,6 +431,23 @@ fn the_robot_and_timing_keys_change_the_trial() {
     let mut c = base.clone();
     c.physics_dt = 0.0005;
     assert_ne!(run(&c).summary.measures, r0.summary.measures, "physics_dt");
+    // The tolerance, where it and not the largest step bounds the step.
+    let mut c = base.clone();
+    c.physics_dt = 0.005;
+    c.tolerance = Some(1e-9);
+    let tight = run(&c).summary;
+    c.tolerance = Some(1e-3);
+    let loose = run(&c).summary;
+    assert_ne!(loose.measures, tight.measures, "tolerance");
+    assert!(
+        loose.counts.physics_steps < tight.counts.physics_steps,
+        "{} steps at 1e-3, {} at 1e-9",
+        loose.counts.physics_steps,
+        tight.counts.physics_steps
+    );
+    let mut c = base.clone();
+    c.integrator = sim::IntegratorKind::Rk4;
+    assert_ne!(run(&c).summary.measures, r0.summary.measures, "integrator");
     let mut c = base.clone();
     c.control_dt = 0.002;
     assert_ne!(run(&c).summary.measures, r0.summary.measures, "control_dt");
@@ -557,4 +577,49 @@ fn the_handles_registration_error_moves_its_centre() {
         "{centred:?}\n{off:?}"
     );
     assert_ne!(off.force_rmse_n, centred.force_rmse_n);
+}
+
+/// A gain far stiffer than the sampled loop tolerates ends the trial within its first
+/// periods, saying why, instead of stepping at ever smaller steps without end.
+#[test]
+fn a_stiffness_beyond_the_loop_fails_fast_and_says_why() {
+    let cfg = TrialConfig::from_toml(
+        "duration = 100.0\n[robot]\nmodel = \"planar3r\"\n[controller.task]\n\
+         directions = [\"x\", \"y\"]\nstiffness = [1e9, 1e9]\ndamping = [0.0, 0.0]\n\
+         [controller.limits]\ntorque = [1e12, 1e12, 1e12]\n",
+    )
+    .unwrap();
+    match run_trial(&cfg, &mut |_| {}) {
+        Err(TrialError::Diverged { partial, .. }) => {
+            assert!(
+                partial.summary.counts.simulated_s < 0.1,
+                "{:?}",
+                partial.summary.counts
+            );
+        }
+        other => panic!("expected a divergence, got {other:?}"),
+    }
+}
+
+/// An environment stiffer than the adaptive integrator resolves at its tolerance: the period's
+/// step budget ends the run (bounded work), named as too stiff.
+#[test]
+fn the_adaptive_step_budget_bounds_a_stiff_period() {
+    let nominal = rbd::builtin::iiwa7(0.06);
+    let plant = Plant::new(&nominal, &PlantParams::ideal(&nominal), 0, 0);
+    let frame = plant.model.frame_id("tool").unwrap();
+    let q = rbd::builtin::iiwa7_home();
+    let anchor = rbd::frame_pose_at(&plant.model, frame, &q).translation;
+    let env = Spring {
+        anchor: anchor + nalgebra::Vector3::new(1e-6, 0.0, 0.0),
+        stiffness: 1e10,
+        damping: 0.0,
+    };
+    let mut s = Simulator::new(plant, Box::new(env), frame, 0.005, &q, 0);
+    s.integrator = Integrator::Dopri5 { tolerance: 1e-12 };
+    match s.advance(0.005) {
+        Err(Divergence::Stiff { steps, .. }) => assert!(steps <= MAX_STEPS_PER_PERIOD),
+        other => panic!("expected too stiff, got {other:?}"),
+    }
+    assert!(s.stats.steps + s.stats.rejected <= MAX_STEPS_PER_PERIOD);
 }

@@ -22,9 +22,6 @@ pub struct Outcome {
     pub error: Option<String>,
 }
 
-/// The sections a trial may leave out (their defaults are filled in when a path sets them).
-const OPTIONAL: [&str; 4] = ["controller", "plant", "environment", "client"];
-
 /// The measure columns of a summary, units in the names (the order of [`measures`]).
 const COLUMNS: [&str; 12] = [
     "task_rmse_mm",
@@ -90,7 +87,7 @@ impl Experiment for Trials {
             .iter()
             .partition(|(p, _)| p.starts_with("controller."));
         for (path, v) in &other {
-            set_path(&mut root, path, v, &OPTIONAL)?;
+            set_path(&mut root, path, v, sim::TrialConfig::OPTIONAL)?;
         }
         let mut cfg: TrialConfig = root
             .clone()
@@ -106,7 +103,7 @@ impl Experiment for Trials {
             }
             let mut root = toml::Value::try_from(&cfg).map_err(|e| e.to_string())?;
             for (path, v) in &controller {
-                set_path(&mut root, path, v, &OPTIONAL)?;
+                set_path(&mut root, path, v, sim::TrialConfig::OPTIONAL)?;
             }
             cfg = root
                 .try_into()

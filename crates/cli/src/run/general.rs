@@ -274,14 +274,16 @@ pub fn run(a: &RunArgs) -> Result<()> {
             m.joint_rmse_rad.to_degrees()
         );
         println!(
-            "conflict ∫|P| {:.4} J, ∫P {:.4} J; peak |τ|/τ̄ {:.2}; damped {} / saturated {} / faults {} of {} steps",
+            "conflict ∫|P| {:.4} J, ∫P {:.4} J; peak |τ|/τ̄ {:.2}; damped {} / saturated {} / faults {} of {} steps; {} integration steps ({} rejected)",
             m.conflict_energy_j,
             m.conflict_work_j,
             m.peak_torque_ratio,
             s.counts.damped_steps,
             s.counts.saturated_steps,
             s.counts.fault_steps,
-            s.counts.control_steps
+            s.counts.control_steps,
+            s.counts.physics_steps,
+            s.counts.rejected_steps
         );
         if let Some(p) = &m.periods {
             let (unit, k) = match p.measure {

@@ -48,10 +48,6 @@ impl Default for Crank {
     }
 }
 
-/// Sections of the trial whose keys may be left out (a misspelt key is refused when the
-/// configuration is read).
-const OPTIONAL: [&str; 4] = ["controller", "client", "faults", "measures"];
-
 impl Experiment for Crank {
     type Config = Trial;
     type Outcome = Run;
@@ -82,7 +78,7 @@ impl Experiment for Crank {
         let mut root = toml::Value::try_from(&t.config).map_err(|e| e.to_string())?;
         for (path, v) in settings {
             if !path.starts_with("condition.") {
-                set_path(&mut root, path, v, &OPTIONAL)?;
+                set_path(&mut root, path, v, sim::TrialConfig::OPTIONAL)?;
             }
         }
         let t = Trial {

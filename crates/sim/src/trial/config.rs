@@ -62,10 +62,21 @@ pub struct TrialConfig {
     /// The robot-side client (velocity estimate, command averaging).
     #[serde(default)]
     pub client: ClientConfig,
-    /// Physics step [s].
+    /// How the plant is integrated over each control period: `"dopri5"` (Dormand–Prince 5(4)
+    /// with error control, the default) or `"rk4"` (classic RK4 at a fixed step; faster, less
+    /// accurate where the hardware-like plant's friction turns over). Both measured against
+    /// a converged reference (`dopri5` at 1e-10) in BENCHMARKS.md, "the integration step".
+    #[serde(default)]
+    pub integrator: IntegratorKind,
+    /// The integrator's largest step [s]: RK4 steps each control period in the fewest equal
+    /// steps no longer than this, Dormand–Prince never steps further.
     #[serde(default = "physics_dt")]
     pub physics_dt: f64,
-    /// Control period [s], a multiple of the physics step.
+    /// Dormand–Prince's local error tolerance (absolute on small state components, relative
+    /// on large; default [`DEFAULT_TOLERANCE`]); refused with `rk4`, which has none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tolerance: Option<f64>,
+    /// Control period [s].
     #[serde(default = "control_dt")]
     pub control_dt: f64,
     /// Keep every k-th control sample in the series (0: none).
@@ -144,8 +155,28 @@ fn one() -> u64 {
 fn one_usize() -> usize {
     1
 }
+/// Dormand–Prince's default local error tolerance (ours, measured: the loosest that holds
+/// every converging RMSE of the reproduction within 0.5 % or 0.01 mm / 0.01 N of the
+/// reference, BENCHMARKS.md).
+pub const DEFAULT_TOLERANCE: f64 = 1e-5;
+
 fn physics_dt() -> f64 {
-    0.001
+    DEFAULT_STEP
+}
+
+/// The default largest step [s] (ours: inside both integrators' stability limit for the
+/// stiffest coupling of the built-in environments, 1e6 N/m on a 2 kg handle).
+pub const DEFAULT_STEP: f64 = 0.0025;
+
+/// How a trial integrates its plant ([`crate::Integrator`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum IntegratorKind {
+    /// Dormand–Prince 5(4), adaptive.
+    #[default]
+    Dopri5,
+    /// Classic RK4 at a fixed step.
+    Rk4,
 }
 fn control_dt() -> f64 {
     0.005
@@ -158,6 +189,18 @@ fn max_kinetic_energy() -> f64 {
 }
 
 impl TrialConfig {
+    /// The sections and keys a trial file may leave out, which a study may still set (a
+    /// misspelt key is refused when the configuration is read).
+    pub const OPTIONAL: &'static [&'static str] = &[
+        "controller",
+        "plant",
+        "environment",
+        "client",
+        "faults",
+        "measures",
+        "tolerance",
+    ];
+
     /// A trial of `duration` s of the generic controller on `model` in free space, ideal plant.
     pub fn new(model: &str, duration: f64) -> Self {
         Self {
@@ -175,7 +218,9 @@ impl TrialConfig {
             environment: EnvironmentConfig::Free {},
             plant: toml::Table::new(),
             client: ClientConfig::default(),
+            integrator: IntegratorKind::default(),
             physics_dt: physics_dt(),
+            tolerance: None,
             control_dt: control_dt(),
             record_every: 1,
             label: String::new(),
@@ -310,10 +355,29 @@ impl TrialConfig {
             .unwrap_or_else(|| ControllerConfig::generic(model))
     }
 
-    /// What the trial costs to run, in physics steps (motions × duration / physics_dt): the
-    /// order in which a batch runs its trials, the costliest first.
+    /// The integrator and its step [s]: RK4's, the control period in the fewest equal steps
+    /// of at most `physics_dt`; Dormand–Prince's largest.
+    pub fn integration(&self) -> (crate::Integrator, f64) {
+        let largest = self.physics_dt.min(self.control_dt);
+        match self.integrator {
+            IntegratorKind::Rk4 => (
+                crate::Integrator::Rk4,
+                self.control_dt / (self.control_dt / largest * (1.0 - 1e-9)).ceil().max(1.0),
+            ),
+            IntegratorKind::Dopri5 => (
+                crate::Integrator::Dopri5 {
+                    tolerance: self.tolerance.unwrap_or(DEFAULT_TOLERANCE),
+                },
+                largest,
+            ),
+        }
+    }
+
+    /// What the trial costs to run, in control steps with RK4's step counted finer
+    /// (motions × duration / step): the order in which a batch runs its trials, the costliest
+    /// first.
     pub fn physics_steps(&self) -> f64 {
-        self.motions as f64 * self.duration / self.physics_dt
+        self.motions as f64 * self.duration / self.integration().1
     }
 
     /// Checks the timing and the protocol.
@@ -334,14 +398,16 @@ impl TrialConfig {
         in_range("max_kinetic_energy", self.max_kinetic_energy, 1e-6, 1e12)?;
         in_range("max_fault_share", self.max_fault_share, 0.0, 1.0)?;
         in_range("settle", self.settle, 0.0, self.duration)?;
+        in_range("control_dt", self.control_dt, 1e-5, 0.1)?;
         in_range("physics_dt", self.physics_dt, 1e-5, 0.01)?;
-        in_range("control_dt", self.control_dt, self.physics_dt, 0.1)?;
-        let ratio = self.control_dt / self.physics_dt;
-        if (ratio - ratio.round()).abs() > 1e-9 {
-            return Err(format!(
-                "control_dt = {} is not a multiple of physics_dt = {}",
-                self.control_dt, self.physics_dt
-            ));
+        match (self.integrator, self.tolerance) {
+            (IntegratorKind::Rk4, Some(t)) => {
+                return Err(format!(
+                    "tolerance = {t}: integrator = \"rk4\" steps a fixed physics_dt and has no tolerance (use \"dopri5\")"
+                ));
+            }
+            (IntegratorKind::Dopri5, Some(t)) => in_range("tolerance", t, 1e-12, 1e-2)?,
+            _ => {}
         }
         if self.client.torque_average == 0 || self.client.torque_average > 100 {
             return Err(format!(

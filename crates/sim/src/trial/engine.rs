@@ -1,6 +1,6 @@
 //! The one trial engine. A [`Stepper`] holds what runs — the controller, the robot-side
 //! client and the plant with its environment — and steps them one control period at a time
-//! (the controller's torque held over the plant's substeps). A [`Measure`] observes every
+//! (the controller's torque held over the plant's steps). A [`Measure`] observes every
 //! control step. [`run`] drives both through a [`Protocol`] (motions, each optionally from a
 //! given start at rest, the samples recorded) and returns one [`TrialResult`].
 
@@ -24,8 +24,6 @@ pub struct Stepper {
     pub qm: DVector<f64>,
     /// The joint velocities as the controller got them this step.
     pub qdm: DVector<f64>,
-    /// Physics steps per control step.
-    pub substeps: usize,
     /// The control period [s].
     pub control_dt: f64,
     /// What the steps so far counted.
@@ -100,7 +98,6 @@ impl Stepper {
     pub fn new(controller: Controller, sim: Simulator, client: Client, control_dt: f64) -> Self {
         let n = sim.q.len();
         Self {
-            substeps: (control_dt / sim.dt).round() as usize,
             controller,
             sim,
             client,
@@ -139,12 +136,9 @@ impl Stepper {
         c.saturated_steps += cmd.saturated as usize;
     }
 
-    /// The plant one control period on (its substeps).
+    /// The plant one control period on.
     pub fn advance(&mut self) -> Result<(), Divergence> {
-        for _ in 0..self.substeps {
-            self.sim.step()?;
-        }
-        Ok(())
+        self.sim.advance(self.control_dt)
     }
 
     /// The step's sample: the plant's state, the command and its parts, `obs`.
@@ -189,6 +183,7 @@ pub fn run<M: Measure>(
         )));
     }
     let mut samples = Vec::with_capacity(recorded);
+    let steps0 = stepper.sim.stats;
     let mut elapsed = 0.0;
     let result = |st: &Stepper, m: &M, samples, simulated_s| TrialResult {
         summary: TrialSummary {
@@ -196,6 +191,8 @@ pub fn run<M: Measure>(
             measures: m.finish(),
             counts: Counts {
                 simulated_s,
+                physics_steps: st.sim.stats.steps - steps0.steps,
+                rejected_steps: st.sim.stats.rejected - steps0.rejected,
                 ..st.counts.clone()
             },
         },

@@ -166,7 +166,9 @@ pub fn setup(cfg: &TrialConfig) -> Result<TrialSetup, TrialError> {
         None => None,
         Some(w) => Some(per_period(cfg, w, &controller, circle, handle.as_ref()).map_err(bad)?),
     };
-    let mut sim = Simulator::new(plant, env, frame, cfg.physics_dt, &q_true, noise_seed);
+    let (integrator, step) = cfg.integration();
+    let mut sim = Simulator::new(plant, env, frame, step, &q_true, noise_seed);
+    sim.integrator = integrator;
     sim.max_kinetic_energy = cfg.max_kinetic_energy;
     let start = match cfg.start {
         StartAt::Equilibrium => {

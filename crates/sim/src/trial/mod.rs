@@ -15,8 +15,9 @@ mod robot_config;
 mod series;
 
 pub use config::{
-    EnvironmentConfig, FaultConfig, MeasuresConfig, PerPeriod, RobotConfig, SensorNoise, StartAt,
-    TrialConfig, MAX_CONFIG_BYTES, MAX_DURATION, MAX_MOTIONS,
+    EnvironmentConfig, FaultConfig, IntegratorKind, MeasuresConfig, PerPeriod, RobotConfig,
+    SensorNoise, StartAt, TrialConfig, DEFAULT_STEP, DEFAULT_TOLERANCE, MAX_CONFIG_BYTES,
+    MAX_DURATION, MAX_MOTIONS,
 };
 pub use engine::{Measure, Observation, Protocol, Start, Step, Stepper};
 pub use equilibrium::equilibrium;
@@ -105,6 +106,12 @@ pub struct Counts {
     pub first_fault: Option<String>,
     /// Simulated time [s].
     pub simulated_s: f64,
+    /// Integration steps taken (over all motions, the start's equilibrium excluded).
+    #[serde(default)]
+    pub physics_steps: u64,
+    /// Adaptive steps rejected and repeated (0 for RK4).
+    #[serde(default)]
+    pub rejected_steps: u64,
 }
 
 /// The outcome of a trial: what ran, what its measures `M` found, what the engine counted.

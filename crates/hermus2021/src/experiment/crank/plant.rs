@@ -15,7 +15,10 @@
 //!   Coulomb level at low speed (Stribeck), which the compensation does not model.
 //! - `friction_trial_rel_std` 10 %: friction changes between trials with temperature and
 //!   lubrication; drawn once per trial, it makes trials differ from each other.
-//! - `torque_noise_std` 0.1 N·m: ripple of the joint-torque control (white, per physics step).
+//! - `torque_noise_std` 0.045 N·m: ripple of the joint-torque control, one sample held per
+//!   5 ms control period — the low-frequency power of 0.1 N·m white at 1 kHz (it was drawn
+//!   per 1 ms physics step until the step stopped being 1 ms; held per control period, the
+//!   noise no longer changes with the integration step).
 //! - `disturbance_std` 0.15 N·m, `disturbance_time_constant` 2 s: a slowly varying joint
 //!   torque (cable forces, torque-sensor drift, unmodelled friction), an Ornstein–Uhlenbeck
 //!   process. It is what makes one revolution differ from the next; its size is chosen so that
@@ -73,7 +76,7 @@ pub fn hardware() -> PlantParams {
         friction_compensated: 0.6,
         stiction_ratio: 1.3,
         friction_trial_rel_std: 0.1,
-        torque_noise_std: 0.1,
+        torque_noise_std: 0.045,
         disturbance_std: 0.15,
         torque_sensor_offset_std: 0.1,
         command_delay: 1,

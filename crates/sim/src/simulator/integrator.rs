@@ -19,7 +19,7 @@ pub(crate) const STAGES: usize = 7;
 /// How [`Simulator::advance`] integrates a control period.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Integrator {
-    /// Classic RK4 at the fixed step `Simulator::dt` (the period must be a multiple of it).
+    /// Classic RK4, each period in the fewest equal steps no longer than `Simulator::dt`.
     Rk4,
     /// Dormand–Prince 5(4) with local error control: a step is accepted when the RMS of its
     /// error estimate, each component scaled by `tolerance` (1 + |y|), is ≤ 1 — an absolute
@@ -98,7 +98,7 @@ impl Simulator {
         self.draw_noise(period);
         match self.integrator {
             Integrator::Rk4 => {
-                let n = ((period / self.dt).round() as usize).max(1);
+                let n = ((period / self.dt * (1.0 - 1e-9)).ceil() as usize).max(1);
                 let h = period / n as f64;
                 for _ in 0..n {
                     self.rk4(h)?;
@@ -240,7 +240,7 @@ impl Simulator {
     }
 
     /// RMS over the state of the error estimate h Σ e_i k_i, each component scaled by
-    /// tol (1 + max(|y₀|, |y₁|)).
+    /// tol (1 + max(|y₀|, |y₁|)) (Hairer's norm).
     fn error_norm(&self, h: f64, tol: f64) -> f64 {
         let mut sum = 0.0;
         let scaled = |e: f64, y0: f64, y1: f64| e / (tol * (1.0 + y0.abs().max(y1.abs())));

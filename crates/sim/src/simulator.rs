@@ -83,7 +83,8 @@ pub struct Simulator {
     pub env: Box<dyn Environment>,
     /// The end-effector frame of the true model.
     pub frame: usize,
-    /// Physics time step [s].
+    /// The integration step [s]: RK4's (a period is split into the fewest equal steps no
+    /// longer than it), Dormand–Prince's largest.
     pub dt: f64,
     /// Bound on the arm's kinetic energy before the run is declared diverged [J].
     pub max_kinetic_energy: f64,
@@ -110,7 +111,7 @@ pub struct Simulator {
     pub tau_joint: DVector<f64>,
     data: Data,
     rng: ChaCha8Rng,
-    /// How [`advance`](Self::advance) integrates (RK4 by default).
+    /// How [`advance`](Self::advance) integrates (RK4 unless set).
     pub integrator: Integrator,
     /// Steps taken and rejected so far.
     pub stats: IntegratorStats,
@@ -124,7 +125,6 @@ pub struct Simulator {
     kq: [DVector<f64>; STAGES],
     kv: [DVector<f64>; STAGES],
     ks: [Vec<f64>; STAGES],
-
     q_tmp: DVector<f64>,
     v_tmp: DVector<f64>,
     s_tmp: Vec<f64>,
@@ -171,7 +171,6 @@ impl Simulator {
             kq: std::array::from_fn(|_| z()),
             kv: std::array::from_fn(|_| z()),
             ks: std::array::from_fn(|_| vec![0.0; k]),
-
             q_tmp: z(),
             v_tmp: z(),
             s_tmp: vec![0.0; k],

@@ -355,27 +355,20 @@ impl TrialConfig {
             .unwrap_or_else(|| ControllerConfig::generic(model))
     }
 
-    /// The integrator and its step [s]: RK4's, the control period in the fewest equal steps
-    /// of at most `physics_dt`; Dormand–Prince's largest.
+    /// The integrator and its largest step [s] (at most a control period; how a period is
+    /// split is [`crate::Simulator::advance`]'s).
     pub fn integration(&self) -> (crate::Integrator, f64) {
-        let largest = self.physics_dt.min(self.control_dt);
-        match self.integrator {
-            IntegratorKind::Rk4 => (
-                crate::Integrator::Rk4,
-                self.control_dt / (self.control_dt / largest * (1.0 - 1e-9)).ceil().max(1.0),
-            ),
-            IntegratorKind::Dopri5 => (
-                crate::Integrator::Dopri5 {
-                    tolerance: self.tolerance.unwrap_or(DEFAULT_TOLERANCE),
-                },
-                largest,
-            ),
-        }
+        let integrator = match self.integrator {
+            IntegratorKind::Rk4 => crate::Integrator::Rk4,
+            IntegratorKind::Dopri5 => crate::Integrator::Dopri5 {
+                tolerance: self.tolerance.unwrap_or(DEFAULT_TOLERANCE),
+            },
+        };
+        (integrator, self.physics_dt.min(self.control_dt))
     }
 
-    /// What the trial costs to run, in control steps with RK4's step counted finer
-    /// (motions × duration / step): the order in which a batch runs its trials, the costliest
-    /// first.
+    /// What the trial costs to run, in largest steps (motions × duration / step): the order
+    /// in which a batch runs its trials, the costliest first.
     pub fn physics_steps(&self) -> f64 {
         self.motions as f64 * self.duration / self.integration().1
     }

@@ -126,6 +126,8 @@ pub struct Controller {
     pub stack: Option<Stack>,
     command: Command,
     jt: DMatrix<f64>,
+    /// The task frame's 6 × n Jacobian of the last step (for the conflict power).
+    jacobian: DMatrix<f64>,
     last_t: Option<f64>,
     last_tau: DVector<f64>,
     safe_gravity: DVector<f64>,
@@ -168,6 +170,7 @@ impl Controller {
                 saturated: false,
             },
             jt: DMatrix::zeros(6, n),
+            jacobian: DMatrix::zeros(6, n),
             last_t: None,
             last_tau: z(),
             safe_gravity: z(),
@@ -311,6 +314,32 @@ impl Controller {
         self.last_t = Some(t);
         self.last_tau.copy_from(&cmd.tau);
         Ok(())
+    }
+
+    /// The last step's conflict power P = ẋᵀ Λ J M⁻¹ τ₂ ([`crate::conflict_power`]), τ₂ its
+    /// projected joint torque, from the kinematics the step computed at its q (M(q) factored
+    /// here unless the step did, for W = M). `qd` must be the velocity the step was given. Its
+    /// task frame's Jacobian is taken again only after a stack, whose levels overwrite it.
+    /// Allocates nothing.
+    pub fn conflict_power(&mut self, qd: &DVector<f64>) -> Result<f64, rbd::NotPositiveDefinite> {
+        let (model, data) = (&self.model, &mut self.data);
+        if self.stack.is_some() {
+            rbd::frame_jacobian(model, data, self.task.frame, Reference::Base);
+        }
+        self.jacobian.copy_from(&data.jacobian);
+        let factored =
+            self.stack.is_none() && self.projector.weighting == crate::WeightingMatrix::MassMatrix;
+        if !factored {
+            rbd::crba_from_kinematics(model, data);
+            rbd::factor_mass_matrix(data)?;
+        }
+        crate::conflict_power(
+            data,
+            &self.jacobian,
+            self.task.directions,
+            qd,
+            &self.command.tau_joint_projected,
+        )
     }
 
     fn fail(&mut self) {

@@ -31,6 +31,7 @@ fn controller_step_does_not_allocate() {
             let before = allocations();
             for k in 0..5 {
                 c.step(&q, &qd, k as f64 * 0.005).unwrap();
+                c.conflict_power(&qd).unwrap();
             }
             c.step(&bad, &qd, 1.0).unwrap_err();
             c.step(&singular, &qd, 1.1).unwrap(); // damped fallback

@@ -111,3 +111,42 @@ fn superposition_of_any_number_of_levels_is_their_sum() {
         "eq. (7): τ = Σ Jᵢᵀ Z{{x}}ᵢ + Σ Z{{q}}ⱼ"
     );
 }
+
+#[test]
+fn the_controllers_conflict_power_is_the_one_from_scratch() {
+    // Controller::conflict_power reuses its step's kinematics (and M's factor for W = M); it
+    // must equal conflict_power computed afresh at the step's state, with a stack or without.
+    let model = rbd::builtin::iiwa7(0.06);
+    let q = rbd::builtin::iiwa7_home() + DVector::from_fn(7, |i, _| 0.1 * (i as f64 - 3.0));
+    let qd = DVector::from_fn(7, |i, _| 0.05 * i as f64 - 0.1);
+    for w in ["0", "I", "M", "K"] {
+        for stacked in [false, true] {
+            let mut cfg = ControllerConfig::generic(&model);
+            cfg.projector.weighting = WeightingSpec::Name(w.parse().unwrap());
+            let mut ctl = cfg.build(&model).unwrap();
+            if stacked {
+                let weighting = ctl.projector.weighting.clone();
+                let stack = Stack::new(levels(&model), StackMethod::Augmented, weighting, 7);
+                ctl.stack = Some(stack.unwrap());
+            }
+            ctl.step(&q, &qd, 0.0).unwrap();
+            let reused = ctl.conflict_power(&qd).unwrap();
+            let mut data = Data::new(&model);
+            rbd::forward_kinematics(&model, &mut data, &q);
+            rbd::frame_jacobian(&model, &mut data, ctl.task.frame, Reference::Base);
+            let jacobian = data.jacobian.clone();
+            rbd::crba_from_kinematics(&model, &mut data);
+            rbd::factor_mass_matrix(&mut data).unwrap();
+            let tau2 = &ctl.command().tau_joint_projected;
+            let fresh =
+                conflict_power(&mut data, &jacobian, ctl.task.directions, &qd, tau2).unwrap();
+            assert_eq!(reused, fresh, "W = {w}, stack {stacked}");
+            if w != "M" && !stacked {
+                assert!(
+                    fresh.abs() > 1e-9,
+                    "W = {w}: a conflict to compare, {fresh}"
+                );
+            }
+        }
+    }
+}

@@ -499,7 +499,7 @@ impl ControlLoop {
             let m = &mut self.measures;
             let power = m.accumulator.add(
                 t >= m.settle,
-                &self.controller,
+                &mut self.controller,
                 &pos,
                 &force,
                 None,

@@ -422,6 +422,10 @@ impl Plant {
         );
         for j in 0..qd.len() {
             let v = qd[j];
+            if self.coulomb[j] == 0.0 {
+                out[j] = -(self.viscous[j] * v);
+                continue;
+            }
             let stribeck = if extra > 0.0 {
                 1.0 + extra * (-(v / vst) * (v / vst)).exp()
             } else {

@@ -266,15 +266,15 @@ impl Simulator {
         target + (self.tau_actuator[j] - target) * decay
     }
 
-    /// e^{−c/T} of the torque loop for an offset c into the step.
+    /// e^{−c/T} of the torque loop for an offset c into the step; 0 for an ideal torque
+    /// source (T = 0), which follows the command from the step's start: at c = 0 too, the
+    /// right-hand limit of a command that changed there.
     fn lag(&self, c: f64) -> f64 {
         let t = self.plant.params.torque_loop_time_constant;
         if t > 0.0 {
             (-c / t).exp()
-        } else if c > 0.0 {
-            0.0
         } else {
-            1.0
+            0.0
         }
     }
 

@@ -167,3 +167,32 @@ fn hardware_imperfections_are_sized_from_the_arm() {
         }
     }
 }
+
+#[test]
+fn an_ideal_torque_source_applies_a_new_command_from_the_periods_start() {
+    // T = 0: the period's trajectory depends on its command only, not on the one before it
+    // (at the period's first stage too: the right-hand limit of the step in the command).
+    let q = rbd::builtin::iiwa7_home();
+    let qd = DVector::from_element(7, 0.1);
+    let run = |previous: f64, integrator: Integrator| {
+        let mut s = free_arm(&q, &qd, None);
+        s.integrator = integrator;
+        s.tau_command.fill(previous);
+        s.settle_actuators();
+        s.tau_command.fill(2.0);
+        s.advance(0.005).unwrap();
+        (s.q.clone(), s.qd.clone())
+    };
+    for integrator in [
+        Integrator::Rk4,
+        Integrator::Dopri5 {
+            tolerance: DEFAULT_TOLERANCE,
+        },
+    ] {
+        assert_eq!(
+            run(0.0, integrator),
+            run(-5.0, integrator),
+            "{integrator:?}"
+        );
+    }
+}

@@ -434,14 +434,18 @@ fn the_robot_and_timing_keys_change_the_trial() {
     // The tolerance, where it and not the largest step bounds the step.
     let mut c = base.clone();
     c.physics_dt = 0.005;
-    c.tolerance = Some(1e-9);
+    c.tolerance = Some(1e-12);
     let tight = run(&c).summary;
     c.tolerance = Some(1e-3);
     let loose = run(&c).summary;
-    assert_ne!(loose.measures, tight.measures, "tolerance");
+    assert_ne!(
+        loose.measures, tight.measures,
+        "tolerance: {} and {} steps",
+        loose.counts.physics_steps, tight.counts.physics_steps
+    );
     assert!(
         loose.counts.physics_steps < tight.counts.physics_steps,
-        "{} steps at 1e-3, {} at 1e-9",
+        "{} steps at 1e-3, {} at 1e-12",
         loose.counts.physics_steps,
         tight.counts.physics_steps
     );

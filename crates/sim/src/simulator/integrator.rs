@@ -170,23 +170,10 @@ impl Simulator {
                 fresh = true;
             }
             for stage in 1..STAGES {
-                let a = &A[stage];
-                for j in 0..self.q.len() {
-                    let (mut dq, mut dv) = (0.0, 0.0);
-                    for (p, aij) in a.iter().enumerate().take(stage) {
-                        dq += aij * self.kq[p][j];
-                        dv += aij * self.kv[p][j];
-                    }
-                    self.q_tmp[j] = self.q[j] + h * dq;
-                    self.v_tmp[j] = self.qd[j] + h * dv;
-                }
-                for i in 0..self.s.len() {
-                    let mut ds = 0.0;
-                    for (p, aij) in a.iter().enumerate().take(stage) {
-                        ds += aij * self.ks[p][i];
-                    }
-                    self.s_tmp[i] = self.s[i] + h * ds;
-                }
+                let a = &A[stage][..stage];
+                combine(&mut self.q_tmp, &self.q, h, a, &self.kq);
+                combine(&mut self.v_tmp, &self.qd, h, a, &self.kv);
+                combine(&mut self.s_tmp, &self.s, h, a, &self.ks);
                 self.derivative(stage, true, C[stage] * h);
             }
             let err = self.error_norm(h, tol);
@@ -262,5 +249,42 @@ impl Simulator {
         }
         let n = 2 * self.q.len() + self.s.len();
         (sum / n as f64).sqrt()
+    }
+}
+
+/// out = y + h Σ_p a_p k_p (a stage's argument; the sum in the order of p), over slices so
+/// that the loops carry no bounds checks.
+fn combine<K: Slice>(out: &mut impl Slice, y: &impl Slice, h: f64, a: &[f64], k: &[K]) {
+    let y = y.slice();
+    for (i, o) in out.slice_mut().iter_mut().enumerate() {
+        let mut acc = 0.0;
+        for (ap, kp) in a.iter().zip(k) {
+            acc += ap * kp.slice()[i];
+        }
+        *o = y[i] + h * acc;
+    }
+}
+
+/// A state vector's storage as a slice.
+trait Slice {
+    fn slice(&self) -> &[f64];
+    fn slice_mut(&mut self) -> &mut [f64];
+}
+
+impl Slice for nalgebra::DVector<f64> {
+    fn slice(&self) -> &[f64] {
+        self.as_slice()
+    }
+    fn slice_mut(&mut self) -> &mut [f64] {
+        self.as_mut_slice()
+    }
+}
+
+impl Slice for Vec<f64> {
+    fn slice(&self) -> &[f64] {
+        self
+    }
+    fn slice_mut(&mut self) -> &mut [f64] {
+        self
     }
 }

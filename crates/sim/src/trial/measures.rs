@@ -5,8 +5,8 @@ use super::engine::{Measure, Observation, Step, Stepper};
 use super::periods::{PeriodMeasures, PeriodTally, Sensors};
 use crate::environment::Reading;
 use control::Controller;
-use nalgebra::{DMatrix, DVector, Vector3};
-use rbd::{Data, Directions, Reference};
+use nalgebra::{DVector, Vector3};
+use rbd::Directions;
 use serde::{Deserialize, Serialize};
 
 /// What a trial measured after `settle` (None where it does not apply).
@@ -197,7 +197,7 @@ impl Measure for TaskMeasures {
         }
         let conflict_power_w = self.accumulator.add(
             step.t >= self.settle,
-            &st.controller,
+            &mut st.controller,
             &step.ee.position,
             &step.wrench.force,
             reading.as_ref(),
@@ -220,12 +220,10 @@ impl Measure for TaskMeasures {
     }
 }
 
-/// The trial's measures summed over the kept control steps, with the buffers of the conflict
-/// power (preallocated: [`add`](Self::add) allocates nothing).
+/// The trial's measures summed over the kept control steps ([`add`](Self::add) allocates
+/// nothing; the conflict power comes from the controller's own step, `Controller::conflict_power`).
 pub struct Accumulator {
     dt: f64,
-    data: Data,
-    jacobian: DMatrix<f64>,
     translation: bool,
     rotation: bool,
     kept: usize,
@@ -245,14 +243,11 @@ pub struct Accumulator {
 impl Accumulator {
     /// For `controller`'s task at control period `dt` [s].
     pub fn new(controller: &Controller, dt: f64) -> Self {
-        let model = controller.model();
         let dirs = controller.task.directions;
         let translation = dirs.rows().any(|r| r < 3);
         let rotation = dirs.rows().any(|r| r >= 3);
         Self {
             dt,
-            data: Data::new(model),
-            jacobian: DMatrix::zeros(6, model.nv()),
             translation,
             rotation,
             kept: 0,
@@ -277,7 +272,7 @@ impl Accumulator {
     pub fn add(
         &mut self,
         keep: bool,
-        controller: &Controller,
+        controller: &mut Controller,
         position: &Vector3<f64>,
         force: &Vector3<f64>,
         reading: Option<&Reading>,
@@ -287,8 +282,7 @@ impl Accumulator {
         q_true: &DVector<f64>,
     ) -> f64 {
         let dirs: Directions = controller.task.directions;
-        let frame = controller.task.frame;
-        let power = self.conflict_power(controller, frame, dirs, qm, qdm);
+        let power = self.conflict_power(controller, qm, qdm);
         if !keep {
             return power;
         }
@@ -328,26 +322,15 @@ impl Accumulator {
 
     fn conflict_power(
         &mut self,
-        controller: &Controller,
-        frame: usize,
-        dirs: Directions,
+        controller: &mut Controller,
         qm: &DVector<f64>,
         qdm: &DVector<f64>,
     ) -> f64 {
-        let model = controller.model();
         if qm.iter().chain(qdm.iter()).any(|x| !x.is_finite()) {
             return 0.0;
         }
-        rbd::forward_kinematics(model, &mut self.data, qm);
-        rbd::frame_jacobian(model, &mut self.data, frame, Reference::Base);
-        self.jacobian.copy_from(&self.data.jacobian);
-        rbd::crba_from_kinematics(model, &mut self.data);
-        let tau2 = &controller.command().tau_joint_projected;
-        let p = rbd::factor_mass_matrix(&mut self.data).ok().and_then(|_| {
-            control::conflict_power(&mut self.data, &self.jacobian, dirs, qdm, tau2).ok()
-        });
-        match p {
-            Some(p) if p.is_finite() => p,
+        match controller.conflict_power(qdm) {
+            Ok(p) if p.is_finite() => p,
             _ => {
                 // A singular task: no Λ to pair with; counted as no conflict, and said.
                 self.conflict_undefined += 1;

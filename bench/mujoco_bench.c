@@ -64,9 +64,17 @@ int main(int argc, char** argv) {
       double b = (now() - a) / 20000 * 1e9;
       if (b < best) best = b;
     }
+    // A slow trial's 78 s of plant alone (no controller), best of 3.
+    double trial = 1e9;
+    for (int rep = 0; rep < 3; rep++) {
+      reset(m, d);
+      double a = now();
+      for (int s = 0; s < 78000; s++) mj_step(m, d);
+      if (now() - a < trial) trial = now() - a;
+    }
     m->opt.enableflags |= mjENBL_ENERGY;
-    printf("mj_step %-5s 1 ms: %7.0f ns/step (best of 5 x 20000), max |dE| over 80 s = %.3e J (%.2f s incl. energy)\n",
-           names[k], best, worst, t1 - t0);
+    printf("mj_step %-5s 1 ms: %7.0f ns/step (best of 5 x 20000), max |dE| over 80 s = %.3e J (%.2f s incl. energy); 78 s of plant: %.1f ms\n",
+           names[k], best, worst, t1 - t0, trial * 1e3);
   }
   mj_deleteData(d);
   mj_deleteModel(m);

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Scaling with the number of joints: our algorithms (criterion, crates/rbd/benches/scaling.rs;
 # one controller step, crates/control/benches/step.rs) and Pinocchio's C++
-# (bench/pinocchio_bench.cpp) on the same generated chain URDFs of 7, 15, 30 and 60 joints.
+# (bench/pinocchio_bench.cpp) on the same generated chain URDFs of 7, 15, 30 and 60 joints, and
+# a whole general trial on them (crates/sim/benches/chain_trial.rs).
 # Writes bench/scaling.csv and the log-log plot bench/scaling.png (and .svg).
 # Needs `pip install pin cmeel-eigen cmeel-urdfdom-headers`. Usage: bash bench/scaling.sh
 set -euo pipefail
@@ -18,6 +19,7 @@ done
 # criterion's bencher format: "test chain/crba/7 ... bench: 311 ns/iter (+/- 1)"
 cargo bench -p rbd --bench scaling -- --output-format bencher 2>/dev/null | grep '^test' > "$tmp/ours.txt"
 cargo bench -p control --bench step -- --output-format bencher chain_step 2>/dev/null | grep '^test' >> "$tmp/ours.txt"
+cargo bench -p sim --bench chain_trial -- --output-format bencher 2>/dev/null | grep '^test' >> "$tmp/ours.txt"
 python3 - "$tmp" > bench/scaling.csv <<'PY'
 import sys, re
 tmp = sys.argv[1]
@@ -42,6 +44,8 @@ for line in open(f"{tmp}/ours.txt"):
         print((f"{name},{n},{ns:g},{p:g},{ns / p:.2f}" if p else f"{name},{n},{ns:g},,") + tail)
     elif parts[0] == "chain_step":
         print(f"controller_step_{parts[1].replace('=', '')},{int(parts[2])},{ns:g},,,,")
+    elif parts[0] == "chain_trial":
+        print(f"trial_{parts[1]},{int(parts[2])},{ns:g},,,,")
 PY
 cargo run --release -q -p study --example scaling_plot -- bench/scaling.csv bench/scaling
 cat bench/scaling.csv

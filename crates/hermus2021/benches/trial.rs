@@ -51,16 +51,36 @@ fn bench(c: &mut Criterion) {
         0,
     );
     s.qd.copy_from(&DVector::from_element(7, 0.1));
-    for j in s.plant.model.joints.iter_mut() {
-        j.limits.lower = f64::NEG_INFINITY;
-        j.limits.upper = f64::INFINITY;
-    }
+    s.plant.stops = sim::JointStops::none(7);
     c.bench_function("physics_step_rk4_1ms_free_arm", |b| {
         b.iter(|| {
             s.step().unwrap();
             black_box(s.q[0])
         })
     });
+    // The plant alone over a slow trial's 78 s at the default integration, from the state of
+    // bench/mujoco_bench.c (whose 78 s of mj_step it is compared with).
+    let mut free = s;
+    free.integrator = sim::Integrator::Dopri5 {
+        tolerance: sim::DEFAULT_TOLERANCE,
+    };
+    free.dt = sim::DEFAULT_STEP;
+    let qd0 = DVector::from_vec(vec![0.3, -0.2, 0.4, 0.1, -0.5, 0.6, -0.8]);
+    let q0 = hermus2021::experiment::table2::q0();
+    let mut g = c.benchmark_group("sim");
+    g.sample_size(10);
+    g.bench_function("plant_78s_free_arm_dopri5", |b| {
+        b.iter(|| {
+            free.q.copy_from(&q0);
+            free.qd.copy_from(&qd0);
+            free.t = 0.0;
+            for _ in 0..15_600 {
+                free.advance(0.005).unwrap();
+            }
+            black_box(free.q[0])
+        })
+    });
+    g.finish();
 }
 
 criterion_group!(benches, bench);

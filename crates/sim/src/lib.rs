@@ -13,6 +13,7 @@ mod environment;
 pub mod interrupt;
 mod plant;
 mod simulator;
+mod stops;
 mod trial;
 
 pub use client::{Client, ClientConfig};
@@ -23,6 +24,10 @@ pub use plant::{in_range, Plant, PlantKind, PlantParams};
 pub use simulator::{
     end_effector, Divergence, Integrator, IntegratorStats, Simulator, MAX_STEPS_PER_PERIOD,
     MIN_STEP,
+};
+pub use stops::{
+    AtLimit, JointStops, LimitTally, STOP_DEFLECTION_PRISMATIC, STOP_DEFLECTION_REVOLUTE,
+    STOP_FREQUENCY_WITHOUT_EFFORT,
 };
 pub use trial::{
     engine, equilibrium, run_trial, series_columns, setup, write_series, Accumulator, Counts,

@@ -346,6 +346,8 @@ pub struct Plant {
     pub torque_sensor_offset: DVector<f64>,
     /// 1 / K_J per joint [rad/(N·m)] (zero: rigid).
     pub joint_compliance: DVector<f64>,
+    /// The true arm's joint stops.
+    pub stops: crate::JointStops,
     /// The parameters it was built from.
     pub params: PlantParams,
 }
@@ -398,6 +400,7 @@ impl Plant {
             params.joint_stiffness.get(j).map_or(0.0, |k| 1.0 / k)
         });
         Self {
+            stops: crate::JointStops::new(&model),
             model,
             nominal: controller_model,
             joint_offset,

@@ -15,6 +15,7 @@
 
 use crate::environment::{EndEffector, Environment, Reading, Wrench};
 use crate::plant::Plant;
+use crate::stops::LimitTally;
 use nalgebra::{DVector, Vector3};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -55,22 +56,6 @@ pub enum Divergence {
         min: f64,
         /// Steps taken in the period.
         steps: u64,
-    },
-    /// A joint left its position range.
-    #[error("joint {joint} ({name}) at {value_deg:.2}° left its range [{lower_deg:.1}°, {upper_deg:.1}°] at t = {t:.4} s")]
-    JointLimit {
-        /// Time [s].
-        t: f64,
-        /// The joint index.
-        joint: usize,
-        /// The name.
-        name: String,
-        /// Its position [deg].
-        value_deg: f64,
-        /// The lower limit [deg].
-        lower_deg: f64,
-        /// The upper limit [deg].
-        upper_deg: f64,
     },
 }
 
@@ -115,6 +100,8 @@ pub struct Simulator {
     pub integrator: Integrator,
     /// Steps taken and rejected so far.
     pub stats: IntegratorStats,
+    /// Time against the joint stops so far, per joint.
+    pub limits: LimitTally,
     /// The adaptive integrator's next step [s].
     h_next: f64,
     tau_noise: DVector<f64>,
@@ -163,6 +150,7 @@ impl Simulator {
             rng: ChaCha8Rng::seed_from_u64(seed),
             integrator: Integrator::Rk4,
             stats: IntegratorStats::default(),
+            limits: LimitTally::new(n),
             h_next: dt,
             tau_noise: z(),
             tau_eval: z(),
@@ -315,16 +303,22 @@ impl Simulator {
                 + col[3] * w.moment.x
                 + col[4] * w.moment.y
                 + col[5] * w.moment.z;
-            let joint = self.actuator(decay, j) + self.tau_noise[j] + self.friction[j];
+            // The drive delivers at most its effort limit; the stop acts on the link.
+            let effort = model.joints[j].limits.effort;
+            let drive = self.actuator(decay, j).clamp(-effort, effort);
+            let joint = drive + self.tau_noise[j] + self.friction[j];
             self.tau_eval[j] = joint;
-            self.tau[j] = joint + ext;
+            self.tau[j] = joint + ext + self.plant.stops.torque(j, q[j], v[j]);
         }
         rbd::aba_from_kinematics(model, &mut self.data, v, &self.tau);
         self.kq[stage].copy_from(v);
         self.kv[stage].copy_from(&self.data.ddq);
     }
 
-    pub(crate) fn check(&mut self) -> Result<(), Divergence> {
+    /// After an accepted step of length `h`: the time against the stops, then whether the
+    /// state diverged (non-finite, or kinetic energy beyond the bound).
+    pub(crate) fn check(&mut self, h: f64) -> Result<(), Divergence> {
+        self.limits.add(&self.plant.stops, h, &self.q, &self.qd);
         let t = self.t;
         if self
             .q
@@ -334,19 +328,6 @@ impl Simulator {
             .any(|x| !x.is_finite())
         {
             return Err(Divergence::NonFinite { t });
-        }
-        for (j, joint) in self.plant.model.joints.iter().enumerate() {
-            let (lo, hi) = (joint.limits.lower, joint.limits.upper);
-            if self.q[j] < lo || self.q[j] > hi {
-                return Err(Divergence::JointLimit {
-                    t,
-                    joint: j + 1,
-                    name: joint.name.clone(),
-                    value_deg: self.q[j].to_degrees(),
-                    lower_deg: lo.to_degrees(),
-                    upper_deg: hi.to_degrees(),
-                });
-            }
         }
         // ½ q̇ᵀ M q̇ ≤ ½ λ_max |q̇|²: a cheap test first, the exact energy only if needed.
         let v2 = self.qd.norm_squared();

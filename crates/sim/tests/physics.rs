@@ -17,10 +17,7 @@ fn free_arm(q: &DVector<f64>, qd: &DVector<f64>, armature: Option<&[f64]>) -> Si
     let mut s = Simulator::new(plant, Box::new(FreeSpace), frame, 0.001, q, 0);
     s.qd.copy_from(qd);
     // No joint limits: a free swing passes through them.
-    for j in s.plant.model.joints.iter_mut() {
-        j.limits.lower = f64::NEG_INFINITY;
-        j.limits.upper = f64::INFINITY;
-    }
+    s.plant.stops = sim::JointStops::none(7);
     s
 }
 

@@ -285,6 +285,24 @@ pub fn run(a: &RunArgs) -> Result<()> {
             s.counts.physics_steps,
             s.counts.rejected_steps
         );
+        if !s.counts.joint_limits.is_empty() {
+            let touched: Vec<String> = s
+                .counts
+                .joint_limits
+                .iter()
+                .map(|l| {
+                    format!(
+                        "joint {} ({}) {:.3} s, peak stop torque {:.2}, {:.3}° deep",
+                        l.joint,
+                        l.name,
+                        l.time_s,
+                        l.peak_stop_torque,
+                        l.peak_penetration.to_degrees()
+                    )
+                })
+                .collect();
+            println!("at a joint stop: {}", touched.join("; "));
+        }
         if let Some(p) = &m.periods {
             let (unit, k) = match p.measure {
                 sim::Quantity::PositionM => ("mm", 1e3),

@@ -135,7 +135,7 @@ impl Simulator {
         self.settle_lag(h);
         self.t += h;
         self.stats.steps += 1;
-        self.check()
+        self.check(h)
     }
 
     /// Dormand–Prince over `period`: the first stage is reused from the last accepted step
@@ -186,7 +186,7 @@ impl Simulator {
                 left -= h;
                 self.t = if last { end } else { self.t + h };
                 self.stats.steps += 1;
-                self.check()?;
+                self.check(h)?;
                 // FSAL: stage 7 was evaluated at the new state.
                 let (k0, k6) = self.kq.split_at_mut(6);
                 k0[0].copy_from(&k6[0]);

@@ -184,6 +184,7 @@ pub fn run<M: Measure>(
     }
     let mut samples = Vec::with_capacity(recorded);
     let steps0 = stepper.sim.stats;
+    stepper.sim.limits.clear();
     let mut elapsed = 0.0;
     let result = |st: &Stepper, m: &M, samples, simulated_s| TrialResult {
         summary: TrialSummary {
@@ -193,6 +194,7 @@ pub fn run<M: Measure>(
                 simulated_s,
                 physics_steps: st.sim.stats.steps - steps0.steps,
                 rejected_steps: st.sim.stats.rejected - steps0.rejected,
+                joint_limits: st.sim.limits.touched(&st.sim.plant.model),
                 ..st.counts.clone()
             },
         },

@@ -128,8 +128,13 @@ pub fn setup(cfg: &TrialConfig) -> Result<TrialSetup, TrialError> {
     }
     let frame = controller.task.frame;
     let rest = controller.joint.rest.clone();
+    start_within_range(controller.model(), &rest).map_err(bad)?;
     let at_rest = rbd::frame_pose_at(controller.model(), frame, &rest).translation;
-    let q_true = registered_pose(&plant, &rest);
+    // The true arm cannot start beyond a stop: a rest at a limit, moved out of it by this
+    // robot's zero offsets, starts at the stop.
+    let q_true = registered_pose(&plant, &rest)
+        .zip_map(&plant.stops.lower, f64::max)
+        .zip_map(&plant.stops.upper, f64::min);
     let real = rbd::frame_pose_at(&plant.model, frame, &q_true).translation;
     let circle = match &controller.target {
         control::TargetSource::Trajectory(t) => match t.path {
@@ -230,6 +235,28 @@ fn fnv1a(s: &str) -> u64 {
 
 /// The true joint angles at rest where the encoders read `q_measured`: q + offset + g(q)/K =
 /// q_measured, by fixed-point iteration (the deflection is a few mrad: it converges at once).
+/// `Err` naming the first joint of `rest` (where a trial starts) outside `model`'s range.
+fn start_within_range(model: &rbd::Model, rest: &DVector<f64>) -> Result<(), String> {
+    for (j, joint) in model.joints.iter().enumerate() {
+        let (lo, hi, x) = (joint.limits.lower, joint.limits.upper, rest[j]);
+        if !(x >= lo && x <= hi) {
+            let deg = |v: f64| match joint.joint_type {
+                rbd::JointType::Prismatic => format!("{v} m"),
+                _ => format!("{:.2}°", v.to_degrees()),
+            };
+            return Err(format!(
+                "the trial starts at the controller's rest pose (controller.joint.rest_deg, else robot.home_deg), and it puts joint {} ({}) at {}, outside its range [{}, {}]",
+                j + 1,
+                joint.name,
+                deg(x),
+                deg(lo),
+                deg(hi)
+            ));
+        }
+    }
+    Ok(())
+}
+
 fn registered_pose(plant: &Plant, q_measured: &DVector<f64>) -> DVector<f64> {
     let mut data = rbd::Data::new(&plant.model);
     let mut q = q_measured - &plant.joint_offset;

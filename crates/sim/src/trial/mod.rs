@@ -112,6 +112,10 @@ pub struct Counts {
     /// Adaptive steps rejected and repeated (0 for RK4).
     #[serde(default)]
     pub rejected_steps: u64,
+    /// The joints that touched a stop: time beyond the limit, peak stop torque and
+    /// penetration (a trial does not fail on a limit; the stop holds the joint).
+    #[serde(default)]
+    pub joint_limits: Vec<crate::AtLimit>,
 }
 
 /// The outcome of a trial: what ran, what its measures `M` found, what the engine counted.

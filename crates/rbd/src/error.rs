@@ -153,6 +153,12 @@ pub enum ModelError {
         /// The frames the model has.
         available: String,
     },
+    /// A joint that cannot be locked as asked ([`crate::lock_joints`]).
+    #[error("cannot lock: {message}")]
+    Reduce {
+        /// What is wrong.
+        message: String,
+    },
     /// A model with no moving joint.
     #[error("{file}: the model has no revolute, continuous or prismatic joint")]
     NoJoints {

@@ -61,6 +61,37 @@ pub struct Joint {
     pub damping: f64,
     /// Coulomb friction from URDF `<dynamics friction>` [N·m].
     pub friction: f64,
+    /// URDF `<mimic>`: this joint follows another one (a gripper's coupled fingers).
+    pub mimic: Option<Mimic>,
+    /// The links that move with the URDF joints (moving or fixed) whose `<mimic>` follows
+    /// this one, and the links below them: a gripper's fingers.
+    pub followers: Vec<String>,
+}
+
+/// A URDF `<mimic>`: q = multiplier · q_joint + offset.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Mimic {
+    /// The joint it follows.
+    pub joint: String,
+    /// The multiplier (URDF default 1).
+    pub multiplier: f64,
+    /// The offset [rad or m] (URDF default 0).
+    pub offset: f64,
+}
+
+/// A joint locked by [`lock_joints`](crate::lock_joints): where, and the frames that moved
+/// with its body (which [`Model::tip_frame`] passes over).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Locked {
+    /// The joint's name.
+    pub name: String,
+    /// Its position [rad or m].
+    pub position: f64,
+    /// Whether it is prismatic (the position in m).
+    pub prismatic: bool,
+    /// The frames it carried (its bodies' and its `<mimic>` followers' links), now on the body
+    /// it was locked to.
+    pub frames: Vec<String>,
 }
 
 /// A named frame rigidly attached to a body (or to the base).
@@ -104,6 +135,8 @@ pub struct Model {
     /// The links' shapes for drawing (from a URDF's visual or collision elements; none for the
     /// built-in models).
     pub geometry: Vec<crate::geometry::Geometry>,
+    /// The joints locked out of this model, in the loaded model's order (none as loaded).
+    pub locked: Vec<Locked>,
 }
 
 impl Model {
@@ -132,7 +165,8 @@ impl Model {
     /// The tip of the longest chain: of the bodies with the most revolute joints between them
     /// and the base, the one with the fewest prismatic joints (so a gripper's fingers do not
     /// win over its hand), and of the frames on it the last one defined (the most distal
-    /// frame a URDF usually adds: flange, tool0, TCP).
+    /// frame a URDF usually adds: flange, tool0, TCP) that was on it before any locked joint's
+    /// bodies were merged in (a locked gripper's fingertips are not the arm's tip).
     pub fn tip_frame(&self) -> usize {
         let count = |mut b: Option<usize>, ty: JointType| {
             let mut k = 0;
@@ -149,9 +183,11 @@ impl Model {
             )
         };
         let body = (0..self.nv()).map(Some).max_by_key(|&b| key(b)).flatten();
+        let carried = |f: &Frame| self.locked.iter().any(|l| l.frames.contains(&f.name));
         self.frames
             .iter()
-            .rposition(|f| f.body == body)
+            .rposition(|f| f.body == body && !carried(f))
+            .or_else(|| self.frames.iter().rposition(|f| f.body == body))
             .unwrap_or(self.frames.len() - 1)
     }
 

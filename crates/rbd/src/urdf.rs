@@ -271,6 +271,7 @@ impl Builder<'_> {
             warnings: Vec::new(),
             home: Vec::new(),
             geometry: Vec::new(),
+            locked: Vec::new(),
         };
         let mut visited = vec![false; robot.links.len()];
         // Depth-first, children by joint name, bodies numbered when reached: parents first.
@@ -322,6 +323,28 @@ impl Builder<'_> {
             });
         }
         model.armature = vec![0.0; model.joints.len()];
+        // The joints that others follow, a fixed joint's <mimic> included (TALOS's fingers),
+        // with the links that hang from each follower.
+        for j in &robot.joints {
+            if let Some(m) = &j.mimic {
+                if let Some(master) = model.joints.iter_mut().find(|k| k.name == m.joint) {
+                    let mut below = vec![j.child.link.clone()];
+                    let mut k = 0;
+                    while k < below.len() && below.len() <= robot.links.len() {
+                        let link = below[k].clone();
+                        below.extend(
+                            robot
+                                .joints
+                                .iter()
+                                .filter(|c| c.parent.link == link)
+                                .map(|c| c.child.link.clone()),
+                        );
+                        k += 1;
+                    }
+                    master.followers.extend(below);
+                }
+            }
+        }
         // Zero where it is well inside the limits, else the middle of the range (the Panda's
         // elbow and wrist: −1.57, 1.87 rad).
         model.home = model
@@ -391,6 +414,21 @@ impl Builder<'_> {
             limits: self.limits(j, &j.joint_type)?,
             damping: dynamics.map_or(0.0, |d| d.damping),
             friction: dynamics.map_or(0.0, |d| d.friction),
+            followers: Vec::new(),
+            mimic: match &j.mimic {
+                Some(m) => {
+                    let (multiplier, offset) =
+                        (m.multiplier.unwrap_or(1.0), m.offset.unwrap_or(0.0));
+                    self.finite("joint", &j.name, "mimic multiplier", &[multiplier])?;
+                    self.finite("joint", &j.name, "mimic offset", &[offset])?;
+                    Some(crate::model::Mimic {
+                        joint: m.joint.clone(),
+                        multiplier,
+                        offset,
+                    })
+                }
+                None => None,
+            },
         }))
     }
 }

@@ -627,3 +627,47 @@ fn the_adaptive_step_budget_bounds_a_stiff_period() {
     }
     assert!(s.stats.steps + s.stats.rejected <= MAX_STEPS_PER_PERIOD);
 }
+
+#[test]
+fn robot_lock_locks_what_it_names() {
+    // The Panda of example-robot-data with its fingers: by default they are locked (a
+    // gripper's <mimic> pair), `lock = []` keeps them, a glob names them, and an unknown name
+    // or a bad glob is refused by name.
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
+    let text = |lock: &str| {
+        format!(
+            "duration = 0.5\n[robot]\nmodel = \"{root}/fixtures/rbd/panda_fingers.urdf\"\n{lock}\n"
+        )
+    };
+    let run = |lock: &str| {
+        let cfg = TrialConfig::from_toml(&text(lock)).map_err(|e| e.to_string())?;
+        run_trial(&cfg, &mut |_| {})
+            .map(|r| r.summary)
+            .map_err(|e| e.to_string())
+    };
+    let default = run("").unwrap();
+    assert_eq!(default.head.joints.len(), 7);
+    assert_eq!(default.head.frame, "panda_hand_tcp");
+    assert_eq!(default.head.locked.len(), 2, "{:?}", default.head.locked);
+    let globbed = run("lock = [\"panda_finger_joint*\"]").unwrap();
+    assert_eq!(globbed.head, default.head);
+    let one = run("lock = [\"panda_finger_joint2\"]").unwrap();
+    assert_eq!(one.head.joints.len(), 8);
+    assert_ne!(one.measures, default.measures);
+    let none = run("lock = []").unwrap();
+    assert_eq!(none.head.joints.len(), 9);
+    assert!(none.head.locked.is_empty());
+    let wrist = run("lock = [\"panda_joint7\", \"panda_finger_*\"]").unwrap();
+    assert_eq!(wrist.head.joints.len(), 6);
+    assert_ne!(wrist.measures, default.measures);
+    let e = run("lock = [\"gripper_*\"]").unwrap_err();
+    assert!(
+        e.contains("robot.lock[0] = \"gripper_*\" names no joint of panda"),
+        "{e}"
+    );
+    let e = run("lock = [\"panda_[joint\"]").unwrap_err();
+    assert!(
+        e.contains("robot.lock[0] = \"panda_[joint\": not a glob"),
+        "{e}"
+    );
+}

@@ -64,9 +64,8 @@ pub fn text(v: &toml::Value) -> String {
     }
 }
 
-/// Sets `path` (dotted) in a TOML table to `value`. The key must exist, unless its section
-/// is one of `optional` (sections a configuration may leave out) or the key is new in a
-/// section that exists.
+/// Sets `path` (dotted) in a TOML table to `value`. The key must exist, unless its top-level
+/// section or the whole path is one of `optional` (what a configuration may leave out).
 pub fn set_path(
     root: &mut toml::Value,
     path: &str,
@@ -80,7 +79,10 @@ pub fn set_path(
             .as_table_mut()
             .ok_or_else(|| format!("{path}: \"{}\" is not a section", parts[..i].join(".")))?;
         if i + 1 == parts.len() {
-            if !table.contains_key(*key) && !optional.contains(&parts[0]) {
+            if !table.contains_key(*key)
+                && !optional.contains(&parts[0])
+                && !optional.contains(&path)
+            {
                 return Err(format!(
                     "{path}: no such key (the section has: {})",
                     table.keys().cloned().collect::<Vec<_>>().join(", ")

@@ -67,3 +67,14 @@ fn ranges_and_grids_are_counted_before_anything_is_allocated() {
     let e = Study::from_toml(&text, &experiment).unwrap_err();
     assert!(e.contains("more than the limit"), "{e}");
 }
+
+#[test]
+fn a_study_sets_an_optional_key_a_file_leaves_out_and_refuses_a_misspelt_one() {
+    let mut root: toml::Value = toml::from_str("[robot]\nmodel = \"iiwa7\"\n").unwrap();
+    let optional = sim::TrialConfig::OPTIONAL;
+    let lock = toml::Value::Array(vec![]);
+    study::grid::set_path(&mut root, "robot.lock", &lock, optional).unwrap();
+    assert_eq!(root["robot"]["lock"], lock);
+    let e = study::grid::set_path(&mut root, "robot.lok", &lock, optional).unwrap_err();
+    assert!(e.contains("robot.lok: no such key"), "{e}");
+}

@@ -266,6 +266,12 @@ pub fn run(a: &RunArgs) -> Result<()> {
             s.head.weighting,
             s.head.nullspace_dimension
         );
+        if !s.head.locked.is_empty() {
+            println!(
+                "locked (robot.lock; by default the end effector's joints): {}",
+                s.head.locked.join(", ")
+            );
+        }
         println!(
             "task error RMSE {} (peak {}); force error RMSE {}; joint error RMSE {:.3}°",
             mm(m.task_rmse_m),

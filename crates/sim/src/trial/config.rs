@@ -189,8 +189,8 @@ fn max_kinetic_energy() -> f64 {
 }
 
 impl TrialConfig {
-    /// The sections and keys a trial file may leave out, which a study may still set (a
-    /// misspelt key is refused when the configuration is read).
+    /// The sections and keys (top-level, or a dotted path) a trial file may leave out, which a
+    /// study may still set (a misspelt key is refused when the configuration is read).
     pub const OPTIONAL: &'static [&'static str] = &[
         "controller",
         "plant",
@@ -199,6 +199,9 @@ impl TrialConfig {
         "faults",
         "measures",
         "tolerance",
+        "robot.tool_length",
+        "robot.home_deg",
+        "robot.lock",
     ];
 
     /// A trial of `duration` s of the generic controller on `model` in free space, ideal plant.
@@ -212,6 +215,7 @@ impl TrialConfig {
                 model: model.into(),
                 tool_length: None,
                 home_deg: None,
+                lock: None,
                 tool_mass: 0.0,
             },
             controller: None,

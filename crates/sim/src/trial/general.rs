@@ -82,6 +82,14 @@ impl Head {
             weighting: controller.projector.weighting.symbol().into(),
             nullspace_dimension: nominal.nv().saturating_sub(task_rows(controller)),
             warnings: Vec::new(),
+            locked: nominal
+                .locked
+                .iter()
+                .map(|l| match l.prismatic {
+                    true => format!("{} at {} m", l.name, l.position),
+                    false => format!("{} at {:.2}°", l.name, l.position.to_degrees()),
+                })
+                .collect(),
         }
     }
 }

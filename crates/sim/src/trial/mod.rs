@@ -88,6 +88,9 @@ pub struct Head {
     /// What the trial noticed before it ran (e.g. a rest pose where the task is singular).
     #[serde(default)]
     pub warnings: Vec<String>,
+    /// The joints locked out of the model (`robot.lock`), each "name at position" (deg, or m).
+    #[serde(default)]
+    pub locked: Vec<String>,
 }
 
 /// What the engine counted.

@@ -18,6 +18,12 @@ pub struct RobotConfig {
     /// generic controller and where it is sized; default the model's own (`rbd::Model::home`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub home_deg: Option<Vec<f64>>,
+    /// Joints to lock at their home position (names or globs such as `"gripper_*"`; as
+    /// Pinocchio's `buildReducedModel`: the model is reduced, the locked bodies' inertia
+    /// merged). Default: the end effector's joints (`rbd::end_effector_joints`: a gripper's
+    /// `<mimic>`-coupled joints and those below them); `[]` locks none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lock: Option<Vec<String>>,
     /// Mass of a tool as a point at the model's tip frame ([`rbd::Model::tip_frame`]) [kg];
     /// the controller knows it, as a user who enters the load data would.
     #[serde(default)]
@@ -58,6 +64,7 @@ impl RobotConfig {
                 model.home[j] = x;
             }
         }
+        let mut model = self.locked(model)?;
         in_range("robot.tool_mass", self.tool_mass, 0.0, 100.0)?;
         if self.tool_mass > 0.0 {
             let tool = &model.frames[model.tip_frame()];
@@ -75,6 +82,44 @@ impl RobotConfig {
             model.inertias[body] = model.inertias[body].merged(&point);
         }
         Ok(model)
+    }
+
+    /// `model` with the joints of `lock` (or its end effector's) locked at home.
+    fn locked(&self, model: Model) -> Result<Model, String> {
+        let joints: Vec<usize> = match &self.lock {
+            None => rbd::end_effector_joints(&model),
+            Some(patterns) => {
+                let mut joints = Vec::new();
+                for (k, p) in patterns.iter().enumerate() {
+                    let pattern = glob::Pattern::new(p)
+                        .map_err(|e| format!("robot.lock[{k}] = {p:?}: not a glob: {e}"))?;
+                    let hits: Vec<usize> = (0..model.nv())
+                        .filter(|&j| pattern.matches(&model.joints[j].name))
+                        .collect();
+                    if hits.is_empty() {
+                        return Err(format!(
+                            "robot.lock[{k}] = {p:?} names no joint of {} (its joints: {})",
+                            model.name,
+                            model
+                                .joints
+                                .iter()
+                                .map(|j| j.name.as_str())
+                                .collect::<Vec<_>>()
+                                .join(", ")
+                        ));
+                    }
+                    joints.extend(hits);
+                }
+                joints.sort_unstable();
+                joints.dedup();
+                joints
+            }
+        };
+        if joints.is_empty() {
+            return Ok(model);
+        }
+        let lock: Vec<(usize, f64)> = joints.iter().map(|&j| (j, model.home[j])).collect();
+        rbd::lock_joints(&model, &lock).map_err(|e| format!("robot.lock: {e}"))
     }
 
     fn named(&self) -> Result<Model, String> {

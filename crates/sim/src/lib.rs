@@ -30,10 +30,11 @@ pub use stops::{
     STOP_FREQUENCY_WITHOUT_EFFORT,
 };
 pub use trial::{
-    engine, equilibrium, run_trial, series_columns, setup, write_series, Accumulator, Counts,
-    EnvironmentConfig, ExpectedForce, FaultConfig, Head, IntegratorKind, Measure, Measures,
-    MeasuresConfig, Observation, PerPeriod, PeriodMeasures, PeriodTally, PeriodWindow, Protocol,
-    Quantity, RobotConfig, Sample, SensorNoise, Sensors, Start, StartAt, Step, Stepper,
-    TaskMeasures, TrialConfig, TrialError, TrialResult, TrialSetup, TrialSummary, DEFAULT_STEP,
-    DEFAULT_TOLERANCE, MAX_CONFIG_BYTES, MAX_DURATION, MAX_MOTIONS, MAX_SAMPLES, SINGULAR_REST,
+    engine, equilibrium, nonsingular_rest, run_trial, series_columns, setup, task_conditioning,
+    write_series, Accumulator, Counts, EnvironmentConfig, ExpectedForce, FaultConfig, Head,
+    IntegratorKind, Measure, Measures, MeasuresConfig, Observation, PerPeriod, PeriodMeasures,
+    PeriodTally, PeriodWindow, Protocol, Quantity, RobotConfig, Sample, SensorNoise, Sensors,
+    Start, StartAt, Step, Stepper, TaskMeasures, TrialConfig, TrialError, TrialResult, TrialSetup,
+    TrialSummary, DEFAULT_STEP, DEFAULT_TOLERANCE, MAX_CONFIG_BYTES, MAX_DURATION, MAX_MOTIONS,
+    MAX_SAMPLES, SINGULAR_REST, WELL_CONDITIONED_REST,
 };

@@ -671,3 +671,65 @@ fn robot_lock_locks_what_it_names() {
         "{e}"
     );
 }
+
+#[test]
+fn a_singular_home_gets_a_default_rest_that_moves_the_fewest_joints() {
+    // TALOS's left arm of example-robot-data: straight at home, its 6D task singular there.
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
+    let talos = format!("{root}/fixtures/rbd/talos_left_arm.urdf");
+    let default = RobotConfig {
+        model: talos.clone(),
+        tool_length: None,
+        home_deg: None,
+        lock: None,
+        tool_mass: 0.0,
+    };
+    let model = default.load().unwrap();
+    let warning = model
+        .warnings
+        .iter()
+        .find(|w| w.contains("home is singular"))
+        .unwrap();
+    let full = rbd::load_urdf_file(&talos).unwrap();
+    let gripper: Vec<(usize, f64)> = rbd::end_effector_joints(&full)
+        .iter()
+        .map(|&j| (j, full.home[j]))
+        .collect();
+    let home = rbd::lock_joints(&full, &gripper).unwrap().home;
+    let moved: Vec<usize> = (0..model.nv())
+        .filter(|&j| model.home[j] != home[j])
+        .collect();
+    assert_eq!(moved.len(), 1, "{warning}");
+    let j = moved[0];
+    let limits = &model.joints[j].limits;
+    assert!(model.home[j] > limits.lower && model.home[j] < limits.upper);
+    assert!(warning.contains(&model.joints[j].name), "{warning}");
+    let q = nalgebra::DVector::from_vec(model.home.clone());
+    let rows: Vec<usize> = (0..6).collect();
+    let c = sim::task_conditioning(&model, model.tip_frame(), &rows, &q);
+    assert!(c >= sim::WELL_CONDITIONED_REST, "{c}");
+    // A home the user gives is kept, singular or not; a well-conditioned home is not moved.
+    let mut given = default.clone();
+    given.home_deg = Some(full.home.iter().map(|q| q.to_degrees()).collect());
+    let kept = given.load().unwrap();
+    assert_eq!(kept.home, home);
+    assert!(sim::nonsingular_rest(&kept).is_some());
+    assert!(kept
+        .warnings
+        .iter()
+        .all(|w| !w.contains("home is singular")));
+    let iiwa = RobotConfig {
+        model: "iiwa7".into(),
+        ..default
+    };
+    assert!(iiwa.load().unwrap().warnings.is_empty());
+    // The trial runs from that rest without the singular warning.
+    let cfg =
+        TrialConfig::from_toml(&format!("duration = 0.2\n[robot]\nmodel = \"{talos}\"\n")).unwrap();
+    let r = run_trial(&cfg, &mut |_| {}).unwrap().summary;
+    assert!(
+        r.head.warnings.iter().all(|w| !w.contains("singular")),
+        "{:?}",
+        r.head.warnings
+    );
+}

@@ -24,31 +24,7 @@ use crate::plant::Plant;
 use crate::simulator::Simulator;
 use nalgebra::DVector;
 
-/// The reciprocal condition number of the task Jacobian at the rest pose below which a trial
-/// warns that its rest pose is (near) singular for the task (ours).
-pub const SINGULAR_REST: f64 = 1e-3;
-
-/// σ_min / σ_max of the task rows of the controller's Jacobian at q.
-fn task_conditioning(controller: &control::Controller, q: &DVector<f64>) -> f64 {
-    let model = controller.model();
-    let mut data = rbd::Data::new(model);
-    rbd::forward_kinematics(model, &mut data, q);
-    rbd::frame_jacobian(
-        model,
-        &mut data,
-        controller.task.frame,
-        rbd::Reference::Base,
-    );
-    let rows: Vec<usize> = controller.task.directions.rows().collect();
-    let j = nalgebra::DMatrix::from_fn(rows.len(), model.nv(), |i, k| data.jacobian[(rows[i], k)]);
-    let sv = j.singular_values();
-    let max = sv.max();
-    if max > 0.0 {
-        sv.min() / max
-    } else {
-        0.0
-    }
-}
+use super::rest::{task_conditioning, SINGULAR_REST};
 
 /// The task rows above the joint impedance: Task 1's, and those of every intermediate level.
 fn task_rows(controller: &control::Controller) -> usize {
@@ -169,7 +145,8 @@ pub fn setup(cfg: &TrialConfig) -> Result<TrialSetup, TrialError> {
         cfg.environment.name(),
         params.kind.name(),
     );
-    let conditioning = task_conditioning(&controller, &rest);
+    let rows: Vec<usize> = controller.task.directions.rows().collect();
+    let conditioning = task_conditioning(controller.model(), frame, &rows, &rest);
     if conditioning < SINGULAR_REST {
         head.warnings.push(format!(
             "the rest pose is singular for the task (σ_min/σ_max of its Jacobian {conditioning:.1e} < {SINGULAR_REST:.0e}): the projector falls back to its damped form and the task cannot move in every direction it names; give robot.home_deg (or controller.joint.rest_deg) away from the singularity"

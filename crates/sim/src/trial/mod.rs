@@ -11,6 +11,7 @@ mod equilibrium;
 mod general;
 mod measures;
 mod periods;
+mod rest;
 mod robot_config;
 mod series;
 
@@ -21,9 +22,10 @@ pub use config::{
 };
 pub use engine::{Measure, Observation, Protocol, Start, Step, Stepper};
 pub use equilibrium::equilibrium;
-pub use general::{run_trial, setup, TrialSetup, SINGULAR_REST};
+pub use general::{run_trial, setup, TrialSetup};
 pub use measures::{Accumulator, ExpectedForce, Measures, TaskMeasures};
 pub use periods::{PeriodMeasures, PeriodTally, PeriodWindow, Quantity, Sensors};
+pub use rest::{nonsingular_rest, task_conditioning, SINGULAR_REST, WELL_CONDITIONED_REST};
 pub use series::{series_columns, write_series};
 
 use crate::environment::Reading;

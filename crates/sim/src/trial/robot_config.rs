@@ -65,6 +65,27 @@ impl RobotConfig {
             }
         }
         let mut model = self.locked(model)?;
+        if self.home_deg.is_none() {
+            if let Some((rest, c, c0)) = super::rest::nonsingular_rest(&model) {
+                let moved: Vec<String> = (0..model.nv())
+                    .filter(|&j| rest[j] != model.home[j])
+                    .map(|j| {
+                        format!(
+                            "joint {} ({}) {:.1}° → {:.1}°",
+                            j + 1,
+                            model.joints[j].name,
+                            model.home[j].to_degrees(),
+                            rest[j].to_degrees()
+                        )
+                    })
+                    .collect();
+                model.warnings.push(format!(
+                    "the model's home is singular for its task (σ_min/σ_max {c0:.1e}): the default rest moves {} (σ_min/σ_max {c:.2}); give robot.home_deg to choose another",
+                    moved.join(", ")
+                ));
+                model.home = rest.iter().copied().collect();
+            }
+        }
         in_range("robot.tool_mass", self.tool_mass, 0.0, 100.0)?;
         if self.tool_mass > 0.0 {
             let tool = &model.frames[model.tip_frame()];

@@ -51,12 +51,7 @@ pub fn joint_vector(flag: &str, text: &str, model: &Model, rad: bool) -> Result<
             "{flag}: expected {} values (one per joint of {}: {}), got {}",
             model.nv(),
             model.name,
-            model
-                .joints
-                .iter()
-                .map(|j| j.name.as_str())
-                .collect::<Vec<_>>()
-                .join(", "),
+            model.joint_names(),
             values.len()
         );
     }

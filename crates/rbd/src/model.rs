@@ -146,6 +146,12 @@ impl Model {
         self.joints.len()
     }
 
+    /// The joints' names, comma separated (for messages).
+    pub fn joint_names(&self) -> String {
+        let names: Vec<&str> = self.joints.iter().map(|j| j.name.as_str()).collect();
+        names.join(", ")
+    }
+
     /// The index of the frame called `name`.
     pub fn frame_id(&self, name: &str) -> Result<usize, ModelError> {
         self.frames

@@ -71,21 +71,12 @@ fn algorithms<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
-    let mut chart = ChartBuilder::on(root)
-        .caption(
-            "Time per call against joints (log-log): ours solid, Pinocchio dashed",
-            ("sans-serif", 26),
-        )
-        .margin(20)
-        .x_label_area_size(50)
-        .y_label_area_size(80)
-        .build_cartesian_2d((5.0f64..80.0).log_scale(), (100.0f64..50_000.0).log_scale())?;
-    chart
-        .configure_mesh()
-        .x_desc("joints n")
-        .y_desc("time per call [ns]")
-        .label_style(("sans-serif", 18))
-        .draw()?;
+    let mut chart = log_log(
+        root,
+        "Time per call against joints (log-log): ours solid, Pinocchio dashed",
+        100.0..50_000.0,
+        "time per call [ns]",
+    )?;
     for (k, (name, pts)) in ours.iter().enumerate() {
         let color = Palette99::pick(k).to_rgba();
         chart
@@ -104,14 +95,7 @@ where
             ))?;
         }
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .label_font(("sans-serif", 16))
-        .position(SeriesLabelPosition::UpperLeft)
-        .draw()?;
-    Ok(())
+    legend(&mut chart)
 }
 
 /// A whole trial's wall time [ms] against n, with the simulated time's 10× and 100× lines.
@@ -128,18 +112,12 @@ where
             .find_map(|p| p.strip_suffix('s').and_then(|x| x.parse().ok()))
             .unwrap_or(13.0)
     };
-    let mut chart = ChartBuilder::on(root)
-        .caption("A whole trial (log-log)", ("sans-serif", 26))
-        .margin(20)
-        .x_label_area_size(50)
-        .y_label_area_size(80)
-        .build_cartesian_2d((5.0f64..80.0).log_scale(), (10.0f64..20_000.0).log_scale())?;
-    chart
-        .configure_mesh()
-        .x_desc("joints n")
-        .y_desc("wall time per trial [ms]")
-        .label_style(("sans-serif", 18))
-        .draw()?;
+    let mut chart = log_log(
+        root,
+        "A whole trial (log-log)",
+        10.0..20_000.0,
+        "wall time per trial [ms]",
+    )?;
     for (k, (name, pts)) in trials.iter().enumerate() {
         let color = Palette99::pick(k + 10).to_rgba();
         let ms: Vec<(f64, f64)> = pts.iter().map(|&(n, ns)| (n, ns * 1e-6)).collect();
@@ -165,6 +143,43 @@ where
                 });
         }
     }
+    legend(&mut chart)
+}
+
+type LogLog<'a, DB> = ChartContext<'a, DB, Cartesian2d<LogCoord<f64>, LogCoord<f64>>>;
+
+/// A log-log chart over 5–80 joints and `y`.
+fn log_log<'a, DB: DrawingBackend>(
+    root: &'a DrawingArea<DB, plotters::coord::Shift>,
+    caption: &str,
+    y: std::ops::Range<f64>,
+    y_desc: &str,
+) -> Result<LogLog<'a, DB>, Box<dyn std::error::Error>>
+where
+    DB::ErrorType: 'static,
+{
+    let mut chart = ChartBuilder::on(root)
+        .caption(caption, ("sans-serif", 26))
+        .margin(20)
+        .x_label_area_size(50)
+        .y_label_area_size(80)
+        .build_cartesian_2d((5.0f64..80.0).log_scale(), y.log_scale())?;
+    chart
+        .configure_mesh()
+        .x_desc("joints n")
+        .y_desc(y_desc)
+        .label_style(("sans-serif", 18))
+        .draw()?;
+    Ok(chart)
+}
+
+/// The series' legend, upper left.
+fn legend<'a, DB: DrawingBackend + 'a>(
+    chart: &mut LogLog<'a, DB>,
+) -> Result<(), Box<dyn std::error::Error>>
+where
+    DB::ErrorType: 'static,
+{
     chart
         .configure_series_labels()
         .background_style(WHITE.mix(0.8))

@@ -40,12 +40,7 @@ impl RobotConfig {
                     "robot.home_deg has {} values: expected {} (one per joint: {})",
                     home.len(),
                     model.nv(),
-                    model
-                        .joints
-                        .iter()
-                        .map(|j| j.name.as_str())
-                        .collect::<Vec<_>>()
-                        .join(", ")
+                    model.joint_names()
                 ));
             }
             for (j, (v, joint)) in home.iter().zip(&model.joints).enumerate() {
@@ -121,12 +116,7 @@ impl RobotConfig {
                         return Err(format!(
                             "robot.lock[{k}] = {p:?} names no joint of {} (its joints: {})",
                             model.name,
-                            model
-                                .joints
-                                .iter()
-                                .map(|j| j.name.as_str())
-                                .collect::<Vec<_>>()
-                                .join(", ")
+                            model.joint_names()
                         ));
                     }
                     joints.extend(hits);

@@ -71,7 +71,8 @@ pub struct Simulator {
     /// The integration step [s]: RK4's (a period is split into the fewest equal steps no
     /// longer than it), Dormand–Prince's largest.
     pub dt: f64,
-    /// Bound on the arm's kinetic energy before the run is declared diverged [J].
+    /// Bound on the arm's kinetic energy before the run is declared diverged [J] (default
+    /// [`kinetic_energy_bound`]).
     pub max_kinetic_energy: f64,
     /// An upper bound on λ_max(M(q)) over all q, from the true model ([`rbd::inertia_bound`]).
     inertia_bound: f64,
@@ -136,7 +137,7 @@ impl Simulator {
             env,
             frame,
             dt,
-            max_kinetic_energy: 1e3,
+            max_kinetic_energy: kinetic_energy_bound(&plant.model),
             inertia_bound: rbd::inertia_bound(&plant.model),
             t: 0.0,
             q: q.clone(),
@@ -343,6 +344,35 @@ impl Simulator {
             }
         }
         Ok(())
+    }
+}
+
+/// The speed assumed for a joint whose model gives no velocity limit [rad/s or m/s] (ours).
+pub const SPEED_WITHOUT_LIMIT: f64 = 2.0 * std::f64::consts::PI;
+
+/// The kinetic energy beyond which a plant has diverged, derived from its model (ours):
+/// ½ λ̄ Σⱼ (2 q̇̄ⱼ)², λ̄ = [`rbd::inertia_bound`] ≥ λ_max(M(q)) for every q, q̇̄ⱼ the velocity
+/// limits ([`SPEED_WITHOUT_LIMIT`] where none is given): more than the arm can hold at twice
+/// its velocity limits. 1e3 J where λ̄ is unbounded (a prismatic joint without travel).
+pub fn kinetic_energy_bound(model: &rbd::Model) -> f64 {
+    let speed2: f64 = model
+        .joints
+        .iter()
+        .map(|j| {
+            let v = j.limits.velocity;
+            let v = if v.is_finite() && v > 0.0 {
+                v
+            } else {
+                SPEED_WITHOUT_LIMIT
+            };
+            4.0 * v * v
+        })
+        .sum();
+    let bound = 0.5 * rbd::inertia_bound(model) * speed2;
+    if bound.is_finite() {
+        bound
+    } else {
+        1e3
     }
 }
 

@@ -61,7 +61,7 @@ fn each_protocol_key_changes_what_it_names() {
     assert!(eq.samples[0].qd.iter().all(|v| *v == 0.0), "at rest");
 
     let mut c = base();
-    c.max_kinetic_energy = 1e-6;
+    c.max_kinetic_energy = Some(1e-6);
     assert!(matches!(
         run_trial(&c, &mut |_| {}),
         Err(TrialError::Diverged { .. })

@@ -92,9 +92,11 @@ pub struct TrialConfig {
     /// Where each motion starts.
     #[serde(default)]
     pub start: StartAt,
-    /// Kinetic energy above which the plant is declared diverged [J].
-    #[serde(default = "max_kinetic_energy")]
-    pub max_kinetic_energy: f64,
+    /// Kinetic energy above which the plant is declared diverged [J]; default derived from
+    /// the model ([`crate::kinetic_energy_bound`]: what it can hold at twice its velocity
+    /// limits).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_kinetic_energy: Option<f64>,
     /// Share of control steps with a controller fault above which the trial fails.
     #[serde(default = "one_f64")]
     pub max_fault_share: f64,
@@ -184,9 +186,6 @@ fn control_dt() -> f64 {
 fn one_f64() -> f64 {
     1.0
 }
-fn max_kinetic_energy() -> f64 {
-    1e3
-}
 
 impl TrialConfig {
     /// The sections and keys (top-level, or a dotted path) a trial file may leave out, which a
@@ -199,6 +198,7 @@ impl TrialConfig {
         "faults",
         "measures",
         "tolerance",
+        "max_kinetic_energy",
         "robot.tool_length",
         "robot.home_deg",
         "robot.lock",
@@ -230,7 +230,7 @@ impl TrialConfig {
             label: String::new(),
             motions: 1,
             start: StartAt::Rest,
-            max_kinetic_energy: max_kinetic_energy(),
+            max_kinetic_energy: None,
             max_fault_share: 1.0,
             faults: FaultConfig::default(),
             measures: MeasuresConfig::default(),
@@ -392,7 +392,9 @@ impl TrialConfig {
                 self.motions, self.duration
             ));
         }
-        in_range("max_kinetic_energy", self.max_kinetic_energy, 1e-6, 1e12)?;
+        if let Some(e) = self.max_kinetic_energy {
+            in_range("max_kinetic_energy", e, 1e-6, 1e12)?;
+        }
         in_range("max_fault_share", self.max_fault_share, 0.0, 1.0)?;
         in_range("settle", self.settle, 0.0, self.duration)?;
         in_range("control_dt", self.control_dt, 1e-5, 0.1)?;

@@ -159,7 +159,9 @@ pub fn setup(cfg: &TrialConfig) -> Result<TrialSetup, TrialError> {
     let (integrator, step) = cfg.integration();
     let mut sim = Simulator::new(plant, env, frame, step, &q_true, noise_seed);
     sim.integrator = integrator;
-    sim.max_kinetic_energy = cfg.max_kinetic_energy;
+    if let Some(e) = cfg.max_kinetic_energy {
+        sim.max_kinetic_energy = e;
+    }
     let start = match cfg.start {
         StartAt::Equilibrium => {
             let (q, s) = equilibrium(&mut sim, &mut controller, handle.as_ref())

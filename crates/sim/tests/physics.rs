@@ -200,14 +200,21 @@ fn the_divergence_bound_is_derived_from_the_model() {
     let model = rbd::builtin::iiwa7(0.06);
     let bound = kinetic_energy_bound(&model);
     let lambda = rbd::inertia_bound(&model);
-    let v2: f64 = model.joints.iter().map(|j| (2.0 * j.limits.velocity).powi(2)).sum();
+    let v2: f64 = model
+        .joints
+        .iter()
+        .map(|j| (2.0 * j.limits.velocity).powi(2))
+        .sum();
     assert_eq!(bound, 0.5 * lambda * v2);
     // Every joint at its velocity limit, in the worst direction: still below the bound.
     let mut data = rbd::Data::new(&model);
     let q = rbd::builtin::iiwa7_home();
     let qd = DVector::from_fn(7, |j, _| model.joints[j].limits.velocity);
     let at_limits = rbd::kinetic_energy(&model, &mut data, &q, &qd);
-    assert!(at_limits < bound / 4.0, "{at_limits} J at the limits, bound {bound} J");
+    assert!(
+        at_limits < bound / 4.0,
+        "{at_limits} J at the limits, bound {bound} J"
+    );
     let s = free_arm(&q, &qd, None);
     assert_eq!(s.max_kinetic_energy, kinetic_energy_bound(&s.plant.model));
     eprintln!("iiwa7: bound {bound:.1} J, {at_limits:.1} J at the velocity limits");

@@ -41,7 +41,6 @@ pub fn lock_joints(model: &Model, lock: &[(usize, f64)]) -> Result<Model, ModelE
     out.home.clear();
     // Where each old body now sits: the new body (None: the base) and its pose in it.
     let mut anchor: Vec<(Option<usize>, Pose)> = Vec::with_capacity(n);
-    let mut new_index = vec![None; n];
     for (i, joint) in model.joints.iter().enumerate() {
         let (body, at) = match joint.parent {
             Some(p) => anchor[p],
@@ -61,8 +60,7 @@ pub fn lock_joints(model: &Model, lock: &[(usize, f64)]) -> Result<Model, ModelE
                 kept.placement = at.compose(&joint.placement);
                 kept.placement_is_translation =
                     kept.placement.rotation == nalgebra::Matrix3::identity();
-                new_index[i] = Some(out.joints.len());
-                anchor.push((new_index[i], Pose::identity()));
+                anchor.push((Some(out.joints.len()), Pose::identity()));
                 out.joints.push(kept);
                 out.inertias.push(model.inertias[i]);
                 out.armature.push(model.armature[i]);
@@ -116,17 +114,11 @@ pub fn lock_joints(model: &Model, lock: &[(usize, f64)]) -> Result<Model, ModelE
 pub fn end_effector_joints(model: &Model) -> Vec<usize> {
     let n = model.nv();
     let mut gripper = vec![false; n];
+    // A joint another follows carries that follower in `followers` (the URDF loader records
+    // every <mimic>, a moving joint's too).
     for (i, joint) in model.joints.iter().enumerate() {
-        gripper[i] |= !joint.followers.is_empty();
-        if let Some(m) = &joint.mimic {
-            gripper[i] = true;
-            if let Some(k) = model.joints.iter().position(|j| j.name == m.joint) {
-                gripper[k] = true;
-            }
-        }
-    }
-    for i in 0..n {
-        if let Some(p) = model.joints[i].parent {
+        gripper[i] = joint.mimic.is_some() || !joint.followers.is_empty();
+        if let Some(p) = joint.parent {
             gripper[i] |= gripper[p];
         }
     }

@@ -81,6 +81,8 @@ fn every_general_flag_equals_its_config_key() {
         "0.6",
         "--frame",
         "panda_link7",
+        "--limit-avoidance",
+        "0.2",
     ];
     let by_flags = summary(&flags, &out);
     let mut print = vec!["run", "--print-config"];
@@ -97,6 +99,7 @@ fn every_general_flag_equals_its_config_key() {
         "replicate = 1",
         "duration = 0.6",
         "frame = \"panda_link7\"",
+        "[controller.limit_avoidance]\nzone = 0.2",
     ] {
         assert!(toml_text.contains(key), "{key} missing from\n{toml_text}");
     }
@@ -118,6 +121,30 @@ fn every_general_flag_equals_its_config_key() {
         let s = summary(&["--config", file.to_str().unwrap(), flag, value], &out);
         assert_ne!(s, base, "{flag} {value} changed nothing");
     }
+}
+
+#[test]
+fn limit_avoidance_keeps_the_elbow_off_its_stop() {
+    // The Panda-like arm 16° off its elbow limit (examples/studies/limit-avoidance.toml).
+    let out = tmp("avoid");
+    let file = out.join("near_limit.toml");
+    let text = format!(
+        "duration = 13.0\n[robot]\nmodel = \"{PANDA}\"\nhome_deg = [0.0, 0.0, 0.0, -160.0, 0.0, 120.0, 0.0]\n\
+         [controller.task]\ndirections = [\"x\", \"y\", \"z\"]\n\
+         [controller.trajectory]\nkind = \"circle\"\nradius = 0.15\n"
+    );
+    std::fs::write(&file, text).unwrap();
+    let f = file.to_str().unwrap();
+    let off = summary(&["--config", f], &out);
+    let on = summary(&["--config", f, "--limit-avoidance", "0.1"], &out);
+    assert_eq!(off["joint_limits"][0]["name"], "panda_joint4", "{off}");
+    assert_eq!(on["joint_limits"], serde_json::json!([]), "{on}");
+    let (ok, _, err) = run(&["run", "--model", PANDA, "--limit-avoidance", "0.5"]);
+    assert!(!ok);
+    assert!(
+        err.contains("controller.limit_avoidance.zone = 0.5: must be in [0, 0.5)"),
+        "{err}"
+    );
 }
 
 #[test]

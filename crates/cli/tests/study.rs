@@ -460,3 +460,34 @@ fn a_trial_file_is_a_one_point_study_that_equals_run() {
         }
     }
 }
+
+#[test]
+fn the_limit_avoidance_study_shows_time_at_the_stops_saved() {
+    let file = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/studies/limit-avoidance.toml"
+    );
+    let d = tmp("avoid");
+    let out = study(file, &d, &[]);
+    assert!(out.contains("24 of 24 trials"), "{out}");
+    let mut r = csv::Reader::from_path(d.join("study.csv")).unwrap();
+    let head = r.headers().unwrap().clone();
+    let col = |name: &str| head.iter().position(|h| h == name).unwrap();
+    let (zone, w, at) = (
+        col("controller.limit_avoidance.zone"),
+        col("controller.projector.weighting"),
+        col("time_at_limits_s"),
+    );
+    for row in r.records().map(|x| x.unwrap()) {
+        let t: f64 = row[at].parse().unwrap();
+        match &row[zone] {
+            // Off, the elbow rests on its stop for a second or more under every W.
+            "0.0" => assert!(t > 0.5, "{row:?}"),
+            // A zone of a fifth of the range keeps it off under every W.
+            "0.2" => assert_eq!(t, 0.0, "{row:?}"),
+            _ if &row[w] == "M" => assert!(t < 1.2, "{row:?}"),
+            _ => {}
+        }
+    }
+    assert!(d.join("study_controller_limit_avoidance_zone.png").exists());
+}

@@ -1,6 +1,7 @@
 //! The controller as data: a TOML/serde description, one sized from any model
 //! ([`ControllerConfig::generic`]), and validation whose errors name the field and the value.
 
+use crate::avoidance::LimitAvoidance;
 use crate::controller::{Controller, FrictionCompensation, TargetSource};
 use crate::impedance::{damping_from_ratio, JointImpedance, Target, TaskImpedance};
 use crate::projector::{
@@ -30,6 +31,9 @@ pub struct ControllerConfig {
     /// in the nullspace of all above it (augmented, with `projector.weighting`).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub levels: Vec<TaskConfig>,
+    /// Joint-limit avoidance, added to Task 2 and projected with it; left out: none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub limit_avoidance: Option<LimitAvoidanceConfig>,
     /// Composition.
     #[serde(default)]
     pub projector: ProjectorConfig,
@@ -87,6 +91,117 @@ pub struct JointConfig {
     /// Rest pose q₀ [deg]; default the model's home configuration.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rest_deg: Option<Vec<f64>>,
+}
+
+/// Joint-limit avoidance ([`LimitAvoidance`]): a one-sided spring-damper in a zone at each end
+/// of every limited joint's range, in Task 2's level.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LimitAvoidanceConfig {
+    /// The zone's width as a fraction of the joint's range, in [0, 0.5); 0 turns it off.
+    /// Default 0.1 ([`sizing::AVOIDANCE_ZONE`], ours).
+    #[serde(default = "default_zone")]
+    pub zone: f64,
+    /// k per joint [N·m/rad]; 0 for a joint without limits; none given: sized from the model
+    /// ([`sizing::limit_avoidance`]), with its damping unless one is given.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub stiffness: Vec<f64>,
+    /// b per joint at full depth [N·m·s/rad].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub damping: Option<Vec<f64>>,
+}
+
+impl Default for LimitAvoidanceConfig {
+    fn default() -> Self {
+        Self {
+            zone: sizing::AVOIDANCE_ZONE,
+            stiffness: Vec::new(),
+            damping: None,
+        }
+    }
+}
+
+fn default_zone() -> f64 {
+    sizing::AVOIDANCE_ZONE
+}
+
+impl LimitAvoidanceConfig {
+    /// The avoidance on `model` with M at the rest pose `mass`; None if the zone is 0.
+    fn build(
+        &self,
+        model: &Model,
+        mass: &DMatrix<f64>,
+    ) -> Result<Option<LimitAvoidance>, ConfigError> {
+        let n = model.nv();
+        let f = "limit_avoidance";
+        if !(self.zone.is_finite() && (0.0..0.5).contains(&self.zone)) {
+            return Err(bad(
+                format!("{f}.zone"),
+                self.zone,
+                "must be in [0, 0.5) (a fraction of each joint's range)",
+            ));
+        }
+        let (lower, upper) = (model.lower_limits(), model.upper_limits());
+        let limited = |j: usize| (upper[j] - lower[j]).is_finite();
+        if self.zone == 0.0 {
+            if !self.stiffness.is_empty() || self.damping.is_some() {
+                return Err(bad(
+                    format!("{f}.zone"),
+                    0,
+                    "zone = 0 turns the avoidance off, but gains are given",
+                ));
+            }
+            return Ok(None);
+        }
+        let sized = self.stiffness.is_empty();
+        let (k, sized_b) = if sized {
+            sizing::limit_avoidance(mass)
+        } else {
+            (
+                non_negative(&format!("{f}.stiffness"), &self.stiffness, n)?,
+                Vec::new(),
+            )
+        };
+        let b = match &self.damping {
+            Some(b) => non_negative(&format!("{f}.damping"), b, n)?,
+            None if sized => sized_b,
+            None => {
+                return Err(bad(
+                    format!("{f}.damping"),
+                    "(missing)",
+                    "give the damping with the stiffness (or leave out both, to size them from the model)",
+                ))
+            }
+        };
+        for j in (0..n).filter(|&j| !limited(j)) {
+            if !sized && (k[j] > 0.0 || b[j] > 0.0) {
+                return Err(bad(
+                    format!("{f}.stiffness[{j}]"),
+                    k[j],
+                    format!(
+                        "joint {} has no position limits, so no zone: give 0",
+                        model.joints[j].name
+                    ),
+                ));
+            }
+        }
+        // A joint without limits gets no zone, so its gains are never used: store 0.
+        let gain = |v: Vec<f64>| {
+            DVector::from_iterator(
+                n,
+                v.into_iter()
+                    .enumerate()
+                    .map(|(j, x)| if limited(j) { x } else { 0.0 }),
+            )
+        };
+        Ok(Some(LimitAvoidance::new(
+            &lower,
+            &upper,
+            self.zone,
+            gain(k),
+            gain(b),
+        )))
+    }
 }
 
 /// The projector.
@@ -312,6 +427,7 @@ impl ControllerConfig {
                 rest_deg: None,
             },
             levels: Vec::new(),
+            limit_avoidance: None,
             projector: ProjectorConfig::default(),
             compensation: CompensationConfig::default(),
             limits: LimitsConfig::default(),
@@ -424,10 +540,15 @@ impl ControllerConfig {
         }
         projector.min_reciprocal_condition = rho0;
         let trajectory = self.trajectory.build(&pose_q0)?;
+        let avoidance = match &self.limit_avoidance {
+            Some(a) => a.build(model, &data.mass_matrix)?,
+            None => None,
+        };
         let joint = JointImpedance {
             stiffness: DVector::from_vec(kq),
             damping: DVector::from_vec(bq),
             rest,
+            avoidance,
         };
         let target = TargetSource::Trajectory(trajectory);
         // Intermediate levels: each holds its frame's pose at the rest pose.

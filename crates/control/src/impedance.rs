@@ -1,6 +1,7 @@
 //! Impedance elements: task-space spring-dampers on a frame (9), (10) and the joint-space
 //! spring-damper (14), with damping from a damping ratio (12), (13).
 
+use crate::avoidance::LimitAvoidance;
 use nalgebra::{DMatrix, DVector, Matrix3, Vector3, Vector6};
 use rbd::spatial::rotation_vector;
 use rbd::{Directions, Pose};
@@ -119,7 +120,8 @@ impl TaskImpedance {
     }
 }
 
-/// The joint-space spring-damper (14): τ_q = K_q (q₀ − q) − B_q q̇, diagonal gains.
+/// The joint-space spring-damper (14): τ_q = K_q (q₀ − q) − B_q q̇, diagonal gains, plus the
+/// optional joint-limit avoidance, which shares its level (and so its projection).
 #[derive(Clone, Debug, PartialEq)]
 pub struct JointImpedance {
     /// Diagonal of K_q [N·m/rad].
@@ -128,21 +130,27 @@ pub struct JointImpedance {
     pub damping: DVector<f64>,
     /// Rest configuration q₀ [rad].
     pub rest: DVector<f64>,
+    /// Repulsion from the position limits, added to τ_q.
+    pub avoidance: Option<LimitAvoidance>,
 }
 
 impl JointImpedance {
-    /// τ_q into `tau`.
+    /// τ_q (and the avoidance's torque) into `tau`.
     pub fn torque(&self, q: &DVector<f64>, qd: &DVector<f64>, tau: &mut DVector<f64>) {
         for j in 0..q.len() {
             tau[j] = self.stiffness[j] * (self.rest[j] - q[j]) - self.damping[j] * qd[j];
         }
+        if let Some(a) = &self.avoidance {
+            a.add_torque(q, qd, tau);
+        }
     }
 
-    /// ½ (q₀ − q)ᵀ K_q (q₀ − q).
+    /// ½ (q₀ − q)ᵀ K_q (q₀ − q), plus the avoidance's potential.
     pub fn potential(&self, q: &DVector<f64>) -> f64 {
-        (0..q.len())
+        let spring: f64 = (0..q.len())
             .map(|j| 0.5 * self.stiffness[j] * (self.rest[j] - q[j]).powi(2))
-            .sum()
+            .sum();
+        spring + self.avoidance.as_ref().map_or(0.0, |a| a.potential(q))
     }
 }
 

@@ -11,6 +11,7 @@
 
 #![warn(missing_docs)]
 
+mod avoidance;
 mod config;
 mod conflict;
 mod controller;
@@ -22,10 +23,12 @@ mod stack;
 mod trajectory;
 mod trajectory_config;
 
+pub use avoidance::LimitAvoidance;
 pub use config::{
     default_rest, CompensationConfig, ConfigError, ControllerConfig, FrictionConfig, JointConfig,
-    LimitsConfig, ProjectorConfig, TaskConfig, TrajectoryConfig, TrajectoryKind, Weighting,
-    WeightingSpec, MAX_WAYPOINTS, MAX_WAYPOINT_BYTES, MIN_STEPS_PER_MOTION,
+    LimitAvoidanceConfig, LimitsConfig, ProjectorConfig, TaskConfig, TrajectoryConfig,
+    TrajectoryKind, Weighting, WeightingSpec, MAX_WAYPOINTS, MAX_WAYPOINT_BYTES,
+    MIN_STEPS_PER_MOTION,
 };
 pub use conflict::conflict_power;
 pub use controller::{Command, ControlError, Controller, FrictionCompensation, TargetSource};

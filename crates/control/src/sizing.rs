@@ -3,7 +3,8 @@
 //! a_i = (J M⁻¹ Jᵀ)_ii for task direction i, (M⁻¹)_jj for joint j; k = ω² / a,
 //! b = 2 ζ √(k a) / a. ω = 2π · 5 Hz for the task, 2π · 0.5 Hz for the joints, a joint spring at
 //! least 0.01 τ̄_j N·m/rad (τ̄_j its effort limit) so that a light wrist is not left to drift,
-//! never faster than 10 Hz. All numbers are ours.
+//! never faster than 10 Hz; a joint-limit avoidance spring at 2 Hz in a zone of 10 % of the range.
+//! All numbers are ours.
 //!
 //! Sizing on the mobility (not by a fixed N/m, nor by the diagonal of Λ or M, which overstate
 //! how light a coupled wrist is) bounds every closed-loop mode of the task below 5√m Hz and its
@@ -62,20 +63,43 @@ pub fn task(jacobian: &DMatrix<f64>, mass: &DMatrix<f64>, rows: &[usize]) -> (Ve
 
 /// (k, b) of each joint at the pose of `mass`.
 pub fn joint(model: &Model, mass: &DMatrix<f64>) -> (Vec<f64>, Vec<f64>) {
-    let n = model.nv();
-    let minv = inverse(mass);
     let effort = model.effort_limits();
+    joint_springs(mass, JOINT_OMEGA, |j| {
+        if effort[j].is_finite() {
+            0.01 * effort[j]
+        } else {
+            0.0
+        }
+    })
+}
+
+/// ω of a sized joint-limit avoidance spring [rad/s]: 2 Hz, four times the joint spring's, so
+/// that in its zone the repulsion outweighs the pull towards the rest pose.
+pub const AVOIDANCE_OMEGA: f64 = 2.0 * PI * 2.0;
+
+/// The fraction of a joint's range its avoidance zone takes at each end, when not given.
+pub const AVOIDANCE_ZONE: f64 = 0.1;
+
+/// (k, b) of each joint's limit avoidance ([`crate::LimitAvoidance`]) at the pose of `mass`:
+/// ω = [`AVOIDANCE_OMEGA`] on the joint's mobility, ζ = 0.7 at full depth.
+pub fn limit_avoidance(mass: &DMatrix<f64>) -> (Vec<f64>, Vec<f64>) {
+    joint_springs(mass, AVOIDANCE_OMEGA, |_| 0.0)
+}
+
+/// k = ω²/a (at least `floor(j)`, at most [`JOINT_OMEGA_MAX`]²/a), b = 2ζ√(k a)/a per joint.
+fn joint_springs(
+    mass: &DMatrix<f64>,
+    omega: f64,
+    floor: impl Fn(usize) -> f64,
+) -> (Vec<f64>, Vec<f64>) {
+    let n = mass.nrows();
+    let minv = inverse(mass);
     (0..n)
         .map(|j| {
             let a = mobility(&minv, &DVector::from_fn(n, |i, _| (i == j) as u8 as f64))
                 .unwrap_or(1.0 / mass[(j, j)].max(1e-6));
-            let floor = if effort[j].is_finite() {
-                0.01 * effort[j]
-            } else {
-                0.0
-            };
-            let k = (JOINT_OMEGA * JOINT_OMEGA / a)
-                .max(floor)
+            let k = (omega * omega / a)
+                .max(floor(j))
                 .min(JOINT_OMEGA_MAX * JOINT_OMEGA_MAX / a);
             (k, 2.0 * DAMPING_RATIO * (k * a).sqrt() / a)
         })

@@ -24,7 +24,10 @@ fn controller_step_does_not_allocate() {
                 viscous: vec![0.1; 7],
                 velocity_scale: 0.01,
             });
+            cfg.limit_avoidance = Some(LimitAvoidanceConfig::default());
             let mut c = cfg.build(&model).unwrap();
+            let mut near_limit = q.clone();
+            near_limit[3] = model.lower_limits()[3] + 0.01;
             let mut bad = q.clone();
             bad[0] = f64::NAN;
             let singular = DVector::zeros(7);
@@ -33,6 +36,7 @@ fn controller_step_does_not_allocate() {
                 c.step(&q, &qd, k as f64 * 0.005).unwrap();
                 c.conflict_power(&qd).unwrap();
             }
+            c.step(&near_limit, &qd, 0.9).unwrap();
             c.step(&bad, &qd, 1.0).unwrap_err();
             c.step(&singular, &qd, 1.1).unwrap(); // damped fallback
             let n = allocations() - before;
@@ -64,6 +68,7 @@ fn stack_does_not_allocate() {
             stiffness: DVector::from_element(7, 1.0),
             damping: DVector::from_element(7, 0.1),
             rest: DVector::zeros(7),
+            avoidance: None,
         }),
     ];
     let mut stack = Stack::new(

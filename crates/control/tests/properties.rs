@@ -89,6 +89,7 @@ proptest! {
             stiffness: DVector::from_vec(vec![10.0, 10.0, 10.0, 10.0, 5.0, 5.0, 1.0]),
             damping: DVector::zeros(7),
             rest: rbd::builtin::iiwa7_home(),
+            avoidance: None,
         };
         let zero = DVector::zeros(7);
         let mut tau = DVector::zeros(7);

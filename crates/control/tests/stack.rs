@@ -36,6 +36,7 @@ fn levels(model: &rbd::Model) -> Vec<Level> {
             stiffness: DVector::from_element(7, 10.0),
             damping: DVector::from_element(7, 1.0),
             rest: q0,
+            avoidance: None,
         }),
     ]
 }

@@ -188,3 +188,40 @@ duration = 1.0
         "{e}"
     );
 }
+
+#[test]
+fn joint_limit_avoidance_keeps_a_redundant_arm_off_its_stop_without_moving_the_task() {
+    // The Panda-like example from 16° off its elbow limit on a 0.15 m circle of a
+    // translation-only task (examples/studies/limit-avoidance.toml): without avoidance the
+    // elbow spends seconds on its stop.
+    let text = format!(
+        r#"duration = 13.0
+[robot]
+model = "{ROOT}/examples/panda/panda.urdf"
+home_deg = [0.0, 0.0, 0.0, -160.0, 0.0, 120.0, 0.0]
+[controller.task]
+directions = ["x", "y", "z"]
+[controller.projector]
+weighting = "M"
+[controller.trajectory]
+kind = "circle"
+radius = 0.15
+"#
+    );
+    let run = |extra: &str| {
+        let cfg = TrialConfig::from_toml(&format!("{text}{extra}")).unwrap();
+        run_trial(&cfg, &mut |_| {}).unwrap().summary
+    };
+    let (off, on) = (run(""), run("[controller.limit_avoidance]\nzone = 0.1\n"));
+    let at = |s: &sim::TrialSummary| s.counts.joint_limits.iter().map(|l| l.time_s).sum::<f64>();
+    assert!(at(&off) > 1.0, "{:?}", off.counts.joint_limits);
+    assert_eq!(
+        on.counts.joint_limits,
+        vec![],
+        "the elbow stays off its stop"
+    );
+    // W = M: the avoidance acts in the task's dynamic nullspace; freed from the stop, the task
+    // tracks better, not worse.
+    let rmse = |s: &sim::TrialSummary| s.measures.task_rmse_m.unwrap();
+    assert!(rmse(&on) < rmse(&off), "{} vs {}", rmse(&on), rmse(&off));
+}

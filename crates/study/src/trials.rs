@@ -23,7 +23,7 @@ pub struct Outcome {
 }
 
 /// The measure columns of a summary, units in the names (the order of [`measures`]).
-const COLUMNS: [&str; 12] = [
+const COLUMNS: [&str; 13] = [
     "task_rmse_mm",
     "task_peak_mm",
     "task_rotation_rmse_deg",
@@ -33,13 +33,14 @@ const COLUMNS: [&str; 12] = [
     "conflict_energy_j",
     "conflict_work_j",
     "peak_torque_ratio",
+    "time_at_limits_s",
     "damped_steps",
     "saturated_steps",
     "fault_steps",
 ];
 
 /// The values of [`COLUMNS`] for a summary (None where a measure does not apply).
-fn measures(s: &TrialSummary) -> [(&'static str, Option<f64>); 12] {
+fn measures(s: &TrialSummary) -> [(&'static str, Option<f64>); 13] {
     let m = &s.measures;
     let mm = |x: Option<f64>| x.map(|v| 1e3 * v);
     let values = [
@@ -52,6 +53,7 @@ fn measures(s: &TrialSummary) -> [(&'static str, Option<f64>); 12] {
         Some(m.conflict_energy_j),
         Some(m.conflict_work_j),
         Some(m.peak_torque_ratio),
+        Some(s.counts.joint_limits.iter().fold(0.0, |a, l| a + l.time_s)),
         Some(s.counts.damped_steps as f64),
         Some(s.counts.saturated_steps as f64),
         Some(s.counts.fault_steps as f64),

@@ -67,7 +67,11 @@ pub fn config(a: &RunArgs) -> Result<(TrialConfig, rbd::Model)> {
         eprintln!("warning: {w}");
     }
     // Flags that change the controller need it written out: the model's generic one.
-    if a.weighting.is_some() || a.trajectory.is_some() || a.frame.is_some() {
+    if a.weighting.is_some()
+        || a.trajectory.is_some()
+        || a.frame.is_some()
+        || a.limit_avoidance.is_some()
+    {
         let c = match (&a.frame, cfg.controller.take()) {
             (Some(f), None) => {
                 ControllerConfig::generic_at(&model, model.frame_id(f).context("--frame")?)
@@ -87,6 +91,9 @@ pub fn config(a: &RunArgs) -> Result<(TrialConfig, rbd::Model)> {
             w.parse()
                 .map_err(|e: String| anyhow::anyhow!("--weighting: {e}"))?,
         );
+    }
+    if let (Some(zone), Some(c)) = (a.limit_avoidance, cfg.controller.as_mut()) {
+        c.limit_avoidance.get_or_insert_with(Default::default).zone = zone;
     }
     if let (Some(kind), Some(c)) = (&a.trajectory, cfg.controller.as_mut()) {
         c.trajectory = trajectory(kind)?;

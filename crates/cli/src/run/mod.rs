@@ -53,6 +53,11 @@ pub struct RunArgs {
     /// chain by default).
     #[arg(long)]
     pub(crate) frame: Option<String>,
+    /// Keep the joints off their limits: a repulsive spring in a zone of this fraction of each
+    /// joint's range at both ends (0 < zone < 0.5; 0 off), projected with the joint impedance
+    /// (`controller.limit_avoidance.zone`).
+    #[arg(long, value_name = "ZONE")]
+    pub(crate) limit_avoidance: Option<f64>,
     /// Distance from the flange to the end-effector point [m]. Default 0.06.
     #[arg(long)]
     pub(crate) tool_length: Option<f64>,

@@ -52,6 +52,7 @@ fn simulate(directions: Directions, name: &str, q0_deg: [f64; 3]) -> PlanarRun {
         stiffness: DVector::from_element(3, kq),
         damping: DVector::from_element(3, 0.1 * kq),
         rest: q0.clone(),
+        avoidance: None,
     };
     let target = |t: f64| {
         Target::fixed(

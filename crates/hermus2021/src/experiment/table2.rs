@@ -100,6 +100,7 @@ pub fn preset(name: &str) -> Result<ControllerConfig, ConfigError> {
             rest_deg: Some(Q0_DEG.to_vec()),
         },
         levels: Vec::new(),
+        limit_avoidance: None,
         projector: ProjectorConfig::default(),
         compensation: CompensationConfig::default(),
         limits: LimitsConfig::default(),

@@ -201,6 +201,7 @@ fn arm(case: &Case, seed: u64) -> Arm {
         stiffness: kq * case.kq_scale,
         damping: DVector::zeros(n),
         rest: q0,
+        avoidance: None,
     };
     Arm {
         model,

@@ -18,5 +18,9 @@ cargo run --release -q -p replay --example pages "$pages"
 # A study's and a reproduction's pages (both plants: the report's every kind of link).
 cargo run --release -q -- study examples/studies/panda-weighting.toml --html --out "$pages/study" >/dev/null
 cargo run --release -q -- reproduce --quick --replicates 1 --html --out "$pages/reproduce" >/dev/null
+# An arm with meshes: example-robot-data's Panda, its STL and COLLADA files from the fixtures.
+cargo run --release -q -- run --model fixtures/rbd/panda_fingers.urdf --duration 2 --html \
+  --package-path fixtures/meshes --out "$pages/meshed" >/dev/null
 node web/test/replay.test.mjs "$pages/replay.html" "$pages/empty.html" "$pages/shots" \
-  "$pages/study/replays/index.html" "$pages/reproduce/replays/index.html" "$pages/reproduce/report.md"
+  "$pages/study/replays/index.html" "$pages/reproduce/replays/index.html" "$pages/reproduce/report.md" \
+  "$pages/meshed/replay.html"

@@ -201,6 +201,58 @@ impl Model {
     fn warnings(&self) -> Vec<String> {
         self.inner.warnings.clone()
     }
+    /// The links' shapes for drawing, one dict each: `link`, `body` (index of the body it
+    /// moves with, None for the base), `source` ("visual", or "collision" where a link's
+    /// visuals are meshes), `kind` (box, cylinder, sphere, capsule, mesh) with its sizes [m]
+    /// (`size`; `radius`, `length`) or its `filename` (as the URDF names it) and `scale`,
+    /// `placement` (4 × 4, in the body's frame) and `color` (the material's r, g, b, a, or
+    /// None).
+    #[getter]
+    fn geometry<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let shapes: Vec<serde_json::Value> = self
+            .inner
+            .geometry
+            .iter()
+            .map(|g| {
+                let mut v = match &g.shape {
+                    rbd::Shape::Box { size } => serde_json::json!({"kind": "box", "size": size}),
+                    rbd::Shape::Cylinder { radius, length } => {
+                        serde_json::json!({"kind": "cylinder", "radius": radius, "length": length})
+                    }
+                    rbd::Shape::Capsule { radius, length } => {
+                        serde_json::json!({"kind": "capsule", "radius": radius, "length": length})
+                    }
+                    rbd::Shape::Sphere { radius } => {
+                        serde_json::json!({"kind": "sphere", "radius": radius})
+                    }
+                    rbd::Shape::Mesh { filename, scale } => {
+                        serde_json::json!({"kind": "mesh", "filename": filename, "scale": scale})
+                    }
+                };
+                let (r, t) = (g.placement.rotation, g.placement.translation);
+                let placement: Vec<Vec<f64>> = (0..4)
+                    .map(|i| {
+                        if i == 3 {
+                            vec![0.0, 0.0, 0.0, 1.0]
+                        } else {
+                            vec![r[(i, 0)], r[(i, 1)], r[(i, 2)], t[i]]
+                        }
+                    })
+                    .collect();
+                v["link"] = g.link.clone().into();
+                v["body"] = serde_json::json!(g.body);
+                v["source"] = match g.source {
+                    rbd::geometry::Source::Visual => "visual",
+                    rbd::geometry::Source::Collision => "collision",
+                }
+                .into();
+                v["placement"] = serde_json::json!(placement);
+                v["color"] = serde_json::json!(g.color);
+                v
+            })
+            .collect();
+        crate::convert::json_to_py(py, &serde_json::Value::Array(shapes))
+    }
     /// The index of the frame called `name`.
     fn frame_id(&self, name: &str) -> PyResult<usize> {
         self.inner.frame_id(name).map_err(model_error)

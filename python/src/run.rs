@@ -95,7 +95,7 @@ fn study_run<'py, E: study::Experiment>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let s = study::Study::from_toml(text, experiment).map_err(config_error)?;
     let r = interruptible(py, || {
-        study::run::run(&s, experiment, shard, out, html, &|| {})
+        study::run::run(&s, experiment, shard, out, html.then_some(&[][..]), &|| {})
     })?
     .map_err(config_error)?;
     let d = PyDict::new(py);

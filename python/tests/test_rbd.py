@@ -161,3 +161,22 @@ def test_the_gravity_vector_and_the_gravity_torque_have_two_names():
         r.rnea(model, data, q, np.zeros(6), np.zeros(7))
     with pytest.raises(ValueError, match="tau: shape"):
         r.aba(model, data, q, np.zeros(7), np.zeros(3))
+
+
+def test_the_model_exposes_its_geometry():
+    panda = r.Model.from_urdf(ROOT / "fixtures" / "rbd" / "panda_fingers.urdf")
+    g = panda.geometry
+    visual = [s for s in g if s["source"] == "visual"]
+    collision = [s for s in g if s["source"] == "collision"]
+    # Every link's visual is a COLLADA mesh; its collision STL is kept to fall back on.
+    assert all(s["kind"] == "mesh" and s["filename"].endswith(".dae") for s in visual)
+    assert any(s["kind"] == "mesh" and s["filename"].endswith(".stl") for s in collision)
+    assert {s["link"] for s in visual} >= {"panda_link0", "panda_link7", "panda_hand"}
+    for s in g:
+        p = np.array(s["placement"])
+        assert p.shape == (4, 4)
+        np.testing.assert_allclose(p[:3, :3] @ p[:3, :3].T, np.eye(3), atol=1e-12)
+    ur5 = r.Model.from_urdf(ROOT / "examples" / "ur5" / "ur5.urdf")
+    kinds = {s["kind"] for s in ur5.geometry}
+    assert kinds == {"box", "cylinder", "sphere"}
+    assert all(s["body"] is None or 0 <= s["body"] < ur5.nv for s in ur5.geometry)

@@ -1,11 +1,14 @@
 // The replay page: the arm in 3D (three.js), synchronized plots (uPlot), one time slider for
 // every trial on the page. Data: the JSON in <script id="replay-data">, written by
-// crates/replay. Any problem with the data is shown as a message, never a blank page.
+// crates/replay, and for the pages of a directory the data files it names (data/*.js,
+// meshes/*.js: window.REPLAY_FILES). Meshes are binary glTF, drawn by three.js's GLTFLoader.
+// Any problem with the data is shown as a message, never a blank page.
 import {
   AmbientLight, ArrowHelper, BoxGeometry, BufferGeometry, CapsuleGeometry, Color, CylinderGeometry, DirectionalLight,
-  Float32BufferAttribute, GridHelper, Line, LineBasicMaterial, Mesh, MeshStandardMaterial,
+  Float32BufferAttribute, GridHelper, Group, Line, LineBasicMaterial, Mesh, MeshStandardMaterial,
   PerspectiveCamera, Quaternion, Scene, SphereGeometry, Vector3, WebGLRenderer, EllipseCurve,
 } from 'three';
+import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import uPlot from 'uplot';
 
 const UP = new Vector3(0, 1, 0);
@@ -15,6 +18,26 @@ function message(text) {
   m.textContent = text;
   m.style.display = 'block';
   document.body.dataset.state = 'error';
+}
+
+// A packed series ({step, stride, d}: integers of step, each the change from the value stride
+// places before) as numbers; a plain array as it is.
+function unpack(a) {
+  if (!a || Array.isArray(a)) return a;
+  const { step, stride, d } = a, k = new Array(d.length), out = new Array(d.length);
+  for (let i = 0; i < d.length; i++) {
+    k[i] = d[i] + (i >= stride ? k[i - stride] : 0);
+    out[i] = k[i] * step;
+  }
+  return out;
+}
+
+function unpackTrace(tr) {
+  for (const f of ['t', 'positions', 'rotations', 'tool', 'target', 'force']) tr[f] = unpack(tr[f]);
+  const pl = tr.plots;
+  if (!pl) return;
+  for (const f of ['t', 'task_error_mm', 'force_n', 'expected_n', 'saturated', 'damped']) pl[f] = unpack(pl[f]);
+  for (const f of ['tau', 'tau_task', 'tau_null']) if (Array.isArray(pl[f])) pl[f] = pl[f].map(unpack);
 }
 
 function check(tr) {
@@ -40,7 +63,28 @@ function lineOf(points, color) {
   return new Line(g, new LineBasicMaterial({ color }));
 }
 
-function scene3d(tr, el) {
+function bytes(b64) {
+  const s = atob(b64), out = new Uint8Array(s.length);
+  for (let i = 0; i < s.length; i++) out[i] = s.charCodeAt(i);
+  return out.buffer;
+}
+
+// A mesh's glTF into `group`, its uncoloured parts in `color` (the URDF's, else grey).
+function loadMesh(b64, group, color) {
+  return new Promise((resolve, reject) => {
+    new GLTFLoader().parse(bytes(b64), '', (gltf) => {
+      gltf.scene.traverse((o) => {
+        if (o.isMesh && o.material && o.material.name === 'default') {
+          o.material = new MeshStandardMaterial({ color, roughness: 0.45, metalness: 0.1, flatShading: true });
+        }
+      });
+      group.add(gltf.scene);
+      resolve();
+    }, (e) => reject(new Error(`a mesh cannot be read: ${e.message || e}`)));
+  });
+}
+
+function scene3d(tr, el, meshes) {
   const scene = new Scene();
   scene.background = new Color(0xf4f5f7);
   scene.add(new AmbientLight(0xffffff, 0.6));
@@ -78,13 +122,21 @@ function scene3d(tr, el) {
   }
   // The URDF's shapes (z is a cylinder's and a capsule's axis there, y in three.js).
   const body = new MeshStandardMaterial({ color: 0xb0bec5, roughness: 0.45, metalness: 0.1 });
+  const loading = [];
   const shapes = (tr.shapes || []).map((k) => {
+    if (k.kind === 'mesh') {
+      const m = new Group();
+      const c = k.color ? new Color(k.color[0], k.color[1], k.color[2]) : new Color(0xb0bec5);
+      loading.push(loadMesh(meshes[k.mesh], m, c));
+      scene.add(m);
+      return { m, k, p: new Vector3(...k.p), q: new Quaternion(...k.q) };
+    }
     let g;
     if (k.kind === 'box') g = new BoxGeometry(k.size[0], k.size[1], k.size[2]);
     else if (k.kind === 'sphere') g = new SphereGeometry(k.radius, 24, 16);
     else if (k.kind === 'cylinder') g = new CylinderGeometry(k.radius, k.radius, k.length, 24).rotateX(Math.PI / 2);
     else g = new CapsuleGeometry(k.radius, k.length, 6, 16).rotateX(Math.PI / 2);
-    const m = new Mesh(g, body);
+    const m = new Mesh(g, k.color ? new MeshStandardMaterial({ color: new Color(k.color[0], k.color[1], k.color[2]), roughness: 0.45, metalness: 0.1 }) : body);
     scene.add(m);
     return { m, k, p: new Vector3(...k.p), q: new Quaternion(...k.q) };
   });
@@ -138,7 +190,7 @@ function scene3d(tr, el) {
     camera.aspect = w / h;
     camera.updateProjectionMatrix();
   }
-  return { pose, resize };
+  return { pose, resize, ready: Promise.all(loading) };
 }
 
 function bars(tr, el) {
@@ -210,9 +262,21 @@ function main() {
     return message(`The replay's data cannot be read: the file is truncated or damaged (${e.message})`);
   }
   if (!data || !Array.isArray(data.traces) || !data.traces.length) return message('This replay holds no trial.');
+  const files = window.REPLAY_FILES || { traces: {}, meshes: {} };
+  const lost = (f) => message(`The replay's data file ${f} is missing: it lives next to this page; keep the directory together.`);
+  for (let i = 0; i < data.traces.length; i++) {
+    const ref = data.traces[i].ref;
+    if (ref !== undefined) {
+      if (!files.traces[ref]) return lost(`data/${ref}.js`);
+      data.traces[i] = files.traces[ref];
+    }
+  }
+  const meshes = Object.assign({}, files.meshes, data.meshes || {});
   for (const tr of data.traces) {
+    unpackTrace(tr);
     const err = check(tr);
     if (err) return message(err);
+    for (const k of tr.shapes || []) if (k.kind === 'mesh' && !meshes[k.mesh]) return lost(`meshes/${k.mesh}.js`);
   }
   document.getElementById('title').textContent = data.title;
   const root = document.getElementById('trials');
@@ -224,7 +288,7 @@ function main() {
     col.querySelector('h2').textContent = tr.name;
     col.querySelector('.summary').textContent = tr.caption;
     root.appendChild(col);
-    const s = scene3d(tr, col.querySelector('.scene'));
+    const s = scene3d(tr, col.querySelector('.scene'), meshes);
     return { tr, s, bars: bars(tr, col.querySelector('.bars')), plots: null, col };
   });
   const slider = document.getElementById('slider');
@@ -260,7 +324,10 @@ function main() {
   window.addEventListener('resize', () => { views.forEach((v) => v.s.resize()); show(Number(slider.value)); });
   window.replay = { show, duration: T };
   show(0);
-  document.body.dataset.state = 'ready';
+  Promise.all(views.map((v) => v.s.ready)).then(() => {
+    show(Number(slider.value));
+    document.body.dataset.state = 'ready';
+  }, (e) => message(`The replay failed: ${e.message}`));
 }
 
 // The data follow this script in the page: read them once the document is parsed.

@@ -1,8 +1,9 @@
 // The replay page in a real browser (Debian's chromium, headless, from file://): no console
 // error; the arm moves between t = 0 and T/2 and when the slider moves; an empty or truncated
 // series shows a message. Writes the screenshots (docs/replay.png is the README's).
-//   node web/test/replay.test.mjs PAGE.html EMPTY.html OUTDIR [INDEX.html | REPORT.md ...]
-// (TRUNCATED: PAGE cut in its data.) Each INDEX.html (of `study --html`, `reproduce --html`):
+//   node web/test/replay.test.mjs PAGE.html EMPTY.html OUTDIR [INDEX.html | REPORT.md | MESHED.html ...]
+// (TRUNCATED: PAGE cut in its data.) Each MESHED.html (`run --html` of an arm with mesh files):
+// ready, its meshes drawn, no console error (meshed.png). Each INDEX.html (of `study --html`, `reproduce --html`):
 // every page it links opens ready, with no console error, its script shared beside it; each
 // REPORT.md: every replay it links exists and opens so.
 import { chromium } from 'playwright-core';
@@ -120,6 +121,23 @@ async function linked(file, hrefs) {
   console.log(`${file}: ${hrefs.length} linked replays open, the slowest in ${slowest} ms`);
 }
 for (const file of more) {
+  // A page of an arm with meshes (run --html): they load, are drawn, and nothing complains.
+  if (file.endsWith('.html') && !file.endsWith('index.html')) {
+    const o = await open(file);
+    const state = await o.p.evaluate(() => document.body.dataset.state);
+    if (state !== 'ready') fail(`${file}: not ready (${state}): ${await o.p.textContent('#message')}`);
+    const meshes = await o.p.evaluate(() => {
+      const d = JSON.parse(document.getElementById('replay-data').textContent);
+      return d.traces[0].shapes.filter((k) => k.kind === 'mesh').length;
+    });
+    if (!meshes) fail(`${file}: draws no mesh`);
+    const img = await scene(o.p, 'meshed.png');
+    if (nonBlank(img) < 8) fail(`${file}: a blank scene`);
+    if (o.errors.length) fail(`${file}: console errors: ${o.errors.join(' | ')}`);
+    console.log(`${file}: ${meshes} meshes drawn, loaded in ${o.ms} ms, ${fs.statSync(file).size} bytes`);
+    await o.p.context().close();
+    continue;
+  }
   if (file.endsWith('.md')) {
     const text = fs.readFileSync(file, 'utf8');
     const hrefs = [...new Set([...text.matchAll(/\]\((replays\/[^)]+\.html)\)/g)].map((m) => m[1]))];
@@ -139,10 +157,10 @@ for (const file of more) {
   await linked(file, hrefs);
 }
 // A page of a directory whose shared script is missing says so.
-if (more.length) {
+if (more.some((f) => f.endsWith('index.html'))) {
   const lone = path.join(outdir, 'lone');
   fs.mkdirSync(lone, { recursive: true });
-  const first = more.find((f) => f.endsWith('.html'));
+  const first = more.find((f) => f.endsWith('index.html'));
   const o0 = await open(first);
   const href = await o0.p.getAttribute('a[href]', 'href');
   await o0.p.context().close();

@@ -49,6 +49,18 @@ enum Command {
     Control(robot::ControlArgs),
 }
 
+/// Says which mesh files a page could not draw (their links are drawn by their collision
+/// shapes or as capsules).
+pub(crate) fn print_mesh_failures(meshes: &replay::mesh::MeshLibrary) {
+    let failed = meshes.failures();
+    if let Some(first) = failed.first() {
+        eprintln!(
+            "warning: {} mesh file(s) not drawn (collision shapes or capsules instead), first: {first}; set --package-path or ROS_PACKAGE_PATH",
+            failed.len()
+        );
+    }
+}
+
 fn main() {
     // A closed stdout (`redundancy torque | head -1`) ends the program the usual way, by
     // SIGPIPE, instead of a panic in println!.

@@ -30,6 +30,10 @@ pub struct StudyArgs {
     /// Also write every trial's replay page and their index, in OUT/replays.
     #[arg(long)]
     html: bool,
+    /// With --html: where `package://NAME/…` mesh files are looked for (DIR/NAME/… or DIR/…
+    /// if DIR is NAME), before ROS_PACKAGE_PATH and the URDF's own directories; repeatable.
+    #[arg(long, value_name = "DIR", requires = "html")]
+    package_path: Vec<PathBuf>,
 }
 
 #[derive(Subcommand, Debug)]
@@ -136,9 +140,15 @@ fn run_with<E: Experiment>(a: &StudyArgs, file: &Path, text: &str, e: &E) -> Res
     let shard = a.shard.as_deref().map(parse_shard).transpose()?;
     let points = study::run::points(&s, e, shard).map_err(anyhow::Error::msg)?;
     let pb = progress_bar(points.0.len() as u64, "study");
-    let r = study::run::run_points(&s, e, points, shard.is_none(), &a.out, a.html, &|| {
-        pb.inc(1)
-    })
+    let r = study::run::run_points(
+        &s,
+        e,
+        points,
+        shard.is_none(),
+        &a.out,
+        a.html.then_some(&a.package_path[..]),
+        &|| pb.inc(1),
+    )
     .map_err(anyhow::Error::msg)?;
     pb.finish_and_clear();
     println!(

@@ -241,16 +241,35 @@ fn html_writes_the_replays_the_report_links_and_changes_no_result() {
     assert!(report.contains(
         "[ideal, 1D standard constrained](replays/compare-ideal-1d-standard-constrained.html)"
     ));
+    // A comparison page loads its three trials' data files, each written once beside it.
     let page =
         std::fs::read_to_string(dirs[1].join("replays/compare-ideal-1d-standard-constrained.html"))
             .unwrap();
+    let sources: Vec<&str> = page
+        .split("<script src=\"")
+        .skip(1)
+        .filter_map(|s| s.split('"').next())
+        .filter(|s| s.starts_with("data/"))
+        .collect();
+    assert_eq!(sources.len(), 3, "{sources:?}");
+    let shown: String = sources
+        .iter()
+        .map(|s| std::fs::read_to_string(dirs[1].join("replays").join(s)).unwrap())
+        .collect();
     for w in [
         "W = 0 (ideal plant)",
         "W = I (ideal plant)",
         "W = M (ideal plant)",
     ] {
-        assert!(page.contains(w), "{w}");
+        assert!(shown.contains(w), "{w}");
     }
+    let files = std::fs::read_dir(dirs[1].join("replays/data"))
+        .unwrap()
+        .count();
+    assert_eq!(
+        files, 60,
+        "one data file a trial, shared by the pages that show it"
+    );
     // Every trial has its page, linked from the index.
     let index = std::fs::read_to_string(dirs[1].join("replays/index.html")).unwrap();
     let trials = index.matches("href=\"trial-").count();

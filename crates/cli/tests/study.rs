@@ -376,7 +376,11 @@ fn html_writes_every_trials_page_and_their_index_and_changes_nothing_else() {
         page.contains("Trial 0 (replicate 0): controller.projector.weighting = 0, environment.kind = free, plant.kind = ideal"),
         "titled by its levels"
     );
-    assert!(page.contains("\"shapes\":[{"), "the URDF's cylinders");
+    // The trial's data, once, in the directory's data file the page loads.
+    assert!(page.contains("<script src=\"data/trial-00000-0.js\">"));
+    let data = std::fs::read_to_string(dir.join("data/trial-00000-0.js")).unwrap();
+    assert!(data.contains("\"shapes\":[{"), "the URDF's cylinders");
+    assert_eq!(std::fs::read_dir(dir.join("data")).unwrap().count(), 12);
     // Shards with pages merge into the same pages and index.
     let names: Vec<String> = (0..2)
         .map(|i| {
@@ -387,8 +391,10 @@ fn html_writes_every_trials_page_and_their_index_and_changes_nothing_else() {
         .collect();
     let merged = tmp("html-merged");
     merge(&names, &merged);
+    let data: Vec<String> = (0..12).map(|i| format!("data/trial-{i:05}-0.js")).collect();
     for f in want
         .iter()
+        .chain(&data)
         .map(String::as_str)
         .chain(["index.html", "replay.js"])
     {

@@ -1,6 +1,7 @@
-//! Link geometry for drawing: the primitive shapes of a URDF's `<visual>` elements (a link
-//! with none: its `<collision>` ones), each placed in the body its link is merged into.
-//! Kinematics and dynamics never read it.
+//! Link geometry for drawing: the shapes of a URDF's `<visual>` elements with their material's
+//! colour, and its `<collision>` ones where a link has no visual primitive (what a drawing falls
+//! back on when a visual mesh file cannot be found), each placed in the body its link is merged
+//! into. Kinematics and dynamics never read it.
 
 use crate::model::Frame;
 use crate::spatial::Pose;
@@ -32,7 +33,8 @@ pub enum Shape {
         /// Length of the cylinder between the caps [m].
         length: f64,
     },
-    /// A mesh file (kept so a user sees it; not read: drawings fall back to capsules).
+    /// A mesh file, as the URDF names it (`package://`, `file://` or a path relative to the
+    /// URDF); read by the drawing (`replay::mesh`), never by the dynamics.
     Mesh {
         /// The file as the URDF names it.
         filename: String,
@@ -63,6 +65,9 @@ pub struct Geometry {
     pub shape: Shape,
     /// The element it came from.
     pub source: Source,
+    /// The `<material>`'s colour (r, g, b, a in [0, 1]), inline or by name from the robot's
+    /// materials; a visual's only.
+    pub color: Option<[f64; 4]>,
 }
 
 impl Geometry {
@@ -99,13 +104,24 @@ pub(crate) fn link_geometry(
             v.iter()
                 .any(|(_, g, _)| !matches!(g, urdf_rs::Geometry::Mesh { .. }))
         };
-        let (elements, source) =
-            if drawable(&visual) || (!visual.is_empty() && !drawable(&collision)) {
-                (visual, Source::Visual)
+        // A link drawn by its visual primitives needs nothing else; a link with visual meshes
+        // also keeps its collision shapes, to draw where the mesh files are missing.
+        let elements: Vec<_> = if drawable(&visual) {
+            visual
+        } else {
+            visual.into_iter().chain(collision).collect()
+        };
+        let colors: Vec<Option<[f64; 4]>> = link
+            .visual
+            .iter()
+            .map(|v| material_color(robot, v.material.as_ref()))
+            .collect();
+        for (k, (origin, g, tag)) in elements.into_iter().enumerate() {
+            let (source, color) = if tag == "visual" {
+                (Source::Visual, colors[k])
             } else {
-                (collision, Source::Collision)
+                (Source::Collision, None)
             };
-        for (origin, g, tag) in elements {
             let shape = match shape(g) {
                 Ok(s) => s,
                 Err(e) => {
@@ -129,10 +145,28 @@ pub(crate) fn link_geometry(
                     .compose(&Pose::from_xyz_rpy(origin.xyz.0, origin.rpy.0)),
                 shape,
                 source,
+                color,
             });
         }
     }
     (out, warnings)
+}
+
+/// A visual's material colour: its own `<color>`, else the robot-level material of its name;
+/// a component outside [0, 1] or not finite gives none.
+fn material_color(robot: &urdf_rs::Robot, m: Option<&urdf_rs::Material>) -> Option<[f64; 4]> {
+    let m = m?;
+    let color = m.color.as_ref().or_else(|| {
+        robot
+            .materials
+            .iter()
+            .find(|r| r.name == m.name)
+            .and_then(|r| r.color.as_ref())
+    })?;
+    let c = color.rgba.0;
+    c.iter()
+        .all(|x| x.is_finite() && (0.0..=1.0).contains(x))
+        .then_some(c)
 }
 
 /// A URDF geometry as a [`Shape`], its sizes checked (positive and finite).

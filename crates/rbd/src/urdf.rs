@@ -40,14 +40,17 @@ pub fn load_urdf_str(text: &str, source: &str) -> Result<Model, ModelError> {
     let mut model = builder.build(&robot)?;
     // The shapes are read apart: a rendering extension our parser does not know costs the
     // drawing, never the model.
-    let shapes =
-        crate::urdf_text::strip_elements(text, source, &["material", "gazebo", "transmission"])
-            .and_then(|t| {
-                urdf_rs::read_from_string(&t).map_err(|e| ModelError::Malformed {
-                    file: source.to_string(),
-                    message: e.to_string(),
-                })
-            });
+    let read = |ignored: &[&str]| {
+        crate::urdf_text::strip_elements(text, source, ignored).and_then(|t| {
+            urdf_rs::read_from_string(&t).map_err(|e| ModelError::Malformed {
+                file: source.to_string(),
+                message: e.to_string(),
+            })
+        })
+    };
+    // With the materials' colours if our parser reads them, else without.
+    let shapes = read(&["gazebo", "transmission"])
+        .or_else(|_| read(&["material", "gazebo", "transmission"]));
     match shapes {
         Ok(robot) => {
             let at = |link: &str| builder.at("link", link).to_string();

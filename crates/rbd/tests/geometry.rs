@@ -1,6 +1,6 @@
 //! Link shapes from URDF against Pinocchio's geometry models (`scripts/make_geometry_fixtures.py`):
-//! each shape's link, body, placement in the body's frame and size; a link's visual primitives,
-//! or its collision ones where its visuals are meshes or absent.
+//! each shape's link, body, placement in the body's frame and size; a link's visual shapes,
+//! and its collision ones too where its visuals are meshes or absent.
 
 use rbd::geometry::Source;
 use rbd::{load_urdf_file, load_urdf_str, Shape};
@@ -59,9 +59,19 @@ fn shapes_match_pinocchio() {
         let mut links: Vec<&str> = model.geometry.iter().map(|g| g.link.as_str()).collect();
         links.dedup();
         let mut compared = 0;
-        for link in links {
-            let ours: Vec<_> = model.geometry.iter().filter(|g| g.link == link).collect();
-            let kind = match ours[0].source {
+        for (link, source) in links
+            .iter()
+            .flat_map(|l| [(*l, Source::Visual), (*l, Source::Collision)])
+        {
+            let ours: Vec<_> = model
+                .geometry
+                .iter()
+                .filter(|g| g.link == link && g.source == source)
+                .collect();
+            if ours.is_empty() {
+                continue;
+            }
+            let kind = match source {
                 Source::Visual => "visual",
                 Source::Collision => "collision",
             };
@@ -117,10 +127,13 @@ fn shapes_match_pinocchio() {
 #[test]
 fn a_mesh_link_is_drawn_from_its_collision_box() {
     let m = load_urdf_file(root().join("crates/rbd/tests/models/shapes.urdf")).unwrap();
+    // Its visual mesh, and its collision box to draw where the mesh file cannot be read.
     let fore: Vec<_> = m.geometry.iter().filter(|g| g.link == "fore").collect();
-    assert_eq!(fore.len(), 1);
-    assert_eq!(fore[0].source, Source::Collision);
-    assert!(matches!(fore[0].shape, Shape::Box { .. }));
+    assert_eq!(fore.len(), 2);
+    assert_eq!(fore[0].source, Source::Visual);
+    assert!(matches!(fore[0].shape, Shape::Mesh { .. }));
+    assert_eq!(fore[1].source, Source::Collision);
+    assert!(matches!(fore[1].shape, Shape::Box { .. }));
     // The fixed flange's cylinder moves with the wrist's body.
     let flange = m.geometry.iter().find(|g| g.link == "flange").unwrap();
     assert_eq!(flange.body, m.frames[m.frame_id("wrist").unwrap()].body);

@@ -37,6 +37,7 @@ fn main() {
             frame,
             circle: None,
             expected_normal_force: None,
+            meshes: None,
         }
     }
     let full: Vec<_> = runs

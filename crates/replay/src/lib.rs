@@ -1,18 +1,22 @@
 //! # replay — a trial as one self-contained HTML page
 //!
-//! [`page`] writes the arm in 3D (the URDF's boxes, cylinders, spheres and capsules, each posed
-//! by its body; capsules between joint origins for a body with none), the target and actual tool
-//! paths, the environment's force as an arrow, each joint's task and joint-impedance torque as
-//! bars, and synchronized plots (task error, force, τ/τ̄ with the limits and the saturation,
-//! the projector's damping flag) under one time slider with play, pause and speed, for one or
-//! more trials side by side ([`html`] puts already [`encode`]d trials on a page, its script
-//! inline or shared by the pages of one directory, [`Script`]). The page's script (three.js and uPlot, MIT, bundled from npm by
-//! `web/build.sh`, see `assets/LICENSES.md`) and its data are inline: it opens from disk with
-//! no network. To keep a page small the 3D frames are taken at [`FRAME_RATE`] and the plots at
-//! [`PLOT_RATE`] (the nearest recorded sample), positions to 0.1 mm, torques to 1e-3 of the
-//! limit.
+//! [`page`] writes the arm in 3D (the URDF's boxes, cylinders, spheres, capsules and mesh files
+//! in their materials' colours, each posed by its body, [`mesh`]; capsules between joint origins
+//! for a body with none), the target and actual tool paths, the environment's force as an
+//! arrow, each joint's task and joint-impedance torque as bars, and synchronized plots (task
+//! error, force, τ/τ̄ with the limits and the saturation, the projector's damping flag) under
+//! one time slider with play, pause and speed, for one or more trials side by side ([`html`]
+//! puts already [`encode`]d trials on a page, everything inline, or for the pages of one
+//! directory the script, each trial's data and each mesh in shared files, [`Script`],
+//! [`share`]). The page's script (three.js with its GLTFLoader and uPlot, MIT, bundled from npm
+//! by `web/build.sh`, see `assets/LICENSES.md`) needs no network and opens from disk. To keep a
+//! page small the 3D frames are taken at [`FRAME_RATE`] and the plots at [`PLOT_RATE`] (the
+//! nearest recorded sample), positions to 0.1 mm, torques to 1e-3 of the limit, each series as
+//! integer steps from the sample before.
 
 #![warn(missing_docs)]
+
+pub mod mesh;
 
 use serde_json::{json, Value};
 
@@ -42,6 +46,8 @@ pub struct Trace<'a> {
     pub circle: Option<([f64; 3], f64)>,
     /// The normal force the constraint should see, where there is one [N].
     pub expected_normal_force: Option<f64>,
+    /// Where the model's mesh files are read (None: drawn by their primitives and capsules).
+    pub meshes: Option<&'a mesh::MeshLibrary>,
 }
 
 /// The normal force the environment's sensors read, where it has one [N].
@@ -57,6 +63,27 @@ fn round(x: f64, step: f64) -> Value {
     }
 }
 
+/// A series as the page reads it: each value an integer number of `step` (x ≈ k·step), written
+/// as the change from the value `stride` places before it (the same channel one sample
+/// earlier): `{"step", "stride", "d"}`, several times shorter than the decimals. A series with a
+/// non-finite value (or one too large for exact integers) stays a plain array, null where not
+/// finite.
+fn pack(values: &[f64], stride: usize, step: f64) -> Value {
+    let step = if step.is_finite() && step > 0.0 {
+        step
+    } else {
+        1e-3
+    };
+    let k: Vec<f64> = values.iter().map(|x| (x / step).round()).collect();
+    if k.iter().any(|x| !x.is_finite() || x.abs() > 2f64.powi(52)) {
+        return Value::Array(values.iter().map(|&x| round(x, step)).collect());
+    }
+    let d: Vec<i64> = (0..k.len())
+        .map(|i| (k[i] - if i >= stride { k[i - stride] } else { 0.0 }) as i64)
+        .collect();
+    json!({"step": step, "stride": stride.max(1), "d": d})
+}
+
 /// The indices of the samples nearest to every 1/rate of trial time.
 fn decimate(samples: &[Sample], rate: f64) -> Vec<usize> {
     let mut out = Vec::new();
@@ -70,52 +97,130 @@ fn decimate(samples: &[Sample], rate: f64) -> Vec<usize> {
     out
 }
 
-/// A shape of the model on the page: the point it moves with (0 the base, i + 1 body i), its
-/// placement there and its size.
-fn shapes(m: &rbd::Model) -> Vec<Value> {
-    m.geometry
-        .iter()
-        .filter_map(|g| {
-            let size = match &g.shape {
-                rbd::Shape::Box { size } => json!({"kind": "box", "size": size}),
-                rbd::Shape::Cylinder { radius, length } => {
+/// The shapes a page draws for model `m`: per link its visual shapes if every one can be drawn
+/// (a primitive, or a mesh `meshes` reads), else its collision shapes if every one can, else
+/// whatever primitives it has; each with the point it moves with (0 the base, i + 1 body i),
+/// its placement there, its size or mesh and its colour. Returns them and the meshes used.
+fn shapes(
+    m: &rbd::Model,
+    meshes: Option<&mesh::MeshLibrary>,
+) -> (Vec<Value>, Vec<std::sync::Arc<mesh::Mesh>>) {
+    let dir = std::path::Path::new(&m.source).parent();
+    let read = |g: &rbd::Geometry| match (&g.shape, meshes) {
+        (rbd::Shape::Mesh { filename, scale }, Some(lib)) => lib.get(filename, dir, *scale).ok(),
+        _ => None,
+    };
+    let mut links: Vec<&str> = m.geometry.iter().map(|g| g.link.as_str()).collect();
+    links.dedup();
+    let (mut out, mut used) = (Vec::new(), Vec::<std::sync::Arc<mesh::Mesh>>::new());
+    for link in links {
+        let of = |source| -> Vec<(&rbd::Geometry, Option<std::sync::Arc<mesh::Mesh>>)> {
+            m.geometry
+                .iter()
+                .filter(|g| g.link == link && g.source == source)
+                .map(|g| (g, read(g)))
+                .collect()
+        };
+        let (visual, collision) = (
+            of(rbd::geometry::Source::Visual),
+            of(rbd::geometry::Source::Collision),
+        );
+        let whole = |set: &[(&rbd::Geometry, Option<std::sync::Arc<mesh::Mesh>>)]| {
+            !set.is_empty() && set.iter().all(|(g, r)| g.is_primitive() || r.is_some())
+        };
+        let chosen = if whole(&visual) {
+            visual
+        } else if whole(&collision) {
+            collision
+        } else if visual.iter().any(|(g, _)| g.is_primitive()) {
+            visual
+        } else {
+            collision
+        };
+        for (g, read) in chosen {
+            let mut v = match (&g.shape, read) {
+                (rbd::Shape::Box { size }, _) => json!({"kind": "box", "size": size}),
+                (rbd::Shape::Cylinder { radius, length }, _) => {
                     json!({"kind": "cylinder", "radius": radius, "length": length})
                 }
-                rbd::Shape::Capsule { radius, length } => {
+                (rbd::Shape::Capsule { radius, length }, _) => {
                     json!({"kind": "capsule", "radius": radius, "length": length})
                 }
-                rbd::Shape::Sphere { radius } => json!({"kind": "sphere", "radius": radius}),
-                rbd::Shape::Mesh { .. } => return None,
+                (rbd::Shape::Sphere { radius }, _) => json!({"kind": "sphere", "radius": radius}),
+                (rbd::Shape::Mesh { .. }, Some(mesh)) => {
+                    let v = json!({"kind": "mesh", "mesh": mesh.id});
+                    if !used.iter().any(|u| u.id == mesh.id) {
+                        used.push(mesh);
+                    }
+                    v
+                }
+                (rbd::Shape::Mesh { .. }, None) => continue,
             };
             let q = nalgebra::UnitQuaternion::from_matrix(&g.placement.rotation);
-            let mut v = size;
             v["point"] = json!(g.body.map_or(0, |b| b + 1));
             v["p"] = json!(g.placement.translation.as_slice());
             v["q"] = json!([q.i, q.j, q.k, q.w]);
-            Some(v)
-        })
-        .collect()
+            v["color"] = json!(g.color);
+            out.push(v);
+        }
+    }
+    (out, used)
 }
 
-/// One trace's data as the page reads it (JSON), to put on a page with [`html`].
+/// One trace's data as the page reads it (JSON) and the meshes it draws, to put on a page with
+/// [`html`]; [`share`] moves both into files of a directory for its pages to share.
 #[derive(Clone, Debug)]
-pub struct Encoded(String);
+pub struct Encoded {
+    json: String,
+    meshes: Vec<std::sync::Arc<mesh::Mesh>>,
+    /// The name of its data file (`data/<name>.js`), once [`share`]d.
+    file: Option<String>,
+}
 
 /// The page's data of one trial: decimated, rounded, as JSON.
 pub fn encode(tr: &Trace) -> Encoded {
-    Encoded(trace(tr).to_string())
+    let (json, meshes) = trace(tr);
+    Encoded {
+        json: json.to_string(),
+        meshes,
+        file: None,
+    }
 }
 
-fn trace(tr: &Trace) -> Value {
+/// Writes `e`'s data as `dir/data/<name>.js` and each of its meshes once as
+/// `dir/meshes/<id>.js`, scripts that a page of the directory made with [`Script::File`] loads
+/// by `<script src>` (which pages opened from disk may): the pages that show a trial share
+/// one copy of it.
+pub fn share(dir: &std::path::Path, name: &str, e: &mut Encoded) -> std::io::Result<()> {
+    let root = "(window.REPLAY_FILES = window.REPLAY_FILES || {traces: {}, meshes: {}})";
+    std::fs::create_dir_all(dir.join("data"))?;
+    std::fs::create_dir_all(dir.join("meshes"))?;
+    let json = e.json.replace("</", "<\\/");
+    std::fs::write(
+        dir.join("data").join(format!("{name}.js")),
+        format!("{root}.traces[{}] = {json};\n", Value::from(name)),
+    )?;
+    for m in &e.meshes {
+        let path = dir.join("meshes").join(format!("{}.js", m.id));
+        if !path.exists() {
+            let b64 = base64::Engine::encode(&base64::engine::general_purpose::STANDARD, &m.glb);
+            std::fs::write(path, format!("{root}.meshes[\"{}\"] = \"{b64}\";\n", m.id))?;
+        }
+    }
+    e.file = Some(name.to_string());
+    Ok(())
+}
+
+fn trace(tr: &Trace) -> (Value, Vec<std::sync::Arc<mesh::Mesh>>) {
     let m = tr.model;
     let n = m.nv();
     let mut data = rbd::Data::new(m);
     let frames = decimate(tr.samples, FRAME_RATE);
-    let shapes = shapes(m);
+    let (shapes, meshes) = shapes(m, tr.meshes);
     // A point with a shape is drawn by its shapes; the others by capsules from their parents.
     let mut shaped = vec![false; n + 2];
-    for g in m.geometry.iter().filter(|g| g.is_primitive()) {
-        shaped[g.body.map_or(0, |b| b + 1)] = true;
+    for s in &shapes {
+        shaped[s["point"].as_u64().unwrap_or(0) as usize] = true;
     }
     // Points: the base, every body's origin, the task frame; a capsule from each body's parent.
     let points = n + 2;
@@ -133,22 +238,22 @@ fn trace(tr: &Trace) -> Value {
         let s = &tr.samples[k];
         let q = nalgebra::DVector::from_column_slice(&s.q);
         rbd::forward_kinematics(m, &mut data, &q);
-        positions.extend([0.0, 0.0, 0.0].map(|x| round(x, 1e-4)));
+        positions.extend([0.0, 0.0, 0.0]);
         for i in 0..n {
             let p = data.body_poses[i].translation;
             if !shapes.is_empty() {
                 let q = nalgebra::UnitQuaternion::from_matrix(&data.body_poses[i].rotation);
-                rotations.extend([q.i, q.j, q.k, q.w].map(|x| round(x, 1e-4)));
+                rotations.extend([q.i, q.j, q.k, q.w]);
             }
             reach = reach.max(p.norm());
-            positions.extend(p.iter().map(|x| round(*x, 1e-4)));
+            positions.extend(p.iter());
         }
         let p = rbd::frame_pose(m, &data, tr.frame).translation;
-        positions.extend(p.iter().map(|x| round(*x, 1e-4)));
-        tool.extend(s.position.iter().map(|x| round(*x, 1e-4)));
-        target.extend(s.target.iter().map(|x| round(*x, 1e-4)));
-        force.extend(s.force.iter().map(|x| round(*x, 1e-3)));
-        t.push(round(s.t, 1e-4));
+        positions.extend(p.iter());
+        tool.extend(s.position);
+        target.extend(s.target);
+        force.extend(s.force);
+        t.push(s.t);
     }
     let center = {
         let k = tr.samples.len().max(1) as f64;
@@ -163,18 +268,15 @@ fn trace(tr: &Trace) -> Value {
     let limits: Vec<f64> = m.effort_limits().iter().copied().collect();
     let ks = decimate(tr.samples, PLOT_RATE);
     let col = |f: &dyn Fn(&Sample) -> f64, step: f64| -> Value {
-        Value::Array(ks.iter().map(|&k| round(f(&tr.samples[k]), step)).collect())
+        let v: Vec<f64> = ks.iter().map(|&k| f(&tr.samples[k])).collect();
+        pack(&v, 1, step)
     };
     let per_joint = |f: &dyn Fn(&Sample, usize) -> f64| -> Value {
         Value::Array(
             (0..n)
                 .map(|j| {
-                    let step = 1e-3 * limits[j].max(1e-3);
-                    Value::Array(
-                        ks.iter()
-                            .map(|&k| round(f(&tr.samples[k], j), step))
-                            .collect(),
-                    )
+                    let v: Vec<f64> = ks.iter().map(|&k| f(&tr.samples[k], j)).collect();
+                    pack(&v, 1, 1e-3 * limits[j].max(1e-3))
                 })
                 .collect(),
         )
@@ -189,7 +291,7 @@ fn trace(tr: &Trace) -> Value {
             .sum::<f64>()
             .sqrt()
     };
-    json!({
+    let v = json!({
         "name": tr.name,
         "caption": tr.caption,
         "joints": m.joints.iter().map(|j| j.name.clone()).collect::<Vec<_>>(),
@@ -198,15 +300,15 @@ fn trace(tr: &Trace) -> Value {
         "segments": segments,
         "shapes": shapes,
         "shaped": shaped,
-        "rotations": rotations,
+        "rotations": pack(&rotations, 4 * n, 1e-4),
         "link_radius": (0.035 * reach).clamp(0.01, 0.05),
         "reach": reach,
         "view_center": center,
-        "t": t,
-        "positions": positions,
-        "tool": tool,
-        "target": target,
-        "force": force,
+        "t": pack(&t, 1, 1e-4),
+        "positions": pack(&positions, 3 * points, 1e-4),
+        "tool": pack(&tool, 3, 1e-4),
+        "target": pack(&target, 3, 1e-4),
+        "force": pack(&force, 3, 1e-3),
         "constraint": tr.circle.map(|(c, r)| json!({"center": c, "radius": r})),
         "force_title": if normal { "Normal force on the constraint" } else { "Environment force on the arm" },
         "force_label": if normal { "f_n [N]" } else { "|F| [N]" },
@@ -224,7 +326,8 @@ fn trace(tr: &Trace) -> Value {
             "tau_task": per_joint(&|s, j| s.tau_task[j]),
             "tau_null": per_joint(&|s, j| s.tau_null[j]),
         },
-    })
+    });
+    (v, meshes)
 }
 
 /// Where a page finds its script.
@@ -249,13 +352,40 @@ pub fn page(title: &str, traces: &[Trace]) -> String {
     html(title, &encoded, Script::Inline)
 }
 
-/// The page of encoded traces, its script where `script` says.
+/// The page of encoded traces, its script where `script` says. With [`Script::File`] a trace
+/// that was [`share`]d is loaded from its data file, with its meshes; everything else is
+/// inline.
 pub fn html(title: &str, traces: &[Encoded], script: Script) -> String {
-    let list: Vec<&str> = traces.iter().map(|t| t.0.as_str()).collect();
+    let files = matches!(script, Script::File(_));
+    let mut sources = Vec::new();
+    let mut inline_meshes = serde_json::Map::new();
+    let list: Vec<String> = traces
+        .iter()
+        .map(|t| match (&t.file, files) {
+            (Some(name), true) => {
+                sources.push(format!("data/{name}.js"));
+                for m in &t.meshes {
+                    sources.push(format!("meshes/{}.js", m.id));
+                }
+                json!({ "ref": name }).to_string()
+            }
+            _ => {
+                for m in &t.meshes {
+                    let b64 =
+                        base64::Engine::encode(&base64::engine::general_purpose::STANDARD, &m.glb);
+                    inline_meshes.insert(m.id.clone(), Value::from(b64));
+                }
+                t.json.clone()
+            }
+        })
+        .collect();
+    let mut seen = std::collections::HashSet::new();
+    sources.retain(|s| seen.insert(s.clone()));
     let data = format!(
-        "{{\"version\":1,\"title\":{},\"traces\":[{}]}}",
+        "{{\"version\":1,\"title\":{},\"traces\":[{}],\"meshes\":{}}}",
         Value::from(title),
-        list.join(",")
+        list.join(","),
+        Value::Object(inline_meshes)
     );
     // JSON inside <script>: no "</" may close it early.
     let data = data.replace("</", "<\\/");
@@ -269,6 +399,12 @@ pub fn html(title: &str, traces: &[Encoded], script: Script) -> String {
             )
         }
     };
+    let script = sources.iter().fold(script, |acc, src| {
+        format!(
+            "{acc}\n<script src=\"{}\"></script>",
+            esc(src).replace('"', "&quot;")
+        )
+    });
     format!(
         r#"<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>{}</title>

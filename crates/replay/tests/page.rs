@@ -10,6 +10,29 @@ fn trial(duration: f64) -> (sim::TrialResult, rbd::Model, usize) {
     (r, model, frame)
 }
 
+/// A series of the page as numbers: a packed one (`{"step", "stride", "d"}`: integers of
+/// step, each the change from the value stride places before) decoded, a plain one as it is.
+fn unpacked(v: &serde_json::Value) -> Vec<f64> {
+    if let Some(a) = v.as_array() {
+        return a.iter().map(|x| x.as_f64().unwrap_or(f64::NAN)).collect();
+    }
+    let (step, stride) = (
+        v["step"].as_f64().unwrap(),
+        v["stride"].as_u64().unwrap() as usize,
+    );
+    let d: Vec<i64> = v["d"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_i64().unwrap())
+        .collect();
+    let mut k = vec![0i64; d.len()];
+    for i in 0..d.len() {
+        k[i] = d[i] + if i >= stride { k[i - stride] } else { 0 };
+    }
+    k.iter().map(|&x| x as f64 * step).collect()
+}
+
 fn data(page: &str) -> serde_json::Value {
     let start = page.find(r#"id="replay-data">"#).unwrap() + r#"id="replay-data">"#.len();
     let end = start + page[start..].find("</script>").unwrap();
@@ -28,6 +51,7 @@ fn a_78_s_trial_makes_a_page_under_5_mb_that_needs_no_network() {
         frame,
         circle: Some(([0.5, 0.0, 0.4], 0.08)),
         expected_normal_force: None,
+        meshes: None,
     };
     let page = replay::page("a 78 s trial", &[trace]);
     assert!(page.len() < 5_000_000, "{} bytes", page.len());
@@ -48,21 +72,34 @@ fn a_78_s_trial_makes_a_page_under_5_mb_that_needs_no_network() {
     let d = data(&page);
     let tr = &d["traces"][0];
     assert_eq!(tr["name"], "W = I </script><b>");
-    let frames = tr["t"].as_array().unwrap().len();
+    let t = unpacked(&tr["t"]);
+    let frames = t.len();
     // 25 frames per second of 78 s, and 50 plot samples per second.
     assert!((1949..=1952).contains(&frames), "{frames}");
-    assert_eq!(tr["positions"].as_array().unwrap().len(), frames * 9 * 3);
-    assert_eq!(tr["plots"]["t"].as_array().unwrap().len(), 3900);
-    // The tool position drawn is the trial's, within the 0.1 mm rounding.
+    assert_eq!(unpacked(&tr["positions"]).len(), frames * 9 * 3);
+    assert_eq!(unpacked(&tr["plots"]["t"]).len(), 3900);
+    // The tool position drawn is the trial's, within the 0.1 mm rounding, after 1950 frames
+    // of deltas.
     let last = r
         .samples
         .iter()
         .rev()
-        .find(|s| (s.t - tr["t"][frames - 1].as_f64().unwrap()).abs() < 1e-6)
+        .find(|s| (s.t - t[frames - 1]).abs() < 1e-6)
         .unwrap();
+    let tool = unpacked(&tr["tool"]);
     for i in 0..3 {
-        let x = tr["tool"][3 * (frames - 1) + i].as_f64().unwrap();
-        assert!((x - last.position[i]).abs() <= 5e-5);
+        let x = tool[3 * (frames - 1) + i];
+        assert!((x - last.position[i]).abs() <= 5e-5 + 1e-12);
+    }
+    // Every torque the plots show is the trial's within 1e-3 of its limit.
+    let limits = model.effort_limits();
+    let plot_t = unpacked(&tr["plots"]["t"]);
+    for j in 0..7 {
+        let tau = unpacked(&tr["plots"]["tau"][j]);
+        for (k, tk) in plot_t.iter().enumerate().step_by(97) {
+            let s = r.samples.iter().find(|s| (s.t - tk).abs() < 1e-6).unwrap();
+            assert!((tau[k] - s.tau[j]).abs() <= 0.5e-3 * limits[j] + 1e-9);
+        }
     }
     assert_eq!(tr["constraint"]["radius"], 0.08);
 }
@@ -78,9 +115,10 @@ fn a_trial_without_samples_makes_a_page_that_says_so() {
         frame,
         circle: None,
         expected_normal_force: None,
+        meshes: None,
     };
     let d = data(&replay::page("empty", &[trace]));
-    assert_eq!(d["traces"][0]["t"].as_array().unwrap().len(), 0);
+    assert_eq!(unpacked(&d["traces"][0]["t"]).len(), 0);
 }
 
 /// A trace with no caption, constraint or expected force.
@@ -98,6 +136,7 @@ fn plain<'a>(
         frame,
         circle: None,
         expected_normal_force: None,
+        meshes: None,
     }
 }
 
@@ -126,16 +165,15 @@ fn a_urdf_arm_is_drawn_by_its_shapes_posed_by_each_body() {
     );
     // Every body has a shape: no capsule; each frame carries each body's rotation.
     assert_eq!(tr["segments"].as_array().unwrap().len(), 0);
-    let n = tr["t"].as_array().unwrap().len();
-    assert_eq!(tr["rotations"].as_array().unwrap().len(), n * 6 * 4);
+    let n = unpacked(&tr["t"]).len();
+    let rotations = unpacked(&tr["rotations"]);
+    assert_eq!(rotations.len(), n * 6 * 4);
     // The rotation drawn is the body's (unit quaternion, within the rounding).
     let mut work = rbd::Data::new(&model);
     let q = nalgebra::DVector::from_column_slice(&frames[0].q);
     rbd::forward_kinematics(&model, &mut work, &q);
     let want = nalgebra::UnitQuaternion::from_matrix(&work.body_poses[5].rotation);
-    let got: Vec<f64> = (0..4)
-        .map(|k| tr["rotations"][20 + k].as_f64().unwrap())
-        .collect();
+    let got: Vec<f64> = (0..4).map(|k| rotations[20 + k]).collect();
     let dot = got[0] * want.i + got[1] * want.j + got[2] * want.k + got[3] * want.w;
     assert!(dot.abs() > 1.0 - 1e-6, "{got:?} vs {want:?}");
     // The built-in iiwa7 has no shapes: capsules for all seven bodies and the tool.
@@ -146,7 +184,7 @@ fn a_urdf_arm_is_drawn_by_its_shapes_posed_by_each_body() {
         &[plain("iiwa7", &frames, &model, frame)],
     ));
     assert_eq!(d["traces"][0]["segments"].as_array().unwrap().len(), 8);
-    assert_eq!(d["traces"][0]["rotations"].as_array().unwrap().len(), 0);
+    assert_eq!(unpacked(&d["traces"][0]["rotations"]).len(), 0);
 }
 
 #[test]

@@ -631,8 +631,8 @@ fn the_adaptive_step_budget_bounds_a_stiff_period() {
 #[test]
 fn robot_lock_locks_what_it_names() {
     // The Panda of example-robot-data with its fingers: by default they are locked (a
-    // gripper's <mimic> pair), `lock = []` keeps them, a glob names them, and an unknown name
-    // or a bad glob is refused by name.
+    // gripper's <mimic> pair), a glob names them, a list that frees one of the pair, an unknown
+    // name or a bad glob is refused by name.
     let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
     let text = |lock: &str| {
         format!(
@@ -651,11 +651,25 @@ fn robot_lock_locks_what_it_names() {
     assert_eq!(default.head.locked.len(), 2, "{:?}", default.head.locked);
     let globbed = run("lock = [\"panda_finger_joint*\"]").unwrap();
     assert_eq!(globbed.head, default.head);
+    // The follower locked, its master free: 8 joints; the master locked, its follower free,
+    // or neither locked: refused, the coupling is not simulated.
     let one = run("lock = [\"panda_finger_joint2\"]").unwrap();
     assert_eq!(one.head.joints.len(), 8);
     assert_ne!(one.measures, default.measures);
-    let none = run("lock = []").unwrap();
-    assert_eq!(none.head.joints.len(), 9);
+    let e = run("lock = [\"panda_finger_joint1\"]").unwrap_err();
+    assert!(
+        e.contains(
+            "joint panda_finger_joint2 follows panda_finger_joint1 by <mimic>, which is locked"
+        ),
+        "{e}"
+    );
+    let e = run("lock = []").unwrap_err();
+    assert!(e.contains("which stays free"), "{e}");
+    // `[]` on an arm without a gripper: every joint stays.
+    let plain = format!("duration = 0.5\n[robot]\nmodel = \"{root}/examples/panda/panda.urdf\"\n");
+    let cfg = TrialConfig::from_toml(&format!("{plain}lock = []\n")).unwrap();
+    let none = run_trial(&cfg, &mut |_| {}).unwrap().summary;
+    assert_eq!(none.head.joints.len(), 7);
     assert!(none.head.locked.is_empty());
     let wrist = run("lock = [\"panda_joint7\", \"panda_finger_*\"]").unwrap();
     assert_eq!(wrist.head.joints.len(), 6);

@@ -1,6 +1,8 @@
 //! Replay pages of a study's trials: `replays/trial-<index>.html`, one per trial, written by
 //! the experiment as each trial finishes; one copy of the script beside them
-//! ([`replay::Script::File`]); and `replays/index.html`, the study's table with a link per row.
+//! ([`replay::Script::File`]), each trial's data once in `replays/data/` and each mesh once in
+//! `replays/meshes/`, loaded by every page that shows them; and `replays/index.html`, the
+//! study's table with a link per row.
 
 use crate::Point;
 use std::path::{Path, PathBuf};
@@ -12,6 +14,9 @@ pub struct Pages {
     pub dir: PathBuf,
     /// The study's factor paths, to title the pages.
     pub factors: Vec<String>,
+    /// The mesh files the pages draw, each read once (`ROS_PACKAGE_PATH`'s directories; set
+    /// others with [`Pages::package_path`]).
+    pub meshes: std::sync::Arc<replay::mesh::MeshLibrary>,
 }
 
 /// Control steps between recorded samples for a page: the coarsest that still records at
@@ -42,11 +47,29 @@ impl Pages {
                     .map_err(|x| format!("cannot remove {}: {x}", e.path().display()))?;
             }
         }
+        for sub in ["data", "meshes"] {
+            let d = dir.join(sub);
+            if d.is_dir() {
+                std::fs::remove_dir_all(&d)
+                    .map_err(|x| format!("cannot remove {}: {x}", d.display()))?;
+            }
+        }
         replay::write_script(dir).map_err(|e| format!("{}/replay.js: {e}", dir.display()))?;
         Ok(Self {
             dir: dir.to_path_buf(),
             factors: factors.to_vec(),
+            meshes: std::sync::Arc::new(replay::mesh::MeshLibrary::new(
+                replay::mesh::PackagePath::with_environment(&[]),
+            )),
         })
+    }
+
+    /// Looks for `package://` meshes in `dirs` before `ROS_PACKAGE_PATH`.
+    pub fn package_path(mut self, dirs: &[PathBuf]) -> Self {
+        self.meshes = std::sync::Arc::new(replay::mesh::MeshLibrary::new(
+            replay::mesh::PackagePath::with_environment(dirs),
+        ));
+        self
     }
 
     /// The file name of trial `index`'s page.
@@ -71,14 +94,20 @@ impl Pages {
         )
     }
 
-    /// Writes the page of trial `p` showing `traces`; returns them encoded (to show again on
-    /// another page).
+    /// Writes the page of trial `p` showing `traces`, their data and meshes in the directory's
+    /// shared files ([`replay::share`]); returns them encoded (to show again on another page,
+    /// which loads the same files).
     pub fn write<C>(
         &self,
         p: &Point<C>,
         traces: &[replay::Trace],
     ) -> Result<Vec<replay::Encoded>, String> {
-        let encoded: Vec<replay::Encoded> = traces.iter().map(replay::encode).collect();
+        let mut encoded: Vec<replay::Encoded> = traces.iter().map(replay::encode).collect();
+        for (k, e) in encoded.iter_mut().enumerate() {
+            let name = format!("trial-{:05}-{k}", p.index);
+            replay::share(&self.dir, &name, e)
+                .map_err(|x| format!("cannot write {}/data/{name}.js: {x}", self.dir.display()))?;
+        }
         self.write_encoded(&Self::file(p.index), &self.title(p), &encoded)?;
         Ok(encoded)
     }

@@ -4,7 +4,7 @@
 use crate::pages::Pages;
 use crate::stats::TwoWayAnova;
 use crate::{analysis, table, Experiment, Point, Study};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// The directory of a run's replay pages, in its output directory.
 pub const REPLAYS: &str = "replays";
@@ -78,6 +78,19 @@ fn copy_pages(shards: &[std::path::PathBuf], out: &Path) -> Result<bool, String>
                     .map_err(|x| format!("cannot copy {}: {x}", e.path().display()))?;
             }
         }
+        // The pages' shared data and meshes (a mesh is named by its content: the same in every
+        // shard that draws it).
+        for sub in ["data", "meshes"] {
+            let Ok(entries) = std::fs::read_dir(dir.join(REPLAYS).join(sub)) else {
+                continue;
+            };
+            std::fs::create_dir_all(dest.join(sub))
+                .map_err(|x| format!("cannot create {}/{sub}: {x}", dest.display()))?;
+            for e in entries.flatten() {
+                std::fs::copy(e.path(), dest.join(sub).join(e.file_name()))
+                    .map_err(|x| format!("cannot copy {}: {x}", e.path().display()))?;
+            }
+        }
     }
     Ok(any)
 }
@@ -105,14 +118,15 @@ pub struct StudyRun {
 
 /// Runs `study` of `experiment` — shard `i` of `n` when given (every n-th trial from the
 /// i-th) — and writes `study.csv` and `study.json` into `out`, and for a whole grid the
-/// figures; with `html` also every trial's replay page and their index in `out/replays`;
-/// `tick` once per finished trial.
+/// figures; with `html` also every trial's replay page and their index in `out/replays`
+/// (`package://` meshes looked for in its directories, then `ROS_PACKAGE_PATH`'s); `tick`
+/// once per finished trial.
 pub fn run<E: Experiment>(
     study: &Study,
     experiment: &E,
     shard: Option<(usize, usize)>,
     out: &Path,
-    html: bool,
+    html: Option<&[PathBuf]>,
     tick: &(dyn Fn() + Sync),
 ) -> Result<StudyRun, String> {
     let points = points(study, experiment, shard)?;
@@ -144,14 +158,13 @@ pub fn run_points<E: Experiment>(
     (points, total): Points<E::Config>,
     whole: bool,
     out: &Path,
-    html: bool,
+    html: Option<&[PathBuf]>,
     tick: &(dyn Fn() + Sync),
 ) -> Result<StudyRun, String> {
     let start = std::time::Instant::now();
-    let pages = if html {
-        Some(Pages::new(&out.join(REPLAYS), &study.factors)?)
-    } else {
-        None
+    let pages = match html {
+        Some(dirs) => Some(Pages::new(&out.join(REPLAYS), &study.factors)?.package_path(dirs)),
+        None => None,
     };
     let outcomes = experiment.run(&points, pages.as_ref(), tick)?;
     let wall_s = start.elapsed().as_secs_f64();

@@ -261,6 +261,7 @@ fn page(
         frame,
         circle: replay::trial::circle(&p.config)?,
         expected_normal_force: None,
+        meshes: Some(pages.meshes.as_ref()),
     };
     pages.write(p, &[trace]).map(|_| ())
 }

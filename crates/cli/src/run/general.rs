@@ -199,6 +199,9 @@ fn write_replay(a: &RunArgs, cfg: &TrialConfig, model: &rbd::Model, r: &TrialRes
     }
     let frame = model.frame_id(&r.summary.head.frame)?;
     let circle = replay::trial::circle(cfg).map_err(anyhow::Error::msg)?;
+    let meshes = replay::mesh::MeshLibrary::new(replay::mesh::PackagePath::with_environment(
+        &a.package_path,
+    ));
     let traces: Vec<replay::Trace> = results
         .iter()
         .map(|x| replay::Trace {
@@ -209,15 +212,21 @@ fn write_replay(a: &RunArgs, cfg: &TrialConfig, model: &rbd::Model, r: &TrialRes
             frame,
             circle,
             expected_normal_force: x.summary.measures.periods.as_ref().map(|p| p.f_expected_n),
+            meshes: Some(&meshes),
         })
         .collect();
+    let encoded: Vec<replay::Encoded> = traces.iter().map(replay::encode).collect();
+    crate::print_mesh_failures(&meshes);
     let title = format!(
         "{}: {} trial",
         r.summary.head.model, r.summary.head.environment
     );
     let path = a.out.join("replay.html");
-    std::fs::write(&path, replay::page(&title, &traces))
-        .with_context(|| format!("cannot write {}", path.display()))?;
+    std::fs::write(
+        &path,
+        replay::html(&title, &encoded, replay::Script::Inline),
+    )
+    .with_context(|| format!("cannot write {}", path.display()))?;
     Ok(())
 }
 

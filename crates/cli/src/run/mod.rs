@@ -77,6 +77,10 @@ pub struct RunArgs {
     /// disk (the crank trial: its first motion).
     #[arg(long)]
     pub(crate) html: bool,
+    /// With --html: where `package://NAME/…` mesh files are looked for (DIR/NAME/… or DIR/…
+    /// if DIR is NAME), before ROS_PACKAGE_PATH and the URDF's own directories; repeatable.
+    #[arg(long, value_name = "DIR", requires = "html")]
+    pub(crate) package_path: Vec<PathBuf>,
     /// With --html: a second trial with this weighting matrix (0, I, M, B, K), side by side.
     #[arg(long, requires = "html")]
     pub(crate) compare: Option<String>,

@@ -61,6 +61,7 @@ pub fn trace<'a>(
             .constrained
             .then_some((centre, constraint_radius(&cfg.config))),
         expected_normal_force: summary.map(|s| s.crank().f_expected_n),
+        meshes: None,
     })
 }
 

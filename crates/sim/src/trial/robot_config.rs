@@ -21,7 +21,9 @@ pub struct RobotConfig {
     /// Joints to lock at their home position (names or globs such as `"gripper_*"`; as
     /// Pinocchio's `buildReducedModel`: the model is reduced, the locked bodies' inertia
     /// merged). Default: the end effector's joints (`rbd::end_effector_joints`: a gripper's
-    /// `<mimic>`-coupled joints and those below them); `[]` locks none.
+    /// `<mimic>`-coupled joints and those below them); `[]` locks none. A `<mimic>` joint must
+    /// be locked with the joint it follows (the coupling is not simulated): a list that leaves
+    /// one free is refused by name.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub lock: Option<Vec<String>>,
     /// Mass of a tool as a point at the model's tip frame ([`rbd::Model::tip_frame`]) [kg];
@@ -126,11 +128,24 @@ impl RobotConfig {
                 joints
             }
         };
-        if joints.is_empty() {
-            return Ok(model);
+        let reduced = if joints.is_empty() {
+            model
+        } else {
+            let lock: Vec<(usize, f64)> = joints.iter().map(|&j| (j, model.home[j])).collect();
+            rbd::lock_joints(&model, &lock).map_err(|e| format!("robot.lock: {e}"))?
+        };
+        // A <mimic> joint left free would move on its own: the coupling is not simulated.
+        if let Some(j) = reduced.joints.iter().find(|j| j.mimic.is_some()) {
+            let master = &j.mimic.as_ref().expect("found by its mimic").joint;
+            let free = reduced.joints.iter().any(|k| &k.name == master);
+            return Err(format!(
+                "robot.lock: joint {} follows {master} by <mimic>, which {}, and the coupling is not simulated: lock both (robot.lock = [\"{master}\", \"{}\", …]; the default locks an end effector's coupled joints)",
+                j.name,
+                if free { "stays free" } else { "is locked" },
+                j.name
+            ));
         }
-        let lock: Vec<(usize, f64)> = joints.iter().map(|&j| (j, model.home[j])).collect();
-        rbd::lock_joints(&model, &lock).map_err(|e| format!("robot.lock: {e}"))
+        Ok(reduced)
     }
 
     fn named(&self) -> Result<Model, String> {

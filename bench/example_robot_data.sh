@@ -32,8 +32,13 @@ for arm in $arms; do
       dir="$out/$name-$plant-$w"
       extra=()
       [ "$plant/$w" = ideal/I ] && extra=(--html --package-path "$share/..")
-      "$bin" run --model "$robots/$arm" --plant "$plant" --weighting "$w" --out "$dir" "${extra[@]}" >/dev/null 2>"$dir.err" || { echo "FAIL $name $plant $w: $(tail -1 "$dir.err")"; exit 1; }
-      rmse+=("$(python3 -c "import json;print('%.1f' % (1e3*json.load(open('$dir/summary.json'))['task_rmse_m']))")")
+      # A failed trial is a row of the table, not the end of the run: its error is reported.
+      "$bin" run --model "$robots/$arm" --plant "$plant" --weighting "$w" --out "$dir" "${extra[@]}" >/dev/null 2>"$dir.err" || echo "FAIL $name $plant $w: $(tail -1 "$dir.err")" >&2
+      rmse+=("$(python3 -c "
+import json
+s=json.load(open('$dir/summary.json'))
+e=s.get('error')
+print('%.1f' % (1e3*s['task_rmse_m']) if not e else '**fails** (%s)' % (e.split(': ')[1] if ': ' in e else e))")")
       limits=$(python3 -c "import json;s=json.load(open('$dir/summary.json'));print(max($limits, sum(l['time_s'] for l in s['joint_limits'])))")
     done
   done

@@ -48,7 +48,7 @@ pub use minv::minv_articulated;
 pub use modal::natural_frequencies;
 pub use model::{Frame, Joint, JointLimits, JointType, Locked, Mimic, Model};
 pub use newton::damped_newton;
-pub use reduce::{end_effector_joints, lock_joints};
+pub use reduce::{end_effector_joints, lock_joints, END_EFFECTOR_BRANCH_MASS};
 pub use rnea::{coriolis_torque, gravity, gravity_from_kinematics, nonlinear_effects, rnea};
 pub use spatial::{Force, Inertia, Motion, Pose, SpatialInertia};
 pub use urdf::{load_urdf_file, load_urdf_str};

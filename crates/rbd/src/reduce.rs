@@ -108,18 +108,44 @@ pub fn lock_joints(model: &Model, lock: &[(usize, f64)]) -> Result<Model, ModelE
     Ok(out)
 }
 
+/// The most mass a branch of an end effector carries, as a share of the model's moving mass
+/// (ours: a hand's fingers weigh well under 1 % of an arm; an arm of a two-armed robot, half).
+pub const END_EFFECTOR_BRANCH_MASS: f64 = 0.05;
+
 /// The joints of an end effector, which a model of the arm locks by default: every joint in a
 /// URDF `<mimic>` relation (a gripper's coupled fingers and the joint they follow, a fixed
-/// joint's mimic included) and every joint below one. Empty for an arm without a gripper.
+/// joint's mimic included), the joints of a fork of two or more light branches below a moving
+/// body (fingers without `<mimic>`: each branch under [`END_EFFECTOR_BRANCH_MASS`] of the
+/// moving mass), and every joint below one. Empty for an arm without a gripper.
 pub fn end_effector_joints(model: &Model) -> Vec<usize> {
     let n = model.nv();
+    // Each joint's subtree mass: its body and every body below (children follow parents).
+    let mut below: Vec<f64> = model.inertias.iter().map(|i| i.mass).collect();
+    for i in (0..n).rev() {
+        if let Some(p) = model.joints[i].parent {
+            below[p] += below[i];
+        }
+    }
+    let moving: f64 = model.inertias.iter().map(|i| i.mass).sum();
+    let mut children: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for (i, joint) in model.joints.iter().enumerate() {
+        if let Some(p) = joint.parent {
+            children[p].push(i);
+        }
+    }
+    let light_fork = |p: usize| {
+        children[p].len() >= 2
+            && children[p]
+                .iter()
+                .all(|&c| below[c] < END_EFFECTOR_BRANCH_MASS * moving)
+    };
     let mut gripper = vec![false; n];
     // A joint another follows carries that follower in `followers` (the URDF loader records
     // every <mimic>, a moving joint's too).
     for (i, joint) in model.joints.iter().enumerate() {
         gripper[i] = joint.mimic.is_some() || !joint.followers.is_empty();
         if let Some(p) = joint.parent {
-            gripper[i] |= gripper[p];
+            gripper[i] |= gripper[p] || light_fork(p);
         }
     }
     (0..n).filter(|&i| gripper[i]).collect()

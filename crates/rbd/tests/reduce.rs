@@ -124,3 +124,54 @@ fn locking_refuses_what_cannot_be() {
         .to_string();
     assert!(e.contains("no joint 99"), "{e}");
 }
+
+/// A two-link arm whose hand carries two light fingers on their own joints, no `<mimic>`.
+fn fingered(finger_mass: f64) -> String {
+    let inertial = |m: f64| {
+        format!(
+            r#"<inertial><mass value="{m}"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>"#
+        )
+    };
+    let joint = |name: &str, parent: &str, child: &str, kind: &str| {
+        format!(
+            r#"<joint name="{name}" type="{kind}"><parent link="{parent}"/><child link="{child}"/><origin xyz="0 0 0.3"/><axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="10" velocity="1"/></joint>"#
+        )
+    };
+    format!(
+        r#"<robot name="f"><link name="base"/><link name="upper">{}</link><link name="hand">{}</link>
+        <link name="left">{}</link><link name="right">{}</link>{}{}{}{}</robot>"#,
+        inertial(3.0),
+        inertial(1.0),
+        inertial(finger_mass),
+        inertial(finger_mass),
+        joint("shoulder", "base", "upper", "revolute"),
+        joint("wrist", "upper", "hand", "revolute"),
+        joint("left_finger", "hand", "left", "prismatic"),
+        joint("right_finger", "hand", "right", "prismatic"),
+    )
+}
+
+#[test]
+fn light_fingers_without_mimic_are_an_end_effector_heavy_branches_are_not() {
+    let names = |m: &rbd::Model| -> Vec<String> {
+        rbd::end_effector_joints(m)
+            .iter()
+            .map(|&j| m.joints[j].name.clone())
+            .collect()
+    };
+    // 0.02 kg each of 4.04 kg: under 5 %, a hand's fingers.
+    let light = rbd::load_urdf_str(&fingered(0.02), "light.urdf").unwrap();
+    assert_eq!(names(&light), ["left_finger", "right_finger"]);
+    // 0.5 kg each of 5 kg: 10 %, more than an end effector's branch.
+    let heavy = rbd::load_urdf_str(&fingered(0.5), "heavy.urdf").unwrap();
+    assert!(names(&heavy).is_empty());
+    // Two arms from one torso are not an end effector; nor is a single chain.
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
+    for urdf in [
+        "examples/dual_panda/dual_panda.urdf",
+        "examples/ur5/ur5.urdf",
+    ] {
+        let m = rbd::load_urdf_file(format!("{root}/{urdf}")).unwrap();
+        assert!(names(&m).is_empty(), "{urdf}: {:?}", names(&m));
+    }
+}

@@ -255,8 +255,10 @@ fn every_trajectory_and_environment_runs_on_a_built_in_arm() {
 
 #[test]
 fn a_rest_pose_singular_for_the_task_is_said() {
-    // planar3r at home is stretched along x: its x row vanishes, and the task asks for x.
+    // planar3r stretched along x (its home, given: the default rest would move it): its x row
+    // vanishes, and the task asks for x.
     let mut c = TrialConfig::new("planar3r", 0.2);
+    c.robot.home_deg = Some(vec![0.0; 3]);
     c.controller = Some(
         control::ControllerConfig::from_toml("[task]\ndirections = [\"x\", \"y\"]\n").unwrap(),
     );

@@ -5,8 +5,10 @@
 use nalgebra::{DMatrix, DVector};
 use rbd::{JointType, Model};
 
-/// σ_min/σ_max of the task Jacobian below which a rest pose is singular (ours).
-pub const SINGULAR_REST: f64 = 1e-3;
+/// σ_min/σ_max of the task Jacobian below which a rest pose is singular (ours: 1e-2; a published
+/// arm's home at 3.3e-3 still left gains sized there chattering in the 200 Hz loop,
+/// `bench/example_robot_data.sh`).
+pub const SINGULAR_REST: f64 = 1e-2;
 
 /// σ_min/σ_max the search for a default rest stops at (ours): the first number of moved
 /// joints whose best pose reaches it wins.
@@ -32,6 +34,39 @@ pub fn task_conditioning(model: &Model, frame: usize, rows: &[usize], q: &DVecto
     }
 }
 
+/// The rows (0–5) the frame can move in near `home`, at most n: those it moves in at home or
+/// at home + 0.3 rad on every joint (0.03 m prismatic, inside the limits). A direction lost at
+/// a singular home (a straight elbow with aligned wrist axes takes one) is still one the task
+/// must control.
+fn generic_rows(model: &Model, frame: usize, home: &DVector<f64>) -> Vec<usize> {
+    let n = model.nv();
+    let nudged = DVector::from_fn(n, |j, _| {
+        let joint = &model.joints[j];
+        let step = if joint.joint_type == JointType::Prismatic {
+            0.03
+        } else {
+            0.3
+        };
+        let q = home[j] + step;
+        if q <= joint.limits.upper {
+            q
+        } else {
+            (home[j] - step).max(joint.limits.lower)
+        }
+    });
+    let mut data = rbd::Data::new(model);
+    let mut rows = Vec::new();
+    for q in [home, &nudged] {
+        rbd::forward_kinematics(model, &mut data, q);
+        rbd::frame_jacobian(model, &mut data, frame, rbd::Reference::Base);
+        rows.extend(control::sizing::movable_rows(&data.jacobian, n));
+    }
+    rows.sort_unstable();
+    rows.dedup();
+    rows.truncate(n);
+    rows
+}
+
 /// A rest for `model`'s generic task (its tip frame, the rows it can move at home) if home is
 /// singular for it: the pose that moves one revolute joint (then two) from home by one of
 /// ±15…90° inside its limits and conditions the task best, the first to reach
@@ -41,10 +76,7 @@ pub fn nonsingular_rest(model: &Model) -> Option<(DVector<f64>, f64, f64)> {
     let n = model.nv();
     let home = DVector::from_fn(n, |j, _| model.home.get(j).copied().unwrap_or(0.0));
     let frame = model.tip_frame();
-    let mut data = rbd::Data::new(model);
-    rbd::forward_kinematics(model, &mut data, &home);
-    rbd::frame_jacobian(model, &mut data, frame, rbd::Reference::Base);
-    let rows = control::sizing::movable_rows(&data.jacobian, n);
+    let rows = generic_rows(model, frame, &home);
     let at_home = task_conditioning(model, frame, &rows, &home);
     if rows.is_empty() || at_home >= SINGULAR_REST {
         return None;

@@ -103,6 +103,10 @@ pub struct Frame {
     pub body: Option<usize>,
     /// Its placement in that body's frame.
     pub placement: Pose,
+    /// The frame of its parent link (of the frame it was added to); `None` for the root.
+    pub parent: Option<usize>,
+    /// Its link's own mass [kg] (0 for an added frame), merged into `body`'s inertia.
+    pub mass: f64,
 }
 
 /// A fixed-base kinematic tree with one-degree-of-freedom joints. Constant after loading;
@@ -172,7 +176,8 @@ impl Model {
     /// and the base, the one with the fewest prismatic joints (so a gripper's fingers do not
     /// win over its hand), and of the frames on it the last one defined (the most distal
     /// frame a URDF usually adds: flange, tool0, TCP) that was on it before any locked joint's
-    /// bodies were merged in (a locked gripper's fingertips are not the arm's tip).
+    /// bodies were merged in and is not on a rigid finger (a branch with mass beside another
+    /// at a fork): a gripper's fingertips are not the arm's tip.
     pub fn tip_frame(&self) -> usize {
         let count = |mut b: Option<usize>, ty: JointType| {
             let mut k = 0;
@@ -190,11 +195,39 @@ impl Model {
         };
         let body = (0..self.nv()).map(Some).max_by_key(|&b| key(b)).flatten();
         let carried = |f: &Frame| self.locked.iter().any(|l| l.frames.contains(&f.name));
+        let fingers = self.finger_frames(body);
         self.frames
             .iter()
-            .rposition(|f| f.body == body && !carried(f))
+            .enumerate()
+            .rposition(|(i, f)| f.body == body && !carried(f) && !fingers[i])
             .or_else(|| self.frames.iter().rposition(|f| f.body == body))
             .unwrap_or(self.frames.len() - 1)
+    }
+
+    /// The frames on `body` that belong to a fork's massive branches: where a frame of the body
+    /// has two or more child branches of fixed links that carry mass (a hand's rigid fingers),
+    /// every frame of those branches.
+    fn finger_frames(&self, body: Option<usize>) -> Vec<bool> {
+        let nf = self.frames.len();
+        let on = |i: usize| self.frames[i].body == body;
+        // Each frame's subtree mass on the body; children come after their parents.
+        let mut mass: Vec<f64> = self.frames.iter().map(|f| f.mass).collect();
+        for i in (0..nf).rev() {
+            if let Some(p) = self.frames[i].parent.filter(|&p| on(i) && on(p)) {
+                mass[p] += mass[i];
+            }
+        }
+        let mut finger = vec![false; nf];
+        for i in 0..nf {
+            let Some(p) = self.frames[i].parent.filter(|&p| on(i) && on(p)) else {
+                continue;
+            };
+            let massive_siblings = (0..nf)
+                .filter(|&k| on(k) && self.frames[k].parent == Some(p) && mass[k] > 0.0)
+                .count();
+            finger[i] = finger[p] || (massive_siblings >= 2 && mass[i] > 0.0);
+        }
+        finger
     }
 
     /// The joints that move no mass: nothing with mass on their body or below it (a
@@ -221,11 +254,14 @@ impl Model {
         parent: &str,
         placement: Pose,
     ) -> Result<usize, ModelError> {
-        let p = &self.frames[self.frame_id(parent)?];
+        let parent = self.frame_id(parent)?;
+        let p = &self.frames[parent];
         let frame = Frame {
             name: name.to_string(),
             body: p.body,
             placement: p.placement.compose(&placement),
+            parent: Some(parent),
+            mass: 0.0,
         };
         match self.frames.iter().position(|f| f.name == name) {
             Some(i) => {

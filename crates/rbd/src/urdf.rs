@@ -279,9 +279,9 @@ impl Builder<'_> {
         let mut visited = vec![false; robot.links.len()];
         // Depth-first, children by joint name, bodies numbered when reached: parents first.
         // Each entry: (link, joint it hangs from, parent body, placement in the parent body).
-        let mut stack: Vec<(usize, Option<usize>, Option<usize>, Pose)> =
-            vec![(root, None, None, Pose::identity())];
-        while let Some((li, via, parent_body, to_link)) = stack.pop() {
+        let mut stack: Vec<(usize, Option<usize>, Option<usize>, Pose, Option<usize>)> =
+            vec![(root, None, None, Pose::identity(), None)];
+        while let Some((li, via, parent_body, to_link, parent_frame)) = stack.pop() {
             visited[li] = true;
             let link = &robot.links[li];
             let (body, placement) = match via {
@@ -306,12 +306,15 @@ impl Builder<'_> {
                 name: link.name.clone(),
                 body,
                 placement,
+                parent: parent_frame,
+                mass: inertia.mass,
             });
+            let this = Some(model.frames.len() - 1);
             for &ji in children[li].iter().rev() {
                 let j = &robot.joints[ji];
                 let origin = self.pose("joint", &j.name, "origin", &j.origin)?;
                 let child = links[j.child.link.as_str()];
-                stack.push((child, Some(ji), body, placement.compose(&origin)));
+                stack.push((child, Some(ji), body, placement.compose(&origin), this));
             }
         }
         let unreached: Vec<String> = (0..robot.links.len())

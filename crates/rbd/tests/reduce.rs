@@ -175,3 +175,69 @@ fn light_fingers_without_mimic_are_an_end_effector_heavy_branches_are_not() {
         assert!(names(&m).is_empty(), "{urdf}: {:?}", names(&m));
     }
 }
+
+#[test]
+fn a_hands_rigid_fingers_are_passed_over_for_the_tip() {
+    // A hand with a massless TCP and two rigid fingers (fixed joints, with mass) defined after
+    // it, as a Kinova Jaco's URDF has them: the tip is the TCP, not the last fingertip.
+    let inertial = |m: f64| {
+        format!(
+            r#"<inertial><mass value="{m}"/><inertia ixx="0.001" iyy="0.001" izz="0.001" ixy="0" ixz="0" iyz="0"/></inertial>"#
+        )
+    };
+    let fixed = |name: &str, parent: &str, child: &str| {
+        format!(
+            r#"<joint name="{name}" type="fixed"><parent link="{parent}"/><child link="{child}"/><origin xyz="0 0 0.05"/></joint>"#
+        )
+    };
+    let urdf = |fingers: bool| {
+        let mut links = format!(
+            r#"<link name="base"/><link name="hand">{}</link><link name="tcp"/>"#,
+            inertial(1.0)
+        );
+        let mut joints = String::from(
+            r#"<joint name="wrist" type="revolute"><parent link="base"/><child link="hand"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="10" velocity="1"/></joint>"#,
+        );
+        // Named to come first: the fingers' frames are defined after the TCP's.
+        joints += &fixed("a_to_tcp", "hand", "tcp");
+        if fingers {
+            for f in ["finger_1", "finger_2"] {
+                links += &format!(
+                    r#"<link name="{f}">{}</link><link name="{f}_tip"/>"#,
+                    inertial(0.05)
+                );
+                joints += &fixed(&format!("to_{f}"), "hand", f);
+                joints += &fixed(&format!("to_{f}_tip"), f, &format!("{f}_tip"));
+            }
+        }
+        format!(r#"<robot name="h">{links}{joints}</robot>"#)
+    };
+    for (fingers, tip) in [(true, "tcp"), (false, "tcp")] {
+        let m = rbd::load_urdf_str(&urdf(fingers), "hand.urdf").unwrap();
+        if fingers {
+            assert_eq!(
+                m.frames.last().unwrap().name,
+                "finger_2_tip",
+                "defined last"
+            );
+        }
+        assert_eq!(m.frames[m.tip_frame()].name, tip, "fingers: {fingers}");
+        let f = m.frame_id("tcp").unwrap();
+        assert_eq!(m.frames[f].parent, Some(m.frame_id("hand").unwrap()));
+        assert_eq!(
+            (m.frames[f].mass, m.frames[m.frame_id("hand").unwrap()].mass),
+            (0.0, 1.0)
+        );
+    }
+    // One massive branch beside a massless one is a tool, not fingers: its tip stays the tip.
+    let tool = urdf(true).replace(
+        r#"<joint name="to_finger_2" type="fixed"><parent link="hand"/>"#,
+        r#"<joint name="to_finger_2" type="fixed"><parent link="finger_1_tip"/>"#,
+    );
+    let m = rbd::load_urdf_str(&tool, "tool.urdf").unwrap();
+    assert_eq!(m.frames[m.tip_frame()].name, "finger_2_tip");
+    // An added frame hangs from the frame it was added to.
+    let iiwa = rbd::builtin::iiwa7(0.06);
+    let tool = &iiwa.frames[iiwa.frame_id("tool").unwrap()];
+    assert_eq!(tool.parent, Some(iiwa.frame_id("flange").unwrap()));
+}

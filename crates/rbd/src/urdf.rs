@@ -65,6 +65,10 @@ pub fn load_urdf_str(text: &str, source: &str) -> Result<Model, ModelError> {
     Ok(model)
 }
 
+/// A link to visit: (link, joint it hangs from, parent body, placement in the parent body,
+/// parent link's frame).
+type Visit = (usize, Option<usize>, Option<usize>, Pose, Option<usize>);
+
 struct Builder<'a> {
     text: &'a str,
     source: &'a str,
@@ -278,9 +282,7 @@ impl Builder<'_> {
         };
         let mut visited = vec![false; robot.links.len()];
         // Depth-first, children by joint name, bodies numbered when reached: parents first.
-        // Each entry: (link, joint it hangs from, parent body, placement in the parent body).
-        let mut stack: Vec<(usize, Option<usize>, Option<usize>, Pose, Option<usize>)> =
-            vec![(root, None, None, Pose::identity(), None)];
+        let mut stack: Vec<Visit> = vec![(root, None, None, Pose::identity(), None)];
         while let Some((li, via, parent_body, to_link, parent_frame)) = stack.pop() {
             visited[li] = true;
             let link = &robot.links[li];

@@ -26,7 +26,7 @@ from . import StudyResult, _native
 
 def _shard(study: Any, i: int, n: int, html: bool = False) -> Tuple[int, str, str, Dict[str, str]]:
     """Runs shard i of n in a scratch directory; returns (i, study.csv text, study.json text,
-    its replay pages by file name: none unless ``html``)."""
+    its replay pages and their shared data files by path in ``replays``: none unless ``html``)."""
     with tempfile.TemporaryDirectory(prefix=f"redundancy-shard-{i}-") as d:
         _native.run_study(study, d, (i, n), html)
         texts = []
@@ -36,10 +36,16 @@ def _shard(study: Any, i: int, n: int, html: bool = False) -> Tuple[int, str, st
         pages: Dict[str, str] = {}
         replays = os.path.join(d, "replays")
         if html:
-            for name in sorted(os.listdir(replays)):
-                if name.startswith("trial-"):
-                    with open(os.path.join(replays, name), encoding="utf-8") as f:
-                        pages[name] = f.read()
+            # The pages, and the trials' data and meshes they share (replays/data, /meshes).
+            for sub in ("", "data", "meshes"):
+                folder = os.path.join(replays, sub)
+                if not os.path.isdir(folder):
+                    continue
+                for name in sorted(os.listdir(folder)):
+                    path = os.path.join(folder, name)
+                    if os.path.isfile(path) and (sub or name.startswith("trial-")):
+                        with open(path, encoding="utf-8") as f:
+                            pages[os.path.join(sub, name) if sub else name] = f.read()
         return i, texts[0], texts[1], pages
 
 
@@ -88,6 +94,7 @@ def run_distributed(study: Any, out: str, executor: Any, shards: Optional[int], 
             files = {"study.csv": csv_text, "study.json": json_text}
             files.update({os.path.join("replays", k): v for k, v in pages.items()})
             for name, text in files.items():
+                os.makedirs(os.path.dirname(os.path.join(d, name)), exist_ok=True)
                 with open(os.path.join(d, name), "w", encoding="utf-8", newline="") as f:
                     f.write(text)
             dirs.append(d)

@@ -175,9 +175,13 @@ def test_html_writes_the_pages_the_cli_writes_and_only_then(cli, tmp_path):
     r.run_study(STUDY, out=tmp_path / "py", html=True)
     r.run_study(STUDY, out=tmp_path / "plain")
     assert not (tmp_path / "plain" / "replays").exists()
-    names = sorted(p.name for p in (tmp_path / "cli" / "replays").iterdir())
-    assert names == sorted(p.name for p in (tmp_path / "py" / "replays").iterdir())
+    def files(d):
+        return sorted(str(p.relative_to(d)) for p in d.rglob("*") if p.is_file())
+
+    names = files(tmp_path / "cli" / "replays")
+    assert names == files(tmp_path / "py" / "replays")
     assert len([n for n in names if n.startswith("trial-")]) == 12
+    assert len([n for n in names if n.startswith("data/")]) == 12
     for n in names:
         assert (tmp_path / "py" / "replays" / n).read_bytes() == (tmp_path / "cli" / "replays" / n).read_bytes(), n
     assert (tmp_path / "py" / "study.csv").read_bytes() == (tmp_path / "plain" / "study.csv").read_bytes()

@@ -6,29 +6,14 @@
 // ready, its meshes drawn, no console error (meshed.png). Each INDEX.html (of `study --html`, `reproduce --html`):
 // every page it links opens ready, with no console error, its script shared beside it; each
 // REPORT.md: every replay it links exists and opens so.
-import { chromium } from 'playwright-core';
 import fs from 'node:fs';
 import path from 'node:path';
+import { launch, open as openIn } from './browser.mjs';
 
 const [page, empty, outdir, ...more] = process.argv.slice(2);
 const fail = (m) => { console.error(`FAIL: ${m}`); process.exit(1); };
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-  args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
-    '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
-});
-
-async function open(file) {
-  const ctx = await browser.newContext({ viewport: { width: 1400, height: 1000 } });
-  const p = await ctx.newPage();
-  const errors = [];
-  p.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-  p.on('pageerror', (e) => errors.push(String(e)));
-  const t0 = Date.now();
-  await p.goto('file://' + path.resolve(file));
-  await p.waitForFunction(() => document.body.dataset.state !== 'loading', null, { timeout: 30000 });
-  return { p, errors, ms: Date.now() - t0 };
-}
+const browser = await launch();
+const open = (file) => openIn(browser, file);
 
 // The arm's region: the first scene canvas, its pixels read back in the page (the renderer
 // keeps its drawing buffer), and a screenshot of it.

@@ -2,7 +2,8 @@
 # Every arm of the PyPI package example-robot-data through `run --model` with the defaults:
 # ideal and hardware-like plants, W = 0 and W = I; the W = I ideal trial's replay page with its
 # meshes, its size and the time it takes to open in headless Chromium. Writes
-# out/example-robot-data/table.md (the table of issue 21's closing note).
+# out/example-robot-data/table.md (the table of issue 21's closing note), and exits non-zero if
+# any trial failed or any page did not open cleanly (scripts/test.sh runs it as a test).
 #   bash bench/example_robot_data.sh [PREFIX]   (PREFIX: where example-robot-data is installed;
 #   default: pip install --target a scratch directory)
 set -euo pipefail
@@ -24,6 +25,7 @@ kinova_description/robots/kinova.urdf z1_description/urdf/z1.urdf so_arm_descrip
 so_arm_description/urdf/so101.urdf talos_data/robots/talos_left_arm.urdf"
 pages=()
 rows=()
+failed=0
 for arm in $arms; do
   name=$(basename "$arm" .urdf)
   rmse=() limits=0
@@ -33,7 +35,7 @@ for arm in $arms; do
       extra=()
       [ "$plant/$w" = ideal/I ] && extra=(--html --package-path "$share/..")
       # A failed trial is a row of the table, not the end of the run: its error is reported.
-      "$bin" run --model "$robots/$arm" --plant "$plant" --weighting "$w" --out "$dir" "${extra[@]}" >/dev/null 2>"$dir.err" || echo "FAIL $name $plant $w: $(tail -1 "$dir.err")" >&2
+      "$bin" run --model "$robots/$arm" --plant "$plant" --weighting "$w" --out "$dir" "${extra[@]}" >/dev/null 2>"$dir.err" || { echo "FAIL $name $plant $w: $(tail -1 "$dir.err")" >&2; failed=$((failed + 1)); }
       rmse+=("$(python3 -c "
 import json
 s=json.load(open('$dir/summary.json'))
@@ -48,7 +50,7 @@ print('%.1f' % (1e3*s['task_rmse_m']) if not e else '**fails** (%s)' % (e.split(
   rows+=("$name | $head | ${rmse[0]} / ${rmse[1]}, ${rmse[2]} / ${rmse[3]} | $(printf %.2f "$limits") s")
 done
 (cd web && npm ci --no-audit --no-fund --silent)
-node web/test/page_load.mjs "${pages[@]}" > "$out/pages.tsv"
+node web/test/page_load.mjs "${pages[@]}" > "$out/pages.tsv" || { echo "FAIL: a page did not open cleanly:" >&2; cat "$out/pages.tsv" >&2; failed=$((failed + 1)); }
 {
   echo "| arm | joints | locked | frame | task RMSE [mm] ideal W=0 / I, hardware W=0 / I | time at limits (largest of the four) | page [MB] | meshes drawn | opens in [ms] |"
   echo "|---|---|---|---|---|---|---|---|---|"
@@ -64,3 +66,7 @@ print(sum(k['kind']=='mesh' for k in d['traces'][0]['shapes']))")
   done < "$out/pages.tsv"
 } > "$out/table.md"
 cat "$out/table.md"
+if [ "$failed" -gt 0 ]; then
+  echo "example-robot-data: $failed failure(s)" >&2
+  exit 1
+fi

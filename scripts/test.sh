@@ -24,3 +24,7 @@ cargo run --release -q -- run --model fixtures/rbd/panda_fingers.urdf --duration
 node web/test/replay.test.mjs "$pages/replay.html" "$pages/empty.html" "$pages/shots" \
   "$pages/study/replays/index.html" "$pages/reproduce/replays/index.html" "$pages/reproduce/report.md" \
   "$pages/meshed/replay.html"
+# Every arm of example-robot-data (PyPI, its published URDFs and meshes) through `run --model`
+# with the defaults: ideal and hardware-like plants, W = 0 and W = I, none may fail; each W = I
+# page with its meshes opens in chromium without a console error.
+bash bench/example_robot_data.sh

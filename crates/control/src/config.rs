@@ -357,6 +357,13 @@ pub struct LimitsConfig {
     /// Torque-rate limit [N·m/s].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub torque_rate: Option<f64>,
+    /// The damping guard's bound on T λ_max(M⁻¹ D) ([`crate::DampingGuard`]), 0 off. Default:
+    /// 1 (ours, half the divergence bound of a held damper) where a gain is sized from the
+    /// model, which the guard then checks the gains against away from the rest pose; off where
+    /// every gain is given, as they were tuned on a robot whose inertia the model may miss
+    /// (rotor inertia, which a URDF leaves out: `docs/design.md`, damping guard). Not available with `levels`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub damping_rate: Option<f64>,
 }
 
 fn default_rho0() -> f64 {
@@ -394,8 +401,9 @@ impl ControllerConfig {
     /// A controller for any arm, sized from its model at its home configuration
     /// ([`crate::sizing`]): Task 1 on the tip of the longest chain ([`Model::tip_frame`]) in
     /// the directions the arm can move there (translation first, at most n) at 5 Hz, Task 2 on
-    /// every joint at 0.5 Hz, ζ = 0.7; W = I; a 0.1 m, 13 s circle through the rest position in
-    /// the base x–y plane. The same as a config that leaves the gains out.
+    /// every joint at 0.5 Hz, ζ = 0.7; W = I; the damping guard on (`limits.damping_rate` = 1);
+    /// a 0.1 m, 13 s circle through the rest position in the base x–y plane. The same as a
+    /// config that leaves the gains out.
     pub fn generic(model: &Model) -> Self {
         Self::generic_at(model, model.tip_frame())
     }
@@ -430,7 +438,10 @@ impl ControllerConfig {
             limit_avoidance: None,
             projector: ProjectorConfig::default(),
             compensation: CompensationConfig::default(),
-            limits: LimitsConfig::default(),
+            limits: LimitsConfig {
+                damping_rate: Some(crate::DampingGuard::DEFAULT_BOUND),
+                ..LimitsConfig::default()
+            },
             trajectory: TrajectoryConfig::default(),
         }
     }
@@ -492,6 +503,7 @@ impl ControllerConfig {
             bad("model", &model.name, why)
         })?;
         let (task, pose_q0) = task_impedance(&self.task, "task", model, &mut data)?;
+        let sized_task = self.task.stiffness.is_empty();
         let sized_joint = self.joint.stiffness.is_empty();
         let (kq, sized_bq) = if sized_joint {
             sizing::joint(model, &data.mass_matrix)
@@ -606,6 +618,29 @@ impl ControllerConfig {
             }
             c.torque_rate_limit = Some(r);
         }
+        c.damping_guard = match self.limits.damping_rate {
+            Some(b) if !(b.is_finite() && b >= 0.0) => {
+                return Err(bad(
+                    "limits.damping_rate",
+                    b,
+                    "must be a finite number ≥ 0 (0 turns the guard off)",
+                ))
+            }
+            Some(b) if b > 0.0 && !self.levels.is_empty() => {
+                return Err(bad(
+                    "limits.damping_rate",
+                    b,
+                    "the damping guard acts on Task 1 and the joint impedance only: leave it out (or 0) with levels",
+                ))
+            }
+            Some(0.0) => None,
+            _ if !self.levels.is_empty() => None,
+            Some(b) => Some(crate::DampingGuard::new(n, b)),
+            None if sized_task || sized_joint => {
+                Some(crate::DampingGuard::new(n, crate::DampingGuard::DEFAULT_BOUND))
+            }
+            None => None,
+        };
         Ok(c)
     }
 }

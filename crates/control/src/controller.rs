@@ -1,6 +1,7 @@
 //! The [`Controller`]: measured (q, q̇, t) → commanded torque, Task 1 + N · Task 2 (15a/b),
 //! plus gravity and friction compensation from the controller's own model, saturated.
 
+use crate::guard::DampingGuard;
 use crate::impedance::{JointImpedance, Target, TaskImpedance};
 use crate::projector::{Projector, ProjectorStatus};
 use crate::stack::Stack;
@@ -96,6 +97,11 @@ pub struct Command {
     pub projector: ProjectorStatus,
     /// Whether any joint hit its torque (or torque-rate) limit.
     pub saturated: bool,
+    /// The factor the damping guard applied to the task's and the joint impedance's damping
+    /// (1 when it did not act, or is off).
+    pub damping_scale: f64,
+    /// The guard's λ_max(M⁻¹ D) [1/s] at this step (0 when off).
+    pub damping_rate: f64,
 }
 
 /// Task 1 (a task impedance) + N · Task 2 (a joint impedance), with compensation and limits.
@@ -124,7 +130,13 @@ pub struct Controller {
     /// stack's, Task 1, these levels and the joint impedance each projected into the nullspace
     /// of all levels above it (augmented, with the projector's W), see [`Stack`].
     pub stack: Option<Stack>,
+    /// Scales the task's and the joint impedance's damping down where, held for the period
+    /// since the last step, it would pass its bound ([`DampingGuard`]); off with a stack.
+    pub damping_guard: Option<DampingGuard>,
     command: Command,
+    saved_joint_damping: DVector<f64>,
+    /// M(q) is factored in `data` at the last step's q.
+    factored: bool,
     jt: DMatrix<f64>,
     /// The task frame's 6 × n Jacobian of the last step (for the conflict power).
     jacobian: DMatrix<f64>,
@@ -156,6 +168,9 @@ impl Controller {
             friction: None,
             torque_rate_limit: None,
             stack: None,
+            damping_guard: None,
+            saved_joint_damping: z(),
+            factored: false,
             command: Command {
                 tau: z(),
                 tau_task: z(),
@@ -168,6 +183,8 @@ impl Controller {
                 target: Target::fixed(Default::default(), nalgebra::Matrix3::identity()),
                 projector: ProjectorStatus::default(),
                 saturated: false,
+                damping_scale: 1.0,
+                damping_rate: 0.0,
             },
             jt: DMatrix::zeros(6, n),
             jacobian: DMatrix::zeros(6, n),
@@ -196,6 +213,9 @@ impl Controller {
     /// Forgets the previous command (for the torque-rate limit), e.g. before a new motion.
     pub fn reset(&mut self) {
         self.last_t = None;
+        if let Some(g) = &mut self.damping_guard {
+            g.reset();
+        }
     }
 
     /// One control step at measured (q, q̇) and time t: τ = Jᵀf + N τ_q + g(q) + τ_f, each joint
@@ -229,6 +249,43 @@ impl Controller {
         let cmd = &mut self.command;
         rbd::forward_kinematics(model, data, q);
         let pose = rbd::frame_jacobian(model, data, self.task.frame, Reference::Base);
+        let guard = self.damping_guard.as_mut().filter(|_| self.stack.is_none());
+        self.factored = false;
+        if guard.is_some()
+            || (self.stack.is_none()
+                && self.projector.weighting == crate::WeightingMatrix::MassMatrix)
+        {
+            rbd::crba_from_kinematics(model, data);
+            if rbd::factor_mass_matrix(data).is_err() {
+                self.fail();
+                return Err(ControlError::NonFiniteResult {
+                    what: "mass matrix",
+                    index: 0,
+                });
+            }
+            self.factored = true;
+        }
+        (cmd.damping_rate, cmd.damping_scale) = match guard {
+            Some(g) => {
+                let rate = g.rate(
+                    &data.mass_cholesky,
+                    &data.jacobian,
+                    self.task.directions,
+                    &self.task.damping,
+                    &self.joint.damping,
+                );
+                let period = self.last_t.map_or(0.0, |t0| t - t0);
+                (rate, g.scale(period, rate))
+            }
+            None => (0.0, 1.0),
+        };
+        let scaled = cmd.damping_scale < 1.0;
+        let task_damping = self.task.damping;
+        if scaled {
+            self.task.damping *= cmd.damping_scale;
+            self.saved_joint_damping.copy_from(&self.joint.damping);
+            self.joint.damping *= cmd.damping_scale;
+        }
         let target = self.target.at(t);
         cmd.wrench = self
             .task
@@ -236,6 +293,10 @@ impl Controller {
         cmd.pose = pose;
         cmd.target = target;
         self.joint.torque(q, qd, &mut cmd.tau_joint);
+        if scaled {
+            self.task.damping = task_damping;
+            self.joint.damping.copy_from(&self.saved_joint_damping);
+        }
         if let Some(stack) = &mut self.stack {
             // Task 1, the intermediate levels and the joint impedance, each in the nullspace
             // of those above: everything below Task 1, as applied, is `tau_joint_projected`.
@@ -249,16 +310,6 @@ impl Controller {
                 .or_else(|| stack.status().first().copied())
                 .unwrap_or_default();
         } else if self.projector.weighting != crate::WeightingMatrix::Superposition {
-            if self.projector.weighting == crate::WeightingMatrix::MassMatrix {
-                rbd::crba_from_kinematics(model, data);
-                if rbd::factor_mass_matrix(data).is_err() {
-                    self.fail();
-                    return Err(ControlError::NonFiniteResult {
-                        what: "mass matrix",
-                        index: 0,
-                    });
-                }
-            }
             let m = self.task.directions.len();
             // The controlled rows of the 6 × n Jacobian, as the first m rows of `jt`.
             let (src, dst) = (data.jacobian.as_slice(), self.jt.as_mut_slice());
@@ -318,7 +369,7 @@ impl Controller {
 
     /// The last step's conflict power P = ẋᵀ Λ J M⁻¹ τ₂ ([`crate::conflict_power`]), τ₂ its
     /// projected joint torque, from the kinematics the step computed at its q (M(q) factored
-    /// here unless the step did, for W = M). `qd` must be the velocity the step was given. Its
+    /// here unless the step did, for W = M or the damping guard). `qd` must be the velocity the step was given. Its
     /// task frame's Jacobian is taken again only after a stack, whose levels overwrite it.
     /// Allocates nothing.
     pub fn conflict_power(&mut self, qd: &DVector<f64>) -> Result<f64, rbd::NotPositiveDefinite> {
@@ -327,9 +378,7 @@ impl Controller {
             rbd::frame_jacobian(model, data, self.task.frame, Reference::Base);
         }
         self.jacobian.copy_from(&data.jacobian);
-        let factored =
-            self.stack.is_none() && self.projector.weighting == crate::WeightingMatrix::MassMatrix;
-        if !factored {
+        if !self.factored {
             rbd::crba_from_kinematics(model, data);
             rbd::factor_mass_matrix(data)?;
         }

@@ -15,6 +15,7 @@ mod avoidance;
 mod config;
 mod conflict;
 mod controller;
+mod guard;
 mod impedance;
 mod projector;
 mod report;
@@ -32,6 +33,7 @@ pub use config::{
 };
 pub use conflict::conflict_power;
 pub use controller::{Command, ControlError, Controller, FrictionCompensation, TargetSource};
+pub use guard::DampingGuard;
 pub use impedance::{damping_from_ratio, JointImpedance, Target, TaskImpedance};
 pub use projector::{
     Projector, ProjectorStatus, WeightingError, WeightingMatrix, DEFAULT_MIN_RECIPROCAL_CONDITION,

@@ -125,6 +125,7 @@ fn in_a_stack_it_joins_the_lowest_level() {
         directions: vec!["z".into()],
         ..Default::default()
     }];
+    cfg.limits.damping_rate = None; // the damping guard is not available with levels
     let mut off = cfg.build(&model).unwrap();
     cfg.limit_avoidance = Some(LimitAvoidanceConfig::default());
     let mut on = cfg.build(&model).unwrap();

@@ -46,6 +46,30 @@ fn controller_step_does_not_allocate() {
 }
 
 #[test]
+fn a_step_the_damping_guard_acts_in_does_not_allocate() {
+    let model = rbd::builtin::iiwa7(0.06);
+    let q = rbd::builtin::iiwa7_home();
+    let qd = DVector::from_element(7, 0.1);
+    for w in ["0", "I", "M"] {
+        let mut cfg = common::config(&model, 6);
+        cfg.projector.weighting = WeightingSpec::Name(w.parse().unwrap());
+        for b in cfg.task.damping.as_mut().unwrap() {
+            *b *= 30.0;
+        }
+        let mut c = cfg.build(&model).unwrap();
+        c.step(&q, &qd, 0.0).unwrap();
+        let before = allocations();
+        for k in 1..5 {
+            c.step(&q, &qd, k as f64 * 0.005).unwrap();
+            assert!(c.command().damping_scale < 1.0);
+            c.conflict_power(&qd).unwrap();
+        }
+        let n = allocations() - before;
+        assert_eq!(n, 0, "W={w}: {n} allocations");
+    }
+}
+
+#[test]
 fn stack_does_not_allocate() {
     let model = rbd::builtin::iiwa7(0.06);
     let mut data = rbd::Data::new(&model);

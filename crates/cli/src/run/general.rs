@@ -307,6 +307,12 @@ pub fn run(a: &RunArgs) -> Result<()> {
             s.counts.physics_steps,
             s.counts.rejected_steps
         );
+        if s.counts.damping_guarded_steps > 0 {
+            println!(
+                "damping guard (limits.damping_rate; ours): the damping scaled down in {} of {} steps, to {:.2} of itself at least",
+                s.counts.damping_guarded_steps, s.counts.control_steps, s.counts.damping_scale_min
+            );
+        }
         if !s.counts.joint_limits.is_empty() {
             let touched: Vec<String> = s
                 .counts

@@ -134,6 +134,8 @@ impl Stepper {
         }
         c.damped_steps += cmd.projector.is_damped() as usize;
         c.saturated_steps += cmd.saturated as usize;
+        c.damping_guarded_steps += (cmd.damping_scale < 1.0) as usize;
+        c.damping_scale_min = c.damping_scale_min.min(cmd.damping_scale);
     }
 
     /// The plant one control period on.

@@ -95,13 +95,24 @@ pub struct Head {
     pub locked: Vec<String>,
 }
 
+fn one() -> f64 {
+    1.0
+}
+
 /// What the engine counted.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Counts {
     /// Control steps where the projector used its damped fallback.
     pub damped_steps: usize,
     /// Control steps where a torque limit was hit.
     pub saturated_steps: usize,
+    /// Control steps where the damping guard scaled the damping down
+    /// ([`control::DampingGuard`]).
+    #[serde(default)]
+    pub damping_guarded_steps: usize,
+    /// The smallest factor the damping guard applied (1 if it never acted).
+    #[serde(default = "one")]
+    pub damping_scale_min: f64,
     /// Control steps where the controller faulted (non-finite input or result) and sent its
     /// safe torque.
     pub fault_steps: usize,
@@ -121,6 +132,24 @@ pub struct Counts {
     /// penetration (a trial does not fail on a limit; the stop holds the joint).
     #[serde(default)]
     pub joint_limits: Vec<crate::AtLimit>,
+}
+
+impl Default for Counts {
+    fn default() -> Self {
+        Self {
+            damped_steps: 0,
+            saturated_steps: 0,
+            damping_guarded_steps: 0,
+            damping_scale_min: 1.0,
+            fault_steps: 0,
+            control_steps: 0,
+            first_fault: None,
+            simulated_s: 0.0,
+            physics_steps: 0,
+            rejected_steps: 0,
+            joint_limits: Vec::new(),
+        }
+    }
 }
 
 /// The outcome of a trial: what ran, what its measures `M` found, what the engine counted.

@@ -1,0 +1,123 @@
+//! The sampled damping's guard. A damping D held between steps for a period T acts on the
+//! velocity as v⁺ = (I − T M⁻¹ D) v, which diverges once T λ_max(M⁻¹ D) > 2. Gains sized or
+//! tuned at one pose can pass that bound at another: a light joint turned into the task's
+//! direction raises its mobility many times (a published arm's jaw, `bench/example_robot_data.sh`).
+//! Each step estimates λ_max for the task's and the joint impedance's damping,
+//! D = Jᵀ Bₓ J + B_q, and where T λ_max exceeds the bound scales both dampings by
+//! bound / (T λ_max) for that step.
+
+use nalgebra::{DMatrix, DVector, Vector6};
+use rbd::Directions;
+
+/// Power iterations from the last step's vector (the pose moves little in a period).
+const WARM_ITERATIONS: usize = 3;
+/// Power iterations from scratch.
+const COLD_ITERATIONS: usize = 40;
+
+/// The guard's state: its bound and the running estimate of the dominant eigenvector of
+/// S = L⁻¹ D L⁻ᵀ (M = L Lᵀ), which has the eigenvalues of M⁻¹ D. Allocates nothing per step.
+#[derive(Clone, Debug)]
+pub struct DampingGuard {
+    /// The largest T λ_max(M⁻¹ D) allowed.
+    pub bound: f64,
+    u: DVector<f64>,
+    x: DVector<f64>,
+    y: DVector<f64>,
+    warm: bool,
+}
+
+impl DampingGuard {
+    /// The default bound (ours): half the divergence bound 2 of a held damper.
+    pub const DEFAULT_BOUND: f64 = 1.0;
+
+    /// A guard for `n` joints.
+    pub fn new(n: usize, bound: f64) -> Self {
+        Self {
+            bound,
+            u: DVector::zeros(n),
+            x: DVector::zeros(n),
+            y: DVector::zeros(n),
+            warm: false,
+        }
+    }
+
+    /// Starts the estimate afresh (after a jump in the pose).
+    pub fn reset(&mut self) {
+        self.warm = false;
+    }
+
+    /// λ_max(M⁻¹ D) [1/s], D = Jᵀ diag(b) J over the rows `dirs` of the 6 × n `jacobian` plus
+    /// diag(`joint_damping`); `l` holds the Cholesky factor of M in its lower triangle. Power
+    /// iteration on S: ‖S u‖ for the unit iterate u, which is at most λ_max and converges to it.
+    pub fn rate(
+        &mut self,
+        l: &DMatrix<f64>,
+        jacobian: &DMatrix<f64>,
+        dirs: Directions,
+        task_damping: &Vector6<f64>,
+        joint_damping: &DVector<f64>,
+    ) -> f64 {
+        let n = self.u.len();
+        let iterations = if self.warm {
+            WARM_ITERATIONS
+        } else {
+            self.u.fill(1.0 / (n as f64).sqrt());
+            COLD_ITERATIONS
+        };
+        let mut lambda = 0.0;
+        for _ in 0..iterations {
+            // x = L⁻ᵀ u
+            for i in (0..n).rev() {
+                let mut s = self.u[i];
+                for k in i + 1..n {
+                    s -= l[(k, i)] * self.x[k];
+                }
+                self.x[i] = s / l[(i, i)];
+            }
+            // y = D x = Jᵀ (b ⊙ J x) + B_q x
+            for j in 0..n {
+                self.y[j] = joint_damping[j] * self.x[j];
+            }
+            for r in dirs.rows() {
+                let mut v = 0.0;
+                for k in 0..n {
+                    v += jacobian[(r, k)] * self.x[k];
+                }
+                let f = task_damping[r] * v;
+                for j in 0..n {
+                    self.y[j] += jacobian[(r, j)] * f;
+                }
+            }
+            // u ← L⁻¹ y, normalised
+            for i in 0..n {
+                let mut s = self.y[i];
+                for k in 0..i {
+                    s -= l[(i, k)] * self.u[k];
+                }
+                self.u[i] = s / l[(i, i)];
+            }
+            lambda = self.u.norm();
+            if !(lambda.is_finite() && lambda > 0.0) {
+                self.warm = false;
+                return if lambda.is_finite() {
+                    0.0
+                } else {
+                    f64::INFINITY
+                };
+            }
+            self.u /= lambda;
+        }
+        self.warm = true;
+        lambda
+    }
+
+    /// The factor (≤ 1) for the dampings held for `period` [s] at rate λ_max = `rate`.
+    pub fn scale(&self, period: f64, rate: f64) -> f64 {
+        let held = period * rate;
+        if held > self.bound {
+            self.bound / held
+        } else {
+            1.0
+        }
+    }
+}

@@ -28,7 +28,7 @@ rows=()
 failed=0
 for arm in $arms; do
   name=$(basename "$arm" .urdf)
-  rmse=() limits=0
+  rmse=() limits=0 speed=0
   for plant in ideal hardware; do
     for w in 0 I; do
       dir="$out/$name-$plant-$w"
@@ -42,17 +42,18 @@ s=json.load(open('$dir/summary.json'))
 e=s.get('error')
 print('%.1f' % (1e3*s['task_rmse_m']) if not e else '**fails** (%s)' % (e.split(': ')[1] if ': ' in e else e))")")
       limits=$(python3 -c "import json;s=json.load(open('$dir/summary.json'));print(max($limits, sum(l['time_s'] for l in s['joint_limits'])))")
+      speed=$(python3 -c "import json;s=json.load(open('$dir/summary.json'));print(max($speed, sum(l.get('speed_time_s', 0) for l in s['joint_limits'])))")
     done
   done
   dir="$out/$name-ideal-I"
   pages+=("$dir/replay.html")
   head=$(python3 -c "import json;s=json.load(open('$dir/summary.json'));print('%d | %s | %s' % (len(s['joints']), ', '.join(s['locked']) or '—', s['frame']))")
-  rows+=("$name | $head | ${rmse[0]} / ${rmse[1]}, ${rmse[2]} / ${rmse[3]} | $(printf %.2f "$limits") s")
+  rows+=("$name | $head | ${rmse[0]} / ${rmse[1]}, ${rmse[2]} / ${rmse[3]} | $(printf %.2f "$limits") s / $(printf %.2f "$speed") s")
 done
 (cd web && npm ci --no-audit --no-fund --silent)
 node web/test/page_load.mjs "${pages[@]}" > "$out/pages.tsv" || { echo "FAIL: a page did not open cleanly:" >&2; cat "$out/pages.tsv" >&2; failed=$((failed + 1)); }
 {
-  echo "| arm | joints | locked | frame | task RMSE [mm] ideal W=0 / I, hardware W=0 / I | time at limits (largest of the four) | page [MB] | meshes drawn | opens in [ms] |"
+  echo "| arm | joints | locked | frame | task RMSE [mm] ideal W=0 / I, hardware W=0 / I | time at position / velocity limits (largest of the four) | page [MB] | meshes drawn | opens in [ms] |"
   echo "|---|---|---|---|---|---|---|---|---|"
   i=0
   while IFS=$'\t' read -r file bytes ms state errors; do

@@ -137,8 +137,19 @@ fn limit_avoidance_keeps_the_elbow_off_its_stop() {
     let f = file.to_str().unwrap();
     let off = summary(&["--config", f], &out);
     let on = summary(&["--config", f, "--limit-avoidance", "0.1"], &out);
-    assert_eq!(off["joint_limits"][0]["name"], "panda_joint4", "{off}");
-    assert_eq!(on["joint_limits"], serde_json::json!([]), "{on}");
+    // The joints that spent time beyond a position limit (a joint can also be listed for
+    // its velocity limit).
+    let stopped = |s: &serde_json::Value| -> Vec<String> {
+        s["joint_limits"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|l| l["time_s"].as_f64().unwrap() > 0.0)
+            .map(|l| l["name"].as_str().unwrap().to_string())
+            .collect()
+    };
+    assert_eq!(stopped(&off), ["panda_joint4"], "{off}");
+    assert!(stopped(&on).is_empty(), "{on}");
     let (ok, _, err) = run(&["run", "--model", PANDA, "--limit-avoidance", "0.5"]);
     assert!(!ok);
     assert!(

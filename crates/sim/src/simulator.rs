@@ -304,9 +304,9 @@ impl Simulator {
                 + col[3] * w.moment.x
                 + col[4] * w.moment.y
                 + col[5] * w.moment.z;
-            // The drive delivers at most its effort limit; the stop acts on the link.
-            let effort = model.joints[j].limits.effort;
-            let drive = self.actuator(decay, j).clamp(-effort, effort);
+            // The drive delivers at most its effort, and nothing past its velocity limit;
+            // the stop acts on the link.
+            let drive = self.plant.stops.drive(j, self.actuator(decay, j), v[j]);
             let joint = drive + self.tau_noise[j] + self.friction[j];
             self.tau_eval[j] = joint;
             self.tau[j] = joint + ext + self.plant.stops.torque(j, q[j], v[j]);

@@ -1,5 +1,6 @@
-//! Joint position limits as a real arm has them: a stiff, critically damped, one-sided stop at
-//! each end of a joint's range ([`JointStops`]), and what a trial spent against them
+//! Joint limits as a real arm has them: a stiff, critically damped, one-sided stop at each end
+//! of a joint's range, a drive that delivers at most its effort and no torque that would speed
+//! the joint past its velocity limit ([`JointStops`]), and what a trial spent against them
 //! ([`LimitTally`]).
 //!
 //! A penalty stop rather than MuJoCo's soft constraint: the simulator integrates forces, not a
@@ -22,6 +23,9 @@ pub const STOP_DEFLECTION_PRISMATIC: f64 = 1e-3;
 /// The stop's natural frequency with the joint's inertia where the model gives no effort
 /// limit to size it from [Hz].
 pub const STOP_FREQUENCY_WITHOUT_EFFORT: f64 = 30.0;
+/// The band below a joint's velocity limit over which its drive's torque in the direction of
+/// motion falls from the full effort to zero, as a fraction of the limit (ours).
+pub const SPEED_BAND: f64 = 0.05;
 
 /// One-sided spring–dampers at the ends of every limited joint's range: at a depth d beyond
 /// the upper limit, τ = min(0, −k d − b min(d/δ, 1) q̇), beyond the lower one
@@ -38,6 +42,10 @@ pub struct JointStops {
     pub damping: DVector<f64>,
     /// The penetration over which the damping grows to b: the stop's deflection δ.
     pub ramp: DVector<f64>,
+    /// The drive's effort limits τ̄ [N·m or N] (+∞: none).
+    pub effort: DVector<f64>,
+    /// The velocity limits q̇̄ [rad/s or m/s] (+∞: none; also where no effort is given).
+    pub speed: DVector<f64>,
 }
 
 impl JointStops {
@@ -60,12 +68,29 @@ impl JointStops {
                 inertia[j] * (2.0 * std::f64::consts::PI * STOP_FREQUENCY_WITHOUT_EFFORT).powi(2)
             }
         });
+        let effort = DVector::from_fn(n, |j, _| {
+            let e = model.joints[j].limits.effort;
+            if e > 0.0 {
+                e
+            } else {
+                f64::INFINITY
+            }
+        });
         Self {
             lower: DVector::from_fn(n, |j, _| model.joints[j].limits.lower),
             upper: DVector::from_fn(n, |j, _| model.joints[j].limits.upper),
             damping: DVector::from_fn(n, |j, _| 2.0 * (stiffness[j] * inertia[j]).sqrt()),
             stiffness,
             ramp: deflection,
+            speed: DVector::from_fn(n, |j, _| {
+                let v = model.joints[j].limits.velocity;
+                if v > 0.0 && effort[j].is_finite() {
+                    v
+                } else {
+                    f64::INFINITY
+                }
+            }),
+            effort,
         }
     }
 
@@ -77,6 +102,27 @@ impl JointStops {
             stiffness: DVector::zeros(n),
             damping: DVector::zeros(n),
             ramp: DVector::from_element(n, 1.0),
+            effort: DVector::from_element(n, f64::INFINITY),
+            speed: DVector::from_element(n, f64::INFINITY),
+        }
+    }
+
+    /// What joint `j`'s drive delivers of the torque `tau` at speed q̇: at most its effort τ̄,
+    /// and in the direction of motion at most k (q̇̄ − |q̇|) with k = τ̄ / (β q̇̄), β =
+    /// [`SPEED_BAND`] — full effort up to (1 − β) q̇̄, none at the limit, braking beyond it
+    /// (ros_control's soft velocity limit for an effort joint, `joint_limits_interface`; MuJoCo
+    /// has no velocity limit). Continuous in q̇, so the adaptive integrator does not stall on it.
+    #[inline]
+    pub fn drive(&self, j: usize, tau: f64, qd: f64) -> f64 {
+        let effort = self.effort[j];
+        let speed = self.speed[j];
+        if speed.is_finite() {
+            let k = effort / (SPEED_BAND * speed);
+            let hi = (k * (speed - qd)).min(effort).max(-effort);
+            let lo = (-k * (speed + qd)).min(effort).max(-effort);
+            tau.max(lo).min(hi)
+        } else {
+            tau.max(-effort).min(effort)
         }
     }
 
@@ -113,6 +159,12 @@ pub struct AtLimit {
     pub peak_stop_torque: f64,
     /// The deepest penetration past a limit [rad or m].
     pub peak_penetration: f64,
+    /// Simulated time in its velocity limit's band, where the drive held back [s].
+    #[serde(default)]
+    pub speed_time_s: f64,
+    /// The fastest it moved, as a fraction of its velocity limit (0 without one).
+    #[serde(default)]
+    pub peak_speed_ratio: f64,
 }
 
 /// Per joint: the time beyond a limit, the peak stop torque and the deepest penetration, summed
@@ -122,6 +174,8 @@ pub struct LimitTally {
     time: DVector<f64>,
     peak_torque: DVector<f64>,
     peak_penetration: DVector<f64>,
+    speed_time: DVector<f64>,
+    peak_speed: DVector<f64>,
 }
 
 impl LimitTally {
@@ -131,6 +185,8 @@ impl LimitTally {
             time: DVector::zeros(n),
             peak_torque: DVector::zeros(n),
             peak_penetration: DVector::zeros(n),
+            speed_time: DVector::zeros(n),
+            peak_speed: DVector::zeros(n),
         }
     }
 
@@ -139,6 +195,8 @@ impl LimitTally {
         self.time.fill(0.0);
         self.peak_torque.fill(0.0);
         self.peak_penetration.fill(0.0);
+        self.speed_time.fill(0.0);
+        self.peak_speed.fill(0.0);
     }
 
     /// Adds a step of length `h` that ended at (q, q̇).
@@ -151,19 +209,26 @@ impl LimitTally {
                 let tau = stops.torque(j, q[j], qd[j]).abs();
                 self.peak_torque[j] = self.peak_torque[j].max(tau);
             }
+            let ratio = qd[j].abs() / stops.speed[j];
+            self.peak_speed[j] = self.peak_speed[j].max(ratio);
+            if ratio > 1.0 - SPEED_BAND {
+                self.speed_time[j] += h;
+            }
         }
     }
 
-    /// The joints of `model` that touched a limit.
+    /// The joints of `model` that touched a position limit or the band of their velocity limit.
     pub fn touched(&self, model: &Model) -> Vec<AtLimit> {
         (0..self.time.len())
-            .filter(|&j| self.time[j] > 0.0)
+            .filter(|&j| self.time[j] > 0.0 || self.speed_time[j] > 0.0)
             .map(|j| AtLimit {
                 joint: j + 1,
                 name: model.joints[j].name.clone(),
                 time_s: self.time[j],
                 peak_stop_torque: self.peak_torque[j],
                 peak_penetration: self.peak_penetration[j],
+                speed_time_s: self.speed_time[j],
+                peak_speed_ratio: self.peak_speed[j],
             })
             .collect()
     }

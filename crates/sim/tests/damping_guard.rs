@@ -27,5 +27,10 @@ fn the_guard_keeps_a_light_jaw_stable_and_without_it_the_trial_diverges() {
     );
     assert!(guarded.measures.task_rmse_m.unwrap() < 0.05);
     let e = trial("[controller.limits]\ndamping_rate = 0.0\n").unwrap_err();
-    assert!(e.contains("energy blow-up at t = 3.4"), "{e}");
+    // The jaw's speed runs away at t ≈ 3.4 s: an energy blow-up, or a step too stiff to
+    // resolve where its drive brakes at the velocity limit.
+    assert!(
+        (e.contains("energy blow-up") || e.contains("too stiff")) && e.contains("at t = 3.4"),
+        "{e}"
+    );
 }

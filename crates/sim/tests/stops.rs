@@ -215,13 +215,50 @@ radius = 0.15
     let (off, on) = (run(""), run("[controller.limit_avoidance]\nzone = 0.1\n"));
     let at = |s: &sim::TrialSummary| s.counts.joint_limits.iter().map(|l| l.time_s).sum::<f64>();
     assert!(at(&off) > 1.0, "{:?}", off.counts.joint_limits);
-    assert_eq!(
-        on.counts.joint_limits,
-        vec![],
-        "the elbow stays off its stop"
-    );
+    assert_eq!(at(&on), 0.0, "the elbow stays off its stop");
     // W = M: the avoidance acts in the task's dynamic nullspace; freed from the stop, the task
     // tracks better, not worse.
     let rmse = |s: &sim::TrialSummary| s.measures.task_rmse_m.unwrap();
     assert!(rmse(&on) < rmse(&off), "{} vs {}", rmse(&on), rmse(&off));
+}
+
+#[test]
+fn a_drive_at_full_effort_stops_speeding_up_at_its_velocity_limit() {
+    // The pendulum's joint (20 N·m, 10 rad/s) driven at full effort from near its lower stop
+    // towards the upper: without the velocity limit it passes 10 rad/s, with it it stays in
+    // the band [9.5, 10] rad/s until it reaches the stop, and the tally says so.
+    let run = |limited: bool| {
+        let mut s = pendulum();
+        if !limited {
+            s.plant.stops.speed[0] = f64::INFINITY;
+        }
+        s.q[0] = -1.1;
+        s.tau_command[0] = 20.0;
+        let mut peak: f64 = 0.0;
+        while s.q[0] < 0.9 {
+            s.advance(0.001).unwrap();
+            peak = peak.max(s.qd[0]);
+        }
+        (peak, s.limits.touched(&s.plant.model))
+    };
+    let (free, _) = run(false);
+    assert!(free > 11.0, "{free}");
+    // A soft limit: gravity (at most 4.9 N·m) pushes past it by at most 4.9 / k, k = 20 N·m
+    // over the band's 0.5 rad/s.
+    let (peak, touched) = run(true);
+    assert!(peak <= 10.0 + 4.91 / 40.0 && peak > 9.5, "{peak}");
+    let t = &touched[0];
+    assert!(t.speed_time_s > 0.05, "{t:?}");
+    assert!(
+        t.peak_speed_ratio > 0.95 && t.peak_speed_ratio <= 1.0125,
+        "{t:?}"
+    );
+    // The drive's law itself: full effort below the band, none at the limit, braking beyond.
+    let stops = &pendulum().plant.stops;
+    assert_eq!(stops.drive(0, 50.0, 0.0), 20.0);
+    assert_eq!(stops.drive(0, -50.0, 9.0), -20.0);
+    assert!((stops.drive(0, 20.0, 9.75) - 10.0).abs() < 1e-9);
+    assert_eq!(stops.drive(0, 20.0, 10.0), 0.0);
+    assert!(stops.drive(0, 20.0, 10.2) < 0.0);
+    assert_eq!(stops.drive(0, -20.0, -10.5), 20.0);
 }

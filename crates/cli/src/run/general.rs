@@ -319,17 +319,24 @@ pub fn run(a: &RunArgs) -> Result<()> {
                 .joint_limits
                 .iter()
                 .map(|l| {
-                    format!(
+                    let mut text = format!(
                         "joint {} ({}) {:.3} s, peak stop torque {:.2}, {:.3}° deep",
                         l.joint,
                         l.name,
                         l.time_s,
                         l.peak_stop_torque,
                         l.peak_penetration.to_degrees()
-                    )
+                    );
+                    if l.speed_time_s > 0.0 {
+                        text += &format!(
+                            ", {:.3} s at its velocity limit (up to {:.3} of it)",
+                            l.speed_time_s, l.peak_speed_ratio
+                        );
+                    }
+                    text
                 })
                 .collect();
-            println!("at a joint stop: {}", touched.join("; "));
+            println!("at a joint limit: {}", touched.join("; "));
         }
         if let Some(p) = &m.periods {
             let (unit, k) = match p.measure {

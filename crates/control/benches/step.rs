@@ -1,5 +1,6 @@
 //! One controller step (FK, Jacobian, M(q) and its Cholesky where needed, projection, all
-//! impedances, gravity) on the iiwa7, for each W and both nullspace dimensions.
+//! impedances, gravity, the damping guard) on the iiwa7, for each W and both nullspace
+//! dimensions, and without the guard for the 6D task.
 //! Run: cargo bench -p control --bench step
 
 use control::{ControllerConfig, WeightingSpec};
@@ -25,15 +26,24 @@ fn bench(c: &mut Criterion) {
                 b.truncate(dims);
             }
             cfg.projector.weighting = WeightingSpec::Name(w.parse().unwrap());
-            let mut ctl = cfg.build(&model).unwrap();
-            let mut k = 0;
-            g.bench_function(format!("{dim}_W={w}"), |b| {
-                b.iter(|| {
-                    k = (k + 1) % 32;
-                    ctl.step(black_box(&qs[k]), &qd, k as f64 * 0.005).unwrap();
-                    black_box(ctl.command().tau[0]);
-                })
-            });
+            // With the damping guard (the generic controller's default) and, for the 6D task,
+            // without it (the cost of the guard: for W ≠ M it factors M).
+            for guard in [true, false] {
+                if !guard && dims != 6 {
+                    continue;
+                }
+                cfg.limits.damping_rate = Some(if guard { 1.0 } else { 0.0 });
+                let mut ctl = cfg.build(&model).unwrap();
+                let mut k = 0;
+                let name = format!("{dim}_W={w}{}", if guard { "" } else { "_unguarded" });
+                g.bench_function(name, |b| {
+                    b.iter(|| {
+                        k = (k + 1) % 32;
+                        ctl.step(black_box(&qs[k]), &qd, k as f64 * 0.005).unwrap();
+                        black_box(ctl.command().tau[0]);
+                    })
+                });
+            }
         }
     }
     g.finish();

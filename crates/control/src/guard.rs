@@ -9,8 +9,9 @@
 use nalgebra::{DMatrix, DVector, Vector6};
 use rbd::Directions;
 
-/// Power iterations from the last step's vector (the pose moves little in a period).
-const WARM_ITERATIONS: usize = 3;
+/// Power iterations from the last step's vector: the pose moves little in a period, so the
+/// iteration carries on across steps.
+const WARM_ITERATIONS: usize = 1;
 /// Power iterations from scratch.
 const COLD_ITERATIONS: usize = 40;
 
@@ -64,39 +65,56 @@ impl DampingGuard {
             self.u.fill(1.0 / (n as f64).sqrt());
             COLD_ITERATIONS
         };
+        // Column-major slices: L[(k, i)] = ls[i ld + k], J[(r, k)] = js[6 k + r].
+        let (ld, ls, js) = (l.nrows(), l.as_slice(), jacobian.as_slice());
+        let mut b = [0.0; 6];
+        for r in dirs.rows() {
+            b[r] = task_damping[r];
+        }
+        let (u, x, y) = (
+            self.u.as_mut_slice(),
+            self.x.as_mut_slice(),
+            self.y.as_mut_slice(),
+        );
         let mut lambda = 0.0;
         for _ in 0..iterations {
             // x = L⁻ᵀ u
             for i in (0..n).rev() {
-                let mut s = self.u[i];
+                let col = &ls[i * ld..i * ld + n];
+                let mut s = u[i];
                 for k in i + 1..n {
-                    s -= l[(k, i)] * self.x[k];
+                    s -= col[k] * x[k];
                 }
-                self.x[i] = s / l[(i, i)];
+                x[i] = s / col[i];
             }
             // y = D x = Jᵀ (b ⊙ J x) + B_q x
-            for j in 0..n {
-                self.y[j] = joint_damping[j] * self.x[j];
+            let mut f = [0.0; 6];
+            for (k, c) in js.chunks_exact(6).take(n).enumerate() {
+                for r in 0..6 {
+                    f[r] += c[r] * x[k];
+                }
             }
-            for r in dirs.rows() {
-                let mut v = 0.0;
-                for k in 0..n {
-                    v += jacobian[(r, k)] * self.x[k];
+            for r in 0..6 {
+                f[r] *= b[r];
+            }
+            for (j, c) in js.chunks_exact(6).take(n).enumerate() {
+                let mut s = joint_damping[j] * x[j];
+                for r in 0..6 {
+                    s += c[r] * f[r];
                 }
-                let f = task_damping[r] * v;
-                for j in 0..n {
-                    self.y[j] += jacobian[(r, j)] * f;
-                }
+                y[j] = s;
             }
             // u ← L⁻¹ y, normalised
+            let mut norm2 = 0.0;
             for i in 0..n {
-                let mut s = self.y[i];
+                let mut s = y[i];
                 for k in 0..i {
-                    s -= l[(i, k)] * self.u[k];
+                    s -= ls[k * ld + i] * u[k];
                 }
-                self.u[i] = s / l[(i, i)];
+                u[i] = s / ls[i * ld + i];
+                norm2 += u[i] * u[i];
             }
-            lambda = self.u.norm();
+            lambda = norm2.sqrt();
             if !(lambda.is_finite() && lambda > 0.0) {
                 self.warm = false;
                 return if lambda.is_finite() {
@@ -105,7 +123,9 @@ impl DampingGuard {
                     f64::INFINITY
                 };
             }
-            self.u /= lambda;
+            for v in u.iter_mut() {
+                *v /= lambda;
+            }
         }
         self.warm = true;
         lambda

@@ -36,7 +36,7 @@ function unpackTrace(tr) {
   for (const f of ['t', 'positions', 'rotations', 'tool', 'target', 'force']) tr[f] = unpack(tr[f]);
   const pl = tr.plots;
   if (!pl) return;
-  for (const f of ['t', 'task_error_mm', 'force_n', 'expected_n', 'saturated', 'damped']) pl[f] = unpack(pl[f]);
+  for (const f of ['t', 'task_error_mm', 'force_n', 'expected_n', 'saturated', 'damped', 'tank_j', 'tank_valve']) pl[f] = unpack(pl[f]);
   for (const f of ['tau', 'tau_task', 'tau_null']) if (Array.isArray(pl[f])) pl[f] = pl[f].map(unpack);
 }
 
@@ -242,6 +242,12 @@ function plots(tr, el, onPick) {
     { label: 'saturated', stroke: '#000', width: 2 },
   ], [...pl.tau.map((s, j) => s.map((v) => v / (tr.limits[j] || 1))), pl.saturated], { y: 'τ / τ̄', scales: { y: { range: [-1.1, 1.1] } } });
   mk('Projector: damped fallback', [{ label: 'damped (1)', stroke: '#f4511e', fill: 'rgba(244,81,30,0.2)' }], [pl.damped], { scales: { y: { range: [-0.1, 1.1] } } });
+  if (pl.tank_j) {
+    mk('Energy tank below Task 1', [
+      { label: 'tank [J]', stroke: '#00897b' },
+      { label: 'valve (1: open)', stroke: '#f4511e' },
+    ], [pl.tank_j, pl.tank_valve], { y: 'J' });
+  }
   return (t) => charts.forEach((u) => {
     const x = u.valToPos(t, 'x');
     if (Number.isFinite(x)) u.setCursor({ left: x, top: 20 }, false);

@@ -34,6 +34,10 @@ pub struct ControllerConfig {
     /// Joint-limit avoidance, added to Task 2 and projected with it; left out: none.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub limit_avoidance: Option<LimitAvoidanceConfig>,
+    /// An energy tank on the torque below Task 1 ([`EnergyTank`](crate::EnergyTank)); left
+    /// out: none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tank: Option<TankConfig>,
     /// Composition.
     #[serde(default)]
     pub projector: ProjectorConfig,
@@ -91,6 +95,77 @@ pub struct JointConfig {
     /// Rest pose q₀ [deg]; default the model's home configuration.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rest_deg: Option<Vec<f64>>,
+}
+
+/// The energy tank below Task 1 ([`crate::EnergyTank`]). Its defaults are ours: a floor and a
+/// ceiling as in Ferraguti et al.'s experiment (0.1 J, 10 J), 1 J at the start.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TankConfig {
+    /// Energy at the start of each motion [J].
+    #[serde(default = "tank_initial")]
+    pub initial: f64,
+    /// The valve keeps the tank above this [J].
+    #[serde(default = "tank_floor")]
+    pub floor: f64,
+    /// Energy returned beyond this is dissipated, not stored [J].
+    #[serde(default = "tank_ceiling")]
+    pub ceiling: f64,
+}
+
+fn tank_initial() -> f64 {
+    1.0
+}
+fn tank_floor() -> f64 {
+    0.1
+}
+fn tank_ceiling() -> f64 {
+    10.0
+}
+
+impl Default for TankConfig {
+    fn default() -> Self {
+        Self {
+            initial: tank_initial(),
+            floor: tank_floor(),
+            ceiling: tank_ceiling(),
+        }
+    }
+}
+
+impl TankConfig {
+    /// The tank for `n` joints, its numbers checked: 0 ≤ floor ≤ initial ≤ ceiling, finite.
+    fn build(&self, n: usize) -> Result<crate::EnergyTank, ConfigError> {
+        for (k, v) in [
+            ("initial", self.initial),
+            ("floor", self.floor),
+            ("ceiling", self.ceiling),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(bad(
+                    format!("tank.{k}"),
+                    v,
+                    "must be a finite number ≥ 0 [J]",
+                ));
+            }
+        }
+        if self.floor > self.initial || self.initial > self.ceiling {
+            return Err(bad(
+                "tank",
+                format!(
+                    "floor {} J, initial {} J, ceiling {} J",
+                    self.floor, self.initial, self.ceiling
+                ),
+                "needs floor ≤ initial ≤ ceiling",
+            ));
+        }
+        Ok(crate::EnergyTank::new(
+            n,
+            self.initial,
+            self.floor,
+            self.ceiling,
+        ))
+    }
 }
 
 /// Joint-limit avoidance ([`LimitAvoidance`]): a one-sided spring-damper in a zone at each end
@@ -436,6 +511,7 @@ impl ControllerConfig {
             },
             levels: Vec::new(),
             limit_avoidance: None,
+            tank: None,
             projector: ProjectorConfig::default(),
             compensation: CompensationConfig::default(),
             limits: LimitsConfig {
@@ -618,6 +694,7 @@ impl ControllerConfig {
             }
             c.torque_rate_limit = Some(r);
         }
+        c.tank = self.tank.as_ref().map(|t| t.build(n)).transpose()?;
         c.damping_guard = match self.limits.damping_rate {
             Some(b) if !(b.is_finite() && b >= 0.0) => {
                 return Err(bad(

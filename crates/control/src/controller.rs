@@ -5,6 +5,7 @@ use crate::guard::DampingGuard;
 use crate::impedance::{JointImpedance, Target, TaskImpedance};
 use crate::projector::{Projector, ProjectorStatus};
 use crate::stack::Stack;
+use crate::tank::EnergyTank;
 use crate::trajectory::Trajectory;
 use nalgebra::{DMatrix, DVector, Vector6};
 use rbd::{Data, Model, Pose, Reference};
@@ -102,6 +103,10 @@ pub struct Command {
     pub damping_scale: f64,
     /// The guard's λ_max(M⁻¹ D) [1/s] at this step (0 when off).
     pub damping_rate: f64,
+    /// The energy tank's content after this step [J] (None without a tank).
+    pub tank_energy: Option<f64>,
+    /// The tank's valve on the torque below Task 1 (1: open, or no tank).
+    pub tank_valve: f64,
 }
 
 /// Task 1 (a task impedance) + N · Task 2 (a joint impedance), with compensation and limits.
@@ -133,6 +138,9 @@ pub struct Controller {
     /// Scales the task's and the joint impedance's damping down where, held for the period
     /// since the last step, it would pass its bound ([`DampingGuard`]); off with a stack.
     pub damping_guard: Option<DampingGuard>,
+    /// Routes the torque below Task 1 (the projected joint impedance, or a stack's lower
+    /// levels together) through an energy tank ([`EnergyTank`]).
+    pub tank: Option<EnergyTank>,
     command: Command,
     saved_joint_damping: DVector<f64>,
     /// M(q) is factored in `data` at the last step's q.
@@ -169,6 +177,7 @@ impl Controller {
             torque_rate_limit: None,
             stack: None,
             damping_guard: None,
+            tank: None,
             saved_joint_damping: z(),
             factored: false,
             command: Command {
@@ -185,6 +194,8 @@ impl Controller {
                 saturated: false,
                 damping_scale: 1.0,
                 damping_rate: 0.0,
+                tank_energy: None,
+                tank_valve: 1.0,
             },
             jt: DMatrix::zeros(6, n),
             jacobian: DMatrix::zeros(6, n),
@@ -210,9 +221,13 @@ impl Controller {
         self.projector.matrix()
     }
 
-    /// Forgets the previous command (for the torque-rate limit), e.g. before a new motion.
+    /// Forgets the previous command (for the torque-rate limit) and refills the tank, e.g.
+    /// before a new motion.
     pub fn reset(&mut self) {
         self.last_t = None;
+        if let Some(tank) = &mut self.tank {
+            tank.reset();
+        }
         if let Some(g) = &mut self.damping_guard {
             g.reset();
         }
@@ -330,6 +345,11 @@ impl Controller {
             self.projector
                 .project(&cmd.tau_joint, &mut cmd.tau_joint_projected);
         }
+        if let Some(tank) = &mut self.tank {
+            let period = self.last_t.map_or(0.0, |t0| t - t0);
+            cmd.tank_valve = tank.step(q, qd, period, &mut cmd.tau_joint_projected);
+            cmd.tank_energy = Some(tank.energy());
+        }
         if self.gravity_compensation {
             cmd.tau_gravity
                 .copy_from(rbd::gravity_from_kinematics(model, data));
@@ -392,6 +412,9 @@ impl Controller {
     }
 
     fn fail(&mut self) {
+        if let Some(tank) = &mut self.tank {
+            tank.hold_nothing();
+        }
         let cmd = &mut self.command;
         for v in [
             &mut cmd.tau_task,

@@ -21,13 +21,14 @@ mod projector;
 mod report;
 pub mod sizing;
 mod stack;
+mod tank;
 mod trajectory;
 mod trajectory_config;
 
 pub use avoidance::LimitAvoidance;
 pub use config::{
     default_rest, CompensationConfig, ConfigError, ControllerConfig, FrictionConfig, JointConfig,
-    LimitAvoidanceConfig, LimitsConfig, ProjectorConfig, TaskConfig, TrajectoryConfig,
+    LimitAvoidanceConfig, LimitsConfig, ProjectorConfig, TankConfig, TaskConfig, TrajectoryConfig,
     TrajectoryKind, Weighting, WeightingSpec, MAX_WAYPOINTS, MAX_WAYPOINT_BYTES,
     MIN_STEPS_PER_MOTION,
 };
@@ -41,4 +42,5 @@ pub use projector::{
 pub use rbd::spatial::rotation_vector;
 pub use report::StepReport;
 pub use stack::{Level, Stack, StackMethod};
+pub use tank::EnergyTank;
 pub use trajectory::{downward_orientation, Path, Trajectory};

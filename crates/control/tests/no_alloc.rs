@@ -25,6 +25,7 @@ fn controller_step_does_not_allocate() {
                 velocity_scale: 0.01,
             });
             cfg.limit_avoidance = Some(LimitAvoidanceConfig::default());
+            cfg.tank = Some(TankConfig::default());
             let mut c = cfg.build(&model).unwrap();
             let mut near_limit = q.clone();
             near_limit[3] = model.lower_limits()[3] + 0.01;

@@ -285,6 +285,10 @@ fn trace(tr: &Trace) -> (Value, Vec<std::sync::Arc<mesh::Mesh>>) {
         .samples
         .first()
         .is_some_and(|s| normal_force(s).is_some());
+    let tanked = tr
+        .samples
+        .first()
+        .is_some_and(|s| s.tank_energy_j.is_finite());
     let err = |s: &Sample| {
         1e3 * (0..3)
             .map(|i| (s.target[i] - s.position[i]).powi(2))
@@ -325,6 +329,8 @@ fn trace(tr: &Trace) -> (Value, Vec<std::sync::Arc<mesh::Mesh>>) {
             "tau": per_joint(&|s, j| s.tau[j]),
             "tau_task": per_joint(&|s, j| s.tau_task[j]),
             "tau_null": per_joint(&|s, j| s.tau_null[j]),
+            "tank_j": if tanked { col(&|s| s.tank_energy_j, 1e-5) } else { Value::Null },
+            "tank_valve": if tanked { col(&|s| s.tank_valve, 1e-3) } else { Value::Null },
         },
     });
     (v, meshes)

@@ -307,6 +307,12 @@ pub fn run(a: &RunArgs) -> Result<()> {
             s.counts.physics_steps,
             s.counts.rejected_steps
         );
+        if let Some(e) = s.counts.tank_energy_min_j {
+            println!(
+                "energy tank (controller.tank): at least {e:.4} J held; the valve closed in {} of {} steps",
+                s.counts.tank_valve_steps, s.counts.control_steps
+            );
+        }
         if s.counts.damping_guarded_steps > 0 {
             println!(
                 "damping guard (limits.damping_rate; ours): the damping scaled down in {} of {} steps, to {:.2} of itself at least",

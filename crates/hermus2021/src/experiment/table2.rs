@@ -101,6 +101,7 @@ pub fn preset(name: &str) -> Result<ControllerConfig, ConfigError> {
         },
         levels: Vec::new(),
         limit_avoidance: None,
+        tank: None,
         projector: ProjectorConfig::default(),
         compensation: CompensationConfig::default(),
         limits: LimitsConfig::default(),

@@ -136,6 +136,10 @@ impl Stepper {
         c.saturated_steps += cmd.saturated as usize;
         c.damping_guarded_steps += (cmd.damping_scale < 1.0) as usize;
         c.damping_scale_min = c.damping_scale_min.min(cmd.damping_scale);
+        if let Some(e) = cmd.tank_energy {
+            c.tank_valve_steps += (cmd.tank_valve < 1.0) as usize;
+            c.tank_energy_min_j = Some(c.tank_energy_min_j.map_or(e, |m| m.min(e)));
+        }
     }
 
     /// The plant one control period on.
@@ -163,6 +167,8 @@ impl Stepper {
             force: step.wrench.force.into(),
             conflict_power_w: obs.conflict_power_w,
             reading: obs.reading,
+            tank_energy_j: cmd.tank_energy.unwrap_or(f64::NAN),
+            tank_valve: cmd.tank_valve,
         }
     }
 }

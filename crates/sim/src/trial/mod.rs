@@ -68,6 +68,10 @@ pub struct Sample {
     pub conflict_power_w: f64,
     /// The environment's reading as the measure's sensors saw it, where it has sensors.
     pub reading: Option<Reading>,
+    /// The energy tank's content [J] (NaN without a tank).
+    pub tank_energy_j: f64,
+    /// The tank's valve (1: open, or no tank).
+    pub tank_valve: f64,
 }
 
 /// What a trial ran: the arm, its task frame, the environment, the plant, the weighting.
@@ -113,6 +117,12 @@ pub struct Counts {
     /// The smallest factor the damping guard applied (1 if it never acted).
     #[serde(default = "one")]
     pub damping_scale_min: f64,
+    /// Control steps where the energy tank's valve closed below 1 ([`control::EnergyTank`]).
+    #[serde(default)]
+    pub tank_valve_steps: usize,
+    /// The least the tank held after a step [J] (None without a tank).
+    #[serde(default)]
+    pub tank_energy_min_j: Option<f64>,
     /// Control steps where the controller faulted (non-finite input or result) and sent its
     /// safe torque.
     pub fault_steps: usize,
@@ -141,6 +151,8 @@ impl Default for Counts {
             saturated_steps: 0,
             damping_guarded_steps: 0,
             damping_scale_min: 1.0,
+            tank_valve_steps: 0,
+            tank_energy_min_j: None,
             fault_steps: 0,
             control_steps: 0,
             first_fault: None,

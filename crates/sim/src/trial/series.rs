@@ -8,7 +8,8 @@ use rbd::{JointType, Model};
 /// `conflict_power_w`, then the torque's parts `tau_task_<joint>_nm` (Jᵀf) and
 /// `tau_null_<joint>_nm` (N τ_q), the flags `damped` and `saturated` (0 or 1), the motion, and
 /// the environment's reading as its sensors gave it (position x, y, force x, y, normal force;
-/// NaN without one) — the order of [`Sample::values`].
+/// NaN without one), and the energy tank's content and valve (`tank_energy_j`, NaN without a
+/// tank; `tank_valve`, 1 when open) — the order of [`Sample::values`].
 pub fn series_columns(model: &Model) -> Vec<String> {
     let mut head: Vec<String> = vec!["t_s".into()];
     for (k, rev, pri) in [
@@ -51,6 +52,8 @@ pub fn series_columns(model: &Model) -> Vec<String> {
             "reading_force_x_n",
             "reading_force_y_n",
             "reading_normal_force_n",
+            "tank_energy_j",
+            "tank_valve",
         ]
         .map(String::from),
     );
@@ -73,6 +76,7 @@ impl Sample {
             .chain([self.damped as u8 as f64, self.saturated as u8 as f64])
             .chain(std::iter::once(self.motion as f64))
             .chain(self.reading_values())
+            .chain([self.tank_energy_j, self.tank_valve])
     }
 
     /// The reading's position x, y, force x, y and normal force (NaN without a reading).

@@ -25,6 +25,12 @@ pub fn kinetic_energy(model: &Model, data: &mut Data, q: &DVector<f64>, qd: &DVe
 /// Potential energy of gravity V = −Σᵢ mᵢ gᵀ cᵢ(q), zero at the base origin.
 pub fn potential_energy(model: &Model, data: &mut Data, q: &DVector<f64>) -> f64 {
     forward_kinematics(model, data, q);
+    potential_energy_from_kinematics(model, data)
+}
+
+/// [`potential_energy`] from the body poses already in `data` (after [`forward_kinematics`]
+/// or [`kinetic_energy`] at this q).
+pub fn potential_energy_from_kinematics(model: &Model, data: &Data) -> f64 {
     (0..model.nv())
         .map(|i| {
             let inertia = &model.inertias[i];

@@ -288,7 +288,7 @@ fn trace(tr: &Trace) -> (Value, Vec<std::sync::Arc<mesh::Mesh>>) {
     let tanked = tr
         .samples
         .first()
-        .is_some_and(|s| s.tank_energy_j.is_finite());
+        .is_some_and(|s| s.tank_energy_j.is_some());
     let err = |s: &Sample| {
         1e3 * (0..3)
             .map(|i| (s.target[i] - s.position[i]).powi(2))
@@ -329,7 +329,7 @@ fn trace(tr: &Trace) -> (Value, Vec<std::sync::Arc<mesh::Mesh>>) {
             "tau": per_joint(&|s, j| s.tau[j]),
             "tau_task": per_joint(&|s, j| s.tau_task[j]),
             "tau_null": per_joint(&|s, j| s.tau_null[j]),
-            "tank_j": if tanked { col(&|s| s.tank_energy_j, 1e-5) } else { Value::Null },
+            "tank_j": if tanked { col(&|s| s.tank_energy_j.unwrap_or(0.0), 1e-5) } else { Value::Null },
             "tank_valve": if tanked { col(&|s| s.tank_valve, 1e-3) } else { Value::Null },
         },
     });

@@ -509,24 +509,27 @@ impl ControlLoop {
                 &self.q,
             );
             if self.log.len() + self.width <= self.log.capacity() {
-                let target = self.controller.command().target.position;
-                self.log.push(t);
-                self.log.extend_from_slice(&self.state.q[..n]);
-                self.log.extend_from_slice(&self.state.qd[..n]);
-                self.log.extend_from_slice(&self.command.tau[..n]);
-                self.log.extend_from_slice(pos.as_slice());
-                self.log.extend_from_slice(target.as_slice());
-                self.log.extend_from_slice(force.as_slice());
-                self.log.push(power);
                 let cmd = self.controller.command();
-                self.log.extend_from_slice(cmd.tau_task.as_slice());
-                self.log
-                    .extend_from_slice(cmd.tau_joint_projected.as_slice());
-                self.log.push(cmd.projector.is_damped() as u8 as f64);
-                self.log.push(cmd.saturated as u8 as f64);
                 // One motion; the wire carries no environment reading.
-                self.log.push(0.0);
-                self.log.extend_from_slice(&[f64::NAN; 5]);
+                let row = sim::SeriesRow {
+                    t,
+                    q: &self.state.q[..n],
+                    qd: &self.state.qd[..n],
+                    tau: &self.command.tau[..n],
+                    position: pos.into(),
+                    target: cmd.target.position.into(),
+                    force: force.into(),
+                    conflict_power_w: power,
+                    tau_task: cmd.tau_task.as_slice(),
+                    tau_null: cmd.tau_joint_projected.as_slice(),
+                    damped: cmd.projector.is_damped(),
+                    saturated: cmd.saturated,
+                    motion: 0,
+                    reading: None,
+                    tank_energy_j: cmd.tank_energy,
+                    tank_valve: cmd.tank_valve,
+                };
+                self.log.extend(row.values());
             }
         }
         Ok(true)

@@ -123,13 +123,14 @@ fn a_fault_free_run_over_the_wire_equals_the_in_process_trial() {
     assert!((wire.measures.joint_rmse_rad - inproc.measures.joint_rmse_rad).abs() <= 1e-6);
     assert!(wire.latency.p99_us < 5000.0, "{:?}", wire.latency);
     // One log row per valid state, in `run`'s columns (the 0/1 flags, the motion 0, no
-    // environment reading over the wire).
+    // environment reading over the wire, no tank).
     assert_eq!(lp.log().count() as u64, wire.states);
     assert!(lp.log().all(|row| {
-        let k = row.len() - 8;
+        let k = row.len() - 10;
         row[k..k + 2].iter().all(|f| *f == 0.0 || *f == 1.0)
             && row[k + 2] == 0.0
-            && row[k + 3..].iter().all(|f| f.is_nan())
+            && row[k + 3..k + 9].iter().all(|f| f.is_nan())
+            && row[k + 9] == 1.0
     }));
 }
 

@@ -31,10 +31,11 @@ pub use stops::{
 };
 pub use trial::{
     engine, equilibrium, nonsingular_rest, run_trial, series_columns, setup, task_conditioning,
-    write_series, Accumulator, Counts, EnvironmentConfig, ExpectedForce, FaultConfig, Head,
-    IntegratorKind, Measure, Measures, MeasuresConfig, Observation, PerPeriod, PeriodMeasures,
-    PeriodTally, PeriodWindow, Protocol, Quantity, RobotConfig, Sample, SensorNoise, Sensors,
-    Start, StartAt, Step, Stepper, TaskMeasures, TrialConfig, TrialError, TrialResult, TrialSetup,
-    TrialSummary, DEFAULT_STEP, DEFAULT_TOLERANCE, MAX_CONFIG_BYTES, MAX_DURATION, MAX_MOTIONS,
-    MAX_SAMPLES, SINGULAR_REST, WELL_CONDITIONED_REST,
+    write_series, Accumulator, Counts, EnergyAccount, EnergyLedger, EnvironmentConfig,
+    ExpectedForce, FaultConfig, Head, IntegratorKind, Measure, Measures, MeasuresConfig,
+    Observation, PerPeriod, PeriodMeasures, PeriodTally, PeriodWindow, Protocol, Quantity,
+    RobotConfig, Sample, SensorNoise, Sensors, SeriesRow, Start, StartAt, Step, Stepper,
+    TaskMeasures, TrialConfig, TrialError, TrialResult, TrialSetup, TrialSummary, DEFAULT_STEP,
+    DEFAULT_TOLERANCE, MAX_CONFIG_BYTES, MAX_DURATION, MAX_MOTIONS, MAX_SAMPLES, SINGULAR_REST,
+    WELL_CONDITIONED_REST,
 };

@@ -202,11 +202,16 @@ impl Simulator {
     /// The arm's total mechanical energy T + V (true model, armature included) plus the
     /// environment's [J].
     pub fn energy(&mut self) -> f64 {
+        let ee = self.end_effector();
+        self.energy_at(&ee)
+    }
+
+    /// [`energy`](Self::energy) with the task frame's state `ee` at this state already known.
+    pub fn energy_at(&mut self, ee: &EndEffector) -> f64 {
         let m = &self.plant.model;
         let t = rbd::kinetic_energy(m, &mut self.data, &self.q, &self.qd);
-        let v = rbd::potential_energy(m, &mut self.data, &self.q);
-        let ee = self.end_effector();
-        t + v + self.env.energy(&ee, &self.s)
+        let v = rbd::potential_energy_from_kinematics(m, &self.data);
+        t + v + self.env.energy(ee, &self.s)
     }
 
     /// Joint readings as the controller gets them: the motor-side encoder, q + offset +

@@ -307,6 +307,18 @@ pub fn run(a: &RunArgs) -> Result<()> {
             s.counts.physics_steps,
             s.counts.rejected_steps
         );
+        if let Some(e) = &m.energy {
+            println!(
+                "energy [J]: the command's work {:.4} (Task 1 {:.4}, below it {:.4}), the plant's ΔE {:.4}, other work {:.2e}; below Task 1, beyond its spring's release {:.4} (its largest rise {:.4})",
+                e.command_work_j,
+                e.task_work_j,
+                e.lower_work_j,
+                e.plant_energy_change_j,
+                e.other_work_j,
+                e.lower_excess_j,
+                e.lower_excess_peak_j
+            );
+        }
         if let Some(e) = s.counts.tank_energy_min_j {
             println!(
                 "energy tank (controller.tank): at least {e:.4} J held; the valve closed in {} of {} steps",

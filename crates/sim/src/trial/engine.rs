@@ -167,7 +167,7 @@ impl Stepper {
             force: step.wrench.force.into(),
             conflict_power_w: obs.conflict_power_w,
             reading: obs.reading,
-            tank_energy_j: cmd.tank_energy.unwrap_or(f64::NAN),
+            tank_energy_j: cmd.tank_energy,
             tank_valve: cmd.tank_valve,
         }
     }

@@ -14,6 +14,7 @@
 //!   the task ([`control::conflict_power`]), integrated: ∫ |P_conf| dt and ∫ P_conf dt [J].
 
 use super::config::{PerPeriod, StartAt};
+use super::energy::EnergyLedger;
 use super::engine::{self, Protocol, Start, Stepper};
 use super::equilibrium::equilibrium;
 use super::measures::{Accumulator, ExpectedForce, TaskMeasures};
@@ -183,6 +184,7 @@ pub fn setup(cfg: &TrialConfig) -> Result<TrialSetup, TrialError> {
         settle: cfg.settle,
         sensors: handle.is_some().then(|| Sensors(cfg.environment.sensors())),
         periods,
+        energy: EnergyLedger::new(&controller),
     };
     Ok(TrialSetup {
         stepper: Stepper::new(controller, sim, client, cfg.control_dt),

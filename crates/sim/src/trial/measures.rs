@@ -1,6 +1,7 @@
 //! The measures of a trial, accumulated per control step without allocating.
 
 use super::config::EnvironmentConfig;
+use super::energy::{EnergyAccount, EnergyLedger};
 use super::engine::{Measure, Observation, Step, Stepper};
 use super::periods::{PeriodMeasures, PeriodTally, Sensors};
 use crate::environment::Reading;
@@ -35,6 +36,9 @@ pub struct Measures {
     /// The per-period measures, where the trial takes them (`measures.per_period`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub periods: Option<PeriodMeasures>,
+    /// The energy account ([`EnergyAccount`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub energy: Option<EnergyAccount>,
 }
 
 /// What force the task spring alone would give, in series with the environment.
@@ -181,6 +185,8 @@ pub struct TaskMeasures {
     pub sensors: Option<Sensors>,
     /// The per-period sums.
     pub periods: Option<PeriodTally>,
+    /// The energy account.
+    pub energy: EnergyLedger,
 }
 
 impl Measure for TaskMeasures {
@@ -206,6 +212,15 @@ impl Measure for TaskMeasures {
             &st.qdm,
             &st.sim.q,
         );
+        let energy = st.sim.energy_at(&step.ee);
+        self.energy.add(
+            step.t >= self.settle,
+            step.motion,
+            energy,
+            &st.sim.q,
+            &st.qm,
+            &st.controller,
+        );
         Observation {
             conflict_power_w,
             reading,
@@ -215,6 +230,7 @@ impl Measure for TaskMeasures {
     fn finish(&self) -> Measures {
         Measures {
             periods: self.periods.as_ref().map(PeriodTally::finish),
+            energy: Some(self.energy.finish()),
             ..self.accumulator.finish()
         }
     }
@@ -367,6 +383,7 @@ impl Accumulator {
             conflict_undefined_steps: self.conflict_undefined,
             peak_torque_ratio: self.peak_torque,
             periods: None,
+            energy: None,
         }
     }
 }

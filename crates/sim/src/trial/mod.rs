@@ -5,6 +5,7 @@
 //! measures ([`TaskMeasures`]); an application adds its own measures and protocol on top.
 
 mod config;
+mod energy;
 pub mod engine;
 mod environment_config;
 mod equilibrium;
@@ -20,13 +21,14 @@ pub use config::{
     SensorNoise, StartAt, TrialConfig, DEFAULT_STEP, DEFAULT_TOLERANCE, MAX_CONFIG_BYTES,
     MAX_DURATION, MAX_MOTIONS,
 };
+pub use energy::{EnergyAccount, EnergyLedger};
 pub use engine::{Measure, Observation, Protocol, Start, Step, Stepper};
 pub use equilibrium::equilibrium;
 pub use general::{run_trial, setup, TrialSetup};
 pub use measures::{Accumulator, ExpectedForce, Measures, TaskMeasures};
 pub use periods::{PeriodMeasures, PeriodTally, PeriodWindow, Quantity, Sensors};
 pub use rest::{nonsingular_rest, task_conditioning, SINGULAR_REST, WELL_CONDITIONED_REST};
-pub use series::{series_columns, write_series};
+pub use series::{series_columns, write_series, SeriesRow};
 
 use crate::environment::Reading;
 use crate::simulator::Divergence;
@@ -68,8 +70,8 @@ pub struct Sample {
     pub conflict_power_w: f64,
     /// The environment's reading as the measure's sensors saw it, where it has sensors.
     pub reading: Option<Reading>,
-    /// The energy tank's content [J] (NaN without a tank).
-    pub tank_energy_j: f64,
+    /// The energy tank's content [J] (None without a tank).
+    pub tank_energy_j: Option<f64>,
     /// The tank's valve (1: open, or no tank).
     pub tank_valve: f64,
 }

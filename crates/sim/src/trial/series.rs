@@ -1,6 +1,7 @@
 //! The recorded series as a table: one column per joint and axis, named with its unit.
 
 use super::Sample;
+use crate::environment::Reading;
 use rbd::{JointType, Model};
 
 /// The series' column names: `t_s`, then `q_<joint>_rad` (`_m` for a prismatic joint),
@@ -60,9 +61,56 @@ pub fn series_columns(model: &Model) -> Vec<String> {
     head
 }
 
-impl Sample {
-    /// The sample's values in the order of [`series_columns`].
-    pub fn values(&self) -> impl Iterator<Item = f64> + '_ {
+/// One row of the series, borrowed from wherever its values live (a [`Sample`], or the
+/// real-time loop's own buffers): the one layout of [`series_columns`].
+pub struct SeriesRow<'a> {
+    /// Time [s].
+    pub t: f64,
+    /// Joint positions.
+    pub q: &'a [f64],
+    /// Joint velocities.
+    pub qd: &'a [f64],
+    /// Commanded torque.
+    pub tau: &'a [f64],
+    /// The task frame's position [m].
+    pub position: [f64; 3],
+    /// The target's position [m].
+    pub target: [f64; 3],
+    /// The environment's force on the arm [N].
+    pub force: [f64; 3],
+    /// Conflict power [W].
+    pub conflict_power_w: f64,
+    /// The command's task part.
+    pub tau_task: &'a [f64],
+    /// Its part below Task 1 as applied.
+    pub tau_null: &'a [f64],
+    /// The projector's damped fallback.
+    pub damped: bool,
+    /// A torque limit hit.
+    pub saturated: bool,
+    /// The motion (0-based).
+    pub motion: usize,
+    /// The environment's reading, if any.
+    pub reading: Option<&'a Reading>,
+    /// The tank's content [J], if any.
+    pub tank_energy_j: Option<f64>,
+    /// The tank's valve.
+    pub tank_valve: f64,
+}
+
+impl<'a> SeriesRow<'a> {
+    /// The row's values in the order of [`series_columns`].
+    pub fn values(self) -> impl Iterator<Item = f64> + 'a {
+        let reading = match self.reading {
+            Some(r) => [
+                r.position.x,
+                r.position.y,
+                r.force.x,
+                r.force.y,
+                r.normal_force.unwrap_or(f64::NAN),
+            ],
+            None => [f64::NAN; 5],
+        };
         std::iter::once(self.t)
             .chain(self.q.iter().copied())
             .chain(self.qd.iter().copied())
@@ -75,22 +123,37 @@ impl Sample {
             .chain(self.tau_null.iter().copied())
             .chain([self.damped as u8 as f64, self.saturated as u8 as f64])
             .chain(std::iter::once(self.motion as f64))
-            .chain(self.reading_values())
-            .chain([self.tank_energy_j, self.tank_valve])
+            .chain(reading)
+            .chain([self.tank_energy_j.unwrap_or(f64::NAN), self.tank_valve])
+    }
+}
+
+impl Sample {
+    /// The sample as a [`SeriesRow`].
+    pub fn row(&self) -> SeriesRow<'_> {
+        SeriesRow {
+            t: self.t,
+            q: &self.q,
+            qd: &self.qd,
+            tau: &self.tau,
+            position: self.position,
+            target: self.target,
+            force: self.force,
+            conflict_power_w: self.conflict_power_w,
+            tau_task: &self.tau_task,
+            tau_null: &self.tau_null,
+            damped: self.damped,
+            saturated: self.saturated,
+            motion: self.motion,
+            reading: self.reading.as_ref(),
+            tank_energy_j: self.tank_energy_j,
+            tank_valve: self.tank_valve,
+        }
     }
 
-    /// The reading's position x, y, force x, y and normal force (NaN without a reading).
-    fn reading_values(&self) -> [f64; 5] {
-        match &self.reading {
-            Some(r) => [
-                r.position.x,
-                r.position.y,
-                r.force.x,
-                r.force.y,
-                r.normal_force.unwrap_or(f64::NAN),
-            ],
-            None => [f64::NAN; 5],
-        }
+    /// The sample's values in the order of [`series_columns`].
+    pub fn values(&self) -> impl Iterator<Item = f64> + '_ {
+        self.row().values()
     }
 }
 

@@ -122,7 +122,8 @@ def test_ctrl_c_stops_a_long_trial():
         import sys, redundancy as r
         print("start", flush=True)
         try:
-            r.run_trial({"robot": {"model": "iiwa7"}, "duration": 600.0, "record_every": 100})
+            # The longest trial a file may ask for (seconds of work: the signal finds it running).
+            r.run_trial({"robot": {"model": "iiwa7"}, "duration": 3600.0, "record_every": 100})
         except KeyboardInterrupt:
             print("interrupted", flush=True)
             sys.exit(3)

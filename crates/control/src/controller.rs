@@ -264,6 +264,8 @@ impl Controller {
         let cmd = &mut self.command;
         rbd::forward_kinematics(model, data, q);
         let pose = rbd::frame_jacobian(model, data, self.task.frame, Reference::Base);
+        // How long this step's command will be held: the last period (0 at the first step).
+        let period = self.last_t.map_or(0.0, |t0| t - t0);
         let guard = self.damping_guard.as_mut().filter(|_| self.stack.is_none());
         self.factored = false;
         if guard.is_some()
@@ -289,7 +291,6 @@ impl Controller {
                     &self.task.damping,
                     &self.joint.damping,
                 );
-                let period = self.last_t.map_or(0.0, |t0| t - t0);
                 (rate, g.scale(period, rate))
             }
             None => (0.0, 1.0),
@@ -346,7 +347,6 @@ impl Controller {
                 .project(&cmd.tau_joint, &mut cmd.tau_joint_projected);
         }
         if let Some(tank) = &mut self.tank {
-            let period = self.last_t.map_or(0.0, |t0| t - t0);
             cmd.tank_valve = tank.step(q, qd, period, &mut cmd.tau_joint_projected);
             cmd.tank_energy = Some(tank.energy());
         }

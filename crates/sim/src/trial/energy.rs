@@ -48,9 +48,7 @@ pub struct EnergyLedger {
     account: EnergyAccount,
     last: Last,
     booked: bool,
-    running_excess: f64,
     lowest_excess: f64,
-    tank: bool,
 }
 
 struct Last {
@@ -93,9 +91,7 @@ impl EnergyLedger {
                 spilled: 0.0,
             },
             booked: false,
-            running_excess: 0.0,
             lowest_excess: 0.0,
-            tank: controller.tank.is_some(),
         }
     }
 
@@ -139,14 +135,12 @@ impl EnergyLedger {
             a.task_excess_j += w_task + held - l.v_x;
             let excess = w_lower + v_q - l.v_q;
             a.lower_excess_j += excess;
-            self.running_excess += excess;
-            self.lowest_excess = self.lowest_excess.min(self.running_excess);
+            self.lowest_excess = self.lowest_excess.min(a.lower_excess_j);
             a.lower_excess_peak_j = a
                 .lower_excess_peak_j
-                .max(self.running_excess - self.lowest_excess);
-            if self.tank {
-                let r = tank - l.tank + w_lower_m + (spilled - l.spilled);
-                *a.tank_residual_j.get_or_insert(0.0) += r.abs();
+                .max(a.lower_excess_j - self.lowest_excess);
+            if let Some(residual) = a.tank_residual_j.as_mut() {
+                *residual += (tank - l.tank + w_lower_m + (spilled - l.spilled)).abs();
             }
         }
         self.booked = true;

@@ -15,6 +15,11 @@ python3 -m venv "$venv"
 bash web/build.sh --check
 pages="$(mktemp -d)"
 cargo run --release -q -p replay --example pages "$pages"
+# The passivity study (docs/passivity.md): its stability map and report, no trial failed.
+cargo run --release -q -- study studies/passivity.toml --out "$pages/passivity" 2>&1 | tee "$pages/passivity.log"
+grep -q "576 of 576 trials.*; 0 failed)" "$pages/passivity.log"
+grep -q "0 diverged" "$pages/passivity/stability.md"
+test -s "$pages/passivity/stability.png"
 # A study's and a reproduction's pages (both plants: the report's every kind of link).
 cargo run --release -q -- study examples/studies/panda-weighting.toml --html --out "$pages/study" >/dev/null
 cargo run --release -q -- reproduce --quick --replicates 1 --html --out "$pages/reproduce" >/dev/null

@@ -95,6 +95,10 @@ pub struct JointConfig {
     /// Rest pose q₀ [deg]; default the model's home configuration.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rest_deg: Option<Vec<f64>>,
+    /// The frequency each sized joint spring swings at on its mobility [Hz], in (0, 10];
+    /// default 0.5 ([`crate::sizing`]). Only where the stiffness is sized.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub frequency_hz: Option<f64>,
 }
 
 /// The energy tank below Task 1 ([`crate::EnergyTank`]). Its defaults are ours: a floor and a
@@ -508,6 +512,7 @@ impl ControllerConfig {
                 damping: Some(bq),
                 damping_ratio: None,
                 rest_deg: None,
+                frequency_hz: None,
             },
             levels: Vec::new(),
             limit_avoidance: None,
@@ -581,8 +586,22 @@ impl ControllerConfig {
         let (task, pose_q0) = task_impedance(&self.task, "task", model, &mut data)?;
         let sized_task = self.task.stiffness.is_empty();
         let sized_joint = self.joint.stiffness.is_empty();
+        let omega = match self.joint.frequency_hz {
+            None => sizing::JOINT_OMEGA,
+            Some(_) if !sized_joint => {
+                return Err(bad(
+                    "joint.frequency_hz",
+                    self.joint.frequency_hz.unwrap_or_default(),
+                    "sizes the joint springs: leave out joint.stiffness (and its damping), or leave out this key",
+                ))
+            }
+            Some(f) if f > 0.0 && f <= sizing::JOINT_OMEGA_MAX / (2.0 * std::f64::consts::PI) => {
+                2.0 * std::f64::consts::PI * f
+            }
+            Some(f) => return Err(bad("joint.frequency_hz", f, "must be in (0, 10] Hz")),
+        };
         let (kq, sized_bq) = if sized_joint {
-            sizing::joint(model, &data.mass_matrix)
+            sizing::joint_at(model, &data.mass_matrix, omega)
         } else {
             (
                 positive("joint.stiffness", &self.joint.stiffness, n)?,

@@ -61,10 +61,15 @@ pub fn task(jacobian: &DMatrix<f64>, mass: &DMatrix<f64>, rows: &[usize]) -> (Ve
         .unzip()
 }
 
-/// (k, b) of each joint at the pose of `mass`.
+/// (k, b) of each joint at the pose of `mass`, at ω = [`JOINT_OMEGA`].
 pub fn joint(model: &Model, mass: &DMatrix<f64>) -> (Vec<f64>, Vec<f64>) {
+    joint_at(model, mass, JOINT_OMEGA)
+}
+
+/// [`joint`] at ω = `omega` [rad/s] (still at most [`JOINT_OMEGA_MAX`], at least the floor).
+pub fn joint_at(model: &Model, mass: &DMatrix<f64>, omega: f64) -> (Vec<f64>, Vec<f64>) {
     let effort = model.effort_limits();
-    joint_springs(mass, JOINT_OMEGA, |j| {
+    joint_springs(mass, omega, |j| {
         if effort[j].is_finite() {
             0.01 * effort[j]
         } else {

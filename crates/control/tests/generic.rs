@@ -152,3 +152,53 @@ fn a_kinematics_only_urdf_is_refused_naming_the_massless_joints() {
         .to_string();
     assert!(e.contains("j1, j2 move no mass"), "{e}");
 }
+
+#[test]
+fn joint_frequency_hz_sizes_the_joint_springs_and_only_them() {
+    // k = ω²/a on each joint's mobility a: at 2 Hz sixteen times the 0.5 Hz spring wherever
+    // the floor (0.01 τ̄) does not hold it up, and the damping four times (b = 2ζω/a).
+    let model = rbd::builtin::iiwa7(0.06);
+    let sized = |f: &str| {
+        ControllerConfig::from_toml(&format!("[joint]\n{f}"))
+            .unwrap()
+            .build(&model)
+            .unwrap()
+    };
+    let (slow, fast) = (sized(""), sized("frequency_hz = 2.0"));
+    let effort = model.effort_limits();
+    let mut scaled = 0;
+    for j in 0..7 {
+        let (k0, k1) = (slow.joint.stiffness[j], fast.joint.stiffness[j]);
+        if k0 > 0.01 * effort[j] * (1.0 + 1e-12) {
+            assert!((k1 / k0 - 16.0).abs() < 1e-9, "joint {j}: {k0} → {k1}");
+            let (b0, b1) = (slow.joint.damping[j], fast.joint.damping[j]);
+            assert!((b1 / b0 - 4.0).abs() < 1e-9, "joint {j}: {b0} → {b1}");
+            scaled += 1;
+        }
+    }
+    assert!(scaled >= 4, "{scaled}");
+    assert_eq!(slow.task.stiffness, fast.task.stiffness);
+    assert_eq!(
+        sized("frequency_hz = 0.5").joint.stiffness,
+        slow.joint.stiffness
+    );
+    // Given gains are not resized; out of range is refused by name.
+    for (text, why) in [
+        (
+            "stiffness = [1, 1, 1, 1, 1, 1, 1]\ndamping_ratio = 0.7\nfrequency_hz = 2.0",
+            "leave out joint.stiffness",
+        ),
+        ("frequency_hz = 0.0", "(0, 10]"),
+        ("frequency_hz = 10.5", "(0, 10]"),
+    ] {
+        let e = ControllerConfig::from_toml(&format!("[joint]\n{text}"))
+            .unwrap()
+            .build(&model)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("joint.frequency_hz") && e.contains(why),
+            "{text}: {e}"
+        );
+    }
+}

@@ -129,7 +129,7 @@ pub fn trials(
     s.levels[plant] = sweep
         .plants
         .iter()
-        .map(|p| toml::Value::String(p.name().into()))
+        .map(|p| study::grid::Level::value("condition.plant", toml::Value::String(p.name().into())))
         .collect();
     s.set.push((
         "condition.seed".into(),

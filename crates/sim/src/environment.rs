@@ -42,6 +42,11 @@ pub trait Environment: Send {
     fn energy(&self, _ee: &EndEffector, _s: &[f64]) -> f64 {
         0.0
     }
+    /// Whether the end-effector touches it, for an environment that can be left (a plane);
+    /// None for one that holds it always or never.
+    fn contact(&self, _ee: &EndEffector, _s: &[f64]) -> Option<bool> {
+        None
+    }
 }
 
 /// Nothing to touch.
@@ -371,32 +376,72 @@ impl Environment for Plane {
         let d = self.penetration(&ee.position).max(0.0);
         0.5 * self.stiffness * d * d
     }
+    fn contact(&self, ee: &EndEffector, _: &[f64]) -> Option<bool> {
+        Some(self.penetration(&ee.position) > 0.0)
+    }
 }
 
-/// A spring-damper from the end-effector point to a fixed anchor:
-/// F = −k (x − a) − b ẋ. Stateless.
+/// A spring-damper from the end-effector point to an anchor that may oscillate (a moving
+/// contact): a(φ) = a₀ + A sin φ, φ̇ = ω, F = −k (x − a) − b (ẋ − ȧ). Its state is φ when it
+/// oscillates, none otherwise.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Spring {
-    /// Anchor a [m].
+    /// Anchor a₀ [m].
     pub anchor: Vector3<f64>,
     /// Stiffness k [N/m].
     pub stiffness: f64,
     /// Damping b [N·s/m].
     pub damping: f64,
+    /// The anchor's oscillation amplitude A [m] (zero: a fixed anchor).
+    pub amplitude: Vector3<f64>,
+    /// Its angular frequency ω [rad/s] (zero: a fixed anchor).
+    pub angular_frequency: f64,
+}
+
+impl Spring {
+    /// A spring to a fixed anchor.
+    pub fn fixed(anchor: Vector3<f64>, stiffness: f64, damping: f64) -> Self {
+        Self {
+            anchor,
+            stiffness,
+            damping,
+            amplitude: Vector3::zeros(),
+            angular_frequency: 0.0,
+        }
+    }
+
+    fn oscillates(&self) -> bool {
+        self.angular_frequency > 0.0 && self.amplitude != Vector3::zeros()
+    }
+
+    /// (a, ȧ) in state `s`.
+    pub fn anchor_at(&self, s: &[f64]) -> (Vector3<f64>, Vector3<f64>) {
+        match s.first() {
+            Some(&phi) if self.oscillates() => (
+                self.anchor + self.amplitude * phi.sin(),
+                self.amplitude * (self.angular_frequency * phi.cos()),
+            ),
+            _ => (self.anchor, Vector3::zeros()),
+        }
+    }
 }
 
 impl Environment for Spring {
     fn state_len(&self) -> usize {
-        0
+        usize::from(self.oscillates())
     }
-    fn initial_state(&self, _: &EndEffector, _: &mut [f64]) {}
-    fn evaluate(&self, ee: &EndEffector, _: &[f64], _: &mut [f64]) -> Wrench {
+    fn initial_state(&self, _: &EndEffector, s: &mut [f64]) {
+        s.fill(0.0);
+    }
+    fn evaluate(&self, ee: &EndEffector, s: &[f64], ds: &mut [f64]) -> Wrench {
+        ds.fill(self.angular_frequency);
+        let (a, da) = self.anchor_at(s);
         Wrench {
-            force: -(ee.position - self.anchor) * self.stiffness - ee.velocity * self.damping,
+            force: -(ee.position - a) * self.stiffness - (ee.velocity - da) * self.damping,
             moment: Vector3::zeros(),
         }
     }
-    fn energy(&self, ee: &EndEffector, _: &[f64]) -> f64 {
-        0.5 * self.stiffness * (ee.position - self.anchor).norm_squared()
+    fn energy(&self, ee: &EndEffector, s: &[f64]) -> f64 {
+        0.5 * self.stiffness * (ee.position - self.anchor_at(s).0).norm_squared()
     }
 }

@@ -22,8 +22,8 @@ pub use environment::{
 };
 pub use plant::{in_range, Plant, PlantKind, PlantParams};
 pub use simulator::{
-    end_effector, kinetic_energy_bound, Divergence, Integrator, IntegratorStats, Simulator,
-    MAX_STEPS_PER_PERIOD, MIN_STEP, SPEED_WITHOUT_LIMIT,
+    end_effector, kinetic_energy_bound, ContactTally, Divergence, Integrator, IntegratorStats,
+    Simulator, MAX_STEPS_PER_PERIOD, MIN_STEP, SPEED_WITHOUT_LIMIT,
 };
 pub use stops::{
     AtLimit, JointStops, LimitTally, STOP_DEFLECTION_PRISMATIC, STOP_DEFLECTION_REVOLUTE,
@@ -34,8 +34,8 @@ pub use trial::{
     write_series, Accumulator, Counts, EnergyAccount, EnergyLedger, EnvironmentConfig,
     ExpectedForce, FaultConfig, Head, IntegratorKind, Measure, Measures, MeasuresConfig,
     Observation, PerPeriod, PeriodMeasures, PeriodTally, PeriodWindow, Protocol, Quantity,
-    RobotConfig, Sample, SensorNoise, Sensors, SeriesRow, Start, StartAt, Step, Stepper,
-    TaskMeasures, TrialConfig, TrialError, TrialResult, TrialSetup, TrialSummary, DEFAULT_STEP,
-    DEFAULT_TOLERANCE, MAX_CONFIG_BYTES, MAX_DURATION, MAX_MOTIONS, MAX_SAMPLES, SINGULAR_REST,
-    WELL_CONDITIONED_REST,
+    RobotConfig, Sample, SensorNoise, Sensors, SeriesRow, Stability, StabilityTally, Start,
+    StartAt, Step, Stepper, TaskMeasures, TrialConfig, TrialError, TrialResult, TrialSetup,
+    TrialSummary, DEFAULT_STEP, DEFAULT_TOLERANCE, MAX_CONFIG_BYTES, MAX_DURATION, MAX_MOTIONS,
+    MAX_SAMPLES, SINGULAR_REST, WELL_CONDITIONED_REST,
 };

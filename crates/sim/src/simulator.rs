@@ -103,6 +103,9 @@ pub struct Simulator {
     pub stats: IntegratorStats,
     /// Time against the joint stops so far, per joint.
     pub limits: LimitTally,
+    /// The contact so far, checked after every accepted step, for an environment that can be
+    /// left (a plane); None for others.
+    pub contact: Option<ContactTally>,
     /// The adaptive integrator's next step [s].
     h_next: f64,
     tau_noise: DVector<f64>,
@@ -152,6 +155,7 @@ impl Simulator {
             integrator: Integrator::Rk4,
             stats: IntegratorStats::default(),
             limits: LimitTally::new(n),
+            contact: None,
             h_next: dt,
             tau_noise: z(),
             tau_eval: z(),
@@ -167,6 +171,10 @@ impl Simulator {
         };
         let ee = sim.end_effector();
         sim.env.initial_state(&ee, &mut sim.s);
+        sim.contact = sim.env.contact(&ee, &sim.s).map(|c| ContactTally {
+            in_contact: c,
+            ..ContactTally::default()
+        });
         sim
     }
 
@@ -208,10 +216,17 @@ impl Simulator {
 
     /// [`energy`](Self::energy) with the task frame's state `ee` at this state already known.
     pub fn energy_at(&mut self, ee: &EndEffector) -> f64 {
+        let (t, rest) = self.energy_parts_at(ee);
+        t + rest
+    }
+
+    /// The arm's kinetic energy T and the rest of [`energy_at`](Self::energy_at) (gravity's and
+    /// the environment's) [J].
+    pub fn energy_parts_at(&mut self, ee: &EndEffector) -> (f64, f64) {
         let m = &self.plant.model;
         let t = rbd::kinetic_energy(m, &mut self.data, &self.q, &self.qd);
         let v = rbd::potential_energy_from_kinematics(m, &self.data);
-        t + v + self.env.energy(ee, &self.s)
+        (t, v + self.env.energy(ee, &self.s))
     }
 
     /// Joint readings as the controller gets them: the motor-side encoder, q + offset +
@@ -325,6 +340,14 @@ impl Simulator {
     /// state diverged (non-finite, or kinetic energy beyond the bound).
     pub(crate) fn check(&mut self, h: f64) -> Result<(), Divergence> {
         self.limits.add(&self.plant.stops, h, &self.q, &self.qd);
+        if self.contact.is_some() {
+            let ee = self.end_effector();
+            let now = self.env.contact(&ee, &self.s).unwrap_or(false);
+            let c = self.contact.as_mut().expect("checked");
+            c.losses += u64::from(c.in_contact && !now);
+            c.time_s += if now { h } else { 0.0 };
+            c.in_contact = now;
+        }
         let t = self.t;
         if self
             .q
@@ -350,6 +373,17 @@ impl Simulator {
         }
         Ok(())
     }
+}
+
+/// The contact with an environment that can be left, over the accepted steps so far.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ContactTally {
+    /// In contact after the last step.
+    pub in_contact: bool,
+    /// Times the contact was lost (in contact after one step, not after the next).
+    pub losses: u64,
+    /// Time in contact [s] (steps that end in contact).
+    pub time_s: f64,
 }
 
 /// The speed assumed for a joint whose model gives no velocity limit [rad/s or m/s] (ours).

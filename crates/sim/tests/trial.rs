@@ -616,11 +616,7 @@ fn the_adaptive_step_budget_bounds_a_stiff_period() {
     let frame = plant.model.frame_id("tool").unwrap();
     let q = rbd::builtin::iiwa7_home();
     let anchor = rbd::frame_pose_at(&plant.model, frame, &q).translation;
-    let env = Spring {
-        anchor: anchor + nalgebra::Vector3::new(1e-6, 0.0, 0.0),
-        stiffness: 1e10,
-        damping: 0.0,
-    };
+    let env = Spring::fixed(anchor + nalgebra::Vector3::new(1e-6, 0.0, 0.0), 1e10, 0.0);
     let mut s = Simulator::new(plant, Box::new(env), frame, 0.005, &q, 0);
     s.integrator = Integrator::Dopri5 { tolerance: 1e-12 };
     match s.advance(0.005) {

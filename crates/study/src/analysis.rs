@@ -3,7 +3,7 @@
 
 use crate::figures::{self, Bar, BarPanel, Group, Panel};
 use crate::stats::{two_way_anova, TwoWayAnova};
-use crate::{text, Experiment, Point, Study};
+use crate::{Experiment, Point, Study};
 use std::path::Path;
 
 /// The measure the ANOVA analyses: the file's, or the first of the experiment's defaults that
@@ -49,7 +49,7 @@ pub fn anova<E: Experiment>(
     let level = |i: usize, p: &Point<E::Config>| {
         study.levels[i]
             .iter()
-            .position(|v| text(v) == p.levels[i])
+            .position(|l| l.label == p.levels[i])
             .expect("a level")
     };
     let mut cells: Vec<Vec<Vec<f64>>> =
@@ -106,8 +106,9 @@ pub fn plots<E: Experiment>(
     let mut written = 0;
     let mut columns: Vec<String> = Vec::new();
     for o in outcomes {
+        // The step counts stay in the table; the plots take the measures.
         for (k, _) in experiment.values(o) {
-            if !columns.contains(&k) {
+            if !k.ends_with("_steps") && !columns.contains(&k) {
                 columns.push(k);
             }
         }
@@ -118,7 +119,7 @@ pub fn plots<E: Experiment>(
             let groups: Vec<Group> = study.levels[fi]
                 .iter()
                 .map(|lv| {
-                    let level = text(lv);
+                    let level = lv.label.clone();
                     let v: Vec<f64> = points
                         .iter()
                         .zip(outcomes)

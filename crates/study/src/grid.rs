@@ -14,6 +14,10 @@
 //! [factors]                        # the grid, by path (sorted by path, the last fastest)
 //! "controller.projector.weighting" = ["0", "I", "M"]
 //! "seed" = "1..3"                  # the integers 1 to 3
+//! [factors.contact]                # named levels (in name order), each setting several paths
+//!                                  # (in path order)
+//! plane = { "environment" = { kind = "plane" }, "duration" = 9.0 }
+//! spring = { "environment" = { kind = "spring" } }
 //! ```
 
 use crate::Experiment;
@@ -35,12 +39,33 @@ pub struct Study {
     pub base: toml::Value,
     /// Fixed changes, by path.
     pub set: Vec<(String, toml::Value)>,
-    /// Factor paths, in grid order.
+    /// Factor paths (or names, for a factor of named levels), in grid order.
     pub factors: Vec<String>,
     /// Their levels.
-    pub levels: Vec<Vec<toml::Value>>,
+    pub levels: Vec<Vec<Level>>,
+    /// The stability map, if the file asks for one (`[stability]`).
+    pub stability: Option<crate::stability::StabilitySpec>,
     /// The study file's text (recorded in `study.json`, so that shards can be merged).
     pub source: String,
+}
+
+/// A level of a factor: its label in the table and the settings it makes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Level {
+    /// As the table writes it: the value ([`text`]) or the level's name.
+    pub label: String,
+    /// (path, value), applied in order.
+    pub settings: Vec<(String, toml::Value)>,
+}
+
+impl Level {
+    /// The level of factor `path` that sets it to `value`.
+    pub fn value(path: &str, value: toml::Value) -> Self {
+        Self {
+            label: text(&value),
+            settings: vec![(path.to_string(), value)],
+        }
+    }
 }
 
 /// One trial of the grid.
@@ -114,7 +139,33 @@ pub fn expanded<C: serde::Serialize + serde::de::DeserializeOwned>(
         .unwrap_or_else(|| base.clone())
 }
 
-fn levels_of(path: &str, v: &toml::Value) -> Result<Vec<toml::Value>, String> {
+fn levels_of(path: &str, v: &toml::Value) -> Result<Vec<Level>, String> {
+    if let toml::Value::Table(named) = v {
+        if named.is_empty() {
+            return Err(format!(
+                "factors.{path}: a factor of named levels needs one at least"
+            ));
+        }
+        return named
+            .iter()
+            .map(|(name, settings)| match settings {
+                toml::Value::Table(t) => Ok(Level {
+                    label: name.clone(),
+                    settings: t.iter().map(|(p, v)| (p.clone(), v.clone())).collect(),
+                }),
+                other => Err(format!(
+                    "factors.{path}.{name} = {other}: a named level is a table of paths and values"
+                )),
+            })
+            .collect();
+    }
+    Ok(values_of(path, v)?
+        .into_iter()
+        .map(|x| Level::value(path, x))
+        .collect())
+}
+
+fn values_of(path: &str, v: &toml::Value) -> Result<Vec<toml::Value>, String> {
     match v {
         toml::Value::Array(a) if !a.is_empty() => Ok(a.clone()),
         toml::Value::String(s) if s.contains("..") => {
@@ -135,7 +186,7 @@ fn levels_of(path: &str, v: &toml::Value) -> Result<Vec<toml::Value>, String> {
             Ok((a..=b).map(toml::Value::Integer).collect())
         }
         other => Err(format!(
-            "factors.\"{path}\" = {other}: expected a non-empty list of levels or \"a..b\""
+            "factors.\"{path}\" = {other}: expected a non-empty list of levels, \"a..b\" or a table of named levels"
         )),
     }
 }
@@ -177,9 +228,10 @@ impl Study {
             };
         let set: Vec<(String, toml::Value)> = table("set", &mut file)?.into_iter().collect();
         let factor_table = table("factors", &mut file)?;
+        let stability = file.remove("stability");
         if let Some(k) = file.keys().next() {
             return Err(format!(
-                "{k}: unknown key (a study has replicates, anova, measure, [{section}], [set], [factors])"
+                "{k}: unknown key (a study has replicates, anova, measure, [{section}], [set], [factors], [stability])"
             ));
         }
         let mut factors = Vec::new();
@@ -188,6 +240,9 @@ impl Study {
             factors.push(path.clone());
             levels.push(levels_of(path, v)?);
         }
+        let stability = stability
+            .map(|v| crate::stability::StabilitySpec::from_toml(v, &factors, &levels))
+            .transpose()?;
         for a in &anova {
             if !factors.contains(a) {
                 return Err(format!(
@@ -210,6 +265,7 @@ impl Study {
             set,
             factors,
             levels,
+            stability,
             source: text.to_string(),
         };
         // Checked: 64 two-level factors would wrap a plain product to 0.
@@ -245,18 +301,16 @@ impl Study {
                 idx[k] = rest % s;
                 rest /= s;
             }
-            let choice: Vec<(&str, &toml::Value)> = self
-                .factors
+            let choice: Vec<&Level> = idx
                 .iter()
-                .zip(&idx)
                 .enumerate()
-                .map(|(k, (f, &i))| (f.as_str(), &self.levels[k][i]))
+                .map(|(k, &i)| &self.levels[k][i])
                 .collect();
             let settings: Vec<(&str, &toml::Value)> = self
                 .set
                 .iter()
+                .chain(choice.iter().flat_map(|l| &l.settings))
                 .map(|(p, v)| (p.as_str(), v))
-                .chain(choice.iter().copied())
                 .collect();
             for r in 0..self.replicates {
                 let config = experiment.config(&self.base, &settings, r)?;
@@ -265,7 +319,7 @@ impl Study {
                 }
                 out.push(Point {
                     index: out.len(),
-                    levels: choice.iter().map(|(_, v)| text(v)).collect(),
+                    levels: choice.iter().map(|l| l.label.clone()).collect(),
                     replicate: r,
                     config,
                 });

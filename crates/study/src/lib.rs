@@ -3,7 +3,8 @@
 //! A study file names a base configuration, fixed changes and factors by config path
 //! ([`Study`]); the grid runs in parallel (or one deterministic shard of it, for a cluster),
 //! and writes a tidy table with units in its column names ([`table`]), its two-way ANOVA and
-//! one plot per factor and measure ([`analysis`]), and on request every trial's replay page
+//! one plot per factor and measure ([`analysis`]), on request a stability map
+//! ([`stability`]) and every trial's replay page
 //! with an index ([`pages`]). What a trial is comes from an
 //! [`Experiment`]: [`trials::Trials`] runs the general trials of `sim` on any arm; an
 //! application (a paper's experiment, say) implements its own. Also here: the statistics
@@ -16,11 +17,12 @@ pub mod figures;
 pub mod grid;
 pub mod pages;
 pub mod run;
+pub mod stability;
 pub mod stats;
 pub mod table;
 pub mod trials;
 
-pub use grid::{expanded, set_path, shard, text, Point, Study, MAX_TRIALS};
+pub use grid::{expanded, set_path, shard, text, Level, Point, Study, MAX_TRIALS};
 
 /// What a trial of a study is: how a grid point becomes a configuration, how configurations
 /// run, and what of their outcomes goes into the table.

@@ -209,6 +209,9 @@ fn write<E: Experiment>(
         .map_err(|e| format!("cannot write {}/study.json: {e}", out.display()))?;
     if whole {
         analysis::plots(out, study, experiment, points, outcomes)?;
+        if let Some(spec) = &study.stability {
+            crate::stability::write(out, spec, study, experiment, points, outcomes)?;
+        }
     }
     Ok(StudyRun {
         trials: points.len(),

@@ -23,7 +23,7 @@ pub struct Outcome {
 }
 
 /// The measure columns of a summary, units in the names (the order of [`measures`]).
-const COLUMNS: [&str; 13] = [
+const COLUMNS: [&str; 22] = [
     "task_rmse_mm",
     "task_peak_mm",
     "task_rotation_rmse_deg",
@@ -37,11 +37,21 @@ const COLUMNS: [&str; 13] = [
     "damped_steps",
     "saturated_steps",
     "fault_steps",
+    "lower_excess_j",
+    "lower_excess_peak_j",
+    "damping_guarded_steps",
+    "tank_valve_steps",
+    "tank_energy_min_j",
+    "kinetic_peak_first_j",
+    "kinetic_peak_second_j",
+    "contact_losses",
+    "contact_share",
 ];
 
 /// The values of [`COLUMNS`] for a summary (None where a measure does not apply).
-fn measures(s: &TrialSummary) -> [(&'static str, Option<f64>); 13] {
+fn measures(s: &TrialSummary) -> [(&'static str, Option<f64>); 22] {
     let m = &s.measures;
+    let (e, st, c) = (m.energy.as_ref(), m.stability.as_ref(), &s.counts);
     let mm = |x: Option<f64>| x.map(|v| 1e3 * v);
     let values = [
         mm(m.task_rmse_m),
@@ -57,6 +67,15 @@ fn measures(s: &TrialSummary) -> [(&'static str, Option<f64>); 13] {
         Some(s.counts.damped_steps as f64),
         Some(s.counts.saturated_steps as f64),
         Some(s.counts.fault_steps as f64),
+        e.map(|e| e.lower_excess_j),
+        e.map(|e| e.lower_excess_peak_j),
+        Some(c.damping_guarded_steps as f64),
+        c.tank_energy_min_j.map(|_| c.tank_valve_steps as f64),
+        c.tank_energy_min_j,
+        st.map(|s| s.kinetic_peak_first_j),
+        st.map(|s| s.kinetic_peak_second_j),
+        st.and_then(|s| s.contact_losses.map(|n| n as f64)),
+        st.and_then(|s| s.contact_share),
     ];
     std::array::from_fn(|i| (COLUMNS[i], values[i]))
 }
@@ -206,10 +225,8 @@ impl Experiment for Trials {
 
     fn values(&self, o: &Outcome) -> Vec<(String, f64)> {
         match (&o.summary, &o.error) {
-            // The step counts stay in the table; the plots and the ANOVA take the measures.
             (Some(s), None) => measures(s)
                 .into_iter()
-                .filter(|(k, _)| !k.ends_with("_steps"))
                 .filter_map(|(k, v)| v.map(|x| (k.to_string(), x)))
                 .collect(),
             _ => Vec::new(),
@@ -232,7 +249,11 @@ impl Experiment for Trials {
     }
 
     fn signed(&self) -> Vec<String> {
-        vec!["mean_force_n".into(), "conflict_work_j".into()]
+        vec![
+            "mean_force_n".into(),
+            "conflict_work_j".into(),
+            "lower_excess_j".into(),
+        ]
     }
 
     fn failed(&self, o: &Outcome) -> bool {

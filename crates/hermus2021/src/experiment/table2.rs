@@ -98,6 +98,7 @@ pub fn preset(name: &str) -> Result<ControllerConfig, ConfigError> {
             damping: Some(BQ.iter().map(|b| b * f64::sqrt(scale)).collect()),
             damping_ratio: None,
             rest_deg: Some(Q0_DEG.to_vec()),
+            frequency_hz: None,
         },
         levels: Vec::new(),
         limit_avoidance: None,

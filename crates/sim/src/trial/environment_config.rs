@@ -75,7 +75,7 @@ pub enum EnvironmentConfig {
         #[serde(default = "plane_damping")]
         damping: f64,
     },
-    /// A spring-damper to a point ([`Spring`]).
+    /// A spring-damper to a point ([`Spring`]), which may oscillate (a moving contact).
     Spring {
         /// The anchor, offset from the rest position [m]; default 0.
         #[serde(default)]
@@ -86,6 +86,12 @@ pub enum EnvironmentConfig {
         /// Damping [N·s/m]; default 20.
         #[serde(default = "spring_damping")]
         damping: f64,
+        /// The anchor's oscillation, a₀ + A sin(2π f t): A [m]; default 0 (fixed).
+        #[serde(default, skip_serializing_if = "is_zero3")]
+        amplitude: [f64; 3],
+        /// Its frequency f [Hz]; default 0 (fixed). Given with a non-zero amplitude only.
+        #[serde(default, skip_serializing_if = "is_zero")]
+        frequency_hz: f64,
     },
 }
 
@@ -109,6 +115,12 @@ fn spring_stiffness() -> f64 {
 }
 fn spring_damping() -> f64 {
     20.0
+}
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
+}
+fn is_zero3(x: &[f64; 3]) -> bool {
+    x.iter().all(|v| *v == 0.0)
 }
 
 impl EnvironmentConfig {
@@ -196,13 +208,24 @@ impl EnvironmentConfig {
                 anchor,
                 stiffness,
                 damping,
+                amplitude,
+                frequency_hz,
             } => {
                 in_range("environment.stiffness", *stiffness, 0.0, 1e8)?;
                 in_range("environment.damping", *damping, 0.0, 1e5)?;
+                let a = finite3("amplitude", amplitude, 1.0)?;
+                in_range("environment.frequency_hz", *frequency_hz, 0.0, 50.0)?;
+                if (a == Vector3::zeros()) != (*frequency_hz == 0.0) {
+                    return Err(format!(
+                        "environment.amplitude = {amplitude:?}, environment.frequency_hz = {frequency_hz}: an oscillating anchor needs both (a non-zero amplitude and a frequency), a fixed one neither"
+                    ));
+                }
                 Box::new(Spring {
                     anchor: rest + finite3("anchor", anchor, 10.0)?,
                     stiffness: *stiffness,
                     damping: *damping,
+                    amplitude: a,
+                    angular_frequency: 2.0 * std::f64::consts::PI * frequency_hz,
                 })
             }
         })

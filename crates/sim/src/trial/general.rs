@@ -19,6 +19,7 @@ use super::engine::{self, Protocol, Start, Stepper};
 use super::equilibrium::equilibrium;
 use super::measures::{Accumulator, ExpectedForce, TaskMeasures};
 use super::periods::{PeriodTally, PeriodWindow, Quantity, Sensors};
+use super::stability::StabilityTally;
 use super::{Head, TrialConfig, TrialError, TrialResult};
 use crate::client::Client;
 use crate::plant::Plant;
@@ -185,6 +186,7 @@ pub fn setup(cfg: &TrialConfig) -> Result<TrialSetup, TrialError> {
         sensors: handle.is_some().then(|| Sensors(cfg.environment.sensors())),
         periods,
         energy: EnergyLedger::new(&controller),
+        stability: StabilityTally::new(cfg.settle, cfg.duration, cfg.control_dt),
     };
     Ok(TrialSetup {
         stepper: Stepper::new(controller, sim, client, cfg.control_dt),

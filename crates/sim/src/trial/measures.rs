@@ -4,6 +4,7 @@ use super::config::EnvironmentConfig;
 use super::energy::{EnergyAccount, EnergyLedger};
 use super::engine::{Measure, Observation, Step, Stepper};
 use super::periods::{PeriodMeasures, PeriodTally, Sensors};
+use super::stability::{Stability, StabilityTally};
 use crate::environment::Reading;
 use control::Controller;
 use nalgebra::{DVector, Vector3};
@@ -39,6 +40,9 @@ pub struct Measures {
     /// The energy account ([`EnergyAccount`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub energy: Option<EnergyAccount>,
+    /// The stability measures ([`Stability`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stability: Option<Stability>,
 }
 
 /// What force the task spring alone would give, in series with the environment.
@@ -106,6 +110,9 @@ impl ExpectedForce {
                     series: series(kx.x, p.constraint_stiffness),
                 }
             }
+            // A moving anchor has no quasi-static expectation: at its frequency the arm's
+            // dynamics set the force.
+            EnvironmentConfig::Spring { frequency_hz, .. } if *frequency_hz > 0.0 => Self::None,
             EnvironmentConfig::Spring {
                 anchor, stiffness, ..
             } => Self::Spring {
@@ -187,6 +194,8 @@ pub struct TaskMeasures {
     pub periods: Option<PeriodTally>,
     /// The energy account.
     pub energy: EnergyLedger,
+    /// The stability measures.
+    pub stability: StabilityTally,
 }
 
 impl Measure for TaskMeasures {
@@ -212,7 +221,9 @@ impl Measure for TaskMeasures {
             &st.qdm,
             &st.sim.q,
         );
-        let energy = st.sim.energy_at(&step.ee);
+        let (kinetic, rest) = st.sim.energy_parts_at(&step.ee);
+        let energy = kinetic + rest;
+        self.stability.add(step.t, kinetic, &st.sim);
         self.energy.add(
             step.t >= self.settle,
             step.motion,
@@ -231,6 +242,7 @@ impl Measure for TaskMeasures {
         Measures {
             periods: self.periods.as_ref().map(PeriodTally::finish),
             energy: Some(self.energy.finish()),
+            stability: Some(self.stability.finish()),
             ..self.accumulator.finish()
         }
     }
@@ -384,6 +396,7 @@ impl Accumulator {
             peak_torque_ratio: self.peak_torque,
             periods: None,
             energy: None,
+            stability: None,
         }
     }
 }

@@ -15,6 +15,7 @@ mod periods;
 mod rest;
 mod robot_config;
 mod series;
+mod stability;
 
 pub use config::{
     EnvironmentConfig, FaultConfig, IntegratorKind, MeasuresConfig, PerPeriod, RobotConfig,
@@ -29,6 +30,7 @@ pub use measures::{Accumulator, ExpectedForce, Measures, TaskMeasures};
 pub use periods::{PeriodMeasures, PeriodTally, PeriodWindow, Quantity, Sensors};
 pub use rest::{nonsingular_rest, task_conditioning, SINGULAR_REST, WELL_CONDITIONED_REST};
 pub use series::{series_columns, write_series, SeriesRow};
+pub use stability::{Stability, StabilityTally};
 
 use crate::environment::Reading;
 use crate::simulator::Divergence;

@@ -109,8 +109,15 @@ fn every_new_key_changes_the_result() {
     // fast rotational damping (see the sensitivity section); on the ideal plant it runs.
     let mut c = short("I", PlantKind::Ideal, false);
     let plain = rmse(&c);
-    c.config.client.torque_average = 3;
-    assert_ne!(rmse(&c), plain, "client.torque_average changed nothing");
+    c.config.client.torque_filter = vec![1.0 / 3.0; 3];
+    let mean = rmse(&c);
+    assert_ne!(mean, plain, "client.torque_filter changed nothing");
+    c.config.client.torque_filter = sim::ClientConfig::explicit_fri_filter();
+    let fri = rmse(&c);
+    assert!(
+        fri != plain && fri != mean,
+        "client.torque_filter's weights changed nothing"
+    );
 }
 
 #[test]
@@ -239,8 +246,8 @@ fn bad_values_are_refused_naming_the_field() {
             "robot.model = \"ur5\"",
         ),
         (
-            |c| c.config.client.torque_average = 0,
-            "client.torque_average = 0",
+            |c| c.config.client.torque_filter = vec![0.5, 0.6],
+            "client.torque_filter = [0.5, 0.6]",
         ),
         (
             |c| {

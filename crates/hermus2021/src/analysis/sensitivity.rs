@@ -124,11 +124,14 @@ pub fn levels() -> Vec<Level> {
     v.push(level("client: q̇ by finite difference", "on", &hw, |c| {
         c.client.finite_difference_velocity = true
     }));
+    v.push(level("client: torque filter", "3-sample mean", &hw, |c| {
+        c.client.torque_filter = vec![1.0 / 3.0; 3]
+    }));
     v.push(level(
-        "client: torque moving average",
-        "3 samples",
+        "client: torque filter",
+        "(τₖ + 2τₖ₋₁)/3, as MyLBRClient runs",
         &hw,
-        |c| c.client.torque_average = 3,
+        |c| c.client.torque_filter = sim::ClientConfig::explicit_fri_filter(),
     ));
     v.push(level("client: last M entry scaled", "× 45", &hw, |c| {
         c.client.last_inertia_scale = 45.0

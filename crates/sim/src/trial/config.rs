@@ -408,12 +408,7 @@ impl TrialConfig {
             (IntegratorKind::Dopri5, Some(t)) => in_range("tolerance", t, 1e-12, 1e-2)?,
             _ => {}
         }
-        if self.client.torque_average == 0 || self.client.torque_average > 100 {
-            return Err(format!(
-                "client.torque_average = {}: must be 1 to 100",
-                self.client.torque_average
-            ));
-        }
+        self.client.validate()?;
         in_range(
             "client.last_inertia_scale",
             self.client.last_inertia_scale,

@@ -237,7 +237,7 @@ pub fn reproduce(opts: &Options, tick: &(dyn Fn() + Sync)) -> Result<Outcome, St
     let failed = failures(&runs);
     let (budget, sens) = if opts.sensitivity {
         let b = budget::error_budget(opts.sweep.seed, opts.sweep.quick, tick);
-        let mut rows = sensitivity::run(
+        let (mut rows, failures) = sensitivity::run(
             &sensitivity::levels(),
             (&ideal, &hardware),
             th,
@@ -251,9 +251,10 @@ pub fn reproduce(opts: &Options, tick: &(dyn Fn() + Sync)) -> Result<Outcome, St
             th,
         ));
         rows.extend(sensitivity::q0_rows(th));
+        rows.extend(sensitivity::q0_sweep_rows(opts.sweep.seed, th)?.0);
         sensitivity::write_csv(&opts.out.join("sensitivity.csv"), &rows)?;
         output::write_budget(&opts.out.join("budget.csv"), &b)?;
-        (Some(b), Some(rows))
+        (Some(b), Some((rows, failures)))
     } else {
         (None, None)
     };
@@ -278,7 +279,9 @@ pub fn reproduce(opts: &Options, tick: &(dyn Fn() + Sync)) -> Result<Outcome, St
         trial_frequencies: &trial_frequencies,
         planar: &planar,
         budget: budget.as_ref(),
-        sensitivity: sens.as_deref(),
+        sensitivity: sens
+            .as_ref()
+            .map(|(rows, failed)| (rows.as_slice(), failed.as_slice())),
         thresholds: th,
         replays: opts.html,
         failed: &failed,

@@ -96,7 +96,25 @@ fn a_level_reruns_the_sweep_and_reports_every_finding() {
         plants: vec![PlantKind::Ideal],
         adjust: Arc::new(|c: &mut sim::TrialConfig| c.robot.tool_length = Some(0.15)),
     }];
-    let rows = sensitivity::run(&levels, (&ideal, &hardware), &th, 1, true, &|| {});
+    let (rows, failed) = sensitivity::run(&levels, (&ideal, &hardware), &th, 1, true, &|| {});
+    assert!(failed.is_empty(), "{failed:?}");
+    // A level whose every trial fails: each is listed with its level, plant, cell and error.
+    let broken = vec![Level {
+        parameter: "energy bound",
+        value: "1e-12 J".into(),
+        plants: vec![PlantKind::Ideal],
+        adjust: Arc::new(|c: &mut sim::TrialConfig| c.max_kinetic_energy = Some(1e-12)),
+    }];
+    let (_, failed) = sensitivity::run(&broken, (&ideal, &hardware), &th, 1, true, &|| {});
+    assert_eq!(failed.len(), 60, "{failed:?}");
+    assert!(
+        failed
+            .iter()
+            .all(|f| f.starts_with("energy bound = 1e-12 J, ideal plant: ")
+                && f.to_lowercase().contains("energy")),
+        "{}",
+        failed[0]
+    );
     // Findings 1–7 on the ideal plant; 7 is undetermined without the hardware table.
     assert_eq!(rows.len(), 7);
     assert!(rows

@@ -439,3 +439,29 @@ pub fn appendix_b_finding(rmse_0d: f64, rmse_1d: f64, th: &Thresholds) -> Findin
         ],
     )
 }
+
+/// The share of q₀ a sweep must hold finding 8 at (ours: a majority).
+pub const SWEEP_MAJORITY: f64 = 0.5;
+
+/// Finding 8 over a sweep of random q₀ (`Q0Sweep`): the ratio exceeds 1, and exceeds
+/// "much larger", at a majority of them (both shares ours).
+pub fn appendix_b_sweep_finding(
+    sweep: &crate::analysis::appendix_b::Q0Sweep,
+    th: &Thresholds,
+) -> Finding {
+    let n = sweep.ratios.len();
+    Finding::new(
+        8,
+        "Appendix B: the x RMSE is much larger with a 0D nullspace than with 1D.",
+        vec!["The position RMSE in the x direction was much larger with a 0D nullspace than with a 1D nullspace (bottom right)."],
+        "over q₀ drawn at random (the paper draws one it does not give): RMSE_x(0D) / RMSE_x(1D) > 1 at a majority of them, and > 2 (ours: 'much larger') at a majority (ours: 'a majority')",
+        vec![
+            Check::new(format!("share of {n} q₀ with RMSE_x(0D) / RMSE_x(1D) > 1"), Some(sweep.share_above(1.0)), Op::Greater, SWEEP_MAJORITY)
+                .source(Source::Ours)
+                .unit("%", 1.0),
+            Check::new(format!("share of {n} q₀ with RMSE_x(0D) / RMSE_x(1D) > {}", th.much_larger), Some(sweep.share_above(th.much_larger)), Op::Greater, SWEEP_MAJORITY)
+                .source(Source::Ours)
+                .unit("%", 1.0),
+        ],
+    )
+}

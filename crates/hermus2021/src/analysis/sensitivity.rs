@@ -207,7 +207,8 @@ pub fn evaluate(
 }
 
 /// Runs every level, all their trials in one parallel batch; the baseline tables stand in for
-/// the plant a level does not change.
+/// the plant a level does not change. Also returns every failed trial: its level, plant, cell
+/// and error.
 pub fn run(
     levels: &[Level],
     baseline: (&Table, &Table),
@@ -215,7 +216,7 @@ pub fn run(
     seed: u64,
     quick: bool,
     tick: &(dyn Fn() + Sync),
-) -> Vec<Row> {
+) -> (Vec<Row>, Vec<String>) {
     let configs: Vec<SweepConfig> = levels
         .iter()
         .map(|l| SweepConfig {
@@ -231,9 +232,20 @@ pub fn run(
     let sizes: Vec<usize> = batches.iter().map(Vec::len).collect();
     let mut all =
         run_jobs(batches.into_iter().flatten().collect(), &|_, _, _| {}, tick).into_iter();
-    let mut out = Vec::new();
+    let (mut out, mut failures) = (Vec::new(), Vec::new());
     for (l, size) in levels.iter().zip(sizes) {
         let runs: Vec<_> = all.by_ref().take(size).collect();
+        for r in &runs {
+            if let Some(e) = &r.error {
+                failures.push(format!(
+                    "{} = {}, {} plant: {}: {e}",
+                    l.parameter,
+                    l.value,
+                    r.condition.plant.name(),
+                    r.condition.label()
+                ));
+            }
+        }
         let table = |p: PlantKind| l.plants.contains(&p).then(|| Table::new(&runs, p));
         let (ideal, hw) = (table(PlantKind::Ideal), table(PlantKind::Hardware));
         let pair = (
@@ -257,7 +269,7 @@ pub fn run(
             }
         }
     }
-    out
+    (out, failures)
 }
 
 /// The project's own thresholds halved and doubled, on the baseline tables (no simulation).
@@ -308,6 +320,25 @@ pub fn q0_rows(th: &Thresholds) -> Vec<Row> {
         }
     }
     out
+}
+
+/// Finding 8 over [`appendix_b::SWEEP_COUNT`] q₀ drawn with `seed` (the verdict follows the
+/// sweep), and the shares and median the report prints.
+pub fn q0_sweep_rows(
+    seed: u64,
+    th: &Thresholds,
+) -> Result<(Vec<Row>, appendix_b::Q0Sweep), String> {
+    let sweep = appendix_b::Q0Sweep::run(appendix_b::SWEEP_COUNT, seed)?;
+    let f = findings::appendix_b_sweep_finding(&sweep, th);
+    let value = format!(
+        "{} random (seed {seed}): ratio > 1 at {:.1} %, > {} at {:.1} %, median {:.2}",
+        sweep.ratios.len(),
+        100.0 * sweep.share_above(1.0),
+        th.much_larger,
+        100.0 * sweep.share_above(th.much_larger),
+        sweep.median()
+    );
+    Ok((rows("Appendix B q₀ sweep", &value, "planar", &[f]), sweep))
 }
 
 /// `sensitivity.csv`.

@@ -38,7 +38,7 @@ pub struct ReportInput<'a> {
     /// The error budget, if run.
     pub budget: Option<&'a Budget>,
     /// The sensitivity rows, if run.
-    pub sensitivity: Option<&'a [Row]>,
+    pub sensitivity: Option<(&'a [Row], &'a [String])>,
     /// The thresholds.
     pub thresholds: &'a Thresholds,
     /// Whether the replay pages were written (`replays/`).
@@ -121,7 +121,7 @@ pub fn report(r: &ReportInput) -> String {
         budget(w, b);
     }
     match r.sensitivity {
-        Some(rows) => sensitivity(w, r, rows),
+        Some((rows, failed)) => sensitivity(w, r, rows, failed),
         None => {
             let _ = writeln!(w, "## Sensitivity\n\nNot run: `redundancy reproduce --sensitivity` sweeps the unknown parameters and the thresholds (several minutes).\n");
         }
@@ -470,7 +470,7 @@ fn budget(w: &mut String, b: &Budget) {
     }
 }
 
-fn sensitivity(w: &mut String, r: &ReportInput, rows: &[Row]) {
+fn sensitivity(w: &mut String, r: &ReportInput, rows: &[Row], failed: &[String]) {
     let _ = writeln!(w, "## Sensitivity: over which range each finding holds\n\nOne parameter at a time away from the defaults, each level a full sweep of the plant(s) it changes with one trial per condition; the project's own thresholds halved and doubled on the main run's cells; Appendix B's q₀ over a grid. `sensitivity.csv` has, per level, finding and plant, the deciding check, its quantity and margin.\n");
     let short = |v: &str| match v {
         "holds" => "holds",
@@ -523,7 +523,16 @@ fn sensitivity(w: &mut String, r: &ReportInput, rows: &[Row]) {
         }
         let _ = writeln!(w);
     }
-    let _ = writeln!(w, "### Finding 8 over Appendix B's q₀ (ours: the paper only draws it)\n\n| q₀ | verdict | ratio RMSE_x(0D) / RMSE_x(1D) |\n|---|---|---|");
+    if failed.is_empty() {
+        let _ = writeln!(w, "No trial of the sweep failed.\n");
+    } else {
+        let _ = writeln!(w, "**{} trial(s) of the sweep failed** (their cells are missing from their level's findings):\n", failed.len());
+        for f in failed {
+            let _ = writeln!(w, "- {f}");
+        }
+        let _ = writeln!(w);
+    }
+    let _ = writeln!(w, "### Finding 8 over Appendix B's q₀ (ours: the paper only draws it)\n\nA grid, then {} q₀ drawn at random (each joint over the whole circle: the planar arm's joints are continuous); the sweep's verdict takes the shares of q₀ where the ratio exceeds 1 and 'much larger' against a majority (ours).\n\n| q₀ | verdict | ratio RMSE_x(0D) / RMSE_x(1D) |\n|---|---|---|", crate::analysis::appendix_b::SWEEP_COUNT);
     for x in rows.iter().filter(|x| x.plant == "planar") {
         let _ = writeln!(w, "| {} | {} | {} |", x.value, x.verdict, x.quantity);
     }
@@ -556,7 +565,7 @@ fn figures(w: &mut String, r: &ReportInput) {
 
 fn appendix_b(w: &mut String, r: &ReportInput) {
     let q0 = r.planar.first().map_or([0.0; 3], |p| p.q0_deg);
-    let _ = writeln!(w, "## Appendix B: planar 3R\n\nq₀ = {q0:?}° (**ours**: the paper draws it only; `--planar-q0` changes it, the sensitivity section sweeps it); one 35 s cycle after settling at rest with the target held.\n\n| nullspace | RMSE of x [mm] |\n|---|---|");
+    let _ = writeln!(w, "## Appendix B: planar 3R\n\nq₀ = {q0:?}° (**ours**: the paper draws it only, and the repository's copy of the paper is its text, without Fig. 9's drawing to read it from; `--planar-q0` changes it; the sensitivity section sweeps a grid and 200 random q₀, and its verdict for finding 8 follows the random sweep); one 35 s cycle after settling at rest with the target held.\n\n| nullspace | RMSE of x [mm] |\n|---|---|");
     for p in r.planar {
         let _ = writeln!(w, "| {} | {:.3} |", p.nullspace, p.rmse_x * 1e3);
     }

@@ -264,6 +264,18 @@ fn short(f: &str) -> &str {
     f.rsplit('.').next().unwrap_or(f)
 }
 
+/// What the map draws, and how large.
+struct Map<'a> {
+    title: String,
+    study: &'a Study,
+    ix: usize,
+    iy: usize,
+    panels: &'a Panels,
+    /// Panel width and height, cell width and height [px].
+    sizes: (i32, i32, i32, i32),
+    cols: usize,
+}
+
 fn draw_map(
     out: &Path,
     study: &Study,
@@ -282,53 +294,40 @@ fn draw_map(
         76 + cell_h * ny as i32 + 40,
     );
     let size = ((pw * cols as i32) as u32, (90 + ph * rows as i32) as u32);
-    for ext in ["svg", "png"] {
-        let path = out.join(format!("stability.{ext}"));
-        let e = |x: String| format!("{}: {x}", path.display());
-        let title = format!(
+    let m = Map {
+        title: format!(
             "Stability: {} (columns) × {} (rows); classes by our thresholds, see stability.md",
             short(&spec.x),
             short(&spec.y)
-        );
-        let result = if ext == "svg" {
-            map(
-                SVGBackend::new(&path, size).into_drawing_area(),
-                &title,
-                study,
-                ix,
-                iy,
-                panels,
-                (pw, ph, cell_w, cell_h),
-                cols,
-            )
-        } else {
-            map(
-                BitMapBackend::new(&path, size).into_drawing_area(),
-                &title,
-                study,
-                ix,
-                iy,
-                panels,
-                (pw, ph, cell_w, cell_h),
-                cols,
-            )
-        };
-        result.map_err(e)?;
-    }
-    Ok(())
+        ),
+        study,
+        ix,
+        iy,
+        panels,
+        sizes: (pw, ph, cell_w, cell_h),
+        cols,
+    };
+    let (svg, png) = (out.join("stability.svg"), out.join("stability.png"));
+    map(SVGBackend::new(&svg, size).into_drawing_area(), &m)
+        .map_err(|x| format!("{}: {x}", svg.display()))?;
+    map(BitMapBackend::new(&png, size).into_drawing_area(), &m)
+        .map_err(|x| format!("{}: {x}", png.display()))
 }
 
-#[allow(clippy::too_many_arguments)]
 fn map<DB: DrawingBackend>(
     root: DrawingArea<DB, plotters::coord::Shift>,
-    title: &str,
-    study: &Study,
-    ix: usize,
-    iy: usize,
-    panels: &Panels,
-    (pw, ph, cw, ch): (i32, i32, i32, i32),
-    cols: usize,
+    m: &Map,
 ) -> Result<(), String> {
+    let Map {
+        title,
+        study,
+        ix,
+        iy,
+        panels,
+        sizes: (pw, ph, cw, ch),
+        cols,
+    } = m;
+    let (ix, iy, pw, ph, cw, ch, cols) = (*ix, *iy, *pw, *ph, *cw, *ch, *cols);
     let e = |x: DrawingAreaErrorKind<DB::ErrorType>| format!("{x:?}");
     let text = |size: u32, h: HPos| {
         ("sans-serif", size)

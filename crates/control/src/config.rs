@@ -588,10 +588,10 @@ impl ControllerConfig {
         let sized_joint = self.joint.stiffness.is_empty();
         let omega = match self.joint.frequency_hz {
             None => sizing::JOINT_OMEGA,
-            Some(_) if !sized_joint => {
+            Some(f) if !sized_joint => {
                 return Err(bad(
                     "joint.frequency_hz",
-                    self.joint.frequency_hz.unwrap_or_default(),
+                    f,
                     "sizes the joint springs: leave out joint.stiffness (and its damping), or leave out this key",
                 ))
             }

@@ -340,13 +340,13 @@ impl Simulator {
     /// state diverged (non-finite, or kinetic energy beyond the bound).
     pub(crate) fn check(&mut self, h: f64) -> Result<(), Divergence> {
         self.limits.add(&self.plant.stops, h, &self.q, &self.qd);
-        if self.contact.is_some() {
+        if let Some(mut c) = self.contact {
             let ee = self.end_effector();
             let now = self.env.contact(&ee, &self.s).unwrap_or(false);
-            let c = self.contact.as_mut().expect("checked");
             c.losses += u64::from(c.in_contact && !now);
             c.time_s += if now { h } else { 0.0 };
             c.in_contact = now;
+            self.contact = Some(c);
         }
         let t = self.t;
         if self

@@ -21,7 +21,7 @@ use crate::figures::{register_font, COLORS};
 use crate::{Experiment, Point, Study};
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -210,13 +210,20 @@ pub fn write<E: Experiment>(
         .collect();
     let index = |f: &str| study.factors.iter().position(|x| x == f).expect("checked");
     let (ix, iy) = (index(&spec.x), index(&spec.y));
-    let mut csv = String::new();
-    let _ = writeln!(csv, "trial,{},class", study.factors.join(","));
-    for (p, t) in points.iter().zip(&trials) {
-        let _ = writeln!(csv, "{},{},{}", p.index, t.levels.join(","), t.class.name());
-    }
-    let path = out.join("stability.csv");
-    std::fs::write(&path, csv).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut header = vec!["trial".to_string()];
+    header.extend(study.factors.iter().cloned());
+    header.push("class".into());
+    let rows: Vec<Vec<String>> = points
+        .iter()
+        .zip(&trials)
+        .map(|(p, t)| {
+            let mut row = vec![p.index.to_string()];
+            row.extend(t.levels.iter().cloned());
+            row.push(t.class.name().into());
+            row
+        })
+        .collect();
+    crate::table::write_csv(&out.join("stability.csv"), &header, &rows)?;
     let panels = panels(study, ix, iy, &trials);
     draw_map(out, study, spec, ix, iy, &panels)?;
     let report = report(spec, study, experiment, ix, iy, &trials, &panels);
@@ -241,16 +248,14 @@ fn panels(study: &Study, ix: usize, iy: usize, trials: &[Trial]) -> Panels {
     };
     let pos = |i: usize, l: &str| study.levels[i].iter().position(|x| x.label == l);
     let mut out: Panels = Vec::new();
+    let mut index: HashMap<String, usize> = HashMap::new();
     for t in trials {
         let name = label(t);
-        let k = match out.iter().position(|(n, _)| *n == name) {
-            Some(k) => k,
-            None => {
-                let grid = vec![vec![None; study.levels[ix].len()]; study.levels[iy].len()];
-                out.push((name, grid));
-                out.len() - 1
-            }
-        };
+        let k = *index.entry(name.clone()).or_insert_with(|| {
+            let grid = vec![vec![None; study.levels[ix].len()]; study.levels[iy].len()];
+            out.push((name, grid));
+            out.len() - 1
+        });
         if let (Some(x), Some(y)) = (pos(ix, &t.levels[ix]), pos(iy, &t.levels[iy])) {
             let cell = &mut out[k].1[y][x];
             *cell = Some(cell.map_or(t.class, |c: Class| c.max(t.class)));
@@ -534,10 +539,13 @@ fn compare<E: Experiment>(
         .measure
         .clone()
         .unwrap_or_else(|| experiment.default_measures()[0].clone());
+    let first = spec
+        .baseline
+        .clone()
+        .unwrap_or_else(|| study.levels[ic][0].label.clone());
     let _ = writeln!(
         s,
-        "\n## What {c} costs\n\nEach level against `{}`, over the pairs of trials that differ only in {c}: the change of {measure} (relative to the baseline's), over all pairs and over those where the level acted{}.\n",
-        spec.baseline.as_deref().unwrap_or(&study.levels[ic][0].label),
+        "\n## What {c} costs\n\nEach level against `{first}`, over the pairs of trials that differ only in {c}: the change of {measure} (relative to the baseline's), over all pairs and over those where the level acted{}.\n",
         spec.acted
             .as_ref()
             .map_or(String::new(), |a| format!(" ({a} > 0)"))
@@ -551,17 +559,16 @@ fn compare<E: Experiment>(
         l[ic].clear();
         l
     };
-    let first = spec
-        .baseline
-        .clone()
-        .unwrap_or_else(|| study.levels[ic][0].label.clone());
+    // Each trial's baseline by its other levels (the first such trial): one pass, not one
+    // search per trial.
+    let mut baselines: HashMap<Vec<String>, &Trial> = HashMap::new();
+    for b in trials.iter().filter(|b| b.levels[ic] == first) {
+        baselines.entry(key(b)).or_insert(b);
+    }
     for level in study.levels[ic].iter().filter(|l| l.label != first) {
         let (mut all, mut acted, mut changed, mut pairs) = (Vec::new(), Vec::new(), 0, 0);
         for t in trials.iter().filter(|t| t.levels[ic] == level.label) {
-            let Some(base) = trials
-                .iter()
-                .find(|b| b.levels[ic] == first && key(b) == key(t))
-            else {
+            let Some(base) = baselines.get(&key(t)) else {
                 continue;
             };
             pairs += 1;

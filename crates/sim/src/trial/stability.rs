@@ -62,22 +62,19 @@ impl StabilityTally {
             &mut s.kinetic_peak_second_j
         };
         *peak = peak.max(kinetic);
+        // The simulator's counts only grow (a motion's restart sets the plant back, not them).
         if let (Some((losses, time)), Some((l0, t0))) = (now, before) {
-            // A motion's restart sets the plant back, not the tally: its period counts none.
-            let (dl, dt) = if losses >= l0 && time >= t0 {
-                (losses - l0, time - t0)
-            } else {
-                (0, 0.0)
-            };
-            *s.contact_losses.get_or_insert(0) += dl as usize;
+            *s.contact_losses.get_or_insert(0) += (losses - l0) as usize;
             self.kept += self.period;
-            self.touching += dt.min(self.period);
-            s.contact_share = Some(self.touching / self.kept);
+            self.touching += (time - t0).min(self.period);
         }
     }
 
     /// The measures so far.
     pub fn finish(&self) -> Stability {
-        self.stability.clone()
+        Stability {
+            contact_share: (self.kept > 0.0).then(|| self.touching / self.kept),
+            ..self.stability.clone()
+        }
     }
 }

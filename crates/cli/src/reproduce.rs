@@ -31,6 +31,10 @@ pub struct ReproduceArgs {
     /// Also run the error budget and the sensitivity sweep (several minutes).
     #[arg(long)]
     sensitivity: bool,
+    /// Also fit the hardware-like plant's noise, friction and inertial model error to the
+    /// paper's F statistics and rerun its verdicts there (about ten minutes).
+    #[arg(long)]
+    calibrate: bool,
     /// Shortened protocol for smoke tests (said so in the report).
     #[arg(long)]
     quick: bool,
@@ -67,6 +71,7 @@ pub fn run(a: &ReproduceArgs) -> Result<()> {
     )
     .map_err(|e| anyhow::anyhow!("--{e}"))?;
     opts.html = a.html;
+    opts.calibrate = a.calibrate;
     if let Some(t) = &a.planar_q0 {
         let v = crate::args::numbers("--planar-q0", t, 3)?;
         opts.planar_q0_deg = [v[0], v[1], v[2]];
@@ -90,7 +95,9 @@ pub fn run(a: &ReproduceArgs) -> Result<()> {
     let ran = ran.into_inner();
     let extra = match ran.saturating_sub(trials) {
         0 => String::new(),
-        k => format!(" ({trials} of the reproduction, {k} of its sensitivity and budget)"),
+        k => format!(
+            " ({trials} of the reproduction, {k} of its sensitivity, budget and calibration)"
+        ),
     };
     println!(
         "{ran} trials{extra} in {:.1} s, {:.1} trials/s on {} threads; wrote {}/report.md and its tables and figures",

@@ -4,7 +4,9 @@
 use crate::analysis::appendix_a::{self, ModelFrequencies};
 use crate::analysis::appendix_b;
 use crate::analysis::budget;
+use crate::analysis::calibration;
 use crate::analysis::findings::{self, Finding, Thresholds};
+use crate::analysis::inertial_error::{self, InertialSweep};
 use crate::analysis::sensitivity;
 use crate::analysis::statistics::{analyse, Design, PlantStats};
 use crate::experiment::crank::Weighting::Identity as WI;
@@ -38,6 +40,9 @@ pub struct Options {
     /// Also write every trial's replay page, the comparisons the report links and their
     /// index, in `out/replays`.
     pub html: bool,
+    /// Also fit the hardware-like plant to the paper's F statistics
+    /// ([`crate::analysis::calibration`]) and rerun its verdicts there.
+    pub calibrate: bool,
 }
 
 /// The most trials per condition a reproduction may ask for.
@@ -78,6 +83,7 @@ impl Options {
             planar_q0_deg: appendix_b::Q0_DEG,
             thresholds: Thresholds::default(),
             sensitivity,
+            calibrate: false,
             html: false,
         })
     }
@@ -252,11 +258,33 @@ pub fn reproduce(opts: &Options, tick: &(dyn Fn() + Sync)) -> Result<Outcome, St
         ));
         rows.extend(sensitivity::q0_rows(th));
         rows.extend(sensitivity::q0_sweep_rows(opts.sweep.seed, th)?.0);
+        let inertial = InertialSweep::run(
+            &inertial_error::AXES,
+            opts.sweep.seed,
+            opts.sweep.quick,
+            opts.sweep.replicates_for(PlantKind::Hardware),
+            tick,
+        );
+        rows.extend(inertial.rows(th));
         sensitivity::write_csv(&opts.out.join("sensitivity.csv"), &rows)?;
         output::write_budget(&opts.out.join("budget.csv"), &b)?;
-        (Some(b), Some((rows, failures)))
+        (Some(b), Some((rows, failures, inertial)))
     } else {
         (None, None)
+    };
+    let calibration = if opts.calibrate {
+        let mut c = calibration::calibrate(
+            &calibration::KNOBS,
+            opts.sweep.seed,
+            opts.sweep.quick,
+            &calibration::options(),
+            tick,
+        )?;
+        c.verdicts(&opts.sweep, &ideal, th, tick);
+        calibration::write_csv(&opts.out, &c)?;
+        Some(c)
+    } else {
+        None
     };
     write_files(
         opts,
@@ -281,9 +309,10 @@ pub fn reproduce(opts: &Options, tick: &(dyn Fn() + Sync)) -> Result<Outcome, St
         budget: budget.as_ref(),
         sensitivity: sens
             .as_ref()
-            .map(|(rows, failed)| (rows.as_slice(), failed.as_slice())),
+            .map(|(rows, failed, inertial)| (rows.as_slice(), failed.as_slice(), inertial)),
         thresholds: th,
         replays: opts.html,
+        calibration: calibration.as_ref(),
         failed: &failed,
         fault_steps: runs
             .iter()

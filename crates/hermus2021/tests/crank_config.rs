@@ -47,6 +47,9 @@ fn every_new_key_changes_the_result() {
         ("plant.rotor_inertia", "I", |c| {
             plant(&mut c.config).rotor_inertia[6] *= 3.0
         }),
+        ("plant.inertia_rel_std", "M", |c| {
+            plant(&mut c.config).inertia_rel_std = 0.2
+        }),
         ("plant.command_delay", "I", |c| {
             plant(&mut c.config).command_delay = 0
         }),

@@ -142,3 +142,25 @@ fn a_level_reruns_the_sweep_and_reports_every_finding() {
     assert_eq!(q.len(), 12);
     assert!(q.iter().all(|r| r.finding == 8 && r.margin.is_some()));
 }
+
+#[test]
+fn the_authors_client_runs_every_hardware_condition() {
+    // MyLBRClient's whole configuration on the hardware-like plant, quick protocol: no trial
+    // fails (the full run is in reproduce --sensitivity's level "client: as MyLBRClient runs").
+    let cfg = SweepConfig {
+        quick: true,
+        keep_series: false,
+        adjust: Some(Arc::new(|c: &mut sim::TrialConfig| {
+            c.client = sim::ClientConfig::explicit_fri()
+        })),
+        ..SweepConfig::new(vec![PlantKind::Hardware], 1)
+    };
+    let runs = run_sweep(&cfg, &|| {});
+    assert_eq!(runs.len(), 60);
+    let failed: Vec<String> = runs
+        .iter()
+        .filter_map(|r| Some(format!("{}: {}", r.condition.label(), r.error.as_ref()?)))
+        .collect();
+    assert!(failed.is_empty(), "{failed:?}");
+    assert_eq!(Table::new(&runs, PlantKind::Hardware).len(), 60);
+}

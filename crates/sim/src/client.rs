@@ -37,6 +37,16 @@ impl Default for ClientConfig {
 }
 
 impl ClientConfig {
+    /// MyLBRClient's whole configuration: q̇ by finite difference, its filter
+    /// ([`explicit_fri_filter`](Self::explicit_fri_filter)) and M_nn × 45.
+    pub fn explicit_fri() -> Self {
+        Self {
+            finite_difference_velocity: true,
+            torque_filter: Self::explicit_fri_filter(),
+            last_inertia_scale: 45.0,
+        }
+    }
+
     /// The filter as MyLBRClient runs it: (τₖ + 2 τₖ₋₁)/3 ([`torque_filter`](Self::torque_filter)).
     pub fn explicit_fri_filter() -> Vec<f64> {
         vec![1.0 / 3.0, 2.0 / 3.0]

@@ -53,6 +53,11 @@ pub struct PlantParams {
     pub mass_rel_std: f64,
     /// Standard deviation of the centre-of-mass error per axis [m].
     pub com_std: f64,
+    /// Relative standard deviation of each link's rotational inertia about its centre of mass,
+    /// beyond the mass's own scaling (`mass_rel_std` scales a link as if uniformly denser; this
+    /// changes its shape): I_c ← max(1 + σ ξ, 0.1) I_c, drawn from the robot seed's own stream.
+    #[serde(default)]
+    pub inertia_rel_std: f64,
     /// Coulomb friction per joint [N·m].
     pub coulomb: Vec<f64>,
     /// Viscous friction per joint [N·m·s/rad].
@@ -107,6 +112,7 @@ impl PlantParams {
             link_length_std: 0.0,
             mass_rel_std: 0.0,
             com_std: 0.0,
+            inertia_rel_std: 0.0,
             coulomb: vec![0.0; n],
             viscous: vec![0.0; n],
             friction_velocity_scale: 0.01,
@@ -237,6 +243,7 @@ impl PlantParams {
         f("plant.link_length_std", self.link_length_std, 0.0, 0.05)?;
         f("plant.mass_rel_std", self.mass_rel_std, 0.0, 0.5)?;
         f("plant.com_std", self.com_std, 0.0, 0.05)?;
+        f("plant.inertia_rel_std", self.inertia_rel_std, 0.0, 0.5)?;
         f(
             "plant.friction_velocity_scale",
             self.friction_velocity_scale,
@@ -384,6 +391,12 @@ impl Plant {
             );
         }
         let joint_offset = DVector::from_fn(n, |_, _| normal(&mut rng, params.joint_offset_std));
+        // A stream of its own: the robot's other errors are the same with and without it.
+        let mut shape_rng = ChaCha8Rng::seed_from_u64(seed);
+        shape_rng.set_stream(1);
+        for inertia in model.inertias.iter_mut() {
+            inertia.inertia_com *= (1.0 + normal(&mut shape_rng, params.inertia_rel_std)).max(0.1);
+        }
         let mut controller_model = nominal.clone();
         if params.controller_knows_rotor {
             controller_model.armature = rotor;

@@ -136,6 +136,59 @@ fn every_imperfection_switches_off_alone() {
 }
 
 #[test]
+fn inertia_error_changes_only_the_shape_of_the_links() {
+    // plant.inertia_rel_std scales each link's rotational inertia about its CoM from a stream
+    // of its own: masses, CoMs, link lengths and joint offsets are the robot's as without it.
+    let nominal = rbd::builtin::iiwa7(0.06);
+    let base = PlantParams::hardware(&nominal);
+    let mut p = base.clone();
+    p.inertia_rel_std = 0.2;
+    p.validate(7).unwrap();
+    let (a, b) = (
+        Plant::new(&nominal, &base, 3, 0),
+        Plant::new(&nominal, &p, 3, 0),
+    );
+    assert_eq!(a.joint_offset, b.joint_offset);
+    for (j, (x, y)) in a.model.inertias.iter().zip(&b.model.inertias).enumerate() {
+        assert_eq!((x.mass, x.com), (y.mass, y.com), "link {j}");
+        if x.mass > 0.0 {
+            // A positive scalar factor: the same principal axes, still a physical inertia.
+            let r = y.inertia_com[(0, 0)] / x.inertia_com[(0, 0)];
+            assert!(r > 0.0 && r != 1.0, "link {j}: ratio {r}");
+            assert!((y.inertia_com - x.inertia_com * r).norm() < 1e-12 * x.inertia_com.norm());
+        }
+    }
+    for (x, y) in a.model.joints.iter().zip(&b.model.joints) {
+        assert_eq!(x.placement, y.placement);
+    }
+    // The same σ ξ at twice the std: the error grows linearly with it.
+    p.inertia_rel_std = 0.1;
+    let c = Plant::new(&nominal, &p, 3, 0);
+    for ((x, y), z) in a
+        .model
+        .inertias
+        .iter()
+        .zip(&b.model.inertias)
+        .zip(&c.model.inertias)
+    {
+        if x.mass > 0.0 {
+            let (rb, rc) = (
+                y.inertia_com[(0, 0)] / x.inertia_com[(0, 0)] - 1.0,
+                z.inertia_com[(0, 0)] / x.inertia_com[(0, 0)] - 1.0,
+            );
+            if rb > -0.9 {
+                assert!((rb - 2.0 * rc).abs() < 1e-12, "{rb} vs 2 × {rc}");
+            }
+        }
+    }
+    p.inertia_rel_std = 0.6;
+    assert!(p
+        .validate(7)
+        .unwrap_err()
+        .contains("plant.inertia_rel_std = 0.6"));
+}
+
+#[test]
 fn hardware_imperfections_are_sized_from_the_arm() {
     // Two arms of very different size get friction and elasticity in proportion to their
     // effort limits, not one arm's numbers.

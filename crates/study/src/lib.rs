@@ -14,6 +14,7 @@
 
 pub mod analysis;
 pub mod figures;
+pub mod fit;
 pub mod grid;
 pub mod pages;
 pub mod run;

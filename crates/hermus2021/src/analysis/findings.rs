@@ -333,20 +333,38 @@ fn finding_5(t: &Table, th: &Thresholds) -> Finding {
     )
 }
 
+/// How much W = M beats W = I in the fast cells: max over the nullspaces of
+/// RMSE(I) − RMSE(M) [m unconstrained, N constrained]; `None` when a cell is missing.
+pub fn m_gain(t: &Table, constrained: bool) -> Option<f64> {
+    [OneD, FourD]
+        .into_iter()
+        .map(|n| t.gap(WI, WM, n, Fast, constrained))
+        .try_fold(f64::NEG_INFINITY, |a, g| Some(a.max(g?)))
+}
+
+/// Finding 6's second check: `gain` ([`m_gain`]) below the measurement's resolution (ours:
+/// "not superior").
+pub fn m_gain_check(gain: Option<f64>, th: &Thresholds, constrained: bool) -> Check {
+    let k = constrained;
+    Check::new(
+        format!("{}: largest RMSE(I) − RMSE(M) in the fast cells", cn(k)),
+        gain,
+        Op::Less,
+        th.resolution(k),
+    )
+    .source(Source::Ours)
+    .unit(unit(k), 1.0)
+}
+
 fn finding_6(t: &Table, th: &Thresholds) -> Finding {
     let mut checks = Vec::new();
     for k in [false, true] {
         let mut worst: Option<f64> = Some(0.0);
-        let mut m_gain: Option<f64> = Some(f64::NEG_INFINITY);
         for n in [OneD, FourD] {
             for c in [Standard, Fast, Low] {
                 for w in [WM, WB, WK] {
                     let g = t.gap(w, WI, n, c, k).map(f64::abs);
                     worst = worst.zip(g).map(|(a, b)| a.max(b));
-                }
-                if c == Fast {
-                    let g = t.gap(WI, WM, n, c, k);
-                    m_gain = m_gain.zip(g).map(|(a, b)| a.max(b));
                 }
             }
         }
@@ -363,16 +381,7 @@ fn finding_6(t: &Table, th: &Thresholds) -> Finding {
             .source(Source::Paper)
             .unit(unit(k), 1.0),
         );
-        checks.push(
-            Check::new(
-                format!("{}: largest RMSE(I) − RMSE(M) in the fast cells", cn(k)),
-                m_gain,
-                Op::Less,
-                th.resolution(k),
-            )
-            .source(Source::Ours)
-            .unit(unit(k), 1.0),
-        );
+        checks.push(m_gain_check(m_gain(t, k), th, k));
     }
     Finding::new(
         6,

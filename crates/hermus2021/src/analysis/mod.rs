@@ -4,7 +4,9 @@
 pub mod appendix_a;
 pub mod appendix_b;
 pub mod budget;
+pub mod calibration;
 pub mod findings;
+pub mod inertial_error;
 pub mod sensitivity;
 pub mod statistics;
 pub mod verdict;

@@ -136,6 +136,12 @@ pub fn levels() -> Vec<Level> {
     v.push(level("client: last M entry scaled", "× 45", &hw, |c| {
         c.client.last_inertia_scale = 45.0
     }));
+    v.push(level(
+        "client: as MyLBRClient runs",
+        "q̇ by finite difference, (τₖ + 2τₖ₋₁)/3, M₇₇ × 45",
+        &hw,
+        |c| c.client = sim::ClientConfig::explicit_fri(),
+    ));
     for seed in [2u64, 3] {
         v.push(level("robot seed", format!("{seed}"), &hw, move |c| {
             c.seed = seed

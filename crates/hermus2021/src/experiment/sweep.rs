@@ -23,6 +23,9 @@ pub const CONTROLLERS: [ControllerKind; 3] = [
 /// A change applied to every trial's configuration (a sensitivity level, a diagnostic).
 pub type Adjust = Arc<dyn Fn(&mut sim::TrialConfig) + Send + Sync>;
 
+/// Sets one parameter of a trial's configuration to a value (a swept error, a fitted knob).
+pub type SetValue = fn(&mut sim::TrialConfig, f64);
+
 /// What to run.
 #[derive(Clone)]
 pub struct SweepConfig {

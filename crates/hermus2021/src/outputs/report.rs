@@ -4,7 +4,9 @@
 use crate::analysis::appendix_a::{ModelFrequencies, PAPER_FREQUENCIES};
 use crate::analysis::appendix_b::PlanarRun;
 use crate::analysis::budget::Budget;
+use crate::analysis::calibration::Calibration;
 use crate::analysis::findings::{Finding, Source, Thresholds};
+use crate::analysis::inertial_error::{resolution, Crossing, InertialSweep};
 use crate::analysis::sensitivity::Row;
 use crate::analysis::statistics::{
     constraint_name, implied_spread, within_spread, Design, PlantStats, PAPER_F_GAP,
@@ -13,6 +15,7 @@ use crate::experiment::crank::Weighting::{
     Damping as WB, Identity as WI, Mass as WM, Stiffness as WK, Zero as W0,
 };
 use crate::experiment::sweep::{SweepConfig, CONTROLLERS, NULLSPACES, WEIGHTINGS};
+use crate::outputs::calibration_report;
 use crate::outputs::paper_figures::FIGURES;
 use crate::outputs::table::Table;
 use sim::PlantKind;
@@ -37,12 +40,14 @@ pub struct ReportInput<'a> {
     pub planar: &'a [PlanarRun],
     /// The error budget, if run.
     pub budget: Option<&'a Budget>,
-    /// The sensitivity rows, if run.
-    pub sensitivity: Option<(&'a [Row], &'a [String])>,
+    /// The sensitivity rows, its failed trials and the inertial-model-error sweep, if run.
+    pub sensitivity: Option<(&'a [Row], &'a [String], &'a InertialSweep)>,
     /// The thresholds.
     pub thresholds: &'a Thresholds,
     /// Whether the replay pages were written (`replays/`).
     pub replays: bool,
+    /// The calibration to the paper's F statistics, if run.
+    pub calibration: Option<&'a Calibration>,
     /// Failed trials.
     pub failed: &'a [String],
     /// Control steps with a controller fault, over every finished trial.
@@ -121,9 +126,25 @@ pub fn report(r: &ReportInput) -> String {
         budget(w, b);
     }
     match r.sensitivity {
-        Some((rows, failed)) => sensitivity(w, r, rows, failed),
+        Some((rows, failed, inertial)) => {
+            sensitivity(w, r, rows, failed);
+            inertial_error(w, inertial, r.thresholds);
+        }
         None => {
             let _ = writeln!(w, "## Sensitivity\n\nNot run: `redundancy reproduce --sensitivity` sweeps the unknown parameters and the thresholds (several minutes).\n");
+        }
+    }
+    match r.calibration {
+        Some(c) => {
+            let default = r
+                .plants
+                .iter()
+                .find(|p| p.0 == PlantKind::Hardware)
+                .map_or(&[][..], |p| p.2);
+            calibration_report::section(w, c, default);
+        }
+        None => {
+            let _ = writeln!(w, "## Calibration to the paper's F statistics\n\nNot run: `redundancy reproduce --calibrate` fits the hardware-like plant's noise, friction and inertial model error to the paper's F values (about ten minutes).\n");
         }
     }
     figures(w, r);
@@ -537,6 +558,73 @@ fn sensitivity(w: &mut String, r: &ReportInput, rows: &[Row], failed: &[String])
         let _ = writeln!(w, "| {} | {} | {} |", x.value, x.verdict, x.quantity);
     }
     let _ = writeln!(w);
+}
+
+/// The report's section on finding 6 against the inertial model error.
+pub fn inertial_error(w: &mut String, sweep: &InertialSweep, th: &Thresholds) {
+    let _ = writeln!(w, "### Finding 6 against the controller's inertial model error\n\nThe paper blames M's not being superior on the lack of \"an accurate inertial model\". Hardware-like plant, its fast cells with W = I and W = M only (1D and 4D, the main run's replicates): each error of the controller's model grown alone from an exact inertial model (every other imperfection at its default), then the four together. *Gain*: the largest RMSE(I) − RMSE(M) over the fast cells; M is \"not superior\" below {} mm / {} N (ours: the measurement's resolution); ± its standard error over the first trial's revolutions. One robot seed: each axis scales one pattern of errors. `sensitivity.csv` has each level's margin.\n", 1e3 * th.resolution_m, th.resolution_n);
+    let _ = writeln!(w, "| model error | level | gain, unconstrained [mm] | gain, constrained [N] | failed trials |\n|---|---|---|---|---|");
+    let cell = |g: Option<f64>, e: Option<f64>, s: f64| match (g, e) {
+        (Some(g), Some(e)) => format!("{:+.3} ± {:.3}", s * g, s * e),
+        (Some(g), None) => format!("{:+.3}", s * g),
+        _ => "—".into(),
+    };
+    for p in &sweep.points {
+        let (name, level) = match p.axis {
+            None => ("none (exact inertial model)", String::new()),
+            Some(a) => {
+                let ax = &sweep.axes[a];
+                let d = if ax.default == Some(p.error) {
+                    " (default)"
+                } else {
+                    ""
+                };
+                (ax.name, format!("{}{d}", ax.label(p.error)))
+            }
+        };
+        let _ = writeln!(
+            w,
+            "| {name} | {level} | {} | {} | {} |",
+            cell(p.gain[0], p.se[0], 1e3),
+            cell(p.gain[1], p.se[1], 1.0),
+            p.failed
+        );
+    }
+    let _ = writeln!(w, "\nWhere M stops beating I (the gain first falls below the resolution, and below zero; linear between levels):\n\n| model error | unconstrained: < {} mm | < 0 | constrained: < {} N | < 0 |\n|---|---|---|---|---|", 1e3 * th.resolution_m, th.resolution_n);
+    for (a, ax) in sweep.axes.iter().enumerate() {
+        let text = |c: &Crossing| match c {
+            Crossing::Never => "already at no error".to_string(),
+            Crossing::At(x) => format!("at {}", ax.label(*x)),
+            Crossing::Beyond(x) => format!("not up to {}", ax.label(*x)),
+            Crossing::Undetermined => "undetermined".to_string(),
+        };
+        let mut cells = Vec::new();
+        for k in [false, true] {
+            let [c_res, c_zero] = sweep.crossings(a, k, th);
+            for (c, level) in [(c_res, resolution(th, k)), (c_zero, 0.0)] {
+                let noisy = if sweep.within_noise(a, k, level) {
+                    " (every gain within 2 s.e. of it)"
+                } else {
+                    ""
+                };
+                cells.push(format!("{}{noisy}", text(&c)));
+            }
+        }
+        let _ = writeln!(w, "| {} | {} |", ax.name, cells.join(" | "));
+    }
+    if sweep.failures.is_empty() {
+        let _ = writeln!(w, "\nNo trial of this sweep failed.\n");
+    } else {
+        let _ = writeln!(
+            w,
+            "\n**{} trial(s) of this sweep failed**:\n",
+            sweep.failures.len()
+        );
+        for f in &sweep.failures {
+            let _ = writeln!(w, "- {f}");
+        }
+        let _ = writeln!(w);
+    }
 }
 
 fn figures(w: &mut String, r: &ReportInput) {

@@ -1,0 +1,110 @@
+//! The report's section on the calibration to the paper's F statistics.
+
+use crate::analysis::calibration::{Calibration, Reported, ALPHA, PAPER_F, REACHED};
+use crate::analysis::findings::Finding;
+use std::fmt::Write as _;
+
+/// Writes the section: the criterion, the fitted knobs with their uncertainty, each F's
+/// residual and the knob that moves it most, and every verdict at the fit beside `default`'s.
+pub fn section(w: &mut String, c: &Calibration, default: &[Finding]) {
+    let _ = writeln!(w, "## Calibration to the paper's F statistics\n\nThe paper prints twelve F values (§III-E) and calls four more effects not significant; each F is an effect over the within-cell variance of one trial's four revolutions. The hardware-like plant's free knobs below are fitted to them by least squares on ln(F_sim / F_paper), with a one-sided penalty ln(F_sim / F_crit) where an effect the paper calls not significant exceeds its {:.0} % critical value (the criterion, the knobs and their bounds are **ours**). Levenberg–Marquardt in ln of each knob, forward differences; each evaluation a sweep of the 60 cells with one trial each, the same seeds at every point. Uncertainty: ±1 standard error of ln(knob) from s²(JᵀJ)⁻¹, s² the misfit per spare residual. {} sweeps; stopped on {}; criterion ½Σr² {:.3} at the defaults, {:.3} at the fit.\n", 100.0 * ALPHA, c.sweeps, c.stop, c.cost.0, c.cost.1);
+    let _ = writeln!(
+        w,
+        "| knob | default | fitted | ±1 s.e. | note |\n|---|---|---|---|---|"
+    );
+    for (j, k) in c.knobs.iter().enumerate() {
+        let x = c.fitted[j];
+        let range = c.se_log[j].map_or("not determined by the Fs".into(), |s| {
+            format!(
+                "{:.3} – {:.3} (×÷ {:.2})",
+                x * (-s).exp(),
+                x * s.exp(),
+                s.exp()
+            )
+        });
+        let note = if c.at_bound[j] {
+            format!("at its bound [{}, {}]", k.lo, k.hi)
+        } else {
+            String::new()
+        };
+        let _ = writeln!(
+            w,
+            "| {} | {} | {:.4} | {range} | {note} |",
+            k.name, k.default, x
+        );
+    }
+    let _ = writeln!(w, "\n| F | paper | default plant | fitted plant | residual ln(F/F_paper) | reached (within ×2, ours) | moved most by (∂r/∂ln knob) |\n|---|---|---|---|---|---|---|");
+    let mut unreached = Vec::new();
+    for (i, p) in PAPER_F.iter().enumerate() {
+        let paper = match p.reported {
+            Reported::Value(v) => format!("{v}"),
+            Reported::NotSignificant => format!("n.s. (< {:.2})", p.critical()),
+        };
+        let f = |x: Option<f64>| x.map_or("—".into(), |x| format!("{x:.2}"));
+        let r = c.f_fitted[i].map(|x| p.residual(x));
+        let reached = r.map(|r| r.abs() <= REACHED);
+        let most = c.sensitivity.get(i).and_then(|row| {
+            row.iter()
+                .enumerate()
+                .filter(|(_, d)| d.abs() > 1e-3)
+                .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+                .map(|(j, d)| format!("{} ({d:+.2})", c.knobs[j].name))
+        });
+        if reached == Some(false) {
+            unreached.push((p.label(), r.unwrap_or(f64::NAN), most.clone()));
+        }
+        let _ = writeln!(
+            w,
+            "| {} | {paper} | {} | {} | {} | {} | {} |",
+            p.label(),
+            f(c.f_default[i]),
+            f(c.f_fitted[i]),
+            r.map_or("—".into(), |r| format!("{r:+.2}")),
+            match reached {
+                Some(true) => "yes",
+                Some(false) => "**no**",
+                None => "undetermined",
+            },
+            most.unwrap_or_default()
+        );
+    }
+    if unreached.is_empty() {
+        let _ = writeln!(
+            w,
+            "\nEvery F is within a factor of two of the paper's at the fit.\n"
+        );
+    } else {
+        let _ = writeln!(w, "\n**{} F(s) the fitted plant does not reach** (beyond a factor of two), each with the knob that moves it most (∂ ln F / ∂ ln knob): an F no knob moves differs from the paper's in the size of its effect, something the knobs do not set; one that a knob moves but the fit leaves far off is traded against the others:\n", unreached.len());
+        for (l, r, m) in unreached {
+            let _ = writeln!(
+                w,
+                "- {l}: {:.1}× the paper's{}",
+                r.exp(),
+                m.map_or(String::new(), |m| format!("; most sensitive to {m}"))
+            );
+        }
+        let _ = writeln!(w);
+    }
+    let _ = writeln!(w, "### Verdicts at the fitted plant\n\nThe reproduction's hardware sweep (its seed, protocol and replicates) rerun at the fitted knobs.\n\n| finding | default plant | fitted plant |\n|---|---|---|");
+    for f in &c.findings {
+        let d = default
+            .iter()
+            .find(|d| d.number == f.number)
+            .map_or("—", |d| d.verdict.text());
+        let mark = if d != f.verdict.text() {
+            " (changed)"
+        } else {
+            ""
+        };
+        let _ = writeln!(w, "| {} | {d} | {}{mark} |", f.number, f.verdict.text());
+    }
+    if c.failures.is_empty() {
+        let _ = writeln!(w, "\nNo trial of the calibration failed.\n");
+    } else {
+        let _ = writeln!(w, "\n**{} trial(s) of the calibration failed** (a point with a failed trial counts as infinitely bad):\n", c.failures.len());
+        for f in &c.failures {
+            let _ = writeln!(w, "- {f}");
+        }
+        let _ = writeln!(w);
+    }
+}

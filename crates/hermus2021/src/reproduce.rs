@@ -280,7 +280,7 @@ pub fn reproduce(opts: &Options, tick: &(dyn Fn() + Sync)) -> Result<Outcome, St
             &calibration::options(),
             tick,
         )?;
-        c.verdicts(&opts.sweep, &ideal, th, tick);
+        c.verdicts(&opts.sweep, &ideal, &hardware, th, tick);
         calibration::write_csv(&opts.out, &c)?;
         Some(c)
     } else {

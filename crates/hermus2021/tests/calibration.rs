@@ -102,6 +102,12 @@ fn the_report_names_each_f_and_those_not_reached() {
         stop: "the iteration limit",
         failures: Vec::new(),
         findings: Vec::new(),
+        post_hoc: vec![PostHoc {
+            test: "I − B, unconstrained, fast, 4D vs 0".into(),
+            paper: true,
+            default: Some(false),
+            fitted: Some(true),
+        }],
     };
     let mut w = String::new();
     hermus2021::outputs::calibration_report::section(&mut w, &c, &[]);
@@ -115,6 +121,11 @@ fn the_report_names_each_f_and_those_not_reached() {
         "{w}"
     );
     assert!(w.contains("10.0× the paper's"), "{w}");
+    // The post-hoc tests named as the analysis names them, 24 of them.
+    let tests = post_hoc_tests();
+    assert_eq!(tests.len(), 24);
+    assert_eq!(tests.iter().filter(|t| t.1).count(), 6, "{tests:?}");
+    assert!(tests.contains(&("I − B, unconstrained, fast, 4D vs 0".to_string(), true)));
     assert!(
         w.contains(&format!("most sensitive to {} (-1.50)", KNOBS[3].name)),
         "{w}"

@@ -134,6 +134,57 @@ pub fn simulated(stats: &PlantStats) -> Vec<Option<f64>> {
         .collect()
 }
 
+/// One post-hoc test of §III-E and whether the paper found it significant (P < [`ALPHA`];
+/// for the weighting tests, significantly *better* than I: RMSE(I) − RMSE(W) > 0).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PostHoc {
+    /// The test, as [`analyse`] names it.
+    pub test: String,
+    /// The paper's finding.
+    pub paper: bool,
+    /// At the default plant (`None`: the test is missing).
+    pub default: Option<bool>,
+    /// At the fitted plant.
+    pub fitted: Option<bool>,
+}
+
+/// The post-hoc tests the paper reports the outcome of: 1D vs 4D at every controller
+/// unconstrained and at standard and fast (not low) constrained; and "only the unconstrained
+/// fast speed B matrix condition was significantly better than the I weighting matrix" over
+/// the 4D weighting tests of both constraint conditions.
+pub fn post_hoc_tests() -> Vec<(String, bool)> {
+    use crate::analysis::statistics::{constraint_name, weighting_test_name};
+    use crate::experiment::crank::{ControllerKind::*, Nullspace, Weighting};
+    let mut v = Vec::new();
+    for k in [false, true] {
+        for c in [Standard, Fast, Low] {
+            let name = format!(
+                "0 − I, {}, {}: 1D vs 4D (two-sample)",
+                constraint_name(k),
+                c.name()
+            );
+            v.push((name, !(k && c == Low)));
+        }
+    }
+    for k in [false, true] {
+        for w in [Weighting::Mass, Weighting::Damping, Weighting::Stiffness] {
+            for c in [Standard, Fast, Low] {
+                let better = !k && c == Fast && w == Weighting::Damping;
+                v.push((weighting_test_name(w, k, c, Nullspace::FourD), better));
+            }
+        }
+    }
+    v
+}
+
+/// Whether each of `tests` came out significant in `stats` (the weighting tests: and in I − W
+/// > 0).
+fn significant(stats: &PlantStats, test: &str) -> Option<bool> {
+    let t = stats.ttest(test)?;
+    let direction = !test.starts_with("I − ") || t.mean > 0.0;
+    Some(t.p < ALPHA && direction)
+}
+
 /// One free parameter of the plant, fitted as ln of its value.
 #[derive(Clone, Copy, Debug)]
 pub struct Knob {
@@ -273,16 +324,21 @@ pub struct Calibration {
     /// Findings 1–7 on the hardware-like plant at the fit ([`Calibration::verdicts`]; empty
     /// until then).
     pub findings: Vec<Finding>,
+    /// The paper's post-hoc tests at the default and the fitted plant (empty until
+    /// [`Calibration::verdicts`]).
+    pub post_hoc: Vec<PostHoc>,
 }
 
 impl Calibration {
     /// Runs the reproduction's hardware sweep (`sweep`'s seed, protocol and replicates) at the
-    /// fitted plant and sets [`Self::findings`]: 1–6 on it, 7 against the `ideal` table.
-    /// Failed trials join [`Self::failures`].
+    /// fitted plant and sets [`Self::findings`] (1–6 on it, 7 against the `ideal` table) and
+    /// [`Self::post_hoc`] (against the `default` hardware table). Failed trials join
+    /// [`Self::failures`].
     pub fn verdicts(
         &mut self,
         sweep: &SweepConfig,
         ideal: &Table,
+        default: &Table,
         th: &Thresholds,
         tick: &(dyn Fn() + Sync),
     ) {
@@ -304,6 +360,19 @@ impl Calibration {
         let mut fs = findings::findings(&t, th);
         fs.push(findings::practice_finding(ideal, &t, th));
         self.findings = fs;
+        let (d, f) = (
+            analyse(default, Design::Revolutions),
+            analyse(&t, Design::Revolutions),
+        );
+        self.post_hoc = post_hoc_tests()
+            .into_iter()
+            .map(|(test, paper)| PostHoc {
+                default: significant(&d, &test),
+                fitted: significant(&f, &test),
+                test,
+                paper,
+            })
+            .collect();
     }
 }
 
@@ -382,6 +451,7 @@ pub fn calibrate(
         stop: fit.stop,
         failures,
         findings: Vec::new(),
+        post_hoc: Vec::new(),
     })
 }
 

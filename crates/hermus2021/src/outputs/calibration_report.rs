@@ -1,6 +1,6 @@
 //! The report's section on the calibration to the paper's F statistics.
 
-use crate::analysis::calibration::{Calibration, Reported, ALPHA, PAPER_F, REACHED};
+use crate::analysis::calibration::{Calibration, PostHoc, Reported, ALPHA, PAPER_F, REACHED};
 use crate::analysis::findings::Finding;
 use std::fmt::Write as _;
 
@@ -97,6 +97,27 @@ pub fn section(w: &mut String, c: &Calibration, default: &[Finding]) {
             ""
         };
         let _ = writeln!(w, "| {} | {d} | {}{mark} |", f.number, f.verdict.text());
+    }
+    if !c.post_hoc.is_empty() {
+        let count = |f: fn(&PostHoc) -> Option<bool>| {
+            c.post_hoc.iter().filter(|p| f(p) == Some(p.paper)).count()
+        };
+        let _ = writeln!(w, "\n### The paper's post-hoc tests\n\nSignificant at P < {ALPHA} (the weighting tests: significantly better than I), as the paper reports them (its design: one trial's four revolutions per cell). Agreeing with the paper: {} of {} at the default plant, {} at the fitted one.\n\n| test | paper | default plant | fitted plant |\n|---|---|---|---|", count(|p| p.default), c.post_hoc.len(), count(|p| p.fitted));
+        let yes = |b: Option<bool>, paper: bool| match b {
+            Some(x) if x == paper => if x { "significant" } else { "no" }.to_string(),
+            Some(x) => format!("**{}**", if x { "significant" } else { "no" }),
+            None => "—".into(),
+        };
+        for p in &c.post_hoc {
+            let _ = writeln!(
+                w,
+                "| {} | {} | {} | {} |",
+                p.test,
+                if p.paper { "significant" } else { "no" },
+                yes(p.default, p.paper),
+                yes(p.fitted, p.paper)
+            );
+        }
     }
     if c.failures.is_empty() {
         let _ = writeln!(w, "\nNo trial of the calibration failed.\n");

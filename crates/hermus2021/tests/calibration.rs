@@ -59,7 +59,7 @@ fn a_larger_disturbance_lowers_the_gap_fs() {
                 .all(|f| f.is_some_and(|f| f.is_finite() && f >= 0.0)),
             "{fs:?}"
         );
-        assert!(residuals(fs).is_some());
+        assert!(residuals(&PAPER_F, fs).is_some());
     }
     let gap = |i: usize| {
         PAPER_F
@@ -90,6 +90,7 @@ fn the_report_names_each_f_and_those_not_reached() {
         })
         .collect();
     let c = Calibration {
+        targets: PAPER_F.to_vec(),
         knobs: KNOBS.to_vec(),
         fitted: KNOBS.iter().map(|k| k.default).collect(),
         se_log: vec![Some(0.1); n],
@@ -143,4 +144,110 @@ fn the_report_names_each_f_and_those_not_reached() {
     let p = std::fs::read_to_string(dir.join("calibration_parameters.csv")).unwrap();
     assert_eq!(p.lines().count(), 1 + n);
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A synthetic plant: each cell's four revolutions are a mean set by its factors plus noise
+/// σ z, z drawn once per `seed` (common random numbers, as the simulator's seeds). `e` scales
+/// every weighting effect. θ = (σ, e).
+fn synthetic_table(sigma: f64, e: f64, seed: u64) -> hermus2021::outputs::table::Table {
+    use hermus2021::experiment::crank::Weighting;
+    use hermus2021::experiment::sweep::{CONTROLLERS, NULLSPACES, WEIGHTINGS};
+    use hermus2021::outputs::table::{Cell, Key, Table};
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let mut normal = move || {
+        let (u1, u2): (f64, f64) = (rng.random::<f64>().max(1e-300), rng.random::<f64>());
+        (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+    };
+    let mut t = Table::default();
+    for k in [false, true] {
+        for (ci, &c) in CONTROLLERS.iter().enumerate() {
+            for (ni, &n) in NULLSPACES.iter().enumerate() {
+                for (wi, &w) in WEIGHTINGS.iter().enumerate() {
+                    let base = 1.0 + 0.1 * ci as f64;
+                    let mu = match w {
+                        Weighting::Zero => base + [4.0, 1.0][ni] * [1.0, 1.6, 0.3][ci],
+                        Weighting::Identity => base,
+                        _ => {
+                            base - e
+                                * [0.0, 0.0, 1.0, 0.4, 0.2][wi]
+                                * [1.0, 2.5, 0.5][ci]
+                                * [0.5, 1.0][ni]
+                        }
+                    };
+                    let revolutions: Vec<f64> = (0..4).map(|_| mu + sigma * normal()).collect();
+                    let mean = revolutions.iter().sum::<f64>() / 4.0;
+                    t.insert(
+                        Key::new(w, n, c, k),
+                        Cell {
+                            revolutions,
+                            trials: vec![mean],
+                            ..Cell::default()
+                        },
+                    );
+                }
+            }
+        }
+    }
+    t
+}
+
+fn synthetic_fs(targets: &[PaperF], sigma: f64, e: f64, seed: u64) -> Vec<Option<f64>> {
+    use hermus2021::analysis::statistics::{analyse, Design};
+    simulated(
+        targets,
+        &analyse(&synthetic_table(sigma, e, seed), Design::Revolutions),
+    )
+}
+
+#[test]
+fn the_fit_recovers_a_synthetic_plants_parameters_within_its_uncertainty() {
+    // The "experiment": the synthetic plant at θ* = (0.05, 0.3) with its own noise draws;
+    // the fit's model draws other noise (seed 2), as the simulation's seeds are not the
+    // robot's. Every F of the experiment is a target.
+    let truth = [0.05, 0.3];
+    let experiment = synthetic_fs(&PAPER_F, truth[0], truth[1], 1);
+    let targets: Vec<PaperF> = PAPER_F
+        .iter()
+        .zip(&experiment)
+        .map(|(p, f)| PaperF {
+            reported: Reported::Value(f.unwrap()),
+            ..*p
+        })
+        .collect();
+    let knobs = [
+        Knob::new("noise", 0.1, 0.001, 10.0, |_, _| {}),
+        Knob::new("weighting effect", 1.0, 0.01, 10.0, |_, _| {}),
+    ];
+    let mut asked = 0;
+    let mut evaluate = |xs: &[Vec<f64>]| {
+        asked += xs.len();
+        xs.iter()
+            .map(|x| (synthetic_fs(&targets, x[0], x[1], 2), Vec::new()))
+            .collect()
+    };
+    let opts = study::fit::Options {
+        step: 0.05,
+        max_iterations: 30,
+        rel_tolerance: 1e-6,
+        ..options()
+    };
+    let c = fit(&knobs, &targets, &mut evaluate, &opts).unwrap();
+    eprintln!(
+        "fitted {:?}, se(ln) {:?}, cost {:?}, {} sweeps",
+        c.fitted, c.se_log, c.cost, c.sweeps
+    );
+    assert_eq!(c.sweeps, asked, "each point evaluated once");
+    assert!(c.cost.1 < c.cost.0, "{:?}", c.cost);
+    for (j, t) in truth.iter().enumerate() {
+        let se = c.se_log[j].expect("both knobs move the Fs");
+        assert!(se > 0.0 && se < 0.5, "knob {j}: se {se}");
+        let off = (c.fitted[j].ln() - t.ln()).abs();
+        assert!(
+            off < 3.0 * se,
+            "knob {j}: fitted {} vs {t} (ln off {off}, se {se})",
+            c.fitted[j]
+        );
+        assert!(!c.at_bound[j]);
+    }
 }

@@ -118,10 +118,10 @@ impl PaperF {
     }
 }
 
-/// The simulated F of each of [`PAPER_F`] in a plant's statistics (`None` where its ANOVA
-/// is missing).
-pub fn simulated(stats: &PlantStats) -> Vec<Option<f64>> {
-    PAPER_F
+/// The simulated F of each of `targets` ([`PAPER_F`]) in a plant's statistics (`None` where
+/// its ANOVA is missing).
+pub fn simulated(targets: &[PaperF], stats: &PlantStats) -> Vec<Option<f64>> {
+    targets
         .iter()
         .map(|p| {
             let t = stats.anova(p.anova)?;
@@ -197,6 +197,19 @@ pub struct Knob {
     /// Bounds.
     pub hi: f64,
     set: SetValue,
+}
+
+impl Knob {
+    /// A knob: its name with unit, default (the fit's start), bounds, and how it sets a trial.
+    pub const fn new(name: &'static str, default: f64, lo: f64, hi: f64, set: SetValue) -> Self {
+        Self {
+            name,
+            default,
+            lo,
+            hi,
+            set,
+        }
+    }
 }
 
 /// The knobs fitted: the noise that spreads the revolutions, the friction that differs
@@ -282,14 +295,18 @@ pub fn evaluate(
                 .filter_map(|r| Some(format!("{}: {}", r.condition.label(), r.error.as_ref()?)))
                 .collect();
             let t = Table::new(&runs, PlantKind::Hardware);
-            (simulated(&analyse(&t, Design::Revolutions)), failed)
+            (
+                simulated(&PAPER_F, &analyse(&t, Design::Revolutions)),
+                failed,
+            )
         })
         .collect()
 }
 
-/// The criterion's residuals at a point's simulated Fs; `None` if one is missing.
-pub fn residuals(fs: &[Option<f64>]) -> Option<Vec<f64>> {
-    PAPER_F
+/// The criterion's residuals at a point's simulated Fs (in `targets` order); `None` if one
+/// is missing.
+pub fn residuals(targets: &[PaperF], fs: &[Option<f64>]) -> Option<Vec<f64>> {
+    targets
         .iter()
         .zip(fs)
         .map(|(p, f)| f.map(|f| p.residual(f)))
@@ -299,6 +316,8 @@ pub fn residuals(fs: &[Option<f64>]) -> Option<Vec<f64>> {
 /// The fit's result.
 #[derive(Clone, Debug)]
 pub struct Calibration {
+    /// What was fitted to ([`PAPER_F`] in the reproduction).
+    pub targets: Vec<PaperF>,
     /// The knobs.
     pub knobs: Vec<Knob>,
     /// The fitted values (natural units).
@@ -311,7 +330,7 @@ pub struct Calibration {
     pub f_default: Vec<Option<f64>>,
     /// The simulated Fs at the fit.
     pub f_fitted: Vec<Option<f64>>,
-    /// ∂ residual / ∂ ln knob at the fit (rows in [`PAPER_F`] order).
+    /// ∂ residual / ∂ ln knob at the fit (rows in `targets` order).
     pub sensitivity: Vec<Vec<f64>>,
     /// The criterion ½ Σ r² at the defaults and at the fit.
     pub cost: (f64, f64),
@@ -400,6 +419,26 @@ pub fn calibrate(
     opts: &study::fit::Options,
     tick: &(dyn Fn() + Sync),
 ) -> Result<Calibration, String> {
+    fit(
+        knobs,
+        &PAPER_F,
+        &mut |xs: &[Vec<f64>]| evaluate(knobs, xs, seed, quick, tick),
+        opts,
+    )
+}
+
+/// What gives the simulated Fs (and the failed trials) at a batch of knob values in natural
+/// units: [`evaluate`], or a synthetic plant in a test.
+pub type Evaluate<'a> = dyn FnMut(&[Vec<f64>]) -> Vec<(Vec<Option<f64>>, Vec<String>)> + 'a;
+
+/// Fits `knobs` from their defaults to `targets` ([`PAPER_F`]), each point's Fs (in `targets`
+/// order) from `evaluate`, asked once per point: the plant is deterministic.
+pub fn fit(
+    knobs: &[Knob],
+    targets: &[PaperF],
+    evaluate: &mut Evaluate<'_>,
+    opts: &study::fit::Options,
+) -> Result<Calibration, String> {
     let mut cache: HashMap<Vec<u64>, Vec<Option<f64>>> = HashMap::new();
     let mut failures = Vec::new();
     let key = |u: &[f64]| u.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
@@ -413,7 +452,7 @@ pub fn calibrate(
             .collect();
         let xs: Vec<Vec<f64>> = todo.iter().map(|u| natural(u)).collect();
         sweeps += xs.len();
-        for (u, (fs, failed)) in todo.iter().zip(evaluate(knobs, &xs, seed, quick, tick)) {
+        for (u, (fs, failed)) in todo.iter().zip(evaluate(&xs)) {
             failures.extend(
                 failed
                     .into_iter()
@@ -421,7 +460,10 @@ pub fn calibrate(
             );
             cache.insert(key(u), fs);
         }
-        batch.iter().map(|u| residuals(&cache[&key(u)])).collect()
+        batch
+            .iter()
+            .map(|u| residuals(targets, &cache[&key(u)]))
+            .collect()
     };
     let u0: Vec<f64> = knobs.iter().map(|k| k.default.ln()).collect();
     let lo: Vec<f64> = knobs.iter().map(|k| k.lo.ln()).collect();
@@ -429,10 +471,11 @@ pub fn calibrate(
     let fit = study::fit::levenberg_marquardt(&mut model, &u0, &lo, &hi, opts)?;
     let f_default = cache[&key(&u0)].clone();
     let f_fitted = cache[&key(&fit.u)].clone();
-    let cost0 = residuals(&f_default).map_or(f64::INFINITY, |r| {
+    let cost0 = residuals(targets, &f_default).map_or(f64::INFINITY, |r| {
         0.5 * r.iter().map(|x| x * x).sum::<f64>()
     });
     Ok(Calibration {
+        targets: targets.to_vec(),
         knobs: knobs.to_vec(),
         fitted: natural(&fit.u),
         se_log: fit.se.clone(),
@@ -491,7 +534,7 @@ pub fn write_csv(dir: &std::path::Path, c: &Calibration) -> Result<(), String> {
     let mut w = csv::Writer::from_path(&path).map_err(|e| err(&path, e))?;
     w.write_record(["f", "paper", "default", "fitted", "residual_ln", "reached"])
         .map_err(|e| err(&path, e))?;
-    for (i, p) in PAPER_F.iter().enumerate() {
+    for (i, p) in c.targets.iter().enumerate() {
         let paper = match p.reported {
             Reported::Value(v) => v.to_string(),
             Reported::NotSignificant => format!("not significant (< {:.2})", p.critical()),

@@ -1,13 +1,13 @@
 //! The report's section on the calibration to the paper's F statistics.
 
-use crate::analysis::calibration::{Calibration, PostHoc, Reported, ALPHA, PAPER_F, REACHED};
+use crate::analysis::calibration::{Calibration, PostHoc, Reported, ALPHA, REACHED};
 use crate::analysis::findings::Finding;
 use std::fmt::Write as _;
 
 /// Writes the section: the criterion, the fitted knobs with their uncertainty, each F's
 /// residual and the knob that moves it most, and every verdict at the fit beside `default`'s.
 pub fn section(w: &mut String, c: &Calibration, default: &[Finding]) {
-    let _ = writeln!(w, "## Calibration to the paper's F statistics\n\nThe paper prints twelve F values (§III-E) and calls four more effects not significant; each F is an effect over the within-cell variance of one trial's four revolutions. The hardware-like plant's free knobs below are fitted to them by least squares on ln(F_sim / F_paper), with a one-sided penalty ln(F_sim / F_crit) where an effect the paper calls not significant exceeds its {:.0} % critical value (the criterion, the knobs and their bounds are **ours**). Levenberg–Marquardt in ln of each knob, forward differences; each evaluation a sweep of the 60 cells with one trial each, the same seeds at every point. Uncertainty: ±1 standard error of ln(knob) from s²(JᵀJ)⁻¹, s² the misfit per spare residual. {} sweeps; stopped on {}; criterion ½Σr² {:.3} at the defaults, {:.3} at the fit.\n", 100.0 * ALPHA, c.sweeps, c.stop, c.cost.0, c.cost.1);
+    let _ = writeln!(w, "## Calibration to the paper's F statistics\n\nFitted to {} F statistics: the paper prints twelve (§III-E) and calls four more effects not significant; each F is an effect over the within-cell variance of one trial's four revolutions. The hardware-like plant's free knobs below are fitted to them by least squares on ln(F_sim / F_paper), with a one-sided penalty ln(F_sim / F_crit) where an effect the paper calls not significant exceeds its {:.0} % critical value (the criterion, the knobs and their bounds are **ours**). Levenberg–Marquardt in ln of each knob, forward differences; each evaluation a sweep of the 60 cells with one trial each, the same seeds at every point. Uncertainty: ±1 standard error of ln(knob) from s²(JᵀJ)⁻¹, s² the misfit per spare residual. {} sweeps; stopped on {}; criterion ½Σr² {:.3} at the defaults, {:.3} at the fit.\n", c.targets.len(), 100.0 * ALPHA, c.sweeps, c.stop, c.cost.0, c.cost.1);
     let _ = writeln!(
         w,
         "| knob | default | fitted | ±1 s.e. | note |\n|---|---|---|---|---|"
@@ -35,7 +35,7 @@ pub fn section(w: &mut String, c: &Calibration, default: &[Finding]) {
     }
     let _ = writeln!(w, "\n| F | paper | default plant | fitted plant | residual ln(F/F_paper) | reached (within ×2, ours) | moved most by (∂r/∂ln knob) |\n|---|---|---|---|---|---|---|");
     let mut unreached = Vec::new();
-    for (i, p) in PAPER_F.iter().enumerate() {
+    for (i, p) in c.targets.iter().enumerate() {
         let paper = match p.reported {
             Reported::Value(v) => format!("{v}"),
             Reported::NotSignificant => format!("n.s. (< {:.2})", p.critical()),

@@ -45,6 +45,7 @@ fn ideal_trial(constrained: bool) -> f64 {
 fn the_budget_with_every_imperfection_off_is_the_ideal_plant() {
     let b = error_budget(1, true, &|| {});
     assert_eq!(b.rows.len(), 2 * IMPERFECTIONS.len());
+    assert!(b.failures.is_empty(), "{:?}", b.failures);
     for (k, none, all) in &b.totals {
         let (none, all) = (none.unwrap(), all.unwrap());
         let ideal = ideal_trial(*k);

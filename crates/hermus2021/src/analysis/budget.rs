@@ -85,6 +85,8 @@ pub struct Budget {
     pub totals: Vec<(bool, Option<f64>, Option<f64>)>,
     /// Per imperfection.
     pub rows: Vec<BudgetRow>,
+    /// Every failed trial: which, and its error.
+    pub failures: Vec<String>,
 }
 
 fn base(constrained: bool, seed: u64, quick: bool) -> Trial {
@@ -108,7 +110,9 @@ fn base(constrained: bool, seed: u64, quick: bool) -> Trial {
 /// Runs the budget on robot `seed`.
 pub fn error_budget(seed: u64, quick: bool, tick: &(dyn Fn() + Sync)) -> Budget {
     let mut jobs = Vec::new();
+    let mut names = Vec::new();
     for k in [false, true] {
+        let cn = crate::analysis::statistics::constraint_name(k);
         let all = base(k, seed, quick);
         let mut none = all.clone();
         IMPERFECTIONS
@@ -116,7 +120,8 @@ pub fn error_budget(seed: u64, quick: bool, tick: &(dyn Fn() + Sync)) -> Budget 
             .for_each(|(_, off)| off(&mut none.config));
         jobs.push(none.clone());
         jobs.push(all.clone());
-        for (i, _) in IMPERFECTIONS.iter().enumerate() {
+        names.extend([format!("{cn}, no imperfection"), format!("{cn}, all")]);
+        for (i, (name, _)) in IMPERFECTIONS.iter().enumerate() {
             let mut alone = all.clone();
             for (j, (_, off)) in IMPERFECTIONS.iter().enumerate() {
                 if j != i {
@@ -127,9 +132,18 @@ pub fn error_budget(seed: u64, quick: bool, tick: &(dyn Fn() + Sync)) -> Budget 
             (IMPERFECTIONS[i].1)(&mut all_but.config);
             jobs.push(alone);
             jobs.push(all_but);
+            names.extend([
+                format!("{cn}, {name} alone"),
+                format!("{cn}, all but {name}"),
+            ]);
         }
     }
     let runs = run_jobs(jobs, &|_, _, _| {}, tick);
+    let failures = runs
+        .iter()
+        .zip(&names)
+        .filter_map(|(r, n)| Some(format!("{n}: {}", r.error.as_ref()?)))
+        .collect();
     let rmse = |i: usize| runs[i].summary.as_ref().map(|s| s.crank().rmse_mean);
     let per = 2 + 2 * IMPERFECTIONS.len();
     let mut totals = Vec::new();
@@ -146,5 +160,9 @@ pub fn error_budget(seed: u64, quick: bool, tick: &(dyn Fn() + Sync)) -> Budget 
             });
         }
     }
-    Budget { totals, rows }
+    Budget {
+        totals,
+        rows,
+        failures,
+    }
 }

@@ -2,6 +2,7 @@
 
 use crate::analysis::calibration::{Calibration, PostHoc, Reported, ALPHA, REACHED};
 use crate::analysis::findings::Finding;
+use crate::outputs::report::failed_trials;
 use std::fmt::Write as _;
 
 /// Writes the section: the criterion, the fitted knobs with their uncertainty, each F's
@@ -119,13 +120,11 @@ pub fn section(w: &mut String, c: &Calibration, default: &[Finding]) {
             );
         }
     }
-    if c.failures.is_empty() {
-        let _ = writeln!(w, "\nNo trial of the calibration failed.\n");
-    } else {
-        let _ = writeln!(w, "\n**{} trial(s) of the calibration failed** (a point with a failed trial counts as infinitely bad):\n", c.failures.len());
-        for f in &c.failures {
-            let _ = writeln!(w, "- {f}");
-        }
-        let _ = writeln!(w);
-    }
+    let _ = writeln!(w);
+    failed_trials(
+        w,
+        "the calibration",
+        " (a point with a failed trial counts as infinitely bad)",
+        &c.failures,
+    );
 }

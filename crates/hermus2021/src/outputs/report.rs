@@ -489,6 +489,24 @@ fn budget(w: &mut String, b: &Budget) {
         }
         let _ = writeln!(w);
     }
+    failed_trials(w, "the budget", "", &b.failures);
+}
+
+/// "No trial of {what} failed.", or how many did ({why}) and each with its error.
+pub(crate) fn failed_trials(w: &mut String, what: &str, why: &str, failures: &[String]) {
+    if failures.is_empty() {
+        let _ = writeln!(w, "No trial of {what} failed.\n");
+    } else {
+        let _ = writeln!(
+            w,
+            "**{} trial(s) of {what} failed**{why}:\n",
+            failures.len()
+        );
+        for f in failures {
+            let _ = writeln!(w, "- {f}");
+        }
+        let _ = writeln!(w);
+    }
 }
 
 fn sensitivity(w: &mut String, r: &ReportInput, rows: &[Row], failed: &[String]) {
@@ -544,15 +562,12 @@ fn sensitivity(w: &mut String, r: &ReportInput, rows: &[Row], failed: &[String])
         }
         let _ = writeln!(w);
     }
-    if failed.is_empty() {
-        let _ = writeln!(w, "No trial of the sweep failed.\n");
-    } else {
-        let _ = writeln!(w, "**{} trial(s) of the sweep failed** (their cells are missing from their level's findings):\n", failed.len());
-        for f in failed {
-            let _ = writeln!(w, "- {f}");
-        }
-        let _ = writeln!(w);
-    }
+    failed_trials(
+        w,
+        "the sweep",
+        " (their cells are missing from their level's findings)",
+        failed,
+    );
     let _ = writeln!(w, "### Finding 8 over Appendix B's q₀ (ours: the paper only draws it)\n\nA grid, then {} q₀ drawn at random (each joint over the whole circle: the planar arm's joints are continuous); the sweep's verdict takes the shares of q₀ where the ratio exceeds 1 and 'much larger' against a majority (ours).\n\n| q₀ | verdict | ratio RMSE_x(0D) / RMSE_x(1D) |\n|---|---|---|", crate::analysis::appendix_b::SWEEP_COUNT);
     for x in rows.iter().filter(|x| x.plant == "planar") {
         let _ = writeln!(w, "| {} | {} | {} |", x.value, x.verdict, x.quantity);
@@ -612,19 +627,8 @@ pub fn inertial_error(w: &mut String, sweep: &InertialSweep, th: &Thresholds) {
         }
         let _ = writeln!(w, "| {} | {} |", ax.name, cells.join(" | "));
     }
-    if sweep.failures.is_empty() {
-        let _ = writeln!(w, "\nNo trial of this sweep failed.\n");
-    } else {
-        let _ = writeln!(
-            w,
-            "\n**{} trial(s) of this sweep failed**:\n",
-            sweep.failures.len()
-        );
-        for f in &sweep.failures {
-            let _ = writeln!(w, "- {f}");
-        }
-        let _ = writeln!(w);
-    }
+    let _ = writeln!(w);
+    failed_trials(w, "this sweep", "", &sweep.failures);
 }
 
 fn figures(w: &mut String, r: &ReportInput) {

@@ -18,6 +18,10 @@ use crate::outputs::table::Table;
 use sim::{PlantKind, TrialConfig};
 use std::sync::Arc;
 
+/// The `parameter` of this sweep's rows in `sensitivity.csv` (each followed by its axis): they
+/// carry finding 6's M-against-I checks only, not the whole finding.
+pub const PARAMETER: &str = "inertial model error";
+
 /// One error of the controller's inertial model, grown from zero.
 #[derive(Clone, Copy, Debug)]
 pub struct Axis {
@@ -324,9 +328,9 @@ impl InertialSweep {
             .iter()
             .flat_map(|p| {
                 let (parameter, value) = match p.axis {
-                    None => ("inertial model error".to_string(), "none".to_string()),
+                    None => (PARAMETER.to_string(), "none".to_string()),
                     Some(a) => (
-                        format!("inertial model error: {}", self.axes[a].name),
+                        format!("{PARAMETER}: {}", self.axes[a].name),
                         self.axes[a].label(p.error),
                     ),
                 };

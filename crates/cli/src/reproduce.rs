@@ -32,7 +32,7 @@ pub struct ReproduceArgs {
     #[arg(long)]
     sensitivity: bool,
     /// Also fit the hardware-like plant's noise, friction and inertial model error to the
-    /// paper's F statistics and rerun its verdicts there (about ten minutes).
+    /// paper's F statistics and rerun its verdicts there (about six minutes).
     #[arg(long)]
     calibrate: bool,
     /// Shortened protocol for smoke tests (said so in the report).

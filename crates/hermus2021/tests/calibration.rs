@@ -34,6 +34,8 @@ fn the_criterion_follows_the_papers_numbers() {
         .find(|p| p.reported == Reported::NotSignificant)
         .unwrap();
     assert_eq!(ns.residual(0.5 * ns.critical()), 0.0);
+    assert!(ns.reached(0.5 * ns.critical()) && !ns.reached(1.2 * ns.critical()));
+    assert!(v.reached(1.9 * 8148.94) && !v.reached(2.1 * 8148.94) && !v.reached(0.45 * 8148.94));
     assert!((ns.residual(2.0 * ns.critical()) - std::f64::consts::LN_2).abs() < 1e-12);
     assert!(
         v.label().contains("nullspace dimension, F(1, 18)"),
@@ -84,8 +86,10 @@ fn the_report_names_each_f_and_those_not_reached() {
         .iter()
         .enumerate()
         .map(|(i, p)| match p.reported {
-            // The first F at 10 × the paper's, the rest exact.
+            // The first F at 10 × the paper's, the rest exact; the first effect the paper
+            // calls not significant (index 6) significant here.
             Reported::Value(v) => Some(if i == 0 { 10.0 * v } else { v }),
+            Reported::NotSignificant if i == 6 => Some(2.0 * p.critical()),
             Reported::NotSignificant => Some(0.5 * p.critical()),
         })
         .collect();
@@ -118,7 +122,11 @@ fn the_report_names_each_f_and_those_not_reached() {
         "{w}"
     );
     assert!(
-        w.contains("**1 F(s) the fitted plant does not reach**"),
+        w.contains("**2 F(s) the fitted plant does not reach**"),
+        "{w}"
+    );
+    assert!(
+        w.contains("F = 6.71, significant (F_crit 3.35) where the paper found no effect"),
         "{w}"
     );
     assert!(w.contains("10.0× the paper's"), "{w}");
@@ -138,7 +146,7 @@ fn the_report_names_each_f_and_those_not_reached() {
     assert_eq!(f.lines().count(), 17);
     assert_eq!(
         f.lines().filter(|l| l.ends_with(",false")).count(),
-        1,
+        2,
         "{f}"
     );
     let p = std::fs::read_to_string(dir.join("calibration_parameters.csv")).unwrap();

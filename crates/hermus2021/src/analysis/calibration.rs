@@ -398,6 +398,17 @@ impl Calibration {
 /// A residual beyond ln 2 (a factor of two, ours) is an F the fitted plant does not reach.
 pub const REACHED: f64 = std::f64::consts::LN_2;
 
+impl PaperF {
+    /// Whether a simulated F reaches the paper's: within a factor of two ([`REACHED`]) of its
+    /// value, or below the critical value for an effect it calls not significant.
+    pub fn reached(&self, f_sim: f64) -> bool {
+        match self.reported {
+            Reported::Value(_) => self.residual(f_sim).abs() <= REACHED,
+            Reported::NotSignificant => f_sim < self.critical(),
+        }
+    }
+}
+
 /// The fit's settings in `reproduce --calibrate` (ours): 15 % difference steps in ln, at most
 /// six iterations of up to four trial steps from λ = 1, stopping at a 1 % decrease — at most
 /// 5 + 6 × 8 sweeps.
@@ -540,13 +551,14 @@ pub fn write_csv(dir: &std::path::Path, c: &Calibration) -> Result<(), String> {
             Reported::NotSignificant => format!("not significant (< {:.2})", p.critical()),
         };
         let r = c.f_fitted[i].map(|f| p.residual(f));
+        let reached = c.f_fitted[i].map(|f| p.reached(f));
         w.write_record([
             p.label(),
             paper,
             num(c.f_default[i]),
             num(c.f_fitted[i]),
             num(r),
-            r.map_or("undetermined".into(), |r| (r.abs() <= REACHED).to_string()),
+            reached.map_or("undetermined".into(), |r| r.to_string()),
         ])
         .map_err(|e| err(&path, e))?;
     }

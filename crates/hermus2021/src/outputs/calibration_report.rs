@@ -1,6 +1,6 @@
 //! The report's section on the calibration to the paper's F statistics.
 
-use crate::analysis::calibration::{Calibration, PostHoc, Reported, ALPHA, REACHED};
+use crate::analysis::calibration::{Calibration, PostHoc, Reported, ALPHA};
 use crate::analysis::findings::Finding;
 use crate::outputs::report::failed_trials;
 use std::fmt::Write as _;
@@ -34,7 +34,7 @@ pub fn section(w: &mut String, c: &Calibration, default: &[Finding]) {
             k.name, k.default, x
         );
     }
-    let _ = writeln!(w, "\n| F | paper | default plant | fitted plant | residual ln(F/F_paper) | reached (within ×2, ours) | moved most by (∂r/∂ln knob) |\n|---|---|---|---|---|---|---|");
+    let _ = writeln!(w, "\n| F | paper | default plant | fitted plant | residual ln(F/F_paper) | reached (within ×2, ours; n.s.: below F_crit) | moved most by (∂r/∂ln knob) |\n|---|---|---|---|---|---|---|");
     let mut unreached = Vec::new();
     for (i, p) in c.targets.iter().enumerate() {
         let paper = match p.reported {
@@ -43,7 +43,7 @@ pub fn section(w: &mut String, c: &Calibration, default: &[Finding]) {
         };
         let f = |x: Option<f64>| x.map_or("—".into(), |x| format!("{x:.2}"));
         let r = c.f_fitted[i].map(|x| p.residual(x));
-        let reached = r.map(|r| r.abs() <= REACHED);
+        let reached = c.f_fitted[i].map(|x| p.reached(x));
         let most = c.sensitivity.get(i).and_then(|row| {
             row.iter()
                 .enumerate()
@@ -51,8 +51,15 @@ pub fn section(w: &mut String, c: &Calibration, default: &[Finding]) {
                 .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
                 .map(|(j, d)| format!("{} ({d:+.2})", c.knobs[j].name))
         });
-        if reached == Some(false) {
-            unreached.push((p.label(), r.unwrap_or(f64::NAN), most.clone()));
+        if let (Some(false), Some(x)) = (reached, c.f_fitted[i]) {
+            let how = match p.reported {
+                Reported::Value(v) => format!("{:.1}× the paper's", x / v),
+                Reported::NotSignificant => format!(
+                    "F = {x:.2}, significant (F_crit {:.2}) where the paper found no effect",
+                    p.critical()
+                ),
+            };
+            unreached.push((p.label(), how, most.clone()));
         }
         let _ = writeln!(
             w,
@@ -70,17 +77,13 @@ pub fn section(w: &mut String, c: &Calibration, default: &[Finding]) {
         );
     }
     if unreached.is_empty() {
-        let _ = writeln!(
-            w,
-            "\nEvery F is within a factor of two of the paper's at the fit.\n"
-        );
+        let _ = writeln!(w, "\nEvery F reaches the paper's at the fit.\n");
     } else {
-        let _ = writeln!(w, "\n**{} F(s) the fitted plant does not reach** (beyond a factor of two), each with the knob that moves it most (∂ ln F / ∂ ln knob): an F no knob moves differs from the paper's in the size of its effect, something the knobs do not set; one that a knob moves but the fit leaves far off is traded against the others:\n", unreached.len());
-        for (l, r, m) in unreached {
+        let _ = writeln!(w, "\n**{} F(s) the fitted plant does not reach** (beyond a factor of two, or significant where the paper found no effect), each with the knob that moves it most (∂ ln F / ∂ ln knob): an F no knob moves differs from the paper's in the size of its effect, something the knobs do not set; one that a knob moves but the fit leaves far off is traded against the others:\n", unreached.len());
+        for (l, how, m) in unreached {
             let _ = writeln!(
                 w,
-                "- {l}: {:.1}× the paper's{}",
-                r.exp(),
+                "- {l}: {how}{}",
                 m.map_or(String::new(), |m| format!("; most sensitive to {m}"))
             );
         }

@@ -144,7 +144,7 @@ pub fn report(r: &ReportInput) -> String {
             calibration_report::section(w, c, default);
         }
         None => {
-            let _ = writeln!(w, "## Calibration to the paper's F statistics\n\nNot run: `redundancy reproduce --calibrate` fits the hardware-like plant's noise, friction and inertial model error to the paper's F values (about ten minutes).\n");
+            let _ = writeln!(w, "## Calibration to the paper's F statistics\n\nNot run: `redundancy reproduce --calibrate` fits the hardware-like plant's noise, friction and inertial model error to the paper's F values (about six minutes).\n");
         }
     }
     figures(w, r);

@@ -265,8 +265,10 @@ pub fn reproduce(opts: &Options, tick: &(dyn Fn() + Sync)) -> Result<Outcome, St
             opts.sweep.replicates_for(PlantKind::Hardware),
             tick,
         );
-        rows.extend(inertial.rows(th));
-        sensitivity::write_csv(&opts.out.join("sensitivity.csv"), &rows)?;
+        // Its rows carry finding 6's M-against-I checks only: in the CSV, not in the report's
+        // per-level verdict table (the inertial sweep has its own section).
+        let csv: Vec<_> = rows.iter().cloned().chain(inertial.rows(th)).collect();
+        sensitivity::write_csv(&opts.out.join("sensitivity.csv"), &csv)?;
         output::write_budget(&opts.out.join("budget.csv"), &b)?;
         (Some(b), Some((rows, failures, inertial)))
     } else {

@@ -156,7 +156,8 @@ fn two_sided(t: f64, df: f64) -> f64 {
         .unwrap_or(f64::NAN)
 }
 
-fn mean_var(x: &[f64]) -> (f64, f64) {
+/// The sample mean and the unbiased sample variance Σ(x − x̄)² / (n − 1).
+pub fn mean_var(x: &[f64]) -> (f64, f64) {
     let n = x.len() as f64;
     let m = x.iter().sum::<f64>() / n;
     let v = x.iter().map(|v| (v - m).powi(2)).sum::<f64>() / (n - 1.0);

@@ -11,6 +11,7 @@
 
 use crate::analysis::findings::{self, Finding, Thresholds};
 use crate::analysis::statistics::{analyse, Design, PlantStats};
+use crate::experiment::crank::plant::{scale_friction, scale_inertial_errors};
 use crate::experiment::crank::{plant, Trial};
 use crate::experiment::sweep::{jobs, run_jobs, SetValue, SweepConfig};
 use crate::outputs::table::Table;
@@ -234,23 +235,14 @@ pub const KNOBS: [Knob; 4] = [
         default: 1.0,
         lo: 0.1,
         hi: 10.0,
-        set: |c, s| {
-            let mut p = plant(c);
-            p.coulomb.iter_mut().for_each(|x| *x *= s);
-            p.viscous.iter_mut().for_each(|x| *x *= s);
-        },
+        set: scale_friction,
     },
     Knob {
         name: "inertial model error (× default: masses 5 %, CoM 5 mm, rotor 3 %)",
         default: 1.0,
         lo: 0.1,
         hi: 8.0,
-        set: |c, s| {
-            let mut p = plant(c);
-            p.mass_rel_std = 0.05 * s;
-            p.com_std = 0.005 * s;
-            p.rotor_fraction = (0.03 * s).min(1.0);
-        },
+        set: scale_inertial_errors,
     },
 ];
 

@@ -11,6 +11,7 @@
 
 use crate::analysis::findings::{self, Finding, Thresholds};
 use crate::analysis::sensitivity::{self, Row};
+use crate::experiment::crank::plant::scale_inertial_errors;
 use crate::experiment::crank::Weighting::{Identity as WI, Mass as WM};
 use crate::experiment::crank::{plant, ControllerKind, Trial};
 use crate::experiment::sweep::{jobs, run_jobs, SetValue, SweepConfig, NULLSPACES};
@@ -115,12 +116,11 @@ pub const AXES: [Axis; 7] = [
     },
 ];
 
+/// The model errors × their hardware defaults, and the inertias about the CoM at 5 % × `s`
+/// (their default is none).
 fn together(c: &mut TrialConfig, s: f64) {
-    unknown_rotor(c, (0.03 * s).min(1.0));
-    let mut p = plant(c);
-    p.mass_rel_std = 0.05 * s;
-    p.com_std = 0.005 * s;
-    p.inertia_rel_std = 0.05 * s;
+    scale_inertial_errors(c, s);
+    plant(c).inertia_rel_std = 0.05 * s;
 }
 
 impl Axis {
@@ -358,11 +358,7 @@ fn gain_se(t: &Table, k: bool) -> Option<f64> {
         g(a).total_cmp(&g(b))
     })?;
     let d = t.diff(WI, WM, n, ControllerKind::Fast, k)?;
-    (d.len() >= 2).then(|| {
-        let m = d.iter().sum::<f64>() / d.len() as f64;
-        let var = d.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (d.len() - 1) as f64;
-        (var / d.len() as f64).sqrt()
-    })
+    (d.len() >= 2).then(|| (study::stats::mean_var(&d).1 / d.len() as f64).sqrt())
 }
 
 /// The measurement's resolution (ours) in a constraint condition [m or N].

@@ -4,6 +4,7 @@
 
 use crate::analysis::appendix_b;
 use crate::analysis::findings::{self, Finding, Thresholds};
+use crate::experiment::crank::plant::scale_friction;
 use crate::experiment::crank::{handle, plant, sensors, Trial};
 use crate::experiment::sweep::{jobs, run_jobs, Adjust, SweepConfig};
 use crate::outputs::table::Table;
@@ -69,10 +70,7 @@ pub fn levels() -> Vec<Level> {
             "friction level",
             format!("{s} × default"),
             &hw,
-            move |c| {
-                plant(c).coulomb.iter_mut().for_each(|x| *x *= s);
-                plant(c).viscous.iter_mut().for_each(|x| *x *= s);
-            },
+            move |c| scale_friction(c, s),
         ));
     }
     for f in [0.0, 0.3, 0.9] {

@@ -510,16 +510,6 @@ pub(crate) fn failed_trials(w: &mut String, what: &str, why: &str, failures: &[S
 }
 
 fn sensitivity(w: &mut String, r: &ReportInput, rows: &[Row], failed: &[String]) {
-    // The inertial sweep's rows hold finding 6's M-against-I checks only: its own section.
-    let rows: Vec<Row> = rows
-        .iter()
-        .filter(|x| {
-            !x.parameter
-                .starts_with(crate::analysis::inertial_error::PARAMETER)
-        })
-        .cloned()
-        .collect();
-    let rows = rows.as_slice();
     let _ = writeln!(w, "## Sensitivity: over which range each finding holds\n\nOne parameter at a time away from the defaults, each level a full sweep of the plant(s) it changes with one trial per condition; the project's own thresholds halved and doubled on the main run's cells; Appendix B's q₀ over a grid. `sensitivity.csv` has, per level, finding and plant, the deciding check, its quantity and margin.\n");
     let short = |v: &str| match v {
         "holds" => "holds",

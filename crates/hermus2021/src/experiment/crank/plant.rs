@@ -95,3 +95,22 @@ pub fn for_kind(kind: PlantKind) -> PlantParams {
         PlantKind::Hardware => hardware(),
     }
 }
+
+/// Scales a trial's true friction (Coulomb and viscous) by `s`.
+pub fn scale_friction(c: &mut sim::TrialConfig, s: f64) {
+    let mut p = super::plant(c);
+    p.coulomb.iter_mut().for_each(|x| *x *= s);
+    p.viscous.iter_mut().for_each(|x| *x *= s);
+}
+
+/// Sets a trial's inertial model errors to `s` × [`hardware`]'s: the masses' and centres of
+/// mass' spread, and the rotor inertia the controller does not know (its share capped at the
+/// whole reflected rotor inertia).
+pub fn scale_inertial_errors(c: &mut sim::TrialConfig, s: f64) {
+    let d = hardware();
+    let mut p = super::plant(c);
+    p.mass_rel_std = d.mass_rel_std * s;
+    p.com_std = d.com_std * s;
+    p.rotor_fraction = (d.rotor_fraction * s).min(1.0);
+    p.controller_knows_rotor = false;
+}

@@ -2,7 +2,7 @@
 //! weighting matrix (0, I, M, B, K or any SPD W), with a damped inverse that fades in near singularities.
 
 use nalgebra::{DMatrix, DVector};
-use rbd::linalg::{cholesky_in_place, cholesky_inverse, forward_substitute};
+use rbd::linalg::{cholesky_in_place, forward_substitute, lower_inverse};
 
 /// The weighting matrix W of the nullspace projector.
 #[derive(Clone, Debug, PartialEq)]
@@ -69,7 +69,7 @@ pub struct Projector {
     mass_l: DMatrix<f64>,
     x: DMatrix<f64>,
     a: DMatrix<f64>,
-    a_inv: DMatrix<f64>,
+    a_l_inv: DMatrix<f64>,
     a_ok: bool,
     n: DMatrix<f64>,
     jt: DMatrix<f64>,
@@ -79,6 +79,7 @@ pub struct Projector {
     w: DMatrix<f64>,
     s: DVector<f64>,
     t: DVector<f64>,
+    u: DVector<f64>,
     e: DVector<f64>,
     col: DVector<f64>,
     status: ProjectorStatus,
@@ -159,7 +160,8 @@ impl Projector {
             mass_l: DMatrix::zeros(n, n),
             x: DMatrix::zeros(n, max_rows),
             a: DMatrix::zeros(max_rows, max_rows),
-            a_inv: DMatrix::zeros(max_rows, max_rows),
+            a_l_inv: DMatrix::zeros(max_rows, max_rows),
+            u: DVector::zeros(max_rows),
             a_ok: true,
             n: DMatrix::identity(n, n),
             jt: DMatrix::zeros(max_rows, n),
@@ -279,7 +281,8 @@ impl Projector {
         self.status
     }
 
-    /// A = Xᵀ X + δ I, Cholesky-factored in `a` and inverted into `a_inv`. Returns tr(Xᵀ X);
+    /// A = Xᵀ X + δ I, Cholesky-factored in `a`, with the factor's inverse in `a_l_inv`
+    /// (A⁻¹ = L⁻ᵀ L⁻¹, never formed). Returns tr(Xᵀ X);
     /// `a_ok` tells whether the factorisation succeeded.
     fn factor_a(&mut self, m: usize, n: usize, damping: f64) -> f64 {
         let (ld, lda) = (self.x.nrows(), self.a.nrows());
@@ -299,7 +302,7 @@ impl Projector {
         }
         self.a_ok = cholesky_in_place(&mut self.a, m).is_ok();
         if self.a_ok {
-            cholesky_inverse(&self.a, m, &mut self.a_inv);
+            lower_inverse(&self.a, m, &mut self.a_l_inv);
         }
         trace
     }
@@ -309,7 +312,11 @@ impl Projector {
         if !self.a_ok {
             return 0.0;
         }
-        let trace_inv: f64 = (0..m).map(|r| self.a_inv[(r, r)]).sum();
+        // tr A⁻¹ = tr(L⁻ᵀ L⁻¹) = ‖L⁻¹‖²_F, over its lower triangle.
+        let (ld, w) = (self.a_l_inv.nrows(), self.a_l_inv.as_slice());
+        let trace_inv: f64 = (0..m)
+            .map(|c| w[c * ld + c..c * ld + m].iter().map(|x| x * x).sum::<f64>())
+            .sum();
         let rho = 1.0 / ((trace + m as f64 * damping) * trace_inv);
         if rho.is_finite() {
             rho
@@ -335,21 +342,36 @@ impl Projector {
             WeightingMatrix::Custom(_) => forward_substitute(&self.w_chol, n, &mut self.w, 1),
             _ => {}
         }
-        let ld = self.x.nrows();
-        let x = self.x.as_slice();
-        // s = Xᵀ w, then t = A⁻¹ s, then N τ = τ − Jᵀ t.
-        for c in 0..m {
-            self.s[c] = x[c * ld..c * ld + n]
-                .iter()
-                .zip(self.w.iter())
-                .map(|(a, b)| a * b)
-                .sum();
+        let (ld, lda, ldj) = (self.x.nrows(), self.a_l_inv.nrows(), self.jt.nrows());
+        let (x, w) = (self.x.as_slice(), &self.w.as_slice()[..n]);
+        let (l_inv, jt) = (self.a_l_inv.as_slice(), self.jt.as_slice());
+        let s = &mut self.s.as_mut_slice()[..m];
+        let (t, u) = (
+            &mut self.t.as_mut_slice()[..m],
+            &mut self.u.as_mut_slice()[..m],
+        );
+        // s = Xᵀ w, then t = A⁻¹ s = L⁻ᵀ (L⁻¹ s) with L⁻¹ lower triangular (columns
+        // contiguous), then N τ = τ − Jᵀ t.
+        for (c, sc) in s.iter_mut().enumerate() {
+            *sc = dot(&x[c * ld..c * ld + n], w);
         }
-        for r in 0..m {
-            self.t[r] = (0..m).map(|k| self.a_inv[(r, k)] * self.s[k]).sum();
+        u.fill(0.0);
+        for (k, sk) in s.iter().enumerate() {
+            for (ui, lik) in u[k..].iter_mut().zip(&l_inv[k * lda + k..k * lda + m]) {
+                *ui += lik * sk;
+            }
+        }
+        for (r, tr) in t.iter_mut().enumerate() {
+            *tr = dot(&l_inv[r * lda + r..r * lda + m], &u[r..]);
         }
         for (j, o) in out.iter_mut().enumerate() {
-            *o -= (0..m).map(|r| self.jt[(r, j)] * self.t[r]).sum::<f64>();
+            *o -= dot(&jt[j * ldj..j * ldj + m], t);
         }
     }
+}
+
+/// Σ aᵢ bᵢ, in order.
+#[inline]
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(p, q)| p * q).sum()
 }

@@ -49,6 +49,18 @@ fn bench(c: &mut Criterion) {
     g.bench_function("minv", |b| {
         b.iter(|| black_box(minv(&model, &mut data, &qs[next()]).unwrap()[(0, 0)]))
     });
+    // The factor M = L Lᵀ alone (the W = M projector's and the damping guard's), on the 64 M(q).
+    let ms: Vec<_> = qs
+        .iter()
+        .map(|q| crba(&model, &mut data, q).clone())
+        .collect();
+    g.bench_function("cholesky", |b| {
+        b.iter(|| {
+            data.mass_matrix.copy_from(black_box(&ms[next()]));
+            factor_mass_matrix(&mut data).unwrap();
+            black_box(data.mass_cholesky[(6, 6)]);
+        })
+    });
     g.bench_function("gravity", |b| {
         b.iter(|| black_box(gravity(&model, &mut data, &qs[next()])[0]))
     });

@@ -1,7 +1,7 @@
 //! Articulated-body algorithm: forward dynamics.
 
 use crate::data::Data;
-use crate::kinematics::{forward_kinematics, update_motion_subspaces};
+use crate::kinematics::forward_kinematics;
 use crate::model::Model;
 use crate::spatial::{Force, Motion, SpatialInertia};
 use nalgebra::DVector;
@@ -31,7 +31,6 @@ pub fn aba_from_kinematics<'d>(
 ) -> &'d DVector<f64> {
     assert_eq!(qd.len(), model.nv(), "q̇ has the wrong length");
     assert_eq!(tau.len(), model.nv(), "τ has the wrong length");
-    update_motion_subspaces(model, data);
     for (i, joint) in model.joints.iter().enumerate() {
         let vj = data.motion_subspace[i].scale(qd[i]);
         let v = match joint.parent {

@@ -1,7 +1,7 @@
 //! Composite-rigid-body algorithm, the Coriolis matrix and M(q)⁻¹.
 
 use crate::data::Data;
-use crate::kinematics::{body_velocities, forward_kinematics, update_motion_subspaces};
+use crate::kinematics::{body_velocities, forward_kinematics};
 use crate::linalg::{cholesky_in_place, cholesky_inverse, NotPositiveDefinite};
 use crate::model::Model;
 use crate::spatial::{Force, Motion, SpatialInertia};
@@ -19,7 +19,6 @@ pub fn crba<'d>(model: &Model, data: &'d mut Data, q: &DVector<f64>) -> &'d DMat
 
 /// [`crba`] reusing the kinematics already in `data` (after [`forward_kinematics`] at this q).
 pub fn crba_from_kinematics<'d>(model: &Model, data: &'d mut Data) -> &'d DMatrix<f64> {
-    update_motion_subspaces(model, data);
     composite_inertias(model, data);
     let n = model.nv();
     let m = data.mass_matrix.as_mut_slice();

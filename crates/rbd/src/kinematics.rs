@@ -3,7 +3,7 @@
 use crate::data::Data;
 use crate::model::{Joint, JointType, Model};
 use crate::spatial::{axis_angle_to_matrix, axis_angle_to_matrix_sc, Motion, Pose};
-use nalgebra::{DVector, Vector3, Vector6};
+use nalgebra::{DVector, Matrix3, Vector3, Vector6};
 
 /// The frame in which a frame Jacobian is expressed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -48,26 +48,9 @@ pub fn joint_transform(joint: &Joint, q: f64) -> Pose {
     }
 }
 
-/// sin and cos of one angle with one range reduction (glibc's `sincos`, where available).
-#[inline]
-fn sin_cos(x: f64) -> (f64, f64) {
-    #[cfg(all(target_os = "linux", target_env = "gnu"))]
-    {
-        extern "C" {
-            fn sincos(x: f64, s: *mut f64, c: *mut f64);
-        }
-        let (mut s, mut c) = (0.0, 0.0);
-        // SAFETY: glibc's sincos writes exactly one f64 through each pointer.
-        unsafe { sincos(x, &mut s, &mut c) };
-        (s, c)
-    }
-    #[cfg(not(all(target_os = "linux", target_env = "gnu")))]
-    {
-        x.sin_cos()
-    }
-}
-
-/// Forward kinematics: body poses ⁰Xᵢ = ⁰X_λ(i) · X_T · X_J(qᵢ), into `data.body_poses`.
+/// Forward kinematics: body poses ⁰Xᵢ = ⁰X_λ(i) · X_T · X_J(qᵢ), into `data.body_poses`, and
+/// the joints' motion subspaces Sᵢ in base coordinates (every algorithm after it needs them),
+/// into `data.motion_subspace`.
 pub fn forward_kinematics(model: &Model, data: &mut Data, q: &DVector<f64>) {
     assert_eq!(q.len(), model.nv(), "q has the wrong length");
     let identity = Pose::identity();
@@ -86,7 +69,7 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, q: &DVector<f64>) {
         };
         let rotation = match joint.joint_type {
             JointType::Revolute => {
-                let (s, c) = sin_cos(q[i]);
+                let (s, c) = crate::trig::sin_cos(q[i]);
                 match joint.aligned {
                     Some(k) => {
                         // R_k(q) only mixes the two other columns.
@@ -110,6 +93,7 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, q: &DVector<f64>) {
             rotation,
             translation: p,
         };
+        data.motion_subspace[i] = motion_subspace(joint, &rotation, &p);
     }
 }
 
@@ -122,23 +106,23 @@ fn world_axis(joint: &Joint, pose: &Pose) -> Vector3<f64> {
     }
 }
 
-/// The joint motion subspaces in base coordinates from the body poses in `data` (after
-/// [`forward_kinematics`]): Sᵢ = (pᵢ × zᵢ, zᵢ) for a revolute joint with world axis zᵢ through
-/// pᵢ, (zᵢ, 0) for a prismatic one. Into `data.motion_subspace`.
-pub fn update_motion_subspaces(model: &Model, data: &mut Data) {
-    for (i, joint) in model.joints.iter().enumerate() {
-        let pose = &data.body_poses[i];
-        let z = world_axis(joint, pose);
-        data.motion_subspace[i] = match joint.joint_type {
-            JointType::Revolute => Motion {
-                lin: pose.translation.cross(&z),
-                ang: z,
-            },
-            JointType::Prismatic => Motion {
-                lin: z,
-                ang: Vector3::zeros(),
-            },
-        };
+/// The joint's motion subspace in base coordinates at body pose (`r`, `p`): Sᵢ = (pᵢ × zᵢ, zᵢ)
+/// for a revolute joint with world axis zᵢ through pᵢ, (zᵢ, 0) for a prismatic one.
+#[inline(always)]
+fn motion_subspace(joint: &Joint, r: &Matrix3<f64>, p: &Vector3<f64>) -> Motion {
+    let z = match joint.aligned {
+        Some(k) => r.column(k).into_owned(),
+        None => r * joint.axis,
+    };
+    match joint.joint_type {
+        JointType::Revolute => Motion {
+            lin: p.cross(&z),
+            ang: z,
+        },
+        JointType::Prismatic => Motion {
+            lin: z,
+            ang: Vector3::zeros(),
+        },
     }
 }
 
@@ -211,10 +195,9 @@ pub fn compute_frame_jacobian(
     frame_jacobian(model, data, frame, reference)
 }
 
-/// Body velocities vᵢ = v_λ(i) + Sᵢ q̇ᵢ (after [`forward_kinematics`]; updates the Sᵢ).
+/// Body velocities vᵢ = v_λ(i) + Sᵢ q̇ᵢ (after [`forward_kinematics`]).
 pub fn body_velocities(model: &Model, data: &mut Data, qd: &DVector<f64>) {
     assert_eq!(qd.len(), model.nv(), "q̇ has the wrong length");
-    update_motion_subspaces(model, data);
     for (i, joint) in model.joints.iter().enumerate() {
         let vj = data.motion_subspace[i].scale(qd[i]);
         data.v[i] = match joint.parent {

@@ -28,6 +28,7 @@ mod newton;
 mod reduce;
 mod rnea;
 pub mod spatial;
+mod trig;
 mod urdf;
 pub mod urdf_text;
 pub use urdf_text::{read_text, MAX_DOF};
@@ -43,8 +44,7 @@ pub use error::{Location, ModelError};
 pub use geometry::{Geometry, Shape};
 pub use kinematics::{
     body_velocities, compute_frame_jacobian, forward_kinematics, frame_jacobian, frame_jdot_qdot,
-    frame_pose, frame_pose_at, joint_transform, update_frame_poses, update_motion_subspaces,
-    Reference,
+    frame_pose, frame_pose_at, joint_transform, update_frame_poses, Reference,
 };
 pub use linalg::NotPositiveDefinite;
 pub use minv::minv_articulated;

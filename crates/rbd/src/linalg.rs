@@ -42,6 +42,21 @@ pub fn cholesky_inverse(l: &DMatrix<f64>, n: usize, out: &mut DMatrix<f64>) {
     fixed!(1 2 3 4 5 6 7 8)
 }
 
+/// L⁻¹ into the lower triangle of the top-left `n × n` block of `out` (strict upper triangle
+/// zeroed), from the factor L of [`cholesky_in_place`]: with it A⁻¹ = L⁻ᵀ L⁻¹ applies as two
+/// triangular products and tr A⁻¹ = ‖L⁻¹‖²_F, without forming A⁻¹.
+pub fn lower_inverse(l: &DMatrix<f64>, n: usize, out: &mut DMatrix<f64>) {
+    macro_rules! fixed {
+        ($($k:literal)*) => {
+            match n {
+                $($k => store(&lower_inverse_fixed::<$k>(&load::<$k>(l)), out),)*
+                _ => lower_inverse_dynamic(l, n, out),
+            }
+        };
+    }
+    fixed!(1 2 3 4 5 6 7 8)
+}
+
 /// X ← L⁻¹ X for the first `cols` columns of `x` (n rows each, column-major), L the Cholesky
 /// factor in the lower triangle of `l`: forward substitution, fixed-size for n ≤ 8.
 pub fn forward_substitute(l: &DMatrix<f64>, n: usize, x: &mut DMatrix<f64>, cols: usize) {
@@ -60,12 +75,14 @@ pub fn forward_substitute(l: &DMatrix<f64>, n: usize, x: &mut DMatrix<f64>, cols
 #[allow(clippy::needless_range_loop)]
 fn forward_fixed<const N: usize>(l: &DMatrix<f64>, x: &mut DMatrix<f64>, cols: usize) {
     let c = load::<N>(l);
+    // One division per pivot, not per pivot and column.
+    let inv: [f64; N] = std::array::from_fn(|j| 1.0 / c[j][j]);
     let ld = x.nrows();
     let s = x.as_mut_slice();
     for col in 0..cols {
         let b = &mut s[col * ld..col * ld + N];
         for j in 0..N {
-            let v = b[j] / c[j][j];
+            let v = b[j] * inv[j];
             b[j] = v;
             for i in (j + 1)..N {
                 b[i] -= c[j][i] * v;
@@ -91,6 +108,7 @@ fn forward_dynamic(l: &DMatrix<f64>, n: usize, x: &mut DMatrix<f64>, cols: usize
     }
 }
 
+#[inline(always)]
 fn load<const N: usize>(a: &DMatrix<f64>) -> [[f64; N]; N] {
     // c[j][i] = A(i, j): column-major, like the storage.
     let ld = a.nrows();
@@ -102,6 +120,7 @@ fn load<const N: usize>(a: &DMatrix<f64>) -> [[f64; N]; N] {
     c
 }
 
+#[inline(always)]
 fn store<const N: usize>(c: &[[f64; N]; N], a: &mut DMatrix<f64>) {
     let ld = a.nrows();
     let s = a.as_mut_slice();
@@ -114,23 +133,30 @@ fn store<const N: usize>(c: &[[f64; N]; N], a: &mut DMatrix<f64>) {
 #[allow(clippy::needless_range_loop)]
 fn cholesky_fixed<const N: usize>(a: &mut DMatrix<f64>) -> Result<(), NotPositiveDefinite> {
     let mut c = load::<N>(a);
+    // Right-looking elimination on the unscaled Schur complements (A − a aᵀ/d, as in L D Lᵀ):
+    // only a division lies on the pivots' chain; the square roots come after, all at once.
+    let mut recip = [0.0; N];
     for j in 0..N {
-        let mut d = c[j][j];
-        for k in 0..j {
-            d -= c[k][j] * c[k][j];
-        }
+        let d = c[j][j];
         if !(d > 0.0 && d.is_finite()) {
             return Err(NotPositiveDefinite { index: j, pivot: d });
         }
-        let d = d.sqrt();
-        let inv = 1.0 / d;
-        c[j][j] = d;
-        for i in (j + 1)..N {
-            let mut s = c[j][i];
-            for k in 0..j {
-                s -= c[k][i] * c[k][j];
+        let r = 1.0 / d;
+        recip[j] = r;
+        for k in (j + 1)..N {
+            let u = c[j][k] * r;
+            for i in k..N {
+                c[k][i] -= c[j][i] * u;
             }
-            c[j][i] = s * inv;
+        }
+    }
+    // L = L₁ √D: Lᵢⱼ = aᵢⱼ / √dⱼ = aᵢⱼ √dⱼ (1/dⱼ).
+    for j in 0..N {
+        let root = c[j][j].sqrt();
+        let inv = root * recip[j];
+        c[j][j] = root;
+        for i in (j + 1)..N {
+            c[j][i] *= inv;
             c[i][j] = 0.0;
         }
     }
@@ -140,20 +166,30 @@ fn cholesky_fixed<const N: usize>(a: &mut DMatrix<f64>) -> Result<(), NotPositiv
 
 // Index loops with constant bounds: the textbook recurrences, unrolled by the compiler.
 #[allow(clippy::needless_range_loop)]
-fn inverse_fixed<const N: usize>(l: &DMatrix<f64>, out: &mut DMatrix<f64>) {
-    let c = load::<N>(l);
-    // W = L⁻¹ (w[j][i] = W(i, j)), then A⁻¹ = Wᵀ W.
+#[inline(always)]
+fn lower_inverse_fixed<const N: usize>(c: &[[f64; N]; N]) -> [[f64; N]; N] {
+    // w[j][i] = W(i, j), W = L⁻¹ column by column; the strict upper triangle stays zero.
     let mut w = [[0.0; N]; N];
     for j in 0..N {
         w[j][j] = 1.0 / c[j][j];
+    }
+    for j in 0..N {
         for i in (j + 1)..N {
             let mut s = 0.0;
             for k in j..i {
                 s -= c[k][i] * w[j][k];
             }
-            w[j][i] = s / c[i][i];
+            w[j][i] = s * w[i][i];
         }
     }
+    w
+}
+
+// Index loops with constant bounds: the textbook recurrences, unrolled by the compiler.
+#[allow(clippy::needless_range_loop)]
+fn inverse_fixed<const N: usize>(l: &DMatrix<f64>, out: &mut DMatrix<f64>) {
+    // W = L⁻¹ (w[j][i] = W(i, j)), then A⁻¹ = Wᵀ W.
+    let w = lower_inverse_fixed::<N>(&load::<N>(l));
     let mut r = [[0.0; N]; N];
     for j in 0..N {
         for i in 0..=j {
@@ -239,12 +275,12 @@ pub fn cholesky_solve_vector(l: &DMatrix<f64>, b: &mut DVector<f64>) {
     }
 }
 
-/// [`cholesky_inverse`] on the matrices, for sizes beyond the fixed ones.
-fn inverse_dynamic(l: &DMatrix<f64>, n: usize, out: &mut DMatrix<f64>) {
+/// [`lower_inverse`] on the matrices, for sizes beyond the fixed ones.
+fn lower_inverse_dynamic(l: &DMatrix<f64>, n: usize, out: &mut DMatrix<f64>) {
     let (ldl, ldo) = (l.nrows(), out.nrows());
     let ls = l.as_slice();
     let o = out.as_mut_slice();
-    // W = L⁻¹, lower triangular, column j = L⁻¹ eⱼ by forward substitution (axpy form).
+    // Column j of W = L⁻¹ is L⁻¹ eⱼ by forward substitution (axpy form).
     for j in 0..n {
         let w = &mut o[j * ldo..j * ldo + n];
         w.fill(0.0);
@@ -258,6 +294,13 @@ fn inverse_dynamic(l: &DMatrix<f64>, n: usize, out: &mut DMatrix<f64>) {
             }
         }
     }
+}
+
+/// [`cholesky_inverse`] on the matrices, for sizes beyond the fixed ones.
+fn inverse_dynamic(l: &DMatrix<f64>, n: usize, out: &mut DMatrix<f64>) {
+    lower_inverse_dynamic(l, n, out);
+    let ldo = out.nrows();
+    let o = out.as_mut_slice();
     // A⁻¹ = Wᵀ W: (i, j) = Σ_{k ≥ j} W[k, i] W[k, j] for i ≤ j, written to the upper triangle
     // (W lives in the lower one and on the diagonal; (i, i) is written last in its column).
     for j in 0..n {
@@ -315,6 +358,16 @@ mod tests {
             inverse_dynamic(&l, n, &mut i2);
             assert!((&i1 - &i2).abs().max() < 1e-12, "n = {n}");
             assert!((&i1 * &a - DMatrix::identity(n, n)).abs().max() < 1e-10);
+            let (mut w1, mut w2) = (DMatrix::from_element(n, n, 9.0), DMatrix::zeros(n, n));
+            lower_inverse(&l, n, &mut w1);
+            lower_inverse_dynamic(&l, n, &mut w2);
+            assert!((&w1 - &w2).abs().max() < 1e-12, "n = {n}");
+            assert!((&w1 * &l - DMatrix::identity(n, n)).abs().max() < 1e-12);
+            assert!((w1.transpose() * &w1 - &i1).abs().max() < 1e-10);
+            assert_eq!(
+                w1.upper_triangle() - DMatrix::from_diagonal(&w1.diagonal()),
+                DMatrix::zeros(n, n)
+            );
         }
         // a block of a larger buffer
         let mut big = DMatrix::from_element(6, 6, 7.0);

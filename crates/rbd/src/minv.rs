@@ -4,7 +4,6 @@
 //! no spatial transform is needed between a body and its parent.
 
 use crate::data::Data;
-use crate::kinematics::update_motion_subspaces;
 use crate::model::Model;
 use crate::spatial::SpatialInertia;
 
@@ -22,7 +21,6 @@ pub fn minv_articulated(model: &Model, data: &mut Data) -> Option<()> {
     if !data.depth_first {
         return None;
     }
-    update_motion_subspaces(model, data);
     for i in 0..n {
         let inertia = SpatialInertia::from_body(&model.inertias[i], &data.body_poses[i]);
         inertia.write_matrix(&mut data.articulated[i]);

@@ -1,7 +1,7 @@
 //! Recursive Newton–Euler: inverse dynamics, gravity and nonlinear effects.
 
 use crate::data::Data;
-use crate::kinematics::{forward_kinematics, update_motion_subspaces};
+use crate::kinematics::forward_kinematics;
 use crate::model::Model;
 use crate::spatial::{Force, Motion, SpatialInertia};
 use nalgebra::DVector;
@@ -53,7 +53,6 @@ fn newton_euler(
 ) {
     assert_eq!(qd.len(), model.nv(), "q̇ has the wrong length");
     forward_kinematics(model, data, q);
-    update_motion_subspaces(model, data);
     let a0 = Motion {
         lin: if with_gravity {
             -model.gravity
@@ -101,7 +100,6 @@ pub fn gravity<'d>(model: &Model, data: &'d mut Data, q: &DVector<f64>) -> &'d D
 
 /// [`gravity`] reusing the kinematics already in `data` (after [`forward_kinematics`] at this q).
 pub fn gravity_from_kinematics<'d>(model: &Model, data: &'d mut Data) -> &'d DVector<f64> {
-    update_motion_subspaces(model, data);
     let g = model.gravity;
     // Reuse `f` as the subtree's gravity wrench (m g, h × g).
     for i in 0..model.nv() {

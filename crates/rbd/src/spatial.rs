@@ -363,14 +363,25 @@ impl SpatialInertia {
     pub fn from_body(i: &Inertia, x: &Pose) -> Self {
         let c = x.act(&i.com);
         let r = &x.rotation;
-        let ic = r * i.inertia_com * r.transpose();
+        let ri = r * i.inertia_com;
         let h = c * i.mass;
         // m [c]ᵀ[c] = m (cᵀc I − c cᵀ)
         let cc = c.dot(&h);
-        let mut io = ic - h * c.transpose();
-        io[(0, 0)] += cc;
-        io[(1, 1)] += cc;
-        io[(2, 2)] += cc;
+        // The six distinct entries of the symmetric R I_c Rᵀ − h cᵀ + (cᵀh) 1, each once:
+        // exactly symmetric, and a third fewer products than the full R I_c Rᵀ.
+        let mut io = Matrix3::zeros();
+        for a in 0..3 {
+            for b in a..3 {
+                let mut e =
+                    ri[(a, 0)] * r[(b, 0)] + ri[(a, 1)] * r[(b, 1)] + ri[(a, 2)] * r[(b, 2)];
+                e -= h[a] * c[b];
+                if a == b {
+                    e += cc;
+                }
+                io[(a, b)] = e;
+                io[(b, a)] = e;
+            }
+        }
         Self {
             mass: i.mass,
             h,

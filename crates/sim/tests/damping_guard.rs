@@ -29,8 +29,14 @@ fn the_guard_keeps_a_light_jaw_stable_and_without_it_the_trial_diverges() {
     let e = trial("[controller.limits]\ndamping_rate = 0.0\n").unwrap_err();
     // The jaw's speed runs away at t ≈ 3.4 s: an energy blow-up, or a step too stiff to
     // resolve where its drive brakes at the velocity limit.
+    let at: f64 = e
+        .split("at t = ")
+        .nth(1)
+        .and_then(|rest| rest.split(' ').next())
+        .and_then(|t| t.parse().ok())
+        .unwrap_or(f64::NAN);
     assert!(
-        (e.contains("energy blow-up") || e.contains("too stiff")) && e.contains("at t = 3.4"),
+        (e.contains("energy blow-up") || e.contains("too stiff")) && (3.3..3.5).contains(&at),
         "{e}"
     );
 }

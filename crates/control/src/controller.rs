@@ -329,9 +329,17 @@ impl Controller {
             let m = self.task.directions.len();
             // The controlled rows of the 6 × n Jacobian, as the first m rows of `jt`.
             let (src, dst) = (data.jacobian.as_slice(), self.jt.as_mut_slice());
-            for j in 0..n {
+            if m == 6 {
+                dst[..6 * n].copy_from_slice(&src[..6 * n]);
+            } else {
+                let mut rows = [0; 6];
                 for (k, r) in self.task.directions.rows().enumerate() {
-                    dst[j * 6 + k] = src[j * 6 + r];
+                    rows[k] = r;
+                }
+                for j in 0..n {
+                    for (k, &r) in rows[..m].iter().enumerate() {
+                        dst[j * 6 + k] = src[j * 6 + r];
+                    }
                 }
             }
             cmd.projector = self.projector.update(

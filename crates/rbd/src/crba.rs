@@ -36,11 +36,7 @@ pub fn crba_from_kinematics<'d>(model: &Model, data: &'d mut Data) -> &'d DMatri
 
 fn composite_inertias(model: &Model, data: &mut Data) {
     for i in 0..model.nv() {
-        // Both stores from registers: copying `inertia[i]` right after storing it stalls on
-        // store-to-load forwarding (a third of CRBA's time before).
-        let body = SpatialInertia::from_body(&model.inertias[i], &data.body_poses[i]);
-        data.inertia[i] = body;
-        data.composite[i] = body;
+        data.composite[i] = SpatialInertia::from_body(&model.inertias[i], &data.body_poses[i]);
     }
     for i in (0..model.nv()).rev() {
         if let Some(p) = model.joints[i].parent {
@@ -115,7 +111,8 @@ pub fn coriolis_matrix<'d>(
     composite_inertias(model, data);
     // Bᶜ in `articulated` (the ABA workspace), as 6 × 6 matrices acting on (v, ω).
     for i in 0..n {
-        data.articulated[i] = cross_force_matrix(&data.v[i]) * data.inertia[i].to_matrix();
+        let inertia = SpatialInertia::from_body(&model.inertias[i], &data.body_poses[i]);
+        data.articulated[i] = cross_force_matrix(&data.v[i]) * inertia.to_matrix();
     }
     for i in (0..n).rev() {
         if let Some(p) = model.joints[i].parent {

@@ -20,8 +20,6 @@ pub struct Data {
     pub a: Vec<Motion>,
     /// Body forces fᵢ (RNEA).
     pub f: Vec<Force>,
-    /// Body inertias Iᵢ in base coordinates.
-    pub inertia: Vec<SpatialInertia>,
     /// Composite inertias Iᶜᵢ (CRBA).
     pub composite: Vec<SpatialInertia>,
     /// The joints supporting each joint (its ancestors, nearest first), flattened: those of
@@ -98,7 +96,6 @@ impl Data {
             v: vec![Motion::zeros(); n],
             a: vec![Motion::zeros(); n],
             f: vec![Force::zeros(); n],
-            inertia: vec![SpatialInertia::zeros(); n],
             composite: vec![SpatialInertia::zeros(); n],
             articulated: vec![Matrix6::zeros(); n],
             bias: vec![Force::zeros(); n],

@@ -75,7 +75,6 @@ fn newton_euler(
         }
         let inertia = SpatialInertia::from_body(&model.inertias[i], &data.body_poses[i]);
         data.f[i] = inertia.apply(&a).add(&v.cross_force(&inertia.apply(&v)));
-        data.inertia[i] = inertia;
         data.v[i] = v;
         data.a[i] = a;
     }

@@ -359,7 +359,7 @@ impl SpatialInertia {
 
     /// The body inertia `i` of a body at pose `x`, expressed at the base origin:
     /// c = R c_b + p, h = m c, I_O = R I_c Rᵀ + m ([c]ᵀ[c]) = R I_c Rᵀ + (cᵀh) 1 − h cᵀ.
-    #[inline]
+    #[inline(always)]
     pub fn from_body(i: &Inertia, x: &Pose) -> Self {
         let c = x.act(&i.com);
         let r = &x.rotation;

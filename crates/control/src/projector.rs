@@ -2,7 +2,7 @@
 //! weighting matrix (0, I, M, B, K or any SPD W), with a damped inverse that fades in near singularities.
 
 use nalgebra::{DMatrix, DVector};
-use rbd::linalg::{cholesky_in_place, lower_inverse, lower_multiply};
+use rbd::linalg::{cholesky_in_place, forward_substitute, lower_inverse};
 
 /// The weighting matrix W of the nullspace projector.
 #[derive(Clone, Debug, PartialEq)]
@@ -65,8 +65,10 @@ pub struct Projector {
     pub weighting: WeightingMatrix,
     /// ρ₀, below which the damped inverse fades in.
     pub min_reciprocal_condition: f64,
-    /// L⁻¹ for W = L Lᵀ: a custom W's, once; M(q)'s, at every update.
-    l_inv: DMatrix<f64>,
+    /// The Cholesky factor of a custom W.
+    w_chol: DMatrix<f64>,
+    /// … and of M(q), as of the last update.
+    mass_l: DMatrix<f64>,
     x: DMatrix<f64>,
     a: DMatrix<f64>,
     a_l_inv: DMatrix<f64>,
@@ -130,7 +132,7 @@ impl Projector {
         n: usize,
         max_rows: usize,
     ) -> Result<Self, WeightingError> {
-        let mut l_inv = DMatrix::zeros(n, n);
+        let mut w_chol = DMatrix::zeros(n, n);
         if let WeightingMatrix::Custom(w) = &weighting {
             if w.shape() != (n, n) {
                 return Err(WeightingError::Shape {
@@ -147,17 +149,17 @@ impl Projector {
                     }
                 }
             }
-            let mut l = w.clone();
-            cholesky_in_place(&mut l, n).map_err(|e| WeightingError::NotPositiveDefinite {
+            w_chol.copy_from(w);
+            cholesky_in_place(&mut w_chol, n).map_err(|e| WeightingError::NotPositiveDefinite {
                 index: e.index,
                 pivot: e.pivot,
             })?;
-            lower_inverse(&l, n, &mut l_inv);
         }
         Ok(Self {
             weighting,
             min_reciprocal_condition: DEFAULT_MIN_RECIPROCAL_CONDITION,
-            l_inv,
+            w_chol,
+            mass_l: DMatrix::zeros(n, n),
             x: DMatrix::zeros(n, max_rows),
             a: DMatrix::zeros(max_rows, max_rows),
             a_l_inv: DMatrix::zeros(max_rows, max_rows),
@@ -238,7 +240,7 @@ impl Projector {
             _ => {}
         }
         if self.weighting == WeightingMatrix::MassMatrix {
-            lower_inverse(mass_cholesky, n, &mut self.l_inv);
+            self.mass_l.copy_from(mass_cholesky);
         }
         // Copy J (rows of a column-major buffer) into self.jt, and Jᵀ into the columns of X.
         let (ld_in, ld_jt, ld_x) = (jt.nrows(), self.jt.nrows(), self.x.nrows());
@@ -261,9 +263,8 @@ impl Projector {
             }
         }
         match &self.weighting {
-            WeightingMatrix::MassMatrix | WeightingMatrix::Custom(_) => {
-                lower_multiply(&self.l_inv, n, &mut self.x, m)
-            }
+            WeightingMatrix::MassMatrix => forward_substitute(mass_cholesky, n, &mut self.x, m),
+            WeightingMatrix::Custom(_) => forward_substitute(&self.w_chol, n, &mut self.x, m),
             _ => {}
         }
         let trace = self.factor_a(m, n, 0.0);
@@ -339,9 +340,8 @@ impl Projector {
             WeightingMatrix::JointDamping | WeightingMatrix::JointStiffness => {
                 self.w.column_mut(0).component_mul_assign(&self.inv_sqrt)
             }
-            WeightingMatrix::MassMatrix | WeightingMatrix::Custom(_) => {
-                lower_multiply(&self.l_inv, n, &mut self.w, 1)
-            }
+            WeightingMatrix::MassMatrix => forward_substitute(&self.mass_l, n, &mut self.w, 1),
+            WeightingMatrix::Custom(_) => forward_substitute(&self.w_chol, n, &mut self.w, 1),
             _ => {}
         }
         let (ld, lda, ldj) = (self.x.nrows(), self.a_l_inv.nrows(), self.jt.nrows());

@@ -2,7 +2,7 @@
 
 use crate::data::Data;
 use crate::model::{Joint, JointType, Model};
-use crate::spatial::{axis_angle_to_matrix, axis_angle_to_matrix_sc, Motion, Pose};
+use crate::spatial::{axis_angle_to_matrix_sc, Motion, Pose};
 use nalgebra::{DVector, Matrix3, Vector3, Vector6};
 
 /// The frame in which a frame Jacobian is expressed.
@@ -21,7 +21,7 @@ pub fn joint_transform(joint: &Joint, q: f64) -> Pose {
     let p = &joint.placement;
     match joint.joint_type {
         JointType::Revolute => {
-            let (s, c) = q.sin_cos();
+            let (s, c) = crate::trig::sin_cos(q);
             let r = &p.rotation;
             let rotation = match joint.aligned {
                 // R_T · R_k(q) only mixes two columns of R_T.
@@ -34,7 +34,7 @@ pub fn joint_transform(joint: &Joint, q: f64) -> Pose {
                     out.set_column(b, &(cb * c - ca * s));
                     out
                 }
-                None => r * axis_angle_to_matrix(&joint.axis, q),
+                None => r * axis_angle_to_matrix_sc(&joint.axis, s, c),
             };
             Pose {
                 rotation,

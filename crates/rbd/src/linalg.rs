@@ -57,33 +57,49 @@ pub fn lower_inverse(l: &DMatrix<f64>, n: usize, out: &mut DMatrix<f64>) {
     fixed!(1 2 3 4 5 6 7 8)
 }
 
-/// X ← W X for the first `cols` columns of `x` (n rows each, column-major), W lower triangular
-/// in the top-left `n × n` block of `w` with its strict upper triangle zero (as
-/// [`lower_inverse`] leaves it): with W = L⁻¹ this is forward substitution by products, which
-/// have no chain of dependent divisions. Fixed-size for n ≤ 8.
-pub fn lower_multiply(w: &DMatrix<f64>, n: usize, x: &mut DMatrix<f64>, cols: usize) {
+/// X ← L⁻¹ X for the first `cols` columns of `x` (n rows each, column-major), L the Cholesky
+/// factor in the lower triangle of `l`. Up to 8 rows on stack arrays: one column by
+/// substitution with one division per pivot; several by forming L⁻¹ once and multiplying,
+/// which has no chain of dependent steps per column. Larger systems by substitution (forming
+/// L⁻¹ would cost O(n³)).
+pub fn forward_substitute(l: &DMatrix<f64>, n: usize, x: &mut DMatrix<f64>, cols: usize) {
     macro_rules! fixed {
         ($($k:literal)*) => {
             match n {
-                $($k => lower_multiply_fixed::<$k>(w, x, cols),)*
-                _ => lower_multiply_dynamic(w, n, x, cols),
+                $($k => forward_fixed::<$k>(l, x, cols),)*
+                _ => forward_dynamic(l, n, x, cols),
             }
         };
     }
     fixed!(1 2 3 4 5 6 7 8)
 }
 
-fn lower_multiply_fixed<const N: usize>(w: &DMatrix<f64>, x: &mut DMatrix<f64>, cols: usize) {
-    let c = load::<N>(w);
+// Index loops with constant bounds: the textbook recurrences, unrolled by the compiler.
+#[allow(clippy::needless_range_loop)]
+fn forward_fixed<const N: usize>(l: &DMatrix<f64>, x: &mut DMatrix<f64>, cols: usize) {
+    let c = load::<N>(l);
     let ld = x.nrows();
     let s = x.as_mut_slice();
+    if cols == 1 {
+        let inv: [f64; N] = std::array::from_fn(|j| 1.0 / c[j][j]);
+        let b = &mut s[..N];
+        for j in 0..N {
+            let v = b[j] * inv[j];
+            b[j] = v;
+            for i in (j + 1)..N {
+                b[i] -= c[j][i] * v;
+            }
+        }
+        return;
+    }
+    let w = lower_inverse_fixed(&c);
     for col in 0..cols {
         let b = &mut s[col * ld..col * ld + N];
-        // Σₖ bₖ Wₑₖ over whole columns (the zeros above the diagonal included): constant
+        // Σₖ bₖ (L⁻¹)ₑₖ over whole columns (the zeros above the diagonal included): constant
         // bounds, so it unrolls and vectorises.
         let mut out = [0.0; N];
-        for (ck, bk) in c.iter().zip(b.iter()) {
-            for (o, wik) in out.iter_mut().zip(ck) {
+        for (wk, bk) in w.iter().zip(b.iter()) {
+            for (o, wik) in out.iter_mut().zip(wk) {
                 *o += wik * bk;
             }
         }
@@ -91,15 +107,19 @@ fn lower_multiply_fixed<const N: usize>(w: &DMatrix<f64>, x: &mut DMatrix<f64>, 
     }
 }
 
-fn lower_multiply_dynamic(w: &DMatrix<f64>, n: usize, x: &mut DMatrix<f64>, cols: usize) {
-    let (ldw, ld) = (w.nrows(), x.nrows());
-    let ws = w.as_slice();
+fn forward_dynamic(l: &DMatrix<f64>, n: usize, x: &mut DMatrix<f64>, cols: usize) {
+    let (ldl, ld) = (l.nrows(), x.nrows());
+    let ls = l.as_slice();
     let s = x.as_mut_slice();
     for col in 0..cols {
         let b = &mut s[col * ld..col * ld + n];
-        // From the bottom up, each bᵢ = Σ_{k ≤ i} Wᵢₖ bₖ reads only entries not yet replaced.
-        for i in (0..n).rev() {
-            b[i] = (0..=i).map(|k| ws[k * ldw + i] * b[k]).sum();
+        for j in 0..n {
+            let lj = &ls[j * ldl..j * ldl + n];
+            let v = b[j] / lj[j];
+            b[j] = v;
+            for (bi, li) in b[j + 1..].iter_mut().zip(&lj[j + 1..]) {
+                *bi -= li * v;
+            }
         }
     }
 }
@@ -360,15 +380,18 @@ mod tests {
             assert!((&w1 - &w2).abs().max() < 1e-12, "n = {n}");
             assert!((&w1 * &l - DMatrix::identity(n, n)).abs().max() < 1e-12);
             assert!((w1.transpose() * &w1 - &i1).abs().max() < 1e-10);
-            // X ← L⁻¹ X, fixed and dynamic, against the product (a third column untouched).
+            // X ← L⁻¹ X, fixed and dynamic, one column and two, against the product (a third
+            // column untouched).
             let x0 = DMatrix::from_fn(n, 3, |i, j| (i as f64 - 1.5 * j as f64).sin());
-            let (mut x1, mut x2) = (x0.clone(), x0.clone());
-            lower_multiply(&w1, n, &mut x1, 2);
-            lower_multiply_dynamic(&w1, n, &mut x2, 2);
-            let want = &w1 * x0.columns(0, 2);
-            assert!((x1.columns(0, 2) - &want).abs().max() < 1e-12, "n = {n}");
-            assert!((x2.columns(0, 2) - &want).abs().max() < 1e-12, "n = {n}");
-            assert_eq!(x1.column(2), x0.column(2));
+            for cols in [1, 2] {
+                let (mut x1, mut x2) = (x0.clone(), x0.clone());
+                forward_substitute(&l, n, &mut x1, cols);
+                forward_dynamic(&l, n, &mut x2, cols);
+                let want = &w1 * x0.columns(0, cols);
+                assert!((x1.columns(0, cols) - &want).abs().max() < 1e-12, "n = {n}");
+                assert!((x2.columns(0, cols) - &want).abs().max() < 1e-12, "n = {n}");
+                assert_eq!(x1.column(2), x0.column(2));
+            }
             assert_eq!(
                 w1.upper_triangle() - DMatrix::from_diagonal(&w1.diagonal()),
                 DMatrix::zeros(n, n)

@@ -2,37 +2,38 @@
 //!
 //! The reduction and the kernels are fdlibm's (Sun, 1993; as in musl and the `libm` crate,
 //! `src/math/{rem_pio2,k_sin,k_cos}.rs`): x = k π/2 + r with |r| ≤ π/4 by a three-part
-//! Cody–Waite reduction (each part 33 bits, so k·part is exact for |k| < 2²⁰), then degree-13
+//! Cody–Waite reduction (two parts of 33 bits, whose products with k are exact for |k| < 2²⁰,
+//! and a tail), then degree-13
 //! and degree-14 minimax polynomials in r, each under one ulp. Unlike a libm call it has no
 //! branch on the argument in the range robot joints use, so it inlines and overlaps the pose
 //! chain around it; arguments beyond that range, and non-finite ones, go to the standard library.
 
 /// Beyond |x| < 2²⁰ π/2 the reduction's products are no longer exact.
 const REDUCTION_LIMIT: f64 = 1.6e6;
-// π/2 in three parts of 33 bits and the rest (fdlibm's pio2_1, pio2_2, pio2_2t).
-const PIO2_1: f64 = 1.570_796_326_734_125_614_17e+00;
-const PIO2_2: f64 = 6.077_100_506_303_965_976_60e-11;
-const PIO2_2T: f64 = 2.022_266_248_795_950_631_54e-21;
+// π/2 in two parts of 33 bits and the rest (fdlibm's pio2_1, pio2_2, pio2_2t), and the
+// kernels' coefficients, by their bits as fdlibm gives them.
+const PIO2_1: f64 = f64::from_bits(0x3FF921FB_54400000);
+const PIO2_2: f64 = f64::from_bits(0x3DD0B461_1A600000);
+const PIO2_2T: f64 = f64::from_bits(0x3BA3198A_2E037073);
 // 1.5 · 2⁵²: adding and subtracting it rounds to the nearest integer.
 const TO_INT: f64 = 6_755_399_441_055_744.0;
-const S1: f64 = -1.666_666_666_666_663_243_48e-01;
-const S2: f64 = 8.333_333_333_322_489_461_24e-03;
-const S3: f64 = -1.984_126_982_985_794_931_34e-04;
-const S4: f64 = 2.755_731_370_707_006_767_89e-06;
-const S5: f64 = -2.505_076_025_340_686_341_95e-08;
-const S6: f64 = 1.589_690_995_211_550_102_21e-10;
-const C1: f64 = 4.166_666_666_666_660_190_37e-02;
-const C2: f64 = -1.388_888_888_887_410_957_49e-03;
-const C3: f64 = 2.480_158_728_947_672_941_78e-05;
-const C4: f64 = -2.755_731_435_139_066_330_35e-07;
-const C5: f64 = 2.087_572_321_298_174_827_90e-09;
-const C6: f64 = -1.135_964_755_778_819_482_65e-11;
+const S1: f64 = f64::from_bits(0xBFC55555_55555549);
+const S2: f64 = f64::from_bits(0x3F811111_1110F8A6);
+const S3: f64 = f64::from_bits(0xBF2A01A0_19C161D5);
+const S4: f64 = f64::from_bits(0x3EC71DE3_57B1FE7D);
+const S5: f64 = f64::from_bits(0xBE5AE5E6_8A2B9CEB);
+const S6: f64 = f64::from_bits(0x3DE5D93A_5ACFD57C);
+const C1: f64 = f64::from_bits(0x3FA55555_5555554C);
+const C2: f64 = f64::from_bits(0xBF56C16C_16C15177);
+const C3: f64 = f64::from_bits(0x3EFA01A0_19CB1590);
+const C4: f64 = f64::from_bits(0xBE927E4F_809C52AD);
+const C5: f64 = f64::from_bits(0x3E21EE9E_BDB4B1C4);
+const C6: f64 = f64::from_bits(0xBDA8FAE9_BE8838D4);
 
 /// (sin x, cos x).
 #[inline(always)]
 pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
-    // `!(a < b)` is also true for NaN.
-    if !(x.abs() < REDUCTION_LIMIT) {
+    if x.is_nan() || x.abs() >= REDUCTION_LIMIT {
         return x.sin_cos();
     }
     let k = (x * std::f64::consts::FRAC_2_PI + TO_INT) - TO_INT;

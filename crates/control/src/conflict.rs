@@ -22,20 +22,23 @@ pub fn conflict_power(
     let n = qd.len();
     rbd::task_inertia(data, jacobian, dirs)?;
     // (Λ ẋ)ᵀ (J M⁻¹ τ₂), with J M⁻¹ τ₂ = (M⁻¹ Jᵀ)ᵀ τ₂ from the buffer task_inertia filled.
+    let (jac, ld) = (jacobian.as_slice(), jacobian.nrows());
+    let mut xd = [0.0; 6];
+    for (c, r) in dirs.rows().enumerate() {
+        xd[c] = (0..n).map(|k| jac[k * ld + r] * qd[k]).sum();
+    }
+    let m = dirs.len();
+    let (lam, ldl) = (data.task_inertia.as_slice(), data.task_inertia.nrows());
+    let (minv_jt, ldm) = (data.minv_jt.as_slice(), data.minv_jt.nrows());
     let mut p = 0.0;
-    for (ci, _) in dirs.rows().enumerate() {
-        let mut lam_xd = 0.0;
-        for (cj, rj) in dirs.rows().enumerate() {
-            let mut xd = 0.0;
-            for k in 0..n {
-                xd += jacobian[(rj, k)] * qd[k];
-            }
-            lam_xd += data.task_inertia[(ci, cj)] * xd;
-        }
-        let mut f = 0.0;
-        for k in 0..n {
-            f += data.minv_jt[(k, ci)] * tau2[k];
-        }
+    for ci in 0..m {
+        // Λ symmetric: its column ci is its row.
+        let lam_xd: f64 = (0..m).map(|cj| lam[ci * ldl + cj] * xd[cj]).sum();
+        let f: f64 = minv_jt[ci * ldm..ci * ldm + n]
+            .iter()
+            .zip(tau2.iter())
+            .map(|(a, b)| a * b)
+            .sum();
         p += lam_xd * f;
     }
     Ok(p)

@@ -3,7 +3,8 @@
 use crate::data::Data;
 use crate::kinematics::{body_velocities, forward_kinematics};
 use crate::linalg::{
-    cholesky_in_place, cholesky_inverse, cholesky_solve_column, NotPositiveDefinite,
+    backward_substitute, cholesky_in_place, cholesky_inverse, forward_substitute,
+    NotPositiveDefinite,
 };
 use crate::model::Model;
 use crate::spatial::SpatialInertia;
@@ -96,23 +97,30 @@ pub fn task_inertia<'d>(
 ) -> Result<DMatrixView<'d, f64>, NotPositiveDefinite> {
     let n = data.mass_cholesky.nrows();
     let m = dirs.len();
+    let (jac, ld) = (jacobian.as_slice(), jacobian.nrows());
+    let ldx = data.minv_jt.nrows();
     for (c, r) in dirs.rows().enumerate() {
-        for j in 0..n {
-            data.minv_jt[(j, c)] = jacobian[(r, j)];
+        let col = &mut data.minv_jt.as_mut_slice()[c * ldx..c * ldx + n];
+        for (j, x) in col.iter_mut().enumerate() {
+            *x = jac[j * ld + r];
         }
-        cholesky_solve_column(&data.mass_cholesky, n, &mut data.minv_jt, c);
     }
-    // A = J (M⁻¹ Jᵀ), factored and inverted in the 6 × 6 buffer.
+    // X = L⁻¹ Jᵀ, A = J M⁻¹ Jᵀ = Xᵀ X, then M⁻¹ Jᵀ = L⁻ᵀ X.
+    forward_substitute(&data.mass_cholesky, n, &mut data.minv_jt, m);
     let mut a = nalgebra::Matrix6::<f64>::zeros();
-    for (ci, ri) in dirs.rows().enumerate() {
-        for cj in 0..m {
-            let mut s = 0.0;
-            for j in 0..n {
-                s += jacobian[(ri, j)] * data.minv_jt[(j, cj)];
-            }
+    let x = data.minv_jt.as_slice();
+    for ci in 0..m {
+        for cj in 0..=ci {
+            let s: f64 = x[ci * ldx..ci * ldx + n]
+                .iter()
+                .zip(&x[cj * ldx..cj * ldx + n])
+                .map(|(p, q)| p * q)
+                .sum();
             a[(ci, cj)] = s;
+            a[(cj, ci)] = s;
         }
     }
+    backward_substitute(&data.mass_cholesky, n, &mut data.minv_jt, m);
     data.task_cholesky.copy_from(&a);
     cholesky_in_place(&mut data.task_cholesky, m)?;
     cholesky_inverse(&data.task_cholesky, m, &mut data.task_inertia);

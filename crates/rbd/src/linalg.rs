@@ -1,7 +1,7 @@
 //! Dense symmetric positive-definite factorisations in place, on preallocated matrices, for the
 //! small systems of robot control (n ≤ a few tens). Nothing here allocates.
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DMatrix;
 
 /// A matrix that is not (numerically) symmetric positive definite: the pivot `index` was `pivot`.
 #[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
@@ -120,6 +120,27 @@ fn forward_dynamic(l: &DMatrix<f64>, n: usize, x: &mut DMatrix<f64>, cols: usize
             for (bi, li) in b[j + 1..].iter_mut().zip(&lj[j + 1..]) {
                 *bi -= li * v;
             }
+        }
+    }
+}
+
+/// X ← L⁻ᵀ X for the first `cols` columns of `x` (n rows each), L the Cholesky factor in the
+/// lower triangle of `l`: back substitution, each Xᵢ = (Xᵢ − Σ_{k > i} Lₖᵢ Xₖ) / Lᵢᵢ, with
+/// column i of L contiguous.
+pub fn backward_substitute(l: &DMatrix<f64>, n: usize, x: &mut DMatrix<f64>, cols: usize) {
+    let (ldl, ld) = (l.nrows(), x.nrows());
+    let ls = l.as_slice();
+    let s = x.as_mut_slice();
+    for col in 0..cols {
+        let b = &mut s[col * ld..col * ld + n];
+        for i in (0..n).rev() {
+            let li = &ls[i * ldl..i * ldl + n];
+            let t: f64 = li[i + 1..]
+                .iter()
+                .zip(&b[i + 1..])
+                .map(|(p, q)| p * q)
+                .sum();
+            b[i] = (b[i] - t) / li[i];
         }
     }
 }
@@ -254,43 +275,6 @@ fn cholesky_dynamic(a: &mut DMatrix<f64>, n: usize) -> Result<(), NotPositiveDef
     Ok(())
 }
 
-/// Solves L Lᵀ x = b in place for column `col` of `b` (first `n` rows), L from [`cholesky_in_place`].
-pub fn cholesky_solve_column(l: &DMatrix<f64>, n: usize, b: &mut DMatrix<f64>, col: usize) {
-    for i in 0..n {
-        let mut s = b[(i, col)];
-        for k in 0..i {
-            s -= l[(i, k)] * b[(k, col)];
-        }
-        b[(i, col)] = s / l[(i, i)];
-    }
-    for i in (0..n).rev() {
-        let mut s = b[(i, col)];
-        for k in (i + 1)..n {
-            s -= l[(k, i)] * b[(k, col)];
-        }
-        b[(i, col)] = s / l[(i, i)];
-    }
-}
-
-/// Solves L Lᵀ x = b in place for a vector.
-pub fn cholesky_solve_vector(l: &DMatrix<f64>, b: &mut DVector<f64>) {
-    let n = b.len();
-    for i in 0..n {
-        let mut s = b[i];
-        for k in 0..i {
-            s -= l[(i, k)] * b[k];
-        }
-        b[i] = s / l[(i, i)];
-    }
-    for i in (0..n).rev() {
-        let mut s = b[i];
-        for k in (i + 1)..n {
-            s -= l[(k, i)] * b[k];
-        }
-        b[i] = s / l[(i, i)];
-    }
-}
-
 /// [`lower_inverse`] on the matrices, for sizes beyond the fixed ones.
 fn lower_inverse_dynamic(l: &DMatrix<f64>, n: usize, out: &mut DMatrix<f64>) {
     let (ldl, ldo) = (l.nrows(), out.nrows());
@@ -352,9 +336,10 @@ mod tests {
         let mut inv = DMatrix::zeros(5, 5);
         cholesky_inverse(&l, 5, &mut inv);
         assert!((&inv * &a - DMatrix::identity(5, 5)).norm() < 1e-10);
-        let mut x = DVector::from_fn(5, |i, _| i as f64);
+        let mut x = DMatrix::from_fn(5, 1, |i, _| i as f64);
         let rhs = x.clone();
-        cholesky_solve_vector(&l, &mut x);
+        forward_substitute(&l, 5, &mut x, 1);
+        backward_substitute(&l, 5, &mut x, 1);
         assert!((&a * x - rhs).norm() < 1e-10);
     }
 
@@ -380,6 +365,11 @@ mod tests {
             assert!((&w1 - &w2).abs().max() < 1e-12, "n = {n}");
             assert!((&w1 * &l - DMatrix::identity(n, n)).abs().max() < 1e-12);
             assert!((w1.transpose() * &w1 - &i1).abs().max() < 1e-10);
+            // L⁻ᵀ X against the product.
+            let mut xb = DMatrix::from_fn(n, 2, |i, j| (i as f64 + 0.5 * j as f64).cos());
+            let want = w1.transpose() * &xb;
+            backward_substitute(&l, n, &mut xb, 2);
+            assert!((&xb - &want).abs().max() < 1e-12, "n = {n}");
             // X ← L⁻¹ X, fixed and dynamic, one column and two, against the product (a third
             // column untouched).
             let x0 = DMatrix::from_fn(n, 3, |i, j| (i as f64 - 1.5 * j as f64).sin());

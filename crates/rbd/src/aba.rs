@@ -48,7 +48,9 @@ pub fn aba_from_kinematics<'d>(
         // The parent's articulated inertia is updated in place: no 6 × 6 copies.
         let (head, tail) = data.articulated.split_at_mut(i);
         let ia = tail[0].as_slice();
-        let u_vec = mat6_vec(ia, s.as_slice());
+        let c = data.c[i].to_vector();
+        // U = Iᴬ S and Iᴬ c in one pass over Iᴬ.
+        let (u_vec, ia_c) = mat6_vec2(ia, s.as_slice(), c.as_slice());
         let d = s.dot(&u_vec) + model.armature[i];
         let u = tau[i] - data.motion_subspace[i].dot(&data.bias[i]);
         data.u_force[i] = Force::from_vector(&u_vec);
@@ -56,11 +58,8 @@ pub fn aba_from_kinematics<'d>(
         data.u[i] = u;
         if let Some(p) = model.joints[i].parent {
             let inv_d = 1.0 / d;
-            let c = data.c[i].to_vector();
             // Iᵃ = Iᴬ − U Uᵀ/D; pᵃ = pᴬ + Iᵃ c + U u/D = pᴬ + Iᴬ c + U (u − Uᵀc)/D.
-            let pa = data.bias[i].to_vector()
-                + mat6_vec(ia, c.as_slice())
-                + u_vec * ((u - u_vec.dot(&c)) * inv_d);
+            let pa = data.bias[i].to_vector() + ia_c + u_vec * ((u - u_vec.dot(&c)) * inv_d);
             add_articulated(head[p].as_mut_slice(), ia, u_vec.as_slice(), inv_d);
             data.bias[p] = data.bias[p].add(&Force::from_vector(&pa));
         }
@@ -82,16 +81,17 @@ pub fn aba_from_kinematics<'d>(
     &data.ddq
 }
 
-/// A x for a column-major 6 × 6 matrix.
+/// (A x, A y) for a column-major 6 × 6 matrix.
 #[inline]
-fn mat6_vec(a: &[f64], x: &[f64]) -> nalgebra::Vector6<f64> {
-    let mut y = [0.0; 6];
-    for (col, xj) in a.chunks_exact(6).zip(x) {
-        for (yi, aij) in y.iter_mut().zip(col) {
-            *yi += aij * xj;
+fn mat6_vec2(a: &[f64], x: &[f64], y: &[f64]) -> (nalgebra::Vector6<f64>, nalgebra::Vector6<f64>) {
+    let (mut ax, mut ay) = ([0.0; 6], [0.0; 6]);
+    for ((col, xj), yj) in a.chunks_exact(6).zip(x).zip(y) {
+        for ((p, q), aij) in ax.iter_mut().zip(ay.iter_mut()).zip(col) {
+            *p += aij * xj;
+            *q += aij * yj;
         }
     }
-    nalgebra::Vector6::from(y)
+    (nalgebra::Vector6::from(ax), nalgebra::Vector6::from(ay))
 }
 
 /// P += A − s u uᵀ (column-major 6 × 6).

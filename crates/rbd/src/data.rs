@@ -12,7 +12,7 @@ pub struct Data {
     pub body_poses: Vec<Pose>,
     /// Frame poses, written by [`update_frame_poses`](crate::update_frame_poses).
     pub frame_poses: Vec<Pose>,
-    /// Joint motion subspaces Sᵢ in base coordinates.
+    /// Joint motion subspaces Sᵢ in base coordinates (written by forward kinematics).
     pub motion_subspace: Vec<Motion>,
     /// Body spatial velocities vᵢ.
     pub v: Vec<Motion>,

@@ -34,7 +34,12 @@ proptest! {
         let mut data = Data::new(model);
         crba(model, &mut data, &q);
         let mm = data.mass_matrix.clone();
-        prop_assert!((&mm - mm.transpose()).abs().max() < 1e-14);
+        // Exactly: the fill writes both triangles from one value, and the body inertias
+        // R I Rᵀ are formed by their six distinct entries.
+        prop_assert_eq!(&mm, &mm.transpose());
+        for ic in &data.composite {
+            prop_assert_eq!(ic.inertia_o, ic.inertia_o.transpose());
+        }
         let eig = mm.symmetric_eigenvalues();
         prop_assert!(eig.min() > 0.0, "eigenvalues {eig}");
         minv(model, &mut data, &q).unwrap();

@@ -166,7 +166,7 @@ impl PlantParams {
         let n = model.nv();
         let effort = model.effort_limits();
         let mut data = rbd::Data::new(model);
-        let home = DVector::from_fn(n, |j, _| model.home.get(j).copied().unwrap_or(0.0));
+        let home = control::default_rest(model);
         let gravity = rbd::gravity(model, &mut data, &home).amax();
         let max = effort
             .iter()
@@ -477,18 +477,24 @@ impl Plant {
             out[j] = if self.coulomb[j] == 0.0 {
                 -(self.viscous[j] * v)
             } else {
-                -(self.coulomb[j] * self.stribeck(v) * (v / vs).tanh() + self.viscous[j] * v)
+                -(self.coulomb[j] * self.stribeck(v) * tanh(v / vs) + self.viscous[j] * v)
             };
         }
     }
 
-    /// The Stribeck factor 1 + (f_s/f_c − 1) e^{−(q̇/v_st)²} (1 without stiction).
+    /// The Stribeck factor 1 + (f_s/f_c − 1) e^{−(q̇/v_st)²} (1 without stiction); the
+    /// exponential is 0 in f64 beyond (q̇/v_st)² > 746, so it is not called there.
     fn stribeck(&self, v: f64) -> f64 {
         let p = &self.params;
         let extra = p.stiction_ratio - 1.0;
         if extra > 0.0 {
             let x = v / p.stribeck_velocity;
-            1.0 + extra * (-x * x).exp()
+            let x2 = x * x;
+            if x2 > 746.0 {
+                1.0
+            } else {
+                1.0 + extra * (-x2).exp()
+            }
         } else {
             1.0
         }
@@ -538,5 +544,32 @@ pub fn in_range(field: &str, v: f64, lo: f64, hi: f64) -> Result<(), String> {
         Err(format!(
             "{field} = {v}: must be a finite number in [{lo}, {hi}]"
         ))
+    }
+}
+
+/// tanh x, with the libm call only where it is not ±1: for |x| ≥ 19.5, 1 − tanh |x| < 2⁻⁵⁵,
+/// so tanh rounds to ±1 (the standard library returns exactly that there; the test checks).
+/// Most of a moving joint's friction evaluations are there (|q̇| ≥ 19.5 v_s).
+#[inline]
+fn tanh(x: f64) -> f64 {
+    if x.abs() >= 19.5 {
+        1f64.copysign(x)
+    } else {
+        x.tanh()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn tanh_is_the_standard_librarys_bit_for_bit() {
+        for i in 0..=200_000 {
+            let x = -40.0 + f64::from(i) * 4e-4;
+            assert_eq!(super::tanh(x).to_bits(), x.tanh().to_bits(), "x = {x}");
+        }
+        for x in [19.5, -19.5, 1e300, f64::INFINITY, f64::NEG_INFINITY] {
+            assert_eq!(super::tanh(x), x.tanh(), "x = {x}");
+        }
+        assert!(super::tanh(f64::NAN).is_nan());
     }
 }

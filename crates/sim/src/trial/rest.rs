@@ -74,7 +74,7 @@ fn generic_rows(model: &Model, frame: usize, home: &DVector<f64>) -> Vec<usize> 
 /// not singular or nothing better is found; else the pose, its conditioning and home's.
 pub fn nonsingular_rest(model: &Model) -> Option<(DVector<f64>, f64, f64)> {
     let n = model.nv();
-    let home = DVector::from_fn(n, |j, _| model.home.get(j).copied().unwrap_or(0.0));
+    let home = control::default_rest(model);
     let frame = model.tip_frame();
     let rows = generic_rows(model, frame, &home);
     let at_home = task_conditioning(model, frame, &rows, &home);

@@ -97,15 +97,6 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, q: &DVector<f64>) {
     }
 }
 
-/// The world axis zᵢ of joint i at the poses in `data`.
-#[inline]
-fn world_axis(joint: &Joint, pose: &Pose) -> Vector3<f64> {
-    match joint.aligned {
-        Some(k) => pose.rotation.column(k).into_owned(),
-        None => pose.rotation * joint.axis,
-    }
-}
-
 /// The joint's motion subspace in base coordinates at body pose (`r`, `p`): Sᵢ = (pᵢ × zᵢ, zᵢ)
 /// for a revolute joint with world axis zᵢ through pᵢ, (zᵢ, 0) for a prismatic one.
 #[inline(always)]
@@ -152,7 +143,7 @@ pub fn update_frame_poses(model: &Model, data: &mut Data) {
 }
 
 /// The geometric Jacobian of frame `frame`, 6 × n, into `data.jacobian` (from the body poses
-/// of [`forward_kinematics`]): column j is (zⱼ × (p_f − pⱼ), zⱼ) for a revolute joint that supports
+/// and motion subspaces of [`forward_kinematics`]): column j is (zⱼ × (p_f − pⱼ), zⱼ) for a revolute joint that supports
 /// the frame, (zⱼ, 0) for a prismatic one, zero otherwise; rows (v, ω) of the frame origin.
 /// With [`Reference::Local`] both halves are rotated into the frame: (Rᵀ v, Rᵀ ω).
 /// Returns the frame's pose.
@@ -166,10 +157,11 @@ pub fn frame_jacobian(model: &Model, data: &mut Data, frame: usize, reference: R
     while let Some(j) = k {
         let joint = &model.joints[j];
         let body = &data.body_poses[j];
-        let z = world_axis(joint, body);
+        // The world axis zⱼ as forward kinematics left it in Sⱼ.
+        let s = &data.motion_subspace[j];
         let (v, w) = match joint.joint_type {
-            JointType::Revolute => (z.cross(&(p - body.translation)), z),
-            JointType::Prismatic => (z, Vector3::zeros()),
+            JointType::Revolute => (s.ang.cross(&(p - body.translation)), s.ang),
+            JointType::Prismatic => (s.lin, Vector3::zeros()),
         };
         let (v, w) = match reference {
             Reference::Base => (v, w),

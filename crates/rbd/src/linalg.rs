@@ -95,7 +95,7 @@ fn forward_fixed<const N: usize>(l: &DMatrix<f64>, x: &mut DMatrix<f64>, cols: u
     let w = lower_inverse_fixed(&c);
     for col in 0..cols {
         let b = &mut s[col * ld..col * ld + N];
-        // Σₖ bₖ (L⁻¹)ₑₖ over whole columns (the zeros above the diagonal included): constant
+        // Σₖ (L⁻¹)ᵢₖ bₖ over whole columns (the zeros above the diagonal included): constant
         // bounds, so it unrolls and vectorises.
         let mut out = [0.0; N];
         for (wk, bk) in w.iter().zip(b.iter()) {

@@ -22,7 +22,7 @@ hw='["hardware"]'
 dp='"integrator" = "dopri5"\n"physics_dt" = 0.0025'
 grid dopri5_1e-10 "$hw" "$dp"'\n"tolerance" = 1e-10'
 grid mass_perturbed "$hw" "$dp"'\n"tolerance" = 1e-10\n"environment.params.mass" = 2.0000001'
-for tol in 1e-8 1e-6 1e-5 1e-4; do
+for tol in 1e-8 1e-6 1e-5 2e-5 3e-5 5e-5 1e-4; do
   grid "dopri5_$tol" "$both" "$dp\n\"tolerance\" = $tol"
 done
 # The linearly implicit method at a largest step of one control period (the ideal plant's
@@ -37,8 +37,8 @@ for dt in 0.00025 0.001 0.0025 0.005; do
   grid "rk4_$dt" "$both" "\"integrator\" = \"rk4\"\n\"physics_dt\" = $dt"
 done
 python3 bench/integration_accuracy.py "$out" dopri5_1e-10 mass_perturbed default \
-  dopri5_1e-8 dopri5_1e-6 dopri5_1e-5 dopri5_1e-4 rosenbrock_1e-5 rosenbrock_1e-4 rosenbrock_1e-3 \
+  dopri5_1e-8 dopri5_1e-6 dopri5_1e-5 dopri5_2e-5 dopri5_3e-5 dopri5_5e-5 dopri5_1e-4 rosenbrock_1e-5 rosenbrock_1e-4 rosenbrock_1e-3 \
   rk4_0.000125 rk4_0.00025 rk4_0.001 rk4_0.0025 rk4_0.005
 echo "(ideal plant, against dopri5_1e-8)"
 python3 bench/integration_accuracy.py "$out" dopri5_1e-8 dopri5_1e-8 default \
-  dopri5_1e-6 dopri5_1e-5 dopri5_1e-4 rosenbrock_1e-5 rosenbrock_1e-4 rosenbrock_1e-3 rk4_0.00025 rk4_0.001 rk4_0.0025 rk4_0.005 | grep -E "ideal|---|integration"
+  dopri5_1e-6 dopri5_1e-5 dopri5_3e-5 dopri5_1e-4 rosenbrock_1e-5 rosenbrock_1e-4 rosenbrock_1e-3 rk4_0.00025 rk4_0.001 rk4_0.0025 rk4_0.005 | grep -E "ideal|---|integration"

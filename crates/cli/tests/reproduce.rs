@@ -123,7 +123,7 @@ fn quick_reproduction_writes_every_file_and_condition() {
     assert!(report.contains("## Verdicts"));
     // How each plant was integrated, as its trials ran.
     assert!(report.contains(
-        "ideal plant the Rosenbrock-W method ROS34PW2 (linearly implicit in the handle's coupling and the joints' friction), tolerance 1e-4, steps of at most 5 ms; hardware-like plant Dormand–Prince 5(4), tolerance 1e-5, steps of at most 2.5 ms"
+        "ideal plant the Rosenbrock-W method ROS34PW2 (linearly implicit in the handle's coupling and the joints' friction), tolerance 1e-4, steps of at most 5 ms; hardware-like plant Dormand–Prince 5(4), tolerance 3e-5, steps of at most 2.5 ms"
     ));
     assert!(report.contains("| # | finding | ideal | hardware |"));
     assert!(

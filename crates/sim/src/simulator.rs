@@ -126,6 +126,9 @@ pub struct Simulator {
     q_tmp: DVector<f64>,
     v_tmp: DVector<f64>,
     s_tmp: Vec<f64>,
+    /// Per stage (and one for the step's end), the last offset c into the step, the time
+    /// constant T and the lag e^{−c/T} ([`decay`](Self::decay)).
+    decays: [[f64; 3]; STAGES + 1],
     implicit: rosenbrock::Implicit,
 }
 
@@ -177,6 +180,7 @@ impl Simulator {
             q_tmp: z(),
             v_tmp: z(),
             s_tmp: vec![0.0; k],
+            decays: [[f64::NAN; 3]; STAGES + 1],
             implicit: rosenbrock::Implicit::new(n, k),
             plant,
         };
@@ -320,9 +324,22 @@ impl Simulator {
         p.stops.drive(j, self.actuator(decay, j) + hold, v) + self.tau_noise[j] + self.friction[j]
     }
 
+    /// [`lag`](Self::lag) at c, remembered in `slot`: most steps have the largest length, so
+    /// their stages' exponentials repeat (the same values, not recomputed).
+    fn decay(&mut self, slot: usize, c: f64) -> f64 {
+        let t = self.plant.params.torque_loop_time_constant;
+        let [c0, t0, d] = self.decays[slot];
+        if c0 == c && t0 == t {
+            return d;
+        }
+        let d = self.lag(c);
+        self.decays[slot] = [c, t, d];
+        d
+    }
+
     /// The torque loop's state at the end of a step of length `h`.
     fn settle_lag(&mut self, h: f64) {
-        let decay = self.lag(h);
+        let decay = self.decay(STAGES, h);
         for j in 0..self.q.len() {
             self.tau_actuator[j] = self.actuator(decay, j);
         }
@@ -336,7 +353,7 @@ impl Simulator {
     /// The accelerations (q̈, ṡ) at (q, q̇, s) under the held command, a time `c` into the
     /// step, into stage buffer `stage`.
     fn derivative(&mut self, stage: usize, use_tmp: bool, c: f64) {
-        let decay = self.lag(c);
+        let decay = self.decay(stage, c);
         let (q, v, s) = if use_tmp {
             (&self.q_tmp, &self.v_tmp, &self.s_tmp)
         } else {

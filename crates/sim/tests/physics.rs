@@ -64,13 +64,13 @@ fn the_trial_integrators_conserve_energy_over_80_s() {
             Integrator::Dopri5 {
                 tolerance: DEFAULT_TOLERANCE,
             },
-            // Measured 1.5e-6 J.
+            // Measured 2.0e-6 J (1.5e-6 J at 1e-5).
             5e-6,
         ),
-        // Measured 3.7e-4 J: still under MuJoCo's RK4 at 1 ms.
+        // Measured 1.1e-4 J: still under MuJoCo's RK4 at 1 ms.
         (Integrator::Rk4, 1e-3),
         // Largest step a whole period, as the crank's ideal plant runs it: with nothing stiff
-        // here it is an order-3 method that dissipates, measured 0.20 J of 88 (8.4e-2 J at a
+        // here it is an order-3 method that dissipates, measured 0.15 J of 88 (8.4e-2 J at a
         // tolerance of 1e-5, 5.2e-3 J at 1e-6): the price of its one step a period, paid
         // where a coupling's damping dissipates far more (BENCHMARKS.md).
         (

@@ -161,10 +161,10 @@ fn one() -> u64 {
 fn one_usize() -> usize {
     1
 }
-/// Dormand–Prince's default local error tolerance (ours, measured: the loosest that holds
-/// every converging RMSE of the reproduction within 0.5 % or 0.01 mm / 0.01 N of the
-/// reference, BENCHMARKS.md).
-pub const DEFAULT_TOLERANCE: f64 = 1e-5;
+/// Dormand–Prince's default local error tolerance (ours, measured: the loosest of 1e-6, 1e-5,
+/// 2e-5, 3e-5, 5e-5 and 1e-4 that holds every force RMSE of the reproduction's grid within
+/// 0.5 % or 0.01 N of the converged reference, BENCHMARKS.md, "the integration step").
+pub const DEFAULT_TOLERANCE: f64 = 3e-5;
 
 /// ROS34PW2's default local error tolerance (ours, measured like [`DEFAULT_TOLERANCE`] on the
 /// ideal plant, where it takes one step a period: BENCHMARKS.md). Looser than Dormand–Prince's

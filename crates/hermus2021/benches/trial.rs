@@ -1,5 +1,5 @@
 //! A whole slow trial (2 × 3 revolutions of 13 s = 78 s simulated) and one physics step.
-//! Run: cargo bench -p sim --bench trial
+//! Run: cargo bench -p hermus2021 --bench trial
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use hermus2021::experiment::crank::*;
@@ -10,7 +10,9 @@ use std::hint::black_box;
 fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("sim");
     g.sample_size(10);
-    for (w, plant, rosenbrock) in [
+    // Each plant at its default integration (the ideal one ROS34PW2 at a step a period), and
+    // the ideal plant also at Dormand–Prince, the default before it.
+    for (w, plant, dopri5) in [
         ("I", PlantKind::Ideal, false),
         ("I", PlantKind::Ideal, true),
         ("I", PlantKind::Hardware, false),
@@ -27,11 +29,11 @@ fn bench(c: &mut Criterion) {
         }
         .job();
         cfg.config.record_every = 0;
-        if rosenbrock {
-            cfg.config.integrator = sim::IntegratorKind::Rosenbrock;
-            cfg.config.physics_dt = 0.005;
+        if dopri5 {
+            cfg.config.integrator = sim::IntegratorKind::Dopri5;
+            cfg.config.physics_dt = sim::DEFAULT_STEP;
         }
-        let name = if rosenbrock { "_rosenbrock" } else { "" };
+        let name = if dopri5 { "_dopri5" } else { "" };
         g.bench_function(format!("slow_trial_78s_W={w}_{plant:?}{name}"), |b| {
             b.iter(|| {
                 black_box(

@@ -641,6 +641,25 @@ fn the_adaptive_step_budget_bounds_a_stiff_period() {
     assert!(s.stats.steps + s.stats.rejected <= MAX_STEPS_PER_PERIOD);
 }
 
+/// Each control period starts with a jump in the command and the noise, and a fast transient
+/// after it (the hardware-like friction on a light chain). The adaptive step starts a period
+/// where the last period's first step proposed, not at the smooth end's step, which the jump
+/// would reject: on the generated 7-joint chain that was 3 210 rejections in 2 600 periods.
+#[test]
+fn the_adaptive_step_is_not_rejected_at_each_periods_start() {
+    let dir = std::env::temp_dir().join(format!("redundancy-adaptive-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("chain7.urdf");
+    std::fs::write(&path, rbd::builtin::spatial_chain_urdf(7)).unwrap();
+    let mut cfg = TrialConfig::new(path.to_str().unwrap(), 13.0);
+    cfg.plant.insert("kind".into(), "hardware".into());
+    cfg.record_every = 0;
+    let result = run_trial(&cfg, &mut |_| {});
+    let _ = std::fs::remove_dir_all(&dir);
+    let c = result.unwrap().summary.counts;
+    assert!(c.rejected_steps * 2 < c.control_steps as u64, "{c:?}");
+}
+
 #[test]
 fn robot_lock_locks_what_it_names() {
     // The Panda of example-robot-data with its fingers: by default they are locked (a

@@ -192,9 +192,11 @@ impl Simulator {
     /// `fresh` when it does it) and returns its error norm, ≤ 1 to accept; `commit(sim, last)`
     /// takes the accepted step's state (the lag already settled) and says whether the next
     /// step's first evaluation is already done. The step follows the standard controller
-    /// h ← h · clamp(0.9 err^{−exponent}, 0.2, 5) (not above 1 right after a rejection) and
-    /// carries over to the next period. (Hairer's PI controller was tried on Dormand–Prince:
-    /// it halved the steps' oscillation but not the evaluations.)
+    /// h ← h · clamp(0.9 err^{−exponent}, 0.2, 5) (not above 1 right after a rejection); what
+    /// is left of the period goes in the fewest equal steps no longer than 1.1 h; the next
+    /// period starts at what this period's first accepted step proposed (the command jumps
+    /// at each period's start). (Hairer's PI controller was tried on Dormand–Prince: it
+    /// halved the steps' oscillation but not the evaluations.)
     pub(super) fn adaptive(
         &mut self,
         period: f64,
@@ -205,6 +207,7 @@ impl Simulator {
         let end = self.t + period;
         let h_max = self.dt.min(period);
         let mut h = self.h_next.clamp(MIN_STEP, h_max);
+        let mut first = true;
         let mut fresh = false;
         let mut rejected = false;
         let mut left = period;
@@ -218,10 +221,14 @@ impl Simulator {
                     steps: MAX_STEPS_PER_PERIOD,
                 });
             }
-            let last = h >= left * (1.0 - 1e-9);
-            if last {
-                h = left;
-            }
+            // What is left of the period in the fewest equal steps no longer than 1.1 h nor
+            // h_max: no sliver of a step at its end.
+            let m = (left / (1.1 * h) * (1.0 - 1e-9))
+                .ceil()
+                .max((left / h_max * (1.0 - 1e-9)).ceil())
+                .max(1.0);
+            let last = m <= 1.0;
+            h = if last { left } else { left / m };
             let err = attempt(self, h, &mut fresh);
             if err <= 1.0 {
                 self.settle_lag(h);
@@ -238,7 +245,10 @@ impl Simulator {
                 let next = (h * grow.clamp(0.2, if rejected { 1.0 } else { 5.0 })).min(h_max);
                 rejected = false;
                 // A step shortened to end the period does not shrink the next period's.
-                self.h_next = if last { next.max(self.h_next) } else { next };
+                if first {
+                    self.h_next = if last { next.max(h) } else { next };
+                    first = false;
+                }
                 h = next;
             } else {
                 self.stats.rejected += 1;

@@ -113,7 +113,8 @@ pub struct Simulator {
     /// The contact so far, checked after every accepted step, for an environment that can be
     /// left (a plane); None for others.
     pub contact: Option<ContactTally>,
-    /// The adaptive integrator's next step [s].
+    /// The adaptive integrator's first step of the next period [s]: what this period's first
+    /// accepted step proposed.
     h_next: f64,
     tau_noise: DVector<f64>,
     /// The joint torque of the last evaluation (→ `tau_joint` at a step's start).

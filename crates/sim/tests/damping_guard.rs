@@ -28,9 +28,9 @@ fn the_guard_keeps_a_light_jaw_stable_and_without_it_the_trial_diverges() {
     assert!(guarded.measures.task_rmse_m.unwrap() < 0.05);
     let e = trial("[controller.limits]\ndamping_rate = 0.0\n").unwrap_err();
     // The jaw's speed runs away from t ≈ 3.4 s: the run ends at an energy blow-up, or where
-    // its drive brakes at the velocity limit, at a period whose steps exceed the budget (at
-    // 4.30 s now that the adaptive step no longer spends rejections at each period's start;
-    // at 3.39 s before).
+    // its drive brakes at the velocity limit, at a period whose steps exceed the budget
+    // (measured 4.30 s; 3.39 s before the adaptive step stopped spending a rejection at each
+    // period's start).
     let at: f64 = e
         .split("at t = ")
         .nth(1)
@@ -38,7 +38,7 @@ fn the_guard_keeps_a_light_jaw_stable_and_without_it_the_trial_diverges() {
         .and_then(|t| t.parse().ok())
         .unwrap_or(f64::NAN);
     assert!(
-        (e.contains("energy blow-up") || e.contains("too stiff")) && (3.3..4.5).contains(&at),
+        (e.contains("energy blow-up") || e.contains("too stiff")) && (4.2..4.4).contains(&at),
         "{e}"
     );
 }

@@ -225,8 +225,7 @@ impl Simulator {
             // h_max: no sliver of a step at its end.
             let m = (left / (1.1 * h) * (1.0 - 1e-9))
                 .ceil()
-                .max((left / h_max * (1.0 - 1e-9)).ceil())
-                .max(1.0);
+                .max((left / h_max * (1.0 - 1e-9)).ceil());
             let last = m <= 1.0;
             h = if last { left } else { left / m };
             let err = attempt(self, h, &mut fresh);

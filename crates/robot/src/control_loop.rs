@@ -209,6 +209,9 @@ pub struct ControlLoop {
     seen: Option<u64>,
     last_time: f64,
     last_valid: Option<Instant>,
+    /// When a datagram last came, valid or not (garbage included): the same instant as
+    /// `last_valid` for a valid one, so a robot that goes quiet is never judged still heard.
+    last_heard: Option<Instant>,
     jumping: bool,
     invalid_streak: u32,
     valid_streak: u32,
@@ -265,6 +268,7 @@ impl ControlLoop {
             seen: None,
             last_time: f64::NEG_INFINITY,
             last_valid: None,
+            last_heard: None,
             jumping: false,
             invalid_streak: 0,
             valid_streak: 0,
@@ -371,13 +375,18 @@ impl ControlLoop {
     pub fn step(&mut self, robot: &mut dyn TorqueRobot) -> Result<bool, RobotError> {
         let timeout = Duration::from_secs_f64(self.period);
         let came = robot.read(timeout, &mut self.state)?;
+        let received = Instant::now();
+        let malformed = self.summary.malformed;
         self.summary.dropped = robot.dropped();
         self.summary.malformed = self.summary.dropped.total();
+        // Garbage is something heard: a stall, not a lost robot.
+        if came || self.summary.malformed > malformed {
+            self.last_heard = Some(received);
+        }
         if !came {
             self.watch();
             return Ok(false);
         }
-        let received = Instant::now();
         let seq = self.state.sequence;
         match self.seen {
             Some(last) if seq == last => {
@@ -557,8 +566,6 @@ impl ControlLoop {
         let start = Instant::now();
         let deadline = Duration::from_secs_f64(duration.max(0.0) + self.cfg.deadline_margin_s);
         let stall = Duration::from_secs_f64(self.cfg.stall_s);
-        let mut heard = start;
-        let mut heard_any = false;
         loop {
             if self.summary.robot_time_s >= duration - 1.5 * self.period {
                 return Ok(Ended::Duration);
@@ -569,11 +576,10 @@ impl ControlLoop {
             if start.elapsed() > deadline {
                 return Ok(match self.last_valid {
                     Some(_) => Ended::Deadline,
-                    None => self.silence(heard_any),
+                    None => self.silence(self.last_heard.is_some()),
                 });
             }
-            let malformed = self.summary.malformed;
-            let step = match self.step(robot) {
+            match self.step(robot) {
                 Err(RobotError::Closed) => {
                     let early = self.summary.robot_time_s < duration - self.cfg.stall_s;
                     return Ok(if early {
@@ -584,17 +590,16 @@ impl ControlLoop {
                 }
                 other => other?,
             };
-            // Garbage is something heard: a stall, not a lost robot.
-            if step || self.summary.malformed > malformed {
-                heard = Instant::now();
-                heard_any = true;
-            }
+            // One instant for both ages: a robot gone quiet was last heard when its last valid
+            // state came, so it is never judged heard lately once that state is too old.
+            let now = Instant::now();
             let (since, limit) = match self.last_valid {
-                Some(t) => (t.elapsed(), stall),
-                None => (start.elapsed(), give_up),
+                Some(t) => (now - t, stall),
+                None => (now - start, give_up),
             };
             if since > limit {
-                return Ok(self.silence(heard_any && heard.elapsed() <= stall));
+                let lately = self.last_heard.is_some_and(|h| now - h <= stall);
+                return Ok(self.silence(lately));
             }
         }
     }

@@ -13,6 +13,12 @@ use nalgebra::{DMatrix, DMatrixView, DVector};
 /// Kinetic energy T = ½ Σᵢ vᵢᵀ Iᵢ vᵢ + ½ Σᵢ Iₐᵢ q̇ᵢ² = ½ q̇ᵀ M(q) q̇.
 pub fn kinetic_energy(model: &Model, data: &mut Data, q: &DVector<f64>, qd: &DVector<f64>) -> f64 {
     forward_kinematics(model, data, q);
+    kinetic_energy_from_kinematics(model, data, qd)
+}
+
+/// [`kinetic_energy`] from the body poses already in `data` (after [`forward_kinematics`] at
+/// this q); leaves the body velocities vᵢ in `data.v`.
+pub fn kinetic_energy_from_kinematics(model: &Model, data: &mut Data, qd: &DVector<f64>) -> f64 {
     body_velocities(model, data, qd);
     (0..model.nv())
         .map(|i| {

@@ -24,7 +24,7 @@ pub use environment::{
 pub use plant::{in_range, Plant, PlantKind, PlantParams};
 pub use simulator::{
     end_effector, kinetic_energy_bound, ContactTally, Divergence, Integrator, IntegratorStats,
-    Simulator, MAX_STEPS_PER_PERIOD, MIN_STEP, SPEED_WITHOUT_LIMIT,
+    Simulator, Snapshot, MAX_STEPS_PER_PERIOD, MIN_STEP, SPEED_WITHOUT_LIMIT,
 };
 pub use stops::{
     AtLimit, JointStops, LimitTally, STOP_DEFLECTION_PRISMATIC, STOP_DEFLECTION_REVOLUTE,

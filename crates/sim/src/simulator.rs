@@ -65,7 +65,8 @@ pub enum Divergence {
 /// The plant, its environment and their state. Owns every buffer it needs: [`step`](Self::step)
 /// allocates nothing.
 pub struct Simulator {
-    /// The plant.
+    /// The plant. Its model stays the one the simulator was built with: the workspace, the
+    /// bounds and the kinematics of the last evaluation are sized and kept for it.
     pub plant: Plant,
     /// The environment.
     pub env: Box<dyn Environment>,
@@ -131,6 +132,19 @@ pub struct Simulator {
     /// constant T and the lag e^{−c/T} ([`decay`](Self::decay)).
     decays: [[f64; 3]; STAGES + 1],
     implicit: rosenbrock::Implicit,
+    kinematics_at: KinematicsAt,
+}
+
+/// The joint positions (bit for bit) and task frame whose kinematics `data` holds — the body
+/// poses, joint axes, the frame's pose and Jacobian — if any. Every write of them goes through
+/// [`Simulator::kinematics`], so a period's observation and its first evaluation find them
+/// there when the last evaluation ended at that state (Dormand–Prince's last stage is its
+/// step's end).
+struct KinematicsAt {
+    q: DVector<f64>,
+    frame: usize,
+    pose: rbd::Pose,
+    valid: bool,
 }
 
 impl Simulator {
@@ -183,6 +197,12 @@ impl Simulator {
             s_tmp: vec![0.0; k],
             decays: [[f64::NAN; 3]; STAGES + 1],
             implicit: rosenbrock::Implicit::new(n, k),
+            kinematics_at: KinematicsAt {
+                q: z(),
+                frame,
+                pose: rbd::Pose::identity(),
+                valid: false,
+            },
             plant,
         };
         let ee = sim.end_effector();
@@ -196,13 +216,30 @@ impl Simulator {
 
     /// The end-effector's state at the current true state.
     pub fn end_effector(&mut self) -> EndEffector {
-        end_effector(
-            &self.plant.model,
-            &mut self.data,
-            self.frame,
-            &self.q,
-            &self.qd,
-        )
+        let pose = self.kinematics(false);
+        ee_from_jacobian(&self.data, &pose, &self.qd)
+    }
+
+    /// Forward kinematics and the task frame's Jacobian at the state's q (or, `at_stage`, at
+    /// the stage's), unless `data` holds them already; the frame's pose.
+    fn kinematics(&mut self, at_stage: bool) -> rbd::Pose {
+        let q = if at_stage { &self.q_tmp } else { &self.q };
+        let k = &mut self.kinematics_at;
+        let same = k.valid
+            && k.frame == self.frame
+            && k.q
+                .iter()
+                .zip(q.iter())
+                .all(|(a, b)| a.to_bits() == b.to_bits());
+        if !same {
+            let model = &self.plant.model;
+            rbd::forward_kinematics(model, &mut self.data, q);
+            k.pose = rbd::frame_jacobian(model, &mut self.data, self.frame, Reference::Base);
+            k.q.copy_from(q);
+            k.frame = self.frame;
+            k.valid = true;
+        }
+        k.pose
     }
 
     /// The environment's sensor readings now, without noise.
@@ -213,8 +250,7 @@ impl Simulator {
 
     /// The task frame's pose at the current true state.
     pub fn frame_pose(&mut self) -> rbd::Pose {
-        rbd::forward_kinematics(&self.plant.model, &mut self.data, &self.q);
-        rbd::frame_pose(&self.plant.model, &self.data, self.frame)
+        self.kinematics(false)
     }
 
     /// The wrench the environment applies to the arm now [N, N·m] (base frame).
@@ -226,23 +262,24 @@ impl Simulator {
     /// The arm's total mechanical energy T + V (true model, armature included) plus the
     /// environment's [J].
     pub fn energy(&mut self) -> f64 {
+        let s = self.snapshot();
+        s.kinetic_j + s.rest_j
+    }
+
+    /// The task frame's state, the environment's wrench and the energies at the current true
+    /// state, from one pass of the kinematics (what a trial observes every control period).
+    pub fn snapshot(&mut self) -> Snapshot {
         let ee = self.end_effector();
-        self.energy_at(&ee)
-    }
-
-    /// [`energy`](Self::energy) with the task frame's state `ee` at this state already known.
-    pub fn energy_at(&mut self, ee: &EndEffector) -> f64 {
-        let (t, rest) = self.energy_parts_at(ee);
-        t + rest
-    }
-
-    /// The arm's kinetic energy T and the rest of [`energy_at`](Self::energy_at) (gravity's and
-    /// the environment's) [J].
-    pub fn energy_parts_at(&mut self, ee: &EndEffector) -> (f64, f64) {
         let m = &self.plant.model;
-        let t = rbd::kinetic_energy(m, &mut self.data, &self.q, &self.qd);
-        let v = rbd::potential_energy_from_kinematics(m, &self.data);
-        (t, v + self.env.energy(ee, &self.s))
+        let wrench = self.env.evaluate(&ee, &self.s, &mut self.s_tmp);
+        let kinetic_j = rbd::kinetic_energy_from_kinematics(m, &mut self.data, &self.qd);
+        let gravity = rbd::potential_energy_from_kinematics(m, &self.data);
+        Snapshot {
+            ee,
+            wrench,
+            kinetic_j,
+            rest_j: gravity + self.env.energy(&ee, &self.s),
+        }
     }
 
     /// Joint readings as the controller gets them: the motor-side encoder, q + offset +
@@ -355,14 +392,13 @@ impl Simulator {
     /// step, into stage buffer `stage`.
     fn derivative(&mut self, stage: usize, use_tmp: bool, c: f64) {
         let decay = self.decay(stage, c);
+        let pose = self.kinematics(use_tmp);
         let (q, v, s) = if use_tmp {
             (&self.q_tmp, &self.v_tmp, &self.s_tmp)
         } else {
             (&self.q, &self.qd, &self.s)
         };
         let model = &self.plant.model;
-        rbd::forward_kinematics(model, &mut self.data, q);
-        let pose = rbd::frame_jacobian(model, &mut self.data, self.frame, Reference::Base);
         let ee = ee_from_jacobian(&self.data, &pose, v);
         let w: Wrench = self.env.evaluate(&ee, s, &mut self.ks[stage]);
         self.plant.friction(v, &mut self.friction);
@@ -409,8 +445,9 @@ impl Simulator {
         // ½ q̇ᵀ M q̇ ≤ ½ λ_max |q̇|²: a cheap test first, the exact energy only if needed.
         let v2 = self.qd.norm_squared();
         if 0.5 * self.inertia_bound * v2 > self.max_kinetic_energy {
+            self.kinematics(false);
             let m = &self.plant.model;
-            let energy = rbd::kinetic_energy(m, &mut self.data, &self.q, &self.qd);
+            let energy = rbd::kinetic_energy_from_kinematics(m, &mut self.data, &self.qd);
             if energy > self.max_kinetic_energy {
                 return Err(Divergence::Energy {
                     t,
@@ -421,6 +458,19 @@ impl Simulator {
         }
         Ok(())
     }
+}
+
+/// The plant at one state ([`Simulator::snapshot`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Snapshot {
+    /// The task frame's state.
+    pub ee: EndEffector,
+    /// The environment's wrench on the arm [N, N·m] (base frame).
+    pub wrench: Wrench,
+    /// The arm's kinetic energy T (armature included) [J].
+    pub kinetic_j: f64,
+    /// The rest of the mechanical energy: gravity's V and the environment's [J].
+    pub rest_j: f64,
 }
 
 /// The contact with an environment that can be left, over the accepted steps so far.

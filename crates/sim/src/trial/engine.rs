@@ -43,6 +43,10 @@ pub struct Step {
     pub ee: EndEffector,
     /// The environment's wrench on the arm.
     pub wrench: Wrench,
+    /// The arm's kinetic energy [J].
+    pub kinetic_j: f64,
+    /// The rest of the mechanical energy (gravity's and the environment's) [J].
+    pub rest_j: f64,
 }
 
 /// What a [`Measure`] shows of one step in its [`Sample`].
@@ -224,14 +228,15 @@ pub fn run<M: Measure>(
             let t = k as f64 * stepper.control_dt;
             let corrupt = p.nan_state_every > 0 && (k + 1) % p.nan_state_every == 0;
             stepper.control((p.motions > 1).then_some(motion), k, t, corrupt);
-            let ee = stepper.sim.end_effector();
-            let wrench = stepper.sim.wrench();
+            let now = stepper.sim.snapshot();
             let step = Step {
                 motion,
                 k,
                 t,
-                ee,
-                wrench,
+                ee: now.ee,
+                wrench: now.wrench,
+                kinetic_j: now.kinetic_j,
+                rest_j: now.rest_j,
             };
             let obs = measure.observe(&step, stepper);
             if p.record_every > 0 && k % p.record_every == 0 {

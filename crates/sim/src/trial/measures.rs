@@ -221,9 +221,8 @@ impl Measure for TaskMeasures {
             &st.qdm,
             &st.sim.q,
         );
-        let (kinetic, rest) = st.sim.energy_parts_at(&step.ee);
-        let energy = kinetic + rest;
-        self.stability.add(step.t, kinetic, &st.sim);
+        let energy = step.kinetic_j + step.rest_j;
+        self.stability.add(step.t, step.kinetic_j, &st.sim);
         self.energy.add(
             step.t >= self.settle,
             step.motion,

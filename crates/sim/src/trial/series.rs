@@ -3,6 +3,7 @@
 use super::Sample;
 use crate::environment::Reading;
 use rbd::{JointType, Model};
+use std::fmt::Write as _;
 
 /// The series' column names: `t_s`, then `q_<joint>_rad` (`_m` for a prismatic joint),
 /// `qd_<joint>_rad_s`, `tau_<joint>_nm` (`_n`), the frame, target and force along x, y, z,
@@ -168,11 +169,15 @@ pub fn write_series<R: IntoIterator<Item = f64>>(
     let at = |e: csv::Error| format!("cannot write {}: {e}", path.display());
     let mut w = csv::Writer::from_path(path).map_err(at)?;
     w.write_record(columns).map_err(at)?;
-    let mut row: Vec<String> = Vec::with_capacity(columns.len());
+    // One buffer for every field (as `to_string` formats it), not a string per value.
+    let mut field = String::new();
     for r in rows {
-        row.clear();
-        row.extend(r.into_iter().map(|x| x.to_string()));
-        w.write_record(&row).map_err(at)?;
+        for x in r {
+            field.clear();
+            let _ = write!(field, "{x}");
+            w.write_field(&field).map_err(at)?;
+        }
+        w.write_record(None::<&[u8]>).map_err(at)?;
     }
     w.flush()
         .map_err(|e| format!("cannot write {}: {e}", path.display()))

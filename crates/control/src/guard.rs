@@ -24,6 +24,8 @@ pub struct DampingGuard {
     u: DVector<f64>,
     x: DVector<f64>,
     y: DVector<f64>,
+    /// 1/Lᵢᵢ: the substitutions' chains then multiply, and the divisions run side by side.
+    inv_diag: DVector<f64>,
     warm: bool,
 }
 
@@ -38,6 +40,7 @@ impl DampingGuard {
             u: DVector::zeros(n),
             x: DVector::zeros(n),
             y: DVector::zeros(n),
+            inv_diag: DVector::zeros(n),
             warm: false,
         }
     }
@@ -71,11 +74,15 @@ impl DampingGuard {
         for r in dirs.rows() {
             b[r] = task_damping[r];
         }
-        let (u, x, y) = (
+        let (u, x, y, inv) = (
             self.u.as_mut_slice(),
             self.x.as_mut_slice(),
             self.y.as_mut_slice(),
+            self.inv_diag.as_mut_slice(),
         );
+        for (i, r) in inv.iter_mut().enumerate() {
+            *r = 1.0 / ls[i * ld + i];
+        }
         let mut lambda = 0.0;
         for _ in 0..iterations {
             // x = L⁻ᵀ u
@@ -85,7 +92,7 @@ impl DampingGuard {
                 for k in i + 1..n {
                     s -= col[k] * x[k];
                 }
-                x[i] = s / col[i];
+                x[i] = s * inv[i];
             }
             // y = D x = Jᵀ (b ⊙ J x) + B_q x
             let mut f = [0.0; 6];
@@ -111,7 +118,7 @@ impl DampingGuard {
                 for k in 0..i {
                     s -= ls[k * ld + i] * u[k];
                 }
-                u[i] = s / ls[i * ld + i];
+                u[i] = s * inv[i];
                 norm2 += u[i] * u[i];
             }
             lambda = norm2.sqrt();
@@ -123,8 +130,9 @@ impl DampingGuard {
                     f64::INFINITY
                 };
             }
+            let scale = 1.0 / lambda;
             for v in u.iter_mut() {
-                *v /= lambda;
+                *v *= scale;
             }
         }
         self.warm = true;

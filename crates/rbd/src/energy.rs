@@ -8,7 +8,7 @@ use crate::linalg::{
 };
 use crate::model::Model;
 use crate::spatial::SpatialInertia;
-use nalgebra::{DMatrix, DMatrixView, DVector};
+use nalgebra::{DMatrix, DMatrixView, DVector, Vector6};
 
 /// Kinetic energy T = ½ Σᵢ vᵢᵀ Iᵢ vᵢ + ½ Σᵢ Iₐᵢ q̇ᵢ² = ½ q̇ᵀ M(q) q̇.
 pub fn kinetic_energy(model: &Model, data: &mut Data, q: &DVector<f64>, qd: &DVector<f64>) -> f64 {
@@ -101,6 +101,59 @@ pub fn task_inertia<'d>(
     jacobian: &DMatrix<f64>,
     dirs: Directions,
 ) -> Result<DMatrixView<'d, f64>, NotPositiveDefinite> {
+    task_factor(data, jacobian, dirs)?;
+    let (n, m) = (data.mass_cholesky.nrows(), dirs.len());
+    // M⁻¹ Jᵀ = L⁻ᵀ X, Λ = A⁻¹.
+    backward_substitute(&data.mass_cholesky, n, &mut data.minv_jt, m);
+    cholesky_inverse(&data.task_cholesky, m, &mut data.task_inertia);
+    Ok(data.task_inertia.view((0, 0), (m, m)))
+}
+
+/// The task force F = Λ J M⁻¹ τ = J̄ᵀ τ of the joint torque `tau` (J̄ = M⁻¹ Jᵀ Λ, the
+/// dynamically consistent inverse of J) on the rows `dirs` of `jacobian`, from the Cholesky
+/// factor of M in `data` as for [`task_inertia`]: with X = L⁻¹ Jᵀ and A = Xᵀ X = J M⁻¹ Jᵀ,
+/// F = A⁻¹ Xᵀ (L⁻¹ τ), without forming Λ or M⁻¹ Jᵀ. Its first m entries, the rest zero.
+/// Overwrites the task buffers of `data`; allocates nothing.
+pub fn task_force(
+    data: &mut Data,
+    jacobian: &DMatrix<f64>,
+    dirs: Directions,
+    tau: &DVector<f64>,
+) -> Result<Vector6<f64>, NotPositiveDefinite> {
+    task_factor(data, jacobian, dirs)?;
+    let (n, m) = (data.mass_cholesky.nrows(), dirs.len());
+    data.task_torque.column_mut(0).copy_from(tau);
+    forward_substitute(&data.mass_cholesky, n, &mut data.task_torque, 1);
+    let (x, ldx) = (data.minv_jt.as_slice(), data.minv_jt.nrows());
+    let w = &data.task_torque.as_slice()[..n];
+    let mut f = Vector6::zeros();
+    for c in 0..m {
+        f[c] = x[c * ldx..c * ldx + n]
+            .iter()
+            .zip(w)
+            .map(|(p, q)| p * q)
+            .sum();
+    }
+    // A⁻¹ (Xᵀ w) by the factor A = Lₐ Lₐᵀ: forward, then back.
+    let (la, lda) = (data.task_cholesky.as_slice(), data.task_cholesky.nrows());
+    for i in 0..m {
+        let s: f64 = (0..i).map(|k| la[k * lda + i] * f[k]).sum();
+        f[i] = (f[i] - s) / la[i * lda + i];
+    }
+    for i in (0..m).rev() {
+        let s: f64 = (i + 1..m).map(|k| la[i * lda + k] * f[k]).sum();
+        f[i] = (f[i] - s) / la[i * lda + i];
+    }
+    Ok(f)
+}
+
+/// X = L⁻¹ Jᵀ on the rows `dirs` into the first m columns of `data.minv_jt`, and the Cholesky
+/// factor of A = Xᵀ X = J M⁻¹ Jᵀ into `data.task_cholesky`.
+fn task_factor(
+    data: &mut Data,
+    jacobian: &DMatrix<f64>,
+    dirs: Directions,
+) -> Result<(), NotPositiveDefinite> {
     let n = data.mass_cholesky.nrows();
     let m = dirs.len();
     let (jac, ld) = (jacobian.as_slice(), jacobian.nrows());
@@ -111,7 +164,6 @@ pub fn task_inertia<'d>(
             *x = jac[j * ld + r];
         }
     }
-    // X = L⁻¹ Jᵀ, A = J M⁻¹ Jᵀ = Xᵀ X, then M⁻¹ Jᵀ = L⁻ᵀ X.
     forward_substitute(&data.mass_cholesky, n, &mut data.minv_jt, m);
     let mut a = nalgebra::Matrix6::<f64>::zeros();
     let x = data.minv_jt.as_slice();
@@ -126,11 +178,8 @@ pub fn task_inertia<'d>(
             a[(cj, ci)] = s;
         }
     }
-    backward_substitute(&data.mass_cholesky, n, &mut data.minv_jt, m);
     data.task_cholesky.copy_from(&a);
-    cholesky_in_place(&mut data.task_cholesky, m)?;
-    cholesky_inverse(&data.task_cholesky, m, &mut data.task_inertia);
-    Ok(data.task_inertia.view((0, 0), (m, m)))
+    cholesky_in_place(&mut data.task_cholesky, m)
 }
 
 /// An upper bound on the largest eigenvalue of M(q) over every configuration:

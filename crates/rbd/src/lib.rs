@@ -38,7 +38,7 @@ pub use crba::{coriolis_matrix, crba, crba_from_kinematics, factor_mass_matrix, 
 pub use data::Data;
 pub use energy::{
     inertia_bound, kinetic_energy, kinetic_energy_from_kinematics, potential_energy,
-    potential_energy_from_kinematics, task_inertia, Directions,
+    potential_energy_from_kinematics, task_force, task_inertia, Directions,
 };
 pub use error::{Location, ModelError};
 pub use geometry::{Geometry, Shape};

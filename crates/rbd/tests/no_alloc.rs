@@ -32,6 +32,7 @@ fn algorithms_do_not_allocate() {
         coriolis_matrix(&model, &mut data, &q, &v);
         minv(&model, &mut data, &q).unwrap();
         task_inertia(&mut data, &jac, Directions::TRANSLATION).unwrap();
+        task_force(&mut data, &jac, Directions::ALL, &v).unwrap();
         aba(&model, &mut data, &q, &v, &a);
         kinetic_energy(&model, &mut data, &q, &v);
         potential_energy(&model, &mut data, &q);

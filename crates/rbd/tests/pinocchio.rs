@@ -130,6 +130,22 @@ fn check(model: &Model, name: &str) {
                 err <= TOL * kappa * scale,
                 "state {s}: {key} off by {err:e} (κ = {kappa:e})"
             );
+            // The task force Λ J M⁻¹ τ, formed without Λ, against Pinocchio's Λ and M⁻¹.
+            let rows: Vec<usize> = dirs.rows().collect();
+            let jm = DMatrix::from_fn(rows.len(), q.len(), |i, j| j_base[(rows[i], j)]);
+            let want_f = &want * (&jm * (matrix(&st["mass_inverse"]) * &tau));
+            crba(model, &mut data, &q);
+            factor_mass_matrix(&mut data).unwrap();
+            let f = task_force(&mut data, &j_base, dirs, &tau).unwrap();
+            let scale = want_f.abs().max();
+            for (c, w) in want_f.iter().enumerate() {
+                assert!(
+                    (f[c] - w).abs() <= TOL * kappa * scale,
+                    "state {s}: {key} force {c}: {} vs {w} (κ = {kappa:e})",
+                    f[c]
+                );
+            }
+            assert!(f.iter().skip(rows.len()).all(|x| *x == 0.0));
         }
         gravity(model, &mut data, &q);
         close(

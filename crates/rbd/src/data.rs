@@ -61,7 +61,7 @@ pub struct Data {
     pub(crate) task_cholesky: DMatrix<f64>,
     /// M⁻¹ Jᵀ on the task rows (first m columns), left by [`crate::task_inertia`].
     pub minv_jt: DMatrix<f64>,
-    /// Workspace of [`crate::task_force`]: L⁻¹ τ (n × 1).
+    /// Workspace of [`crate::task_force`]: L⁻¹ τ, then A⁻¹ Xᵀ L⁻¹ τ (max(n, 6) × 1).
     pub(crate) task_torque: DMatrix<f64>,
     /// Workspace of the O(n²) M⁻¹: the bias forces of all unit torques, 6 × n per body.
     pub(crate) minv_force: Vec<f64>,
@@ -116,7 +116,7 @@ impl Data {
             task_inertia: DMatrix::zeros(6, 6),
             task_cholesky: DMatrix::zeros(6, 6),
             minv_jt: DMatrix::zeros(n, 6),
-            task_torque: DMatrix::zeros(n, 1),
+            task_torque: DMatrix::zeros(n.max(6), 1),
             minv_force: vec![0.0; 6 * n * n],
             minv_accel: vec![0.0; 6 * n * n],
             subtree_end,

@@ -122,28 +122,24 @@ pub fn task_force(
 ) -> Result<Vector6<f64>, NotPositiveDefinite> {
     task_factor(data, jacobian, dirs)?;
     let (n, m) = (data.mass_cholesky.nrows(), dirs.len());
-    data.task_torque.column_mut(0).copy_from(tau);
+    data.task_torque.as_mut_slice()[..n].copy_from_slice(tau.as_slice());
     forward_substitute(&data.mass_cholesky, n, &mut data.task_torque, 1);
     let (x, ldx) = (data.minv_jt.as_slice(), data.minv_jt.nrows());
-    let w = &data.task_torque.as_slice()[..n];
-    let mut f = Vector6::zeros();
-    for c in 0..m {
-        f[c] = x[c * ldx..c * ldx + n]
+    let w = data.task_torque.as_mut_slice();
+    let mut xw = [0.0; 6];
+    for (c, out) in xw.iter_mut().enumerate().take(m) {
+        *out = x[c * ldx..c * ldx + n]
             .iter()
-            .zip(w)
+            .zip(&w[..n])
             .map(|(p, q)| p * q)
             .sum();
     }
-    // A⁻¹ (Xᵀ w) by the factor A = Lₐ Lₐᵀ: forward, then back.
-    let (la, lda) = (data.task_cholesky.as_slice(), data.task_cholesky.nrows());
-    for i in 0..m {
-        let s: f64 = (0..i).map(|k| la[k * lda + i] * f[k]).sum();
-        f[i] = (f[i] - s) / la[i * lda + i];
-    }
-    for i in (0..m).rev() {
-        let s: f64 = (i + 1..m).map(|k| la[i * lda + k] * f[k]).sum();
-        f[i] = (f[i] - s) / la[i * lda + i];
-    }
+    // A⁻¹ (Xᵀ w) = Lₐ⁻ᵀ Lₐ⁻¹ (Xᵀ w), in the same buffer (of at least 6 rows).
+    w[..m].copy_from_slice(&xw[..m]);
+    forward_substitute(&data.task_cholesky, m, &mut data.task_torque, 1);
+    backward_substitute(&data.task_cholesky, m, &mut data.task_torque, 1);
+    let mut f = Vector6::zeros();
+    f.as_mut_slice()[..m].copy_from_slice(&data.task_torque.as_slice()[..m]);
     Ok(f)
 }
 

@@ -62,3 +62,25 @@ fn long_chains_allocate_nothing_either() {
     }
     assert_eq!(allocations() - before, 0);
 }
+
+/// A task of more rows than the arm has joints (the planar 3R's 6D task): J M⁻¹ Jᵀ is singular,
+/// and the task force says so or stays finite, never indexes past its buffers.
+#[test]
+fn a_task_force_of_more_rows_than_joints_is_refused_or_finite() {
+    let model = builtin::planar3r();
+    let mut data = Data::new(&model);
+    let q = DVector::from_vec(vec![0.3, -0.5, 0.8]);
+    crba(&model, &mut data, &q);
+    factor_mass_matrix(&mut data).unwrap();
+    let tip = model.frame_id("tip").unwrap();
+    compute_frame_jacobian(&model, &mut data, &q, tip, Reference::Base);
+    let jac = data.jacobian.clone();
+    let tau = DVector::from_vec(vec![1.0, -2.0, 0.5]);
+    if let Ok(f) = task_force(&mut data, &jac, Directions::ALL, &tau) {
+        assert!(f.iter().all(|x| x.is_finite()), "{f}");
+    }
+    // Its translation in the plane's two rows is well posed.
+    let dirs = Directions::from_rows(&[0, 1]).unwrap();
+    let f = task_force(&mut data, &jac, dirs, &tau).unwrap();
+    assert!(f.iter().all(|x| x.is_finite()) && f.iter().skip(2).all(|x| *x == 0.0));
+}

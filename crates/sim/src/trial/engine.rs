@@ -6,8 +6,8 @@
 
 use super::{Counts, Head, Sample, TrialError, TrialResult, TrialSummary, MAX_SAMPLES};
 use crate::client::Client;
-use crate::environment::{EndEffector, Reading, Wrench};
-use crate::simulator::{Divergence, Simulator};
+use crate::environment::Reading;
+use crate::simulator::{Divergence, Simulator, Snapshot};
 use control::Controller;
 use nalgebra::DVector;
 
@@ -39,14 +39,8 @@ pub struct Step {
     pub k: usize,
     /// Time since the motion started [s].
     pub t: f64,
-    /// The task frame's state (true model).
-    pub ee: EndEffector,
-    /// The environment's wrench on the arm.
-    pub wrench: Wrench,
-    /// The arm's kinetic energy [J].
-    pub kinetic_j: f64,
-    /// The rest of the mechanical energy (gravity's and the environment's) [J].
-    pub rest_j: f64,
+    /// The plant at this step (true model): its task frame, the wrench on it, its energies.
+    pub plant: Snapshot,
 }
 
 /// What a [`Measure`] shows of one step in its [`Sample`].
@@ -168,10 +162,10 @@ impl Stepper {
             tau_null: cmd.tau_joint_projected.iter().copied().collect(),
             damped: cmd.projector.is_damped(),
             saturated: cmd.saturated,
-            position: step.ee.position.into(),
+            position: step.plant.ee.position.into(),
             rotation: rotation.into(),
             target: cmd.target.position.into(),
-            force: step.wrench.force.into(),
+            force: step.plant.wrench.force.into(),
             conflict_power_w: obs.conflict_power_w,
             reading: obs.reading,
             tank_energy_j: cmd.tank_energy,
@@ -228,15 +222,11 @@ pub fn run<M: Measure>(
             let t = k as f64 * stepper.control_dt;
             let corrupt = p.nan_state_every > 0 && (k + 1) % p.nan_state_every == 0;
             stepper.control((p.motions > 1).then_some(motion), k, t, corrupt);
-            let now = stepper.sim.snapshot();
             let step = Step {
                 motion,
                 k,
                 t,
-                ee: now.ee,
-                wrench: now.wrench,
-                kinetic_j: now.kinetic_j,
-                rest_j: now.rest_j,
+                plant: stepper.sim.snapshot(),
             };
             let obs = measure.observe(&step, stepper);
             if p.record_every > 0 && k % p.record_every == 0 {

@@ -202,7 +202,7 @@ impl Measure for TaskMeasures {
     type Output = Measures;
 
     fn observe(&mut self, step: &Step, st: &mut Stepper) -> Observation {
-        let truth = st.sim.env.measure(&step.ee, &st.sim.s);
+        let truth = st.sim.env.measure(&step.plant.ee, &st.sim.s);
         let reading = match (&self.sensors, truth) {
             (Some(sensors), Some(r)) => Some(sensors.read(&r, st)),
             (_, r) => r,
@@ -213,16 +213,16 @@ impl Measure for TaskMeasures {
         let conflict_power_w = self.accumulator.add(
             step.t >= self.settle,
             &mut st.controller,
-            &step.ee.position,
-            &step.wrench.force,
+            &step.plant.ee.position,
+            &step.plant.wrench.force,
             reading.as_ref(),
             &self.expected,
             &st.qm,
             &st.qdm,
             &st.sim.q,
         );
-        let energy = step.kinetic_j + step.rest_j;
-        self.stability.add(step.t, step.kinetic_j, &st.sim);
+        let energy = step.plant.kinetic_j + step.plant.rest_j;
+        self.stability.add(step.t, step.plant.kinetic_j, &st.sim);
         self.energy.add(
             step.t >= self.settle,
             step.motion,

@@ -201,3 +201,64 @@ fn the_authors_client_runs_every_hardware_condition() {
     assert!(overlay > 3.0 * plain, "{overlay} vs {plain} N");
     assert!(impedance < 1.5 * plain, "{impedance} vs {plain} N");
 }
+
+/// Every level changes every trial of each plant it lists: a level at the default would rerun
+/// the baseline under another name (and spend a sweep on it).
+#[test]
+fn every_level_changes_every_trial_it_reruns() {
+    let sweep = |plant: PlantKind, adjust: Option<hermus2021::experiment::sweep::Adjust>| {
+        let cfg = SweepConfig {
+            plants: vec![plant],
+            seed: 1,
+            quick: true,
+            replicates: 1,
+            keep_series: false,
+            adjust,
+        };
+        hermus2021::experiment::sweep::jobs(&cfg)
+            .into_iter()
+            .map(|t| toml::to_string(&t.config).unwrap())
+            .collect::<Vec<_>>()
+    };
+    for l in sensitivity::levels() {
+        for &plant in &l.plants {
+            let (base, level) = (sweep(plant, None), sweep(plant, Some(l.adjust.clone())));
+            assert_eq!(base.len(), level.len());
+            for (b, v) in base.iter().zip(&level) {
+                assert!(
+                    b != v,
+                    "{} = {} leaves a {} trial at the default",
+                    l.parameter,
+                    l.value,
+                    plant.name()
+                );
+            }
+        }
+    }
+}
+
+/// Every imperfection the error budget switches off is on by default: its rows compare the
+/// plant with and without it, not the plant with itself.
+#[test]
+fn every_budget_switch_changes_the_hardware_plant() {
+    let base = Condition {
+        weighting: Weighting::Identity,
+        nullspace: Nullspace::OneD,
+        controller: ControllerKind::Standard,
+        constrained: true,
+        plant: PlantKind::Hardware,
+        seed: 1,
+        replicate: 0,
+    }
+    .job()
+    .config;
+    let text = |c: &sim::TrialConfig| toml::to_string(c).unwrap();
+    for (name, off) in IMPERFECTIONS {
+        let mut c = base.clone();
+        off(&mut c);
+        assert!(
+            text(&c) != text(&base),
+            "switching off {name} changes nothing"
+        );
+    }
+}

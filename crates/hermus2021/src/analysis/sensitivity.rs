@@ -113,7 +113,8 @@ pub fn levels() -> Vec<Level> {
             move |c| plant(c).torque_sensor_offset_std = s,
         ));
     }
-    for s in [0.0, 0.15] {
+    // Off and doubled: the default is 0.15 N·m.
+    for s in [0.0, 0.3] {
         v.push(level(
             "slow disturbance std",
             format!("{s} N·m"),

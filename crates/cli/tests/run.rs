@@ -253,6 +253,8 @@ fn a_trial_writes_its_series_and_summary() {
         assert!(v.get(k).is_some(), "missing {k}");
     }
     assert_eq!(v["periods"]["measure"], "position_m");
+    // Free of the constraint, there is no force to expect.
+    assert!(v["periods"]["f_expected_n"].is_null(), "{}", v["periods"]);
     assert_eq!(v["periods"]["rmse"].as_array().unwrap().len(), 4);
     assert_eq!(v["fault_steps"], 0);
     let on_disk: Value =

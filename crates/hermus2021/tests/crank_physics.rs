@@ -67,7 +67,7 @@ fn held_target_gives_the_expected_normal_force() {
         let r = run(condition(w, Nullspace::OneD, true, PlantKind::Ideal, 1));
         let first = &r.samples[0];
         let (_, f_n) = hermus2021::experiment::crank::handle_reading(first);
-        let fe = r.summary.crank().f_expected_n;
+        let fe = r.summary.crank().f_expected_n.expect("constrained");
         assert!((fe - 20.930232558139537).abs() < 1e-9);
         // f_expected is the rigid-coupling value; the ideal coupling's 1e6 N/m adds a third
         // spring in series: 0.02 / (1/1800 + 1/2500 + 1/1e6) = 20.908 N, 0.1 % below it.

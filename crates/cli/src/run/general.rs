@@ -211,7 +211,12 @@ fn write_replay(a: &RunArgs, cfg: &TrialConfig, model: &rbd::Model, r: &TrialRes
             model,
             frame,
             circle,
-            expected_normal_force: x.summary.measures.periods.as_ref().map(|p| p.f_expected_n),
+            expected_normal_force: x
+                .summary
+                .measures
+                .periods
+                .as_ref()
+                .and_then(|p| p.f_expected_n),
             meshes: Some(&meshes),
         })
         .collect();
@@ -361,15 +366,17 @@ pub fn run(a: &RunArgs) -> Result<()> {
                 sim::Quantity::PositionM => ("mm", 1e3),
                 sim::Quantity::ForceN => ("N", 1.0),
             };
+            let expected = p
+                .f_expected_n
+                .map_or(String::new(), |f| format!(" (f_expected {f:.3} N)"));
             println!(
-                "per period: RMSE [{unit}] {:?}, mean {:.3} {unit}; mean f_n {:.3} N (f_expected {:.3} N), min f_n {:.3} N",
+                "per period: RMSE [{unit}] {:?}, mean {:.3} {unit}; mean f_n {:.3} N{expected}, min f_n {:.3} N",
                 p.rmse
                     .iter()
                     .map(|x| format!("{:.3}", x * k))
                     .collect::<Vec<_>>(),
                 p.rmse_mean * k,
                 p.mean_normal_force_n,
-                p.f_expected_n,
                 p.min_normal_force_n
             );
         }

@@ -154,7 +154,11 @@ impl Source<'_> {
         let mut fe = f64::NAN;
         for (w, color) in [(W0, 1), (WI, 2)] {
             if let Some(r) = self.run(w, n, c, true) {
-                fe = r.summary.as_ref().map_or(fe, |s| s.crank().f_expected_n);
+                fe = r
+                    .summary
+                    .as_ref()
+                    .and_then(|s| s.crank().f_expected_n)
+                    .unwrap_or(fe);
                 let label = if w == W0 { "W⁻¹ = 0" } else { "W = I" };
                 lines.push(Line {
                     label: label.into(),

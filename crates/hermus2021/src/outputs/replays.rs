@@ -24,10 +24,11 @@ pub fn caption(cfg: &Trial, summary: Option<&TrialSummary>, error: Option<&str>)
                 Measure::PositionM => (1e3 * s.crank().rmse_mean, "mm"),
                 Measure::ForceN => (s.crank().rmse_mean, "N"),
             };
-            format!(
-                "{label}: RMSE {v:.3} {unit} (mean over the kept revolutions), f_expected {:.2} N",
-                s.crank().f_expected_n
-            )
+            let expected = s
+                .crank()
+                .f_expected_n
+                .map_or(String::new(), |f| format!(", f_expected {f:.2} N"));
+            format!("{label}: RMSE {v:.3} {unit} (mean over the kept revolutions){expected}")
         }
         (None, None) => label,
     }
@@ -60,7 +61,7 @@ pub fn trace<'a>(
             .condition
             .constrained
             .then_some((centre, constraint_radius(&cfg.config))),
-        expected_normal_force: summary.map(|s| s.crank().f_expected_n),
+        expected_normal_force: summary.and_then(|s| s.crank().f_expected_n),
         meshes: None,
     })
 }

@@ -30,8 +30,9 @@ pub struct PeriodMeasures {
     pub rmse: Vec<f64>,
     /// Their mean.
     pub rmse_mean: f64,
-    /// f_expected = (r₀ − R) k_x k_c /(k_x + k_c) [N].
-    pub f_expected_n: f64,
+    /// f_expected = (r₀ − R) k_x k_c /(k_x + k_c) [N] on the constraint; None free (no
+    /// constraint to expect a force from).
+    pub f_expected_n: Option<f64>,
     /// Largest |Δx| or |Δf| over the kept periods [m or N].
     pub peak_error: f64,
     /// Mean of f_n over the kept periods [N].
@@ -95,7 +96,7 @@ fn quantise(x: f64, quantum: f64) -> f64 {
 pub struct PeriodWindow {
     /// What is measured.
     pub measure: Quantity,
-    /// f_expected [N].
+    /// f_expected [N] (what the force is measured against).
     pub f_expected: f64,
     /// The circle's radius r₀ [m].
     pub radius: f64,
@@ -181,7 +182,7 @@ impl PeriodTally {
             measure: w.measure,
             rmse_mean: rmse.iter().sum::<f64>() / rmse.len().max(1) as f64,
             rmse,
-            f_expected_n: w.f_expected,
+            f_expected_n: (w.measure == Quantity::ForceN).then_some(w.f_expected),
             peak_error: self.peak_error,
             mean_normal_force_n: mean(self.normal_force_sum),
             min_normal_force_n: self.normal_force_min,

@@ -163,7 +163,7 @@ fn moves(table: &Table, path: &str, index: Option<usize>) -> Vec<Value> {
     let mut t = table.clone();
     let v = leaf(&mut t, path, index);
     match v.clone() {
-        Value::Float(x) if x == 0.0 => vec![Value::Float(0.1)],
+        Value::Float(0.0) => vec![Value::Float(0.1)],
         Value::Float(x) => vec![Value::Float(1.5 * x)],
         Value::Integer(i) => vec![Value::Integer(i + 1)],
         Value::Boolean(b) => vec![Value::Boolean(!b)],

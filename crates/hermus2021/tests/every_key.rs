@@ -93,16 +93,35 @@ fn at(constrained: bool) -> Trial {
 }
 
 /// What a trial gives: its result, or its error's message.
-fn outcome(t: &Trial) -> Result<sim::TrialResult, String> {
-    run_trial(t, &mut |_| {}).map_err(|e| e.to_string())
+type Outcome = Result<sim::TrialResult, String>;
+
+/// A crank trial's outcome (its condition's checks, then the general trial).
+fn crank(trial: &Trial) -> impl Fn(sim::TrialConfig) -> Outcome + '_ {
+    move |config| {
+        let t = Trial {
+            condition: trial.condition.clone(),
+            config,
+        };
+        run_trial(&t, &mut |_| {}).map_err(|e| e.to_string())
+    }
 }
 
-/// The keys (`path` or `path[i]`) of `trial`'s configuration that, moved, leave its outcome
-/// as it was (those refused when parsed are not: they are named by the parser). A string is
-/// moved to each of the other names its parser lists, or to a name it does not know.
-fn without_effect(trial: &Trial, only: Option<&str>) -> Vec<String> {
-    let reference = outcome(trial);
-    let table: Table = toml::from_str(&toml::to_string(&trial.config).unwrap()).unwrap();
+/// A general trial's outcome.
+fn general(config: sim::TrialConfig) -> Outcome {
+    sim::run_trial(&config, &mut |_| {}).map_err(|e| e.to_string())
+}
+
+/// The keys (`path[i]`, or `path = value` for the value it was moved to) of `config` that,
+/// moved, leave the outcome of `run` as it was (those refused when parsed are not: they are
+/// named by the parser). A string is moved to each of the other names its parser lists, or
+/// to a name it does not know.
+fn without_effect(
+    config: &sim::TrialConfig,
+    run: impl Fn(sim::TrialConfig) -> Outcome,
+    only: Option<&str>,
+) -> Vec<String> {
+    let reference = run(config.clone());
+    let table: Table = toml::from_str(&toml::to_string(config).unwrap()).unwrap();
     let mut all = Vec::new();
     leaves("", &Value::Table(table.clone()), &mut all);
     let mut ignored = Vec::new();
@@ -110,14 +129,10 @@ fn without_effect(trial: &Trial, only: Option<&str>) -> Vec<String> {
         for value in moves(&table, path, *index) {
             let mut t = table.clone();
             *leaf(&mut t, path, *index) = value.clone();
-            let Ok(config) = sim::TrialConfig::from_toml(&toml::to_string(&t).unwrap()) else {
+            let Ok(moved) = sim::TrialConfig::from_toml(&toml::to_string(&t).unwrap()) else {
                 continue;
             };
-            let moved = Trial {
-                condition: trial.condition.clone(),
-                config,
-            };
-            if outcome(&moved) == reference {
+            if run(moved) == reference {
                 ignored.push(match index {
                     Some(i) => format!("{path}[{i}]"),
                     None => format!("{path} = {value}"),
@@ -126,6 +141,11 @@ fn without_effect(trial: &Trial, only: Option<&str>) -> Vec<String> {
         }
     }
     ignored
+}
+
+/// The key of an entry of [`without_effect`].
+fn key(entry: &str) -> &str {
+    entry.split(['[', ' ']).next().unwrap()
 }
 
 /// Every numeric, boolean or string leaf of `v` under `path`; lists of numbers element by
@@ -227,8 +247,7 @@ fn every_key_of_the_full_configuration_changes_the_trial_or_is_refused() {
     let mut all = Vec::new();
     leaves("", &toml::from_str::<Value>(&text).unwrap(), &mut all);
     assert!(all.len() > 100, "{} leaves", all.len());
-    let key = |k: &String| k.split(['[', ' ']).next().unwrap().to_string();
-    let ignored: Vec<String> = without_effect(&trial, None);
+    let ignored = without_effect(&trial.config, crank(&trial), None);
     let unexplained: Vec<&String> = ignored
         .iter()
         .filter(|k| !CONDITIONAL.iter().any(|c| c.0 == key(k)))
@@ -242,7 +261,116 @@ fn every_key_of_the_full_configuration_changes_the_trial_or_is_refused() {
             ignored.iter().any(|k| key(k) == name),
             "{name} is listed as acting only {state}, but acts here"
         );
-        let still: Vec<String> = without_effect(&reach(), Some(name));
+        let t = reach();
+        let still = without_effect(&t.config, crank(&t), Some(name));
         assert!(still.is_empty(), "{state}, {still:?} still without effect");
+    }
+}
+
+/// Keys of a general trial that act only in a state it does not reach: the key, the state,
+/// and the change that brings the trial there, where the key must act.
+type GeneralConditional = (&'static str, &'static str, fn(&mut sim::TrialConfig));
+const GENERAL_CONDITIONAL: [GeneralConditional; 4] = [
+    (
+        "controller.projector.min_reciprocal_condition",
+        "with the floor above the task's reciprocal condition",
+        |c| {
+            let ctl = c.controller.as_mut().unwrap();
+            ctl.projector.min_reciprocal_condition = 1.0;
+        },
+    ),
+    (
+        "client.position_filter",
+        "with a set point stiffness",
+        |c| {
+            c.plant
+                .insert("setpoint_stiffness".into(), vec![50.0; 7].into());
+            c.plant.insert("setpoint_damping_ratio".into(), 0.7.into());
+        },
+    ),
+    (
+        "controller.limit_avoidance.zone",
+        "with a joint in the zone",
+        |c| {
+            let ctl = c.controller.as_mut().unwrap();
+            ctl.limit_avoidance = Some(toml::from_str("zone = 0.3").unwrap());
+        },
+    ),
+    (
+        "controller.limits.damping_rate",
+        "where the damping guard's bound binds",
+        |c| {
+            let ctl = c.controller.as_mut().unwrap();
+            ctl.limits.damping_rate = Some(0.01);
+        },
+    ),
+];
+
+/// Moves that leave a plane the same plane (its normal here is z): they must change nothing.
+const SAME_PLANE: [(&str, &str); 3] = [
+    (
+        "environment.normal[2]",
+        "the normal is a direction: its length is not read",
+    ),
+    (
+        "environment.offset[0]",
+        "a point of the plane moved within the plane",
+    ),
+    (
+        "environment.offset[1]",
+        "a point of the plane moved within the plane",
+    ),
+];
+
+/// The general trial's sections the crank trial leaves out (a spring, a line, a plane, a
+/// minimum-jerk path, the joint-limit zone, the limits' damping guard), on the hardware-like
+/// plant: every key moved changes the trial or is refused, but for those that act only in a
+/// state it does not reach, which act there.
+#[test]
+fn every_key_of_a_general_trial_changes_it_or_is_refused() {
+    let model = rbd::builtin::by_name("iiwa7", 0.0).unwrap();
+    for (environment, trajectory) in [
+        (
+            "kind = \"spring\"\nanchor = [0.01, 0.0, 0.0]\nstiffness = 500.0\ndamping = 20.0",
+            "kind = \"line\"\nperiod = 1.0\ndisplacement = [0.05, 0.0, 0.02]",
+        ),
+        (
+            "kind = \"plane\"\noffset = [0.0, 0.0, 0.01]",
+            "kind = \"minimum_jerk\"\nduration = 0.5\ndisplacement = [0.0, 0.05, 0.0]",
+        ),
+    ] {
+        let what = format!("{environment} / {trajectory}").replace('\n', ", ");
+        let text = format!(
+            "duration = 1.0\n[robot]\nmodel = \"iiwa7\"\n[plant]\nkind = \"hardware\"\n[environment]\n{environment}\n"
+        );
+        let mut c = sim::TrialConfig::from_toml(&text).unwrap();
+        let mut ctl = c.controller_config(&model);
+        ctl.trajectory = toml::from_str(trajectory).unwrap();
+        ctl.limit_avoidance = Some(toml::from_str("zone = 0.1").unwrap());
+        c.controller = Some(ctl);
+        let ignored = without_effect(&c, general, None);
+        let unexplained: Vec<&String> = ignored
+            .iter()
+            .filter(|k| !GENERAL_CONDITIONAL.iter().any(|g| g.0 == key(k)))
+            .filter(|k| !SAME_PLANE.iter().any(|p| p.0 == k.as_str()))
+            .collect();
+        if environment.contains("plane") {
+            for (k, why) in SAME_PLANE {
+                assert!(ignored.iter().any(|i| i == k), "{k} acts, though {why}");
+            }
+        }
+        assert!(
+            unexplained.is_empty(),
+            "{what}: accepted and without effect: {unexplained:?}"
+        );
+        for (name, state, reach) in GENERAL_CONDITIONAL {
+            let mut there = c.clone();
+            reach(&mut there);
+            let still = without_effect(&there, general, Some(name));
+            assert!(
+                still.is_empty(),
+                "{what}: {state}, {still:?} still without effect"
+            );
+        }
     }
 }

@@ -4,6 +4,8 @@
 
 use hermus2021::analysis::calibration::*;
 
+mod common;
+
 #[test]
 fn the_criterion_follows_the_papers_numbers() {
     assert_eq!(PAPER_F.len(), 16);
@@ -260,34 +262,21 @@ fn the_fit_recovers_a_synthetic_plants_parameters_within_its_uncertainty() {
     }
 }
 
-/// The hardware-like sweep's trial configurations, serialized, with `adjust` applied.
-fn hardware_configs(adjust: Option<hermus2021::experiment::sweep::Adjust>) -> Vec<String> {
-    let cfg = hermus2021::experiment::sweep::SweepConfig {
-        plants: vec![sim::PlantKind::Hardware],
-        seed: 1,
-        quick: true,
-        replicates: 1,
-        keep_series: false,
-        adjust,
-    };
-    hermus2021::experiment::sweep::jobs(&cfg)
-        .into_iter()
-        .map(|t| toml::to_string(&t.config).unwrap())
-        .collect()
-}
-
 /// A knob's default is the plant's: the fit starts from the reproduction's own trials, and a
 /// changed plant default cannot leave a knob starting somewhere else. Each knob moved alone
 /// changes every trial.
 #[test]
 fn every_knob_starts_at_the_plants_default_and_moves_it() {
-    let base = hardware_configs(None);
+    let base = common::sweep_configs(sim::PlantKind::Hardware, None);
     let x0: Vec<f64> = KNOBS.iter().map(|k| k.default).collect();
-    assert_eq!(hardware_configs(Some(apply(&KNOBS, &x0))), base);
+    assert_eq!(
+        common::sweep_configs(sim::PlantKind::Hardware, Some(apply(&KNOBS, &x0))),
+        base
+    );
     for i in 0..KNOBS.len() {
         let mut x = x0.clone();
         x[i] *= 2.0;
-        let moved = hardware_configs(Some(apply(&KNOBS, &x)));
+        let moved = common::sweep_configs(sim::PlantKind::Hardware, Some(apply(&KNOBS, &x)));
         for (b, m) in base.iter().zip(&moved) {
             assert!(
                 b != m,

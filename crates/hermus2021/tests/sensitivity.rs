@@ -9,6 +9,8 @@ use hermus2021::outputs::table::Table;
 use sim::PlantKind;
 use std::sync::Arc;
 
+mod common;
+
 /// Parses a CSV strictly: `rows` records, each as long as the header.
 fn strict_csv(path: &std::path::Path, rows: usize) {
     let mut r = csv::ReaderBuilder::new()
@@ -206,20 +208,7 @@ fn the_authors_client_runs_every_hardware_condition() {
 /// the baseline under another name (and spend a sweep on it).
 #[test]
 fn every_level_changes_every_trial_it_reruns() {
-    let sweep = |plant: PlantKind, adjust: Option<hermus2021::experiment::sweep::Adjust>| {
-        let cfg = SweepConfig {
-            plants: vec![plant],
-            seed: 1,
-            quick: true,
-            replicates: 1,
-            keep_series: false,
-            adjust,
-        };
-        hermus2021::experiment::sweep::jobs(&cfg)
-            .into_iter()
-            .map(|t| toml::to_string(&t.config).unwrap())
-            .collect::<Vec<_>>()
-    };
+    let sweep = common::sweep_configs;
     for l in sensitivity::levels() {
         for &plant in &l.plants {
             let (base, level) = (sweep(plant, None), sweep(plant, Some(l.adjust.clone())));

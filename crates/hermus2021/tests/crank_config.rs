@@ -5,25 +5,14 @@ use hermus2021::experiment::crank::Revolutions;
 use hermus2021::experiment::crank::*;
 use sim::{HandleParams, PlantKind, PlantParams};
 
+mod common;
+
 fn short(w: &str, plant: PlantKind, constrained: bool) -> Trial {
     short_at(w, plant, constrained, ControllerKind::Fast)
 }
 
 fn short_at(w: &str, plant: PlantKind, constrained: bool, controller: ControllerKind) -> Trial {
-    let mut c = Condition {
-        weighting: w.parse().unwrap(),
-        nullspace: Nullspace::OneD,
-        controller,
-        constrained,
-        plant,
-        seed: 1,
-        replicate: 0,
-    }
-    .job();
-    c.config.motions = 1;
-    set_revolutions(&mut c.config, 2);
-    c.config.record_every = 0;
-    c
+    common::short_trial(w, plant, constrained, controller)
 }
 
 fn rmse(c: &Trial) -> Vec<f64> {

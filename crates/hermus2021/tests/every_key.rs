@@ -9,6 +9,8 @@ use hermus2021::experiment::crank::*;
 use sim::PlantKind;
 use toml::{Table, Value};
 
+mod common;
+
 /// Keys that act only in a state this short trial does not reach: the key, the state, and
 /// the trial in that state, where the key must act.
 type Conditional = (&'static str, &'static str, fn() -> Trial);
@@ -52,43 +54,32 @@ const CONDITIONAL: [Conditional; 7] = [
     (
         "plant.setpoint_damping_ratio",
         "with a set point stiffness",
-        || {
-            let mut t = base();
-            plant::robot_joint_impedance(&mut t.config, 50.0);
-            t
-        },
+        with_setpoint_stiffness,
     ),
     (
         "client.position_filter",
         "with a set point stiffness",
-        || {
-            let mut t = base();
-            plant::robot_joint_impedance(&mut t.config, 50.0);
-            t
-        },
+        with_setpoint_stiffness,
     ),
 ];
 
-/// The trial: a short hardware-like crank condition (one motion of two revolutions of 4 s),
-/// every sample recorded, unconstrained.
+/// The trial: a short hardware-like crank condition (W = I, fast: one motion of two
+/// revolutions of 4 s), every sample recorded, unconstrained.
 fn base() -> Trial {
     at(false)
 }
 
 fn at(constrained: bool) -> Trial {
-    let mut t = Condition {
-        weighting: Weighting::Identity,
-        nullspace: Nullspace::OneD,
-        controller: ControllerKind::Fast,
-        constrained,
-        plant: PlantKind::Hardware,
-        seed: 1,
-        replicate: 0,
-    }
-    .job();
-    t.config.motions = 1;
-    set_revolutions(&mut t.config, 2);
+    let mut t = common::short_trial("I", PlantKind::Hardware, constrained, ControllerKind::Fast);
     t.config.record_every = 1;
+    t
+}
+
+/// The trial with the robot's own joint impedance on (50 N·m/rad about the client's set
+/// point).
+fn with_setpoint_stiffness() -> Trial {
+    let mut t = base();
+    plant::robot_joint_impedance(&mut t.config, 50.0);
     t
 }
 
